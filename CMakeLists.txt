@@ -53,7 +53,7 @@ function(blocksim_library name)
   endif()
 endfunction()
 
-blocksim_library(blocksim_framework DIRS blocks/framework DEPS Eigen3::Eigen)
+blocksim_library(blocksim_framework DIRS blocks/framework DEPS Eigen3::Eigen yaml-cpp)
 blocksim_library(blocksim_robot_model DIRS blocks/robot/model DEPS blocksim_framework yaml-cpp)
 blocksim_library(blocksim_pso DIRS scheduler/pso DEPS Threads::Threads)
 blocksim_library(blocksim_metrics DIRS scheduler/metrics DEPS blocksim_framework)

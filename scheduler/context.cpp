@@ -42,7 +42,8 @@ Context::Context(std::shared_ptr<const Diagram> diagram, const ParameterSet& par
     out_first[static_cast<size_t>(b)] = out_offset.size();
     slots_[static_cast<size_t>(b)].out_begin = static_cast<int>(pos);
     for (int w : d.output_widths(b)) out_offset.push_back(pos), pos += static_cast<size_t>(w);
-    slots_[static_cast<size_t>(b)].out_size = static_cast<int>(pos) - slots_[static_cast<size_t>(b)].out_begin;
+    slots_[static_cast<size_t>(b)].out_size =
+        static_cast<int>(pos) - slots_[static_cast<size_t>(b)].out_begin;
   }
 
   // States: solver-integrated first, then those of discrete blocks.
@@ -71,7 +72,8 @@ Context::Context(std::shared_ptr<const Diagram> diagram, const ParameterSet& par
       in_w_[ii] = in_w[i];
       in_conn_[ii] = src.valid() ? 1 : 0;
       if (src.valid()) {
-        in_ptr_[ii] = signals_.data() + out_offset[out_first[static_cast<size_t>(src.block)] + static_cast<size_t>(src.port)];
+        in_ptr_[ii] = signals_.data() +
+                      out_offset[out_first[static_cast<size_t>(src.block)] + static_cast<size_t>(src.port)];
       } else {
         in_ptr_[ii] = signals_.data() + pos;  // zeros, never written
         pos += static_cast<size_t>(in_w[i]);
@@ -98,6 +100,7 @@ Context::Context(std::shared_ptr<const Diagram> diagram, const ParameterSet& par
     s.io.z_ = z_.data() + zi;
     s.io.nz_ = blk.num_discrete_states();
     zi += s.io.nz_;
+    s.io.fault_ = &s.fault;  // slots_ is never resized after this loop
   }
 
   // Scope logs.
@@ -125,9 +128,11 @@ Context::Context(std::shared_ptr<const Diagram> diagram, const ParameterSet& par
     } else {
       for (size_t i = 0; i < d.input_widths(b).size(); ++i) {
         const OutputRef src = d.source(b, static_cast<int>(i));
-        const std::string base = d.block(src.block).name + "." + d.output_names(src.block)[static_cast<size_t>(src.port)];
+        const std::string base =
+            d.block(src.block).name + "." + d.output_names(src.block)[static_cast<size_t>(src.port)];
         const int w = d.input_widths(b)[i];
-        if (w == 1) log.labels.push_back(base);
+        if (w == 1)
+          log.labels.push_back(base);
         else
           for (int k = 0; k < w; ++k) log.labels.push_back(base + "[" + std::to_string(k) + "]");
       }
@@ -144,6 +149,7 @@ void Context::reset() {
   std::fill(z_.begin(), z_.end(), 0.0);
   for (size_t b = 0; b < blocks_.size(); ++b) {
     slots_[b].hit = 0;
+    slots_[b].fault = nullptr;
     slots_[b].io.t = slots_[b].io.t_major = 0;
     blocks_[b]->initialize(slots_[b].io);
   }

@@ -17,7 +17,9 @@ struct ScopeLog {
   int width = 0;                    // columns after t
   std::vector<double> data;         // row-major: t, values…; capacity reserved for the whole run
   size_t rows() const { return width + 1 > 0 ? data.size() / static_cast<size_t>(width + 1) : 0; }
-  double at(size_t row, int col) const { return data[row * static_cast<size_t>(width + 1) + static_cast<size_t>(col)]; }
+  double at(size_t row, int col) const {
+    return data[row * static_cast<size_t>(width + 1) + static_cast<size_t>(col)];
+  }
   int column(const std::string& label) const;  // 1-based column of a label (0 is t), -1 if none
 };
 
@@ -39,9 +41,10 @@ class Context {
     BlockIo io;
     bool discrete = false;
     double period = 0, offset = 0;
-    long long hit = 0;       // index of the next sample hit
-    int x_begin = 0;         // offset of the block's continuous states in x()
+    long long hit = 0;                // index of the next sample hit
+    int x_begin = 0;                  // offset of the block's continuous states in x()
     int out_begin = 0, out_size = 0;  // its outputs in signals()
+    const char* fault = nullptr;      // set through BlockIo::fault(), cleared by reset()
   };
   Block& block(int b) { return *blocks_[static_cast<size_t>(b)]; }
   Slot& slot(int b) { return slots_[static_cast<size_t>(b)]; }

@@ -5,7 +5,7 @@
 #include <set>
 
 #include "blocks/framework/number_format.hpp"
-#include "scheduler/yaml_util.hpp"
+#include "blocks/framework/yaml_util.hpp"
 
 namespace blocksim {
 

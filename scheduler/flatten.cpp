@@ -4,7 +4,7 @@
 #include <filesystem>
 #include <map>
 
-#include "scheduler/yaml_util.hpp"
+#include "blocks/framework/yaml_util.hpp"
 
 namespace blocksim {
 

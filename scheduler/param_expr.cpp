@@ -7,7 +7,7 @@
 #include <cstdlib>
 
 #include "blocks/framework/number_format.hpp"
-#include "scheduler/yaml_util.hpp"
+#include "blocks/framework/yaml_util.hpp"
 
 namespace blocksim {
 

@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cctype>
 
-#include "scheduler/yaml_util.hpp"
+#include "blocks/framework/yaml_util.hpp"
 
 namespace blocksim {
 
@@ -63,7 +63,7 @@ ParameterSet ParameterSet::from_set_args(const std::vector<std::string>& args) {
 }
 
 ParameterSet ParameterSet::from_file(const std::string& path) {
-  const YAML::Node root = load_yaml_file(path);
+  const YAML::Node root = load_yaml_file(path, "a parameter file");
   require_map(root, path, "a parameter file");
   ParameterSet out;
   for (const auto& kv : root) {

@@ -60,7 +60,9 @@ class Engine {
   }
 
   // ---- one major step at time t ----
-  bool hit(const Context::Slot& s, double t) const { return t >= s.offset + static_cast<double>(s.hit) * s.period - tol_; }
+  bool hit(const Context::Slot& s, double t) const {
+    return t >= s.offset + static_cast<double>(s.hit) * s.period - tol_;
+  }
 
   bool major(double t) {
     t_ = t;
@@ -199,7 +201,8 @@ class Engine {
         eval(t0 + c3 * hs, xt, k3, true);
         for (int i = 0; i < nx; ++i) xt[i] = x0[i] + hs * (a41 * k1[i] + a42 * k2[i] + a43 * k3[i]);
         eval(t0 + c4 * hs, xt, k4, true);
-        for (int i = 0; i < nx; ++i) xt[i] = x0[i] + hs * (a51 * k1[i] + a52 * k2[i] + a53 * k3[i] + a54 * k4[i]);
+        for (int i = 0; i < nx; ++i)
+          xt[i] = x0[i] + hs * (a51 * k1[i] + a52 * k2[i] + a53 * k3[i] + a54 * k4[i]);
         eval(t0 + c5 * hs, xt, k5, true);
         for (int i = 0; i < nx; ++i)
           xt[i] = x0[i] + hs * (a61 * k1[i] + a62 * k2[i] + a63 * k3[i] + a64 * k4[i] + a65 * k5[i]);
@@ -222,8 +225,10 @@ class Engine {
         if (err <= 1.0) {
           std::copy(x5, x5 + nx, x);
           const double factor = std::clamp(0.9 * std::pow(std::max(err, 1e-10), -0.2), 0.2, 5.0);
-          if (!land) h = hs * factor;
-          else h = std::max(h, hs * factor);  // a shortened landing step says little about the next one
+          if (!land)
+            h = hs * factor;
+          else
+            h = std::max(h, hs * factor);  // a shortened landing step says little about the next one
           constrain();
           ++result_.steps;
           if (!major(land ? stop : t0 + hs)) return;
@@ -232,7 +237,9 @@ class Engine {
         ++result_.rejected;
         h = hs * std::max(0.2, 0.9 * std::pow(err, -0.2));
         if (h < 1e-14 * std::max(1.0, std::abs(t0))) {
-          fail("step size underflow at t=" + format_number(t0) + ": the system is too stiff or discontinuous for dopri5", "");
+          fail("step size underflow at t=" + format_number(t0) +
+                   ": the system is too stiff or discontinuous for dopri5",
+               "");
           return;
         }
       }
@@ -251,14 +258,23 @@ class Engine {
     const double* x = c_.x().data();
     const double* sig = c_.signals().data();
     // Fast path: everything finite.
-    if (all_finite(x, static_cast<int>(c_.x().size())) && all_finite(sig, static_cast<int>(c_.signals().size()))) return true;
+    if (all_finite(x, static_cast<int>(c_.x().size())) &&
+        all_finite(sig, static_cast<int>(c_.signals().size())))
+      return true;
     fail_nonfinite(t);
     return false;
   }
 
   void fail_nonfinite(double t) {
-    // A state that went bad names its block first; otherwise the first block in execution order whose output
-    // is bad (everything after it may only have inherited the NaN).
+    // A block that said why it failed names itself; then a state that went bad names its block; otherwise the
+    // first block in execution order whose output is bad (everything after it may only have inherited the
+    // NaN).
+    for (int b = 0; b < c_.num_blocks(); ++b) {
+      if (const char* why = c_.slot(b).fault) {
+        const std::string& name = d_.block(b).name;
+        return fail("block '" + name + "': " + why + " at t=" + format_number(t), name);
+      }
+    }
     for (int b = 0; b < c_.num_blocks(); ++b) {
       const auto& s = c_.slot(b);
       if (!all_finite(s.io.x_, s.io.nx_)) return fail_block(b, s.io.x_, s.io.nx_, t, "state");
@@ -270,7 +286,8 @@ class Engine {
     }
     for (int b : stateful_) {
       const auto& s = c_.slot(b);
-      if (!all_finite(s.io.xdot_, s.io.nx_)) return fail_block(b, s.io.xdot_, s.io.nx_, t, "state derivative");
+      if (!all_finite(s.io.xdot_, s.io.nx_))
+        return fail_block(b, s.io.xdot_, s.io.nx_, t, "state derivative");
     }
     fail("the solution became NaN or Inf at t=" + format_number(t), "");
   }
@@ -279,7 +296,8 @@ class Engine {
     bool nan = false;
     for (int i = 0; i < n; ++i) nan = nan || std::isnan(p[i]);
     const std::string& name = d_.block(b).name;
-    fail("block '" + name + "' produced " + (nan ? "NaN" : "Inf") + " at t=" + format_number(t) + " (in its " + what + ")",
+    fail("block '" + name + "' produced " + (nan ? "NaN" : "Inf") + " at t=" + format_number(t) +
+             " (in its " + what + ")",
          name);
   }
 
@@ -299,7 +317,9 @@ class Engine {
     if (opt_.wall_budget_s > 0) {
       const double used = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
       if (used > opt_.wall_budget_s) {
-        fail("run exceeded its time budget of " + format_number(opt_.wall_budget_s) + " s at t=" + format_number(t), "");
+        fail("run exceeded its time budget of " + format_number(opt_.wall_budget_s) +
+                 " s at t=" + format_number(t),
+             "");
         return true;
       }
     }
@@ -332,8 +352,9 @@ void check_solver(const Diagram& diagram, const SolverSpec& solver) {
     for (double v : {st->period, st->offset}) {
       const double r = v / solver.dt;
       if (std::abs(r - std::round(r)) > 1e-6) {
-        throw InputError(st->loc, "block '" + diagram.block(b).name + "': sample time " + format_number(v) +
-                                      " is not a multiple of the solver step dt=" + format_number(solver.dt),
+        throw InputError(st->loc,
+                         "block '" + diagram.block(b).name + "': sample time " + format_number(v) +
+                             " is not a multiple of the solver step dt=" + format_number(solver.dt),
                          {"fixed-step solvers need discrete periods and offsets that are multiples of dt; "
                           "change dt or use dopri5, which lands on every sample hit"});
       }

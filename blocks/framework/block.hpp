@@ -38,10 +38,18 @@ class BlockIo {
   std::span<const double> in(int i) const { return {in_[i], static_cast<size_t>(in_w_[i])}; }
   std::span<double> out(int i) const { return {out_[i], static_cast<size_t>(out_w_[i])}; }
   bool connected(int i) const { return in_connected_[i] != 0; }
-  std::span<const double> x() const { return {x_, static_cast<size_t>(nx_)}; }    // continuous state
-  std::span<double> x_mut() const { return {x_, static_cast<size_t>(nx_)}; }      // initialize/constrain only
-  std::span<double> xdot() const { return {xdot_, static_cast<size_t>(nx_)}; }    // derivatives() writes
-  std::span<double> z() const { return {z_, static_cast<size_t>(nz_)}; }          // discrete state
+  std::span<const double> x() const { return {x_, static_cast<size_t>(nx_)}; }  // continuous state
+  std::span<double> x_mut() const { return {x_, static_cast<size_t>(nx_)}; }    // initialize/constrain only
+  std::span<double> xdot() const { return {xdot_, static_cast<size_t>(nx_)}; }  // derivatives() writes
+  std::span<double> z() const { return {z_, static_cast<size_t>(nz_)}; }        // discrete state
+
+  // Says why this calculation has no valid result (a mass matrix that is not positive definite, say). The
+  // block still writes NaN where the result would go, so the simulator stops; the reason replaces "produced
+  // NaN" in the message. `why` must outlive the run (a string literal), so reporting a fault never allocates;
+  // the first reason of a run is kept.
+  void fault(const char* why) const {
+    if (fault_ != nullptr && *fault_ == nullptr) *fault_ = why;
+  }
 
   // Eigen views of the same memory.
   Eigen::Map<const Eigen::VectorXd> vin(int i) const { return {in_[i], in_w_[i]}; }
@@ -61,6 +69,7 @@ class BlockIo {
   int nx_ = 0;
   double* z_ = nullptr;
   int nz_ = 0;
+  const char** fault_ = nullptr;
 };
 
 class Block {
@@ -72,9 +81,10 @@ class Block {
   int num_continuous_states() const { return nx_; }
   int num_discrete_states() const { return nz_; }
 
-  // Compile time. `in` holds the widths of wired inputs (0 = not known yet, or an unconnected optional input);
-  // set each output width you can decide (leave 0 otherwise). Called repeatedly until nothing changes; widths
-  // only ever grow. Default: fixed-width outputs keep their width, inherited ones take the widest known input.
+  // Compile time. `in` holds the widths of wired inputs (0 = not known yet, or an unconnected optional
+  // input); set each output width you can decide (leave 0 otherwise). Called repeatedly until nothing
+  // changes; widths only ever grow. Default: fixed-width outputs keep their width, inherited ones take the
+  // widest known input.
   virtual void infer_widths(std::span<const int> in, std::span<int> out) const;
 
   // Compile time, once all widths are known: check them (throw InputError via Params::fail or fail()),

@@ -40,7 +40,9 @@ class RobotDynamics final : public Block {
   void outputs(const BlockIo& io) const override {
     const auto x = io.x();
     auto q = io.out(0), qd = io.out(1);
-    for (int i = 0; i < n_; ++i) q[static_cast<size_t>(i)] = x[static_cast<size_t>(i)], qd[static_cast<size_t>(i)] = x[static_cast<size_t>(n_ + i)];
+    for (int i = 0; i < n_; ++i)
+      q[static_cast<size_t>(i)] = x[static_cast<size_t>(i)],
+      qd[static_cast<size_t>(i)] = x[static_cast<size_t>(n_ + i)];
   }
 
   void derivatives(const BlockIo& io) const override {
@@ -48,11 +50,12 @@ class RobotDynamics final : public Block {
     const Eigen::Map<const Eigen::VectorXd> q(x, n_), qd(x + n_, n_);
     const robot::VectorJ tau = io.vin(0) + io.vin(1);
     const bool ok = robot::fdyn(*model_ptr_, ws_, q, qd, tau, qdd_);
+    if (!ok) io.fault("the mass matrix is not positive definite");
     auto xdot = io.xdot();
     for (int i = 0; i < n_; ++i) {
       xdot[static_cast<size_t>(i)] = qd(i);
-      // A mass matrix that is not positive definite has no forward dynamics: NaN makes the simulator stop
-      // and name this block, with the time.
+      // A mass matrix that is not positive definite has no forward dynamics: NaN makes the simulator stop,
+      // and the fault above gives it the reason.
       xdot[static_cast<size_t>(n_ + i)] = ok ? qdd_(i) : std::numeric_limits<double>::quiet_NaN();
     }
   }
@@ -74,7 +77,8 @@ class RobotDynamics final : public Block {
   robot::VectorJ initial(const Params& p, const std::string& name) const {
     const Eigen::VectorXd v = p.vector(name);
     if (v.size() == 1) return robot::VectorJ::Constant(n_, v(0));
-    if (v.size() != n_) p.fail(name, "has " + std::to_string(v.size()) + " values for " + std::to_string(n_) + " joints");
+    if (v.size() != n_)
+      p.fail(name, "has " + std::to_string(v.size()) + " values for " + std::to_string(n_) + " joints");
     return v;
   }
 
@@ -95,19 +99,26 @@ BlockInfo robot_dynamics_info() {
   BlockInfo info;
   info.type = "robot_dynamics";
   info.kind = "robot";
-  info.doc = "Rigid-body dynamics of a serial robot (the plant): M(q) q'' + C(q,q') q' + g(q) + F(q') = tau + tau_dist, "
-             "with motor inertia G^2 Jm in M and viscous + Coulomb drive friction F. States q, q'; forward dynamics "
-             "by the inertia matrix and Cholesky. A mass matrix that is not positive definite stops the run.";
+  info.doc =
+      "Rigid-body dynamics of a serial robot (the plant): M(q) q'' + C(q,q') q' + g(q) + F(q') = tau + "
+      "tau_dist, "
+      "with motor inertia G^2 Jm in M and viscous + Coulomb drive friction F. States q, q'; forward dynamics "
+      "by the inertia matrix and Cholesky. A mass matrix that is not positive definite stops the run.";
   info.params = controller_model_params("model", "the robot", true, false);
-  info.params[0].doc = "robot file: a name (puma560) found next to the diagram, in its robots/ or ../robots/ folder or "
-                       "in ./diagrams/robots, or a path relative to the diagram";
+  info.params[0].doc =
+      "robot file: a name (puma560) found next to the diagram, in its robots/ or ../robots/ folder or "
+      "in ./diagrams/robots, or a path relative to the diagram";
   info.params[1].doc = "driven joints n: the robot's first n, the others locked (default: all)";
   info.params[3].doc = "point mass (kg) carried at the tool frame";
   info.params[4].doc = "multiplies the link masses and inertias";
-  info.params.push_back({.name = "q0", .type = ParamType::Vector, .default_yaml = "0", .doc = "initial joint angles (rad)"});
-  info.params.push_back({.name = "qd0", .type = ParamType::Vector, .default_yaml = "0", .doc = "initial joint rates (rad/s)"});
-  info.params.push_back({.name = "friction", .type = ParamType::Bool, .default_yaml = "true", .doc = "include drive friction"});
-  info.inputs = {{"tau", "n", "joint torques (N m)"}, {"tau_dist", "n", "disturbance torques, added to tau (optional)"}};
+  info.params.push_back(
+      {.name = "q0", .type = ParamType::Vector, .default_yaml = "0", .doc = "initial joint angles (rad)"});
+  info.params.push_back(
+      {.name = "qd0", .type = ParamType::Vector, .default_yaml = "0", .doc = "initial joint rates (rad/s)"});
+  info.params.push_back(
+      {.name = "friction", .type = ParamType::Bool, .default_yaml = "true", .doc = "include drive friction"});
+  info.inputs = {{"tau", "n", "joint torques (N m)"},
+                 {"tau_dist", "n", "disturbance torques, added to tau (optional)"}};
   info.outputs = {{"q", "n", "joint angles (rad)"}, {"qd", "n", "joint rates (rad/s)"}};
   info.sample_time = "continuous";
   info.make = [](const Params& p) { return std::make_unique<RobotDynamics>(p); };

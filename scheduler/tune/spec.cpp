@@ -6,7 +6,7 @@
 #include <set>
 
 #include "blocks/framework/number_format.hpp"
-#include "scheduler/yaml_util.hpp"
+#include "blocks/framework/yaml_util.hpp"
 
 namespace blocksim::tune {
 
@@ -88,7 +88,7 @@ class Parser {
 
   Spec parse() {
     spec_.file = file_;
-    const YAML::Node root = load_yaml_file(file_);
+    const YAML::Node root = load_yaml_file(file_, "a tune spec");
     require_map(root, file_, "a tune spec");
     check_keys(root, file_, {"diagram", "tunables", "objective", "pso", "run", "sweep", "description"},
                "a tune spec");

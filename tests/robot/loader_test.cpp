@@ -134,7 +134,7 @@ TEST(Loader, MissingFile) {
     load_robot("/nonexistent/robot.yaml");
     FAIL();
   } catch (const InputError& e) {
-    EXPECT_EQ(e.formatted(), "/nonexistent/robot.yaml: error: cannot open robot file");
+    EXPECT_EQ(e.formatted(), "/nonexistent/robot.yaml: error: cannot open file: No such file or directory");
   }
 }
 

@@ -6,10 +6,11 @@
 #include <charconv>
 #include <cmath>
 #include <filesystem>
-#include <fstream>
 #include <limits>
 #include <numbers>
 #include <sstream>
+
+#include "blocks/framework/yaml_util.hpp"
 
 namespace blocksim::robot {
 
@@ -46,6 +47,12 @@ class Reader {
       if (!near.empty()) notes.push_back("did you mean '" + near + "'?");
       fail(kv.first, "unknown key '" + key + "' in " + what, notes);
     }
+  }
+
+  // Text (a YAML scalar): a map or list here is a located error, not yaml-cpp's "bad conversion".
+  std::string text(const YAML::Node& n, const std::string& what) const {
+    if (!n.IsScalar()) fail(n, what + " must be text");
+    return n.Scalar();
   }
 
   // A plain number (the YAML scalar must be all number).
@@ -187,7 +194,7 @@ Link read_link(const Reader& rd, const YAML::Node& n, int index) {
   rd.check_keys(n, kLinkKeys, what);
   Link l;
   if (n["type"]) {
-    const std::string t = n["type"].as<std::string>();
+    const std::string t = rd.text(n["type"], what + " type");
     if (t == "revolute")
       l.type = JointType::Revolute;
     else if (t == "prismatic")
@@ -258,9 +265,9 @@ RobotModel parse(const YAML::Node& root, const Reader& rd, const std::string& fi
   if (!root.IsMap()) rd.fail(root, "a robot file is a YAML map (name, convention, links, ...)");
   rd.check_keys(root, kTopKeys, "robot file");
   RobotModel m;
-  m.name = root["name"] ? root["name"].as<std::string>() : fs::path(file).stem().string();
+  m.name = root["name"] ? rd.text(root["name"], "name") : fs::path(file).stem().string();
   if (root["convention"]) {
-    const std::string c = root["convention"].as<std::string>();
+    const std::string c = rd.text(root["convention"], "convention");
     if (c == "standard")
       m.convention = Convention::Standard;
     else if (c == "modified")
@@ -297,15 +304,10 @@ RobotModel parse(const YAML::Node& root, const Reader& rd, const std::string& fi
   return m;
 }
 
-RobotModel load(const std::string& text, const std::string& file) {
+// `root` comes from load_yaml_file/load_yaml_text: the same checks as a diagram (tabs, UTF-8, duplicate keys,
+// depth, size, a second document), with FILE:LINE:COL errors.
+RobotModel parse_root(const YAML::Node& root, const std::string& file) {
   Reader rd(file);
-  YAML::Node root;
-  try {
-    root = YAML::Load(text);
-  } catch (const YAML::Exception& e) {
-    throw InputError(
-        {file, e.mark.line >= 0 ? e.mark.line + 1 : 0, e.mark.column >= 0 ? e.mark.column + 1 : 0}, e.msg);
-  }
   try {
     return parse(root, rd, file);
   } catch (const YAML::Exception& e) {  // e.g. a map where a string was expected
@@ -317,15 +319,11 @@ RobotModel load(const std::string& text, const std::string& file) {
 }  // namespace
 
 RobotModel load_robot_yaml(const std::string& text, const std::string& file) {
-  return load(text, file);
+  return parse_root(load_yaml_text(text, file), file);
 }
 
 RobotModel load_robot(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw InputError({path, 0, 0}, "cannot open robot file");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return load(ss.str(), path);
+  return parse_root(load_yaml_file(path, "a robot file"), path);
 }
 
 std::string resolve_robot(const std::string& name_or_path, const std::vector<std::string>& search_dirs) {

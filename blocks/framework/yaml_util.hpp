@@ -12,7 +12,8 @@ namespace blocksim {
 // Parses a whole file. Malformed YAML, unreadable, empty or oversized files (16 MiB), tabs in indentation,
 // non-UTF-8 bytes, duplicate or non-text keys, nesting deeper than 64 levels, more than 10^6 values (aliases
 // counted per use), a second document and an unclosed quoted string become InputError at the offending place.
-YAML::Node load_yaml_file(const std::string& path);
+YAML::Node load_yaml_file(const std::string& path,
+                          const std::string& kind = "a diagram");  // kind: for the size error
 // Same for text already in memory (`name` is what errors call it).
 YAML::Node load_yaml_text(const std::string& text, const std::string& name);
 

@@ -1,4 +1,4 @@
-#include "scheduler/yaml_util.hpp"
+#include "blocks/framework/yaml_util.hpp"
 
 #include <yaml-cpp/depthguard.h>
 
@@ -21,7 +21,9 @@ constexpr int kMaxDepth = 64;                // deeper nesting is a mistake (and
 // laughs") would otherwise make every later pass over the tree take hours.
 constexpr long kMaxNodes = 1'000'000;
 
-SourceLoc at(const std::string& file, int line0, int col0) { return {file, line0 + 1, col0 + 1}; }
+SourceLoc at(const std::string& file, int line0, int col0) {
+  return {file, line0 + 1, col0 + 1};
+}
 
 // yaml-cpp accepts tabs and bytes that are not UTF-8 in places; users get a clear message instead.
 void check_text(const std::string& text, const std::string& file) {
@@ -33,13 +35,15 @@ void check_text(const std::string& text, const std::string& file) {
       ++line, col = 0, line_start = true, ++i;
       continue;
     }
-    if (c == '\t' && line_start) throw InputError(at(file, line, col), "tab character in indentation (YAML indents with spaces)");
+    if (c == '\t' && line_start)
+      throw InputError(at(file, line, col), "tab character in indentation (YAML indents with spaces)");
     if (c != ' ') line_start = false;
     int len = 1;
     if (c >= 0x80) {
       len = (c >> 5) == 0x6 ? 2 : (c >> 4) == 0xE ? 3 : (c >> 3) == 0x1E ? 4 : 0;
       bool ok = len > 0 && i + static_cast<size_t>(len) <= text.size();
-      for (int k = 1; ok && k < len; ++k) ok = (static_cast<unsigned char>(text[i + static_cast<size_t>(k)]) >> 6) == 0x2;
+      for (int k = 1; ok && k < len; ++k)
+        ok = (static_cast<unsigned char>(text[i + static_cast<size_t>(k)]) >> 6) == 0x2;
       if (!ok) throw InputError(at(file, line, col), "the file is not valid UTF-8 text");
     } else if (c < 0x20 && c != '\t' && c != '\r') {
       throw InputError(at(file, line, col), "control character (byte " + std::to_string(c) + ") in the file");
@@ -128,16 +132,17 @@ SourceLoc first_content(const std::string& text, const std::string& file) {
   for (int n = 1; std::getline(in, line); ++n) {
     const auto b = line.find_first_not_of(" \t\r");
     if (b == std::string::npos || line[b] == '#') continue;
-    if ((line.rfind("---", 0) == 0 || line.rfind("...", 0) == 0) && line.find_first_not_of(" \t\r", 3) == std::string::npos)
+    if ((line.rfind("---", 0) == 0 || line.rfind("...", 0) == 0) &&
+        line.find_first_not_of(" \t\r", 3) == std::string::npos)
       continue;
     return {file, n, static_cast<int>(b) + 1};
   }
   return {file, 0, 0};
 }
 
-// A file holds one document. Documents are separated by '---' (or ended by '...') at the start of a line, which
-// cannot occur inside a value, so a line scan finds a second one (yaml-cpp's Load reads the first and silently
-// drops the rest).
+// A file holds one document. Documents are separated by '---' (or ended by '...') at the start of a line,
+// which cannot occur inside a value, so a line scan finds a second one (yaml-cpp's Load reads the first and
+// silently drops the rest).
 void check_documents(const std::string& text, const std::string& file) {
   std::istringstream in(text);
   std::string line;
@@ -146,7 +151,8 @@ void check_documents(const std::string& text, const std::string& file) {
     const bool marker = (line.rfind("---", 0) == 0 || line.rfind("...", 0) == 0) &&
                         (line.size() == 3 || line[3] == ' ' || line[3] == '\t' || line[3] == '\r');
     const auto b = line.find_first_not_of(" \t\r", marker ? 3 : 0);
-    const bool has_value = b != std::string::npos && line[b] != '#' && !(line[b] == '%' && !content && b == 0);
+    const bool has_value =
+        b != std::string::npos && line[b] != '#' && !(line[b] == '%' && !content && b == 0);
     if (marker && line[0] == '.') {
       ended = content;
       continue;
@@ -181,16 +187,19 @@ YAML::Node load_yaml_text(const std::string& text, const std::string& name) {
   // per level. Brackets inside quoted strings count too; no real file has 64 of them nested.
   int depth = 0, max_depth = 0, line = 0, col = 0;
   for (char c : text) {
-    if (c == '\n') ++line, col = 0;
-    else ++col;
+    if (c == '\n')
+      ++line, col = 0;
+    else
+      ++col;
     if (c == '[' || c == '{') max_depth = std::max(max_depth, ++depth);
     if ((c == ']' || c == '}') && depth > 0) --depth;
-    if (max_depth > kMaxDepth) throw InputError({name, line + 1, col}, "nesting deeper than " + std::to_string(kMaxDepth) + " levels");
+    if (max_depth > kMaxDepth)
+      throw InputError({name, line + 1, col}, "nesting deeper than " + std::to_string(kMaxDepth) + " levels");
   }
   check_documents(text, name);
   YAML::Node root;
   try {
-    root = YAML::Load(text);  // not LoadAll: it loops forever on some malformed input (",*")
+    root = YAML::Load(text);                // not LoadAll: it loops forever on some malformed input (",*")
   } catch (const YAML::DeepRecursion& e) {  // block nesting ("- - - - …"), which the scan above does not see
     throw InputError(at(name, e.mark.line, e.mark.column),
                      "nesting deeper than " + std::to_string(kMaxDepth) + " levels");
@@ -198,7 +207,8 @@ YAML::Node load_yaml_text(const std::string& text, const std::string& name) {
     throw InputError(at(name, e.mark.line, e.mark.column), "malformed YAML: " + e.msg);
   }
   if (!root || root.IsNull()) {
-    // yaml-cpp also gives null for some garbage it cannot read (",*"): only a file with nothing in it is empty.
+    // yaml-cpp also gives null for some garbage it cannot read (",*"): only a file with nothing in it is
+    // empty.
     const SourceLoc first = first_content(text, name);
     if (first.line == 0) throw InputError({name, 1, 1}, "the file is empty");
     std::istringstream in(text);
@@ -215,7 +225,7 @@ YAML::Node load_yaml_text(const std::string& text, const std::string& name) {
   return root;
 }
 
-YAML::Node load_yaml_file(const std::string& path) {
+YAML::Node load_yaml_file(const std::string& path, const std::string& kind) {
   namespace fs = std::filesystem;
   std::error_code ec;
   if (fs::is_directory(path, ec)) throw InputError({path, 0, 0}, "is a folder, not a file");
@@ -226,8 +236,8 @@ YAML::Node load_yaml_file(const std::string& path) {
   if (fs::is_regular_file(path, ec)) {
     const auto size = fs::file_size(path, ec);
     if (!ec && size > kMaxFileBytes) {
-      throw InputError({path, 1, 1}, "file is too large (" + std::to_string(size >> 20) +
-                                         " MiB) to be a diagram; the limit is " + limit);
+      throw InputError({path, 1, 1}, "file is too large (" + std::to_string(size >> 20) + " MiB) to be " +
+                                         kind + "; the limit is " + limit);
     }
   }
   // Read with a cap: pipes and devices (/dev/zero) have no size.
@@ -236,7 +246,7 @@ YAML::Node load_yaml_file(const std::string& path) {
   while (in.read(buf.data(), static_cast<std::streamsize>(buf.size())) || in.gcount() > 0) {
     text.append(buf.data(), static_cast<size_t>(in.gcount()));
     if (text.size() > kMaxFileBytes)
-      throw InputError({path, 1, 1}, "input is larger than " + limit + ", the limit for a diagram");
+      throw InputError({path, 1, 1}, "input is larger than " + limit + ", the limit for " + kind);
   }
   return load_yaml_text(text, path);
 }
