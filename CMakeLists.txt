@@ -13,11 +13,14 @@ set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 option(BLOCKSIM_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
 option(BLOCKSIM_TESTS "Build the tests" ON)
 option(BLOCKSIM_BENCH "Build the benchmarks" ON)
+option(BLOCKSIM_PCH "Precompile Eigen, yaml-cpp and GoogleTest headers (faster builds)" ON)
 
 add_compile_options(-Wall -Wextra -Wpedantic)
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
-  # GCC 12 warns falsely on std::string operator+ at -O2 and above (GCC bug 105329); nothing of ours is wrong.
-  add_compile_options(-Wno-restrict)
+  # GCC 12 warns falsely on std::string operator+ at -O2 and above (GCC bugs 105329, 105651: -Wrestrict,
+  # -Wstringop-overflow/-overread, -Warray-bounds inside char_traits.h); with precompiled headers it inlines more and says so
+  # in a dozen files. Nothing of ours is wrong; GCC 13 fixed these.
+  add_compile_options(-Wno-restrict -Wno-stringop-overflow -Wno-stringop-overread -Wno-array-bounds)
 endif()
 if(BLOCKSIM_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
@@ -62,9 +65,19 @@ blocksim_library(blocksim_blocks DIRS blocks EXCLUDE blocks/framework blocks/rob
 blocksim_library(blocksim_scheduler DIRS scheduler EXCLUDE scheduler/pso scheduler/metrics
                  DEPS blocksim_blocks blocksim_pso blocksim_metrics yaml-cpp PkgConfig::MUPARSER Threads::Threads)
 
+# Eigen and yaml-cpp are parsed once per library instead of once per file.
+if(BLOCKSIM_PCH)
+  foreach(lib blocksim_robot_model blocksim_blocks blocksim_scheduler)
+    target_precompile_headers(${lib} PRIVATE <Eigen/Dense> <yaml-cpp/yaml.h> <string> <vector>)
+  endforeach()
+endif()
+
 file(GLOB_RECURSE app_srcs CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/apps/*.cpp)
 add_executable(blocksim ${app_srcs})
 target_link_libraries(blocksim PRIVATE blocksim_scheduler CLI11::CLI11)
+if(BLOCKSIM_PCH)  # CLI11 is header-only and took a dozen seconds per command file
+  target_precompile_headers(blocksim PRIVATE <CLI/CLI.hpp> <Eigen/Dense> <string> <vector>)
+endif()
 
 if(BLOCKSIM_TESTS)
   enable_testing()

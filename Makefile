@@ -26,7 +26,7 @@ test-release: build
 	@cd $(BUILD) && ctest --output-on-failure -j $(JOBS)
 
 $(ASAN_BUILD)/CMakeCache.txt: | deps
-	@cmake -S . -B $(ASAN_BUILD) $(CMAKE_GEN) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DBLOCKSIM_SANITIZE=ON \
+	@cmake -S . -B $(ASAN_BUILD) $(CMAKE_GEN) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1" -DBLOCKSIM_SANITIZE=ON \
 	  -DBLOCKSIM_BENCH=OFF >/dev/null
 
 test-asan: deps $(ASAN_BUILD)/CMakeCache.txt

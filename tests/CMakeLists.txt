@@ -2,6 +2,9 @@ find_package(GTest REQUIRED)
 include(GoogleTest)
 
 # One test program per folder under tests/ (tests/robot -> robot_tests), each file *_test.cpp.
+# The test programs share one precompiled header of GoogleTest and Eigen (the first program builds it, the
+# others reuse it): parsing those two dominated the compile time of a test file.
+set(pch_owner "")
 file(GLOB groups LIST_DIRECTORIES true CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*)
 foreach(group ${groups})
   if(IS_DIRECTORY ${group})
@@ -13,6 +16,14 @@ foreach(group ${groups})
       target_compile_definitions(${name}_tests PRIVATE
         BLOCKSIM_SOURCE_DIR="${CMAKE_SOURCE_DIR}" BLOCKSIM_BINARY="$<TARGET_FILE:blocksim>")
       add_dependencies(${name}_tests blocksim)
+      if(BLOCKSIM_PCH)
+        if(pch_owner)
+          target_precompile_headers(${name}_tests REUSE_FROM ${pch_owner})
+        else()
+          target_precompile_headers(${name}_tests PRIVATE <gtest/gtest.h> <Eigen/Dense> <string> <vector>)
+          set(pch_owner ${name}_tests)
+        endif()
+      endif()
       gtest_discover_tests(${name}_tests WORKING_DIRECTORY ${CMAKE_BINARY_DIR} DISCOVERY_TIMEOUT 60
                            PROPERTIES TIMEOUT 600)
     endif()
