@@ -24,6 +24,12 @@ namespace {
 using namespace blocksim;
 using robot::VectorJ;
 
+RunOptions no_logs() {
+  RunOptions o;
+  o.record = false;
+  return o;
+}
+
 std::string diagram_path(const std::string& name) {
   return BLOCKSIM_SOURCE_DIR "/diagrams/puma560/" + name;
 }
@@ -35,7 +41,7 @@ struct EngineRun {
   explicit EngineRun(const std::string& name)
       : diagram(Diagram::load(diagram_path(name))), ctx(std::make_unique<Context>(diagram)) {}
   double run() {  // returns simulated seconds
-    const RunResult r = simulate(*ctx, diagram->solver(), RunOptions{.record = false});
+    const RunResult r = simulate(*ctx, diagram->solver(), no_logs());
     if (!r.ok) throw std::runtime_error(r.message);
     return r.t;
   }
@@ -81,7 +87,7 @@ class HandLoop {
   void f(double /*t*/, const State& x, State& xdot) {
     const Eigen::Map<const Eigen::VectorXd> xi(x.data(), n), q(x.data() + n, n), qd(x.data() + 2 * n, n);
     const double L = 5.0, K = 50.0, phi = 0.05;  // ismc_6dof.yaml parameters (lambda = mu)
-    VectorJ e = q.array() - 1.0;                // step final value 1, active from t = 0
+    VectorJ e = q.array() - 1.0;                 // step final value 1, active from t = 0
     const VectorJ s = qd + 2 * L * e + L * L * xi;
     const VectorJ v = -2 * L * qd - L * L * e;
     VectorJ tau = robot::rne(ctrl_, ws_ctrl_, q, qd, v);
@@ -147,7 +153,7 @@ void BM_engine_over_hand(benchmark::State& state) {
   state.counters["hand_s"] = best_hand;
   state.counters["ratio"] = best_engine / best_hand;
   // Same equations: the engine's final q1 (from its scope) must match the hand loop's.
-  const RunResult r = simulate(*e.ctx, e.diagram->solver(), RunOptions{.record = true});
+  const RunResult r = simulate(*e.ctx, e.diagram->solver(), RunOptions{});
   const ScopeLog* joints = e.ctx->log("joints");
   if (r.ok && joints && joints->rows() > 0)
     state.counters["q1_diff"] = std::abs(joints->at(joints->rows() - 1, 1) - h.q1_final());

@@ -165,11 +165,14 @@ const ScopeLog* Context::log(const std::string& scope_block) const {
 }
 
 void Context::reserve_log_rows(size_t rows) {
-  for (auto& l : logs_) l.data.reserve(rows * static_cast<size_t>(l.width + 1));
+  for (auto& l : logs_) {
+    if (l.enabled) l.data.reserve(rows * static_cast<size_t>(l.width + 1));
+  }
 }
 
 void Context::record(double t) {
   for (auto& l : logs_) {
+    if (!l.enabled) continue;
     const Slot& s = slots_[static_cast<size_t>(l.block)];
     l.data.push_back(t);
     const int ni = static_cast<int>(diagram_->input_widths(l.block).size());

@@ -16,6 +16,7 @@ struct ScopeLog {
   std::vector<std::string> labels;  // one per logged column (after t)
   int width = 0;                    // columns after t
   std::vector<double> data;         // row-major: t, values…; capacity reserved for the whole run
+  bool enabled = true;              // record() fills it (the Simulator sets this from RunOptions::scopes)
   size_t rows() const { return width + 1 > 0 ? data.size() / static_cast<size_t>(width + 1) : 0; }
   double at(size_t row, int col) const {
     return data[row * static_cast<size_t>(width + 1) + static_cast<size_t>(col)];
@@ -58,7 +59,7 @@ class Context {
   const std::vector<ScopeLog>& logs() const { return logs_; }
   const ScopeLog* log(const std::string& scope_block) const;  // by block name (or file stem), null if none
   void reserve_log_rows(size_t rows);
-  void record(double t);  // appends one row to every scope log
+  void record(double t);  // appends one row to every enabled scope log
 
   // Solver scratch space, allocated once here so the step loop never allocates.
   std::vector<std::vector<double>>& work(size_t vectors);

@@ -13,14 +13,16 @@ namespace {
 class Engine {
  public:
   Engine(Context& ctx, const SolverSpec& solver, const RunOptions& options)
-      : c_(ctx), d_(ctx.diagram()), s_(solver), opt_(options), order_(d_.order()) {
+      : c_(ctx), d_(ctx.diagram()), s_(solver), opt_(options) {
+    select_scopes();
+    order_ = live_order();
     log_dt_ = s_.log_dt > 0 ? s_.log_dt : s_.dt;
     double smallest = std::min(s_.dt, log_dt_);
-    for (int b = 0; b < c_.num_blocks(); ++b) {
+    for (int b : order_) {
       if (c_.slot(b).discrete) smallest = std::min(smallest, c_.slot(b).period);
     }
     tol_ = 1e-9 * smallest;
-    for (int b = 0; b < c_.num_blocks(); ++b) c_.block(b).breakpoints(s_.t_end, breakpoints_);
+    for (int b : order_) c_.block(b).breakpoints(s_.t_end, breakpoints_);
     breakpoints_.erase(std::remove_if(breakpoints_.begin(), breakpoints_.end(),
                                       [&](double t) { return !(t > tol_ && t < s_.t_end - tol_); }),
                        breakpoints_.end());
@@ -28,6 +30,7 @@ class Engine {
     breakpoints_.erase(std::unique(breakpoints_.begin(), breakpoints_.end()), breakpoints_.end());
     for (int b = 0; b < c_.num_blocks(); ++b) {
       const auto& slot = c_.slot(b);
+      if (!live_[static_cast<size_t>(b)]) continue;
       if (!slot.discrete && slot.io.nx_ > 0) stateful_.push_back(b);
       if (slot.discrete) discrete_.push_back(b);
     }
@@ -50,6 +53,45 @@ class Engine {
   }
 
  private:
+  void select_scopes() {
+    auto& logs = c_.logs();
+    for (size_t i = 0; i < logs.size(); ++i) {
+      logs[i].enabled =
+          opt_.record && (opt_.scopes.empty() || std::find(opt_.scopes.begin(), opt_.scopes.end(),
+                                                           static_cast<int>(i)) != opt_.scopes.end());
+    }
+  }
+
+  // The execution order without the blocks nothing observable depends on: live are the blocks with states
+  // (their derivatives and updates read their inputs), the scopes being recorded, and everything they read
+  // from, transitively.
+  std::vector<int> live_order() {
+    const int n = c_.num_blocks();
+    live_.assign(static_cast<size_t>(n), 0);
+    std::vector<int> stack;
+    auto mark = [&](int b) {
+      if (!live_[static_cast<size_t>(b)]) live_[static_cast<size_t>(b)] = 1, stack.push_back(b);
+    };
+    for (int b = 0; b < n; ++b) {
+      if (c_.slot(b).io.nx_ > 0 || c_.slot(b).io.nz_ > 0) mark(b);
+    }
+    for (const auto& log : c_.logs()) {
+      if (log.enabled) mark(log.block);
+    }
+    while (!stack.empty()) {
+      const int b = stack.back();
+      stack.pop_back();
+      for (int i = 0; i < static_cast<int>(d_.input_widths(b).size()); ++i) {
+        if (const OutputRef src = d_.source(b, i); src.valid()) mark(src.block);
+      }
+    }
+    std::vector<int> order;
+    for (int b : d_.order()) {
+      if (live_[static_cast<size_t>(b)]) order.push_back(b);
+    }
+    return order;
+  }
+
   // k * step, computed as k / N when step is 1/N for a whole N: 1001 / 10000 prints as 0.1001, whereas
   // 1001 * 1e-4 gives 0.10010000000000001. Same grid, readable CSV times.
   static double grid_time(long long k, double step) {
@@ -64,8 +106,7 @@ class Engine {
     return t >= s.offset + static_cast<double>(s.hit) * s.period - tol_;
   }
 
-  bool major(double t) {
-    t_ = t;
+  void major_outputs(double t) {
     for (int b : order_) {
       Context::Slot& s = c_.slot(b);
       if (s.discrete && !hit(s, t)) continue;
@@ -73,10 +114,26 @@ class Engine {
       s.io.t_major = t;
       c_.block(b).outputs(s.io);
     }
+  }
+
+  bool major(double t) {
+    t_ = t;
+    major_outputs(t);
+    if (!started_) {  // t = 0: blocks may take their initial states from their inputs (Block::start)
+      started_ = true;
+      bool changed = false;
+      for (int b : order_) changed = c_.block(b).start(c_.slot(b).io) || changed;
+      if (changed) major_outputs(t);
+    }
     if (!check_finite(t)) return false;
     if (opt_.record && t >= grid_time(next_log_, log_dt_) - tol_) {
       c_.record(t);
       while (grid_time(next_log_, log_dt_) <= t + tol_) ++next_log_;
+      if (opt_.monitor != nullptr && !opt_.monitor->keep_going(c_, t)) {
+        fail("stopped by its monitor at t=" + format_number(t), "");
+        result_.stopped = true;
+        return false;
+      }
     }
     for (int b : discrete_) {
       Context::Slot& s = c_.slot(b);
@@ -330,13 +387,15 @@ class Engine {
   const Diagram& d_;
   const SolverSpec& s_;
   const RunOptions& opt_;
-  const std::vector<int>& order_;
+  std::vector<char> live_;  // per block: runs in this simulation
+  std::vector<int> order_;  // execution order of the live blocks
   std::vector<int> stateful_, discrete_;
   std::vector<double> breakpoints_;
   mutable size_t bp_ = 0;
   double log_dt_ = 0, tol_ = 0, t_ = 0;
   long long next_log_ = 0;
   unsigned budget_check_ = 0;
+  bool started_ = false;
   std::chrono::steady_clock::time_point start_;
   RunResult result_;
 };

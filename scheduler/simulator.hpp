@@ -5,25 +5,44 @@
 // hits; between hits they hold), a check that nothing is NaN/Inf, the scope row if t is a log time, then the
 // discrete updates of the blocks that hit. Then the solver advances the continuous states to the next major
 // time, which is never past a breakpoint (step/pulse edge), a sample hit or (dopri5) a log time.
+//
+// Blocks whose outputs reach neither a state nor a recorded scope are not run at all (a forward-kinematics
+// block wired only to a terminator, or every block behind a scope the run does not record): block outputs
+// have no side effects, so nothing observable changes, but such a block's NaN is not reported either.
 #include <atomic>
 #include <string>
+#include <vector>
 
 #include "scheduler/context.hpp"
 
 namespace blocksim {
 
+// Looks at a run after every row it records; returning false stops the run there (RunResult::stopped). The
+// tuner uses it to stop a run whose objective is already worse than it needs to be. Called in the step loop:
+// must not allocate.
+class RunMonitor {
+ public:
+  virtual ~RunMonitor() = default;
+  virtual bool keep_going(const Context& ctx, double t) = 0;
+};
+
 struct RunOptions {
-  bool record = true;                        // fill the scope logs
-  double wall_budget_s = 0;                  // > 0: stop with an error past this much wall time
-  const std::atomic<bool>* cancel = nullptr; // set from another thread (SIGINT) to stop early
+  bool record = true;  // fill the scope logs
+  // Which scope logs to fill (by index into Context::logs()); empty = all of them. The tuner records only the
+  // scopes its objective reads.
+  std::vector<int> scopes;
+  double wall_budget_s = 0;                   // > 0: stop with an error past this much wall time
+  const std::atomic<bool>* cancel = nullptr;  // set from another thread (SIGINT) to stop early
+  RunMonitor* monitor = nullptr;
 };
 
 struct RunResult {
   bool ok = true;
-  std::string message;  // "block 'plant/dyn' produced NaN at t=1.234"
-  std::string block;    // the block that failed, if one did
-  double t = 0;         // time reached
-  long long steps = 0;  // accepted steps
+  bool stopped = false;  // the RunMonitor stopped it (ok is false; not a fault)
+  std::string message;   // "block 'plant/dyn' produced NaN at t=1.234"
+  std::string block;     // the block that failed, if one did
+  double t = 0;          // time reached
+  long long steps = 0;   // accepted steps
   long long rejected = 0;
   long long evaluations = 0;  // derivative evaluations
 };

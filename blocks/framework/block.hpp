@@ -95,6 +95,12 @@ class Block {
   // Initial states (and initial held outputs of discrete blocks). Default: zeros.
   virtual void initialize(const BlockIo& io) const;
 
+  // Once per run, after every block's outputs at t = 0 and before the first row is logged or a state moves: a
+  // block may set its continuous states from its inputs here (Simulink's integrator with an external initial
+  // condition; an integral sliding surface that starts on the surface). Return true if a state changed: the
+  // outputs at t = 0 are then computed again. Default: nothing.
+  virtual bool start(const BlockIo& /*io*/) const { return false; }
+
   virtual void outputs(const BlockIo& io) const = 0;
   virtual void derivatives(const BlockIo& /*io*/) const {}
   virtual void update(const BlockIo& /*io*/) const {}  // discrete states, at sample hits

@@ -88,8 +88,10 @@ namespace {
 // Allocations made by one simulate() of `t_end` seconds.
 long count_run(Context& ctx, SolverSpec solver, double t_end, RunResult& result) {
   solver.t_end = t_end;
+  RunOptions no_logs;
+  no_logs.record = false;
   const long before = g_allocations.load();
-  result = simulate(ctx, solver, RunOptions{.record = false});
+  result = simulate(ctx, solver, no_logs);
   return g_allocations.load() - before;
 }
 #endif

@@ -14,7 +14,9 @@
 namespace blocksim::testing {
 
 // Params for a block built by hand: p.set("k", Value::scalar(2)).
-inline Params make_params(const std::string& block_name = "blk") { return Params(block_name, {"test.yaml", 1, 1}, "", nullptr); }
+inline Params make_params(const std::string& block_name = "blk") {
+  return Params(block_name, {"test.yaml", 1, 1}, "", nullptr);
+}
 
 class BlockHarness {
  public:
@@ -78,6 +80,10 @@ class BlockHarness {
     block_->update(io_);
   }
   void constrain() { block_->constrain(io_); }
+  bool start(double t) {
+    set_time(t, -1);
+    return block_->start(io_);
+  }
   std::vector<double> breakpoints(double t_end) const {
     std::vector<double> out;
     block_->breakpoints(t_end, out);
