@@ -14,6 +14,9 @@ namespace blocksim::pso {
 struct Evaluation {
   double value = 0.0;
   bool failed = false;
+  // Stopped early (see Evaluator::evaluate_within): `value` is a lower bound of the objective that is already
+  // above the bound it was given, not the objective itself.
+  bool stopped = false;
   std::string error;  // why it failed (exception message or "objective returned nan"), empty otherwise
 };
 
@@ -27,6 +30,16 @@ class Evaluator {
   // Must fill every element of `out` and must not throw for a failing point (mark it failed instead).
   virtual void evaluate(const Problem& problem, std::span<const double> points,
                         std::span<Evaluation> out) = 0;
+
+  // The same, where only values below bounds[i] matter for point i (the swarm passes each particle's personal
+  // best: a worse value changes nothing). An evaluator that can see a point's objective pass its bound before
+  // the end may stop there and return a stopped Evaluation holding a lower bound above bounds[i]; the swarm
+  // then moves exactly as if it had the full value. Empty bounds, or the default, evaluate everything fully.
+  virtual void evaluate_within(const Problem& problem, std::span<const double> points,
+                               std::span<const double> bounds, std::span<Evaluation> out) {
+    (void)bounds;
+    evaluate(problem, points, out);
+  }
 };
 
 // Evaluates problem.objective on a thread pool. Custom evaluators (e.g. one simulation Context per worker)

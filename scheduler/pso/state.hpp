@@ -12,8 +12,9 @@ namespace blocksim::pso {
 struct IterationRecord {
   std::size_t iteration = 0;  // 1 for the first iteration (the evaluation of the initial swarm)
   double best = 0.0;          // best value found so far (gbest): never increases
-  // Best, mean and worst value of this iteration's evaluations that did not fail (all three are the penalty
-  // when every evaluation failed).
+  // Best, mean and worst value of this iteration's evaluations that ran to the end: neither failed nor
+  // stopped early (all three are the penalty when every evaluation failed, NaN when the others were all
+  // stopped).
   double swarm_best = 0.0;
   double mean = 0.0;
   double worst = 0.0;

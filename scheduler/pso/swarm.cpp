@@ -103,7 +103,7 @@ void Swarm::step(Evaluator& evaluator) {
   for (std::size_t i = 0; i < options_.particles; ++i)
     to_user(problem_, std::span<const double>(&state_.x[i * dim_], dim_),
             std::span<double>(&points_[i * dim_], dim_));
-  evaluator.evaluate(problem_, points_, results_);
+  evaluator.evaluate_within(problem_, points_, state_.pbest_value, results_);
   apply(results_);
   if (!done()) move();
   state_.seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -125,6 +125,9 @@ void Swarm::apply(const std::vector<Evaluation>& results) {
     if (e.failed) {
       value = options_.penalty;
       if (failed++ == 0) last_error_ = e.error;
+    } else if (e.stopped) {
+      // A lower bound above the personal best: the comparison below leaves the particle as it is, which is
+      // what its full value would do. It is not a value of this iteration, so the statistics leave it out.
     } else {
       ++ok;
       sum += value;
@@ -149,6 +152,8 @@ void Swarm::apply(const std::vector<Evaluation>& results) {
   rec.best = state_.gbest_value;
   if (ok > 0) {
     rec.mean = sum / static_cast<double>(ok);
+  } else if (failed < n) {  // every evaluation that did not fail was stopped early
+    rec.swarm_best = rec.mean = rec.worst = std::nan("");
   } else {
     rec.swarm_best = rec.mean = rec.worst = options_.penalty;
   }

@@ -20,6 +20,7 @@ namespace blocksim::tune {
 
 struct PointResult {
   bool ok = false;            // every scenario ran to t_end and every term is finite
+  bool stopped = false;       // stopped early: `total` is a lower bound above the bound it was given
   bool run_failed = false;    // a simulation failed (NaN/Inf, budget, bad parameter value): terms are NaN
   std::string error;          // the first problem, prefixed with the scenario when there are several
   std::vector<double> terms;  // per term: mean over scenarios
@@ -40,6 +41,19 @@ class Evaluator final : public pso::Evaluator {
   // pso::Evaluator: points are tunable values in spec order. A point that is not ok is a failed Evaluation.
   void evaluate(const pso::Problem& problem, std::span<const double> points,
                 std::span<pso::Evaluation> out) override;
+  // With early stopping (spec `run: {early_stop: true}`, the default, and an objective with a lower bound,
+  // see CompiledObjective): a run stops once the point's objective is sure to end above bounds[i].
+  void evaluate_within(const pso::Problem& problem, std::span<const double> points,
+                       std::span<const double> bounds, std::span<pso::Evaluation> out) override;
+  bool early_stop() const { return early_stop_; }
+
+  // Evaluations so far, those stopped early, and the simulated time they took against what running all of
+  // them to the end would take.
+  struct Effort {
+    long long evaluations = 0, stopped = 0;
+    double simulated_s = 0, full_s = 0;
+  };
+  Effort effort() const;
 
   // Arbitrary parameter sets (the sweep): each is applied on top of every scenario's set.
   void evaluate_sets(std::span<const ParameterSet> sets, std::span<PointResult> out);
@@ -57,9 +71,14 @@ class Evaluator final : public pso::Evaluator {
  private:
   struct Workspace {
     ObjectiveWorkspace objective;
-    std::vector<double> values;
+    std::vector<double> values, done;  // this scenario's terms; the sum of the finished scenarios' terms
+    CompiledObjective::Partial partial;
+    RunOptions options;  // records only the objective's scopes
   };
-  PointResult evaluate_with(const ParameterSet& set, Workspace& w) const;
+  Workspace make_workspace() const;
+  // `bound`: stop early once the objective is sure to exceed it (+inf: never).
+  PointResult evaluate_with(const ParameterSet& set, Workspace& w, double bound) const;
+  void count(const RunResult& run, bool stopped) const;
 
   std::shared_ptr<const Diagram> diagram_;
   const Spec& spec_;
@@ -68,6 +87,9 @@ class Evaluator final : public pso::Evaluator {
   CompiledObjective objective_;
   std::vector<Workspace> work_;  // one per worker
   pso::ThreadPool pool_;
+  bool early_stop_ = false;
+  std::size_t total_rows_ = 0;  // log rows of a whole run
+  mutable std::atomic<long long> evaluations_{0}, stopped_{0}, simulated_us_{0};
 };
 
 // The pso::Problem of a spec: tunables as dimensions, objective through `evaluator` (identity: the spec's

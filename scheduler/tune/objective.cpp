@@ -1,5 +1,6 @@
 #include "scheduler/tune/objective.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 
@@ -71,6 +72,59 @@ CompiledObjective::CompiledObjective(const Spec& spec, const Context& probe) {
     }
     terms_.push_back(std::move(r));
   }
+  has_bound_ = !terms_.empty();
+  bool any_mse = false;
+  for (const Resolved& r : terms_) {
+    if (!(r.spec->weight >= 0)) has_bound_ = false;
+    any_mse = any_mse || r.spec->metric == Metric::mse;
+  }
+  has_bound_ = has_bound_ && any_mse;
+}
+
+std::vector<int> CompiledObjective::scopes() const {
+  std::vector<int> out;
+  for (const Resolved& r : terms_) {
+    if (std::find(out.begin(), out.end(), static_cast<int>(r.log)) == out.end())
+      out.push_back(static_cast<int>(r.log));
+  }
+  return out;
+}
+
+CompiledObjective::Partial CompiledObjective::make_partial() const {
+  std::size_t columns = 0;
+  for (const Resolved& r : terms_) columns += r.columns.size();
+  Partial p;
+  p.sums.assign(columns, 0.0);
+  return p;
+}
+
+void CompiledObjective::partial_terms(const Context& ctx, std::size_t total_rows, Partial& p,
+                                      std::span<double> values) const {
+  const auto& logs = ctx.logs();
+  std::size_t rows = p.rows, slot = 0;
+  for (std::size_t k = 0; k < terms_.size(); ++k) {
+    const Resolved& r = terms_[k];
+    if (r.spec->metric != Metric::mse) {
+      values[k] = 0.0;
+      slot += r.columns.size();
+      continue;
+    }
+    const ScopeLog& log = logs[r.log];
+    rows = log.rows();
+    const double n = static_cast<double>(std::max(total_rows, rows));
+    double sum = 0;
+    for (const Column& c : r.columns) {
+      double& s = p.sums[slot++];
+      for (std::size_t i = p.rows; i < rows; ++i) {
+        const double ref = c.ref_column > 0 ? log.at(i, c.ref_column) : c.ref_value;
+        const double y = log.at(i, c.y);
+        s += (ref - y) * (ref - y);  // as metrics::mean_square_error adds them
+      }
+      sum += s / n;
+    }
+    values[k] = sum / static_cast<double>(r.columns.size());
+  }
+  p.rows = rows;
 }
 
 double CompiledObjective::column_metric(const Resolved& r, const Column& c, const ScopeLog& log,

@@ -29,6 +29,8 @@ class CompiledObjective {
   CompiledObjective(const Spec& spec, const Context& probe);
 
   std::size_t size() const { return terms_.size(); }
+  // The scope logs the terms read (indices into Context::logs()): the only ones a tuning run records.
+  std::vector<int> scopes() const;
   const Term& term(std::size_t k) const { return *terms_[k].spec; }
 
   // The value of every term on the run held by `ctx` (values.size() == size()). Returns "" when all are
@@ -37,6 +39,21 @@ class CompiledObjective {
 
   // sum(weight * value).
   double weighted_sum(std::span<const double> values) const;
+
+  // Early stopping. While a run goes on, partial_terms() gives per term a lower bound of the value compute()
+  // will give at its end: an mse term the squared errors of the rows so far over the rows of a whole run, any
+  // other term 0 (every metric is >= 0). Both are exact bounds in floating point too: the sums add the same
+  // non-negative numbers in the same order, and dividing by at least as many rows only makes them smaller.
+  // Usable (has_lower_bound) when no weight is negative and some term is an mse.
+  bool has_lower_bound() const { return has_bound_; }
+  struct Partial {
+    std::vector<double> sums;  // per term and column, in order: sum of squared errors so far
+    std::size_t rows = 0;      // rows of the logs already added to `sums`
+    void reset() { std::fill(sums.begin(), sums.end(), 0.0), rows = 0; }
+  };
+  Partial make_partial() const;
+  // Adds the rows logged since the last call and writes the per-term bounds into `values`.
+  void partial_terms(const Context& ctx, std::size_t total_rows, Partial& p, std::span<double> values) const;
 
  private:
   struct Column {
@@ -52,6 +69,7 @@ class CompiledObjective {
   double column_metric(const Resolved& r, const Column& c, const ScopeLog& log, ObjectiveWorkspace& w) const;
 
   std::vector<Resolved> terms_;
+  bool has_bound_ = false;
 };
 
 }  // namespace blocksim::tune

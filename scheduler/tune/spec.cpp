@@ -372,7 +372,8 @@ class Parser {
 
   void parse_run(const YAML::Node& n) {
     require_map(n, file_, "run");
-    check_keys(n, file_, {"t_end", "method", "dt", "log_dt", "rtol", "atol", "max_step", "wall_budget_s"},
+    check_keys(n, file_,
+               {"t_end", "method", "dt", "log_dt", "rtol", "atol", "max_step", "wall_budget_s", "early_stop"},
                "run");
     RunOverrides& r = spec_.run;
     r.loc = loc(n);
@@ -383,6 +384,12 @@ class Parser {
         r.method = yaml_string(kv.second, file_, "method");
         if (r.method != "euler" && r.method != "rk4" && r.method != "dopri5")
           choice_error3(kv.second, r.method);
+        continue;
+      }
+      if (key == "early_stop") {
+        const std::string b = kv.second.IsScalar() ? kv.second.Scalar() : "";
+        if (b != "true" && b != "false") throw InputError(loc(kv.second), "early_stop must be true or false");
+        r.early_stop = b == "true";
         continue;
       }
       const double v = number(kv.second, key);

@@ -11,7 +11,7 @@
 //     scenarios: [{}, {set: {payload: 2.0}}]  # optional; default one scenario with nothing set
 //     penalty: 1.0e6                          # optional; the value of a failed evaluation
 //   pso: {particles: 20, iterations: 100, w: [0.9, 0.4], c1: 2, c2: 2, vmax: 0.2, seed: 1}
-//   run: {t_end: 5, method: rk4, dt: 0.001, wall_budget_s: 2}  # optional solver overrides
+//   run: {t_end: 5, method: rk4, dt: 0.001, wall_budget_s: 2, early_stop: true}  # optional solver overrides
 //   sweep: {grid: {payload: [0, 1, 2]}}      # or {samples: 100, seed: 1, ranges: {payload: [0, 5]}}
 #include <cstddef>
 #include <cstdint>
@@ -88,6 +88,9 @@ struct RunOverrides {
   std::map<std::string, SourceLoc> locs;
   SourceLoc loc;             // the run map
   double wall_budget_s = 0;  // > 0: a run longer than this fails (makes results depend on machine speed)
+  // Stop a run once its objective is sure to be worse than the particle's best (changes no result, only the
+  // time it takes; see tune::Evaluator::evaluate_within).
+  bool early_stop = true;
 };
 
 struct SweepAxis {

@@ -184,6 +184,13 @@ TuneOutcome run_tune(const TuneArgs& a, std::ostream& out, std::ostream& err) {
     out << " (" << format_number(std::round(static_cast<double>(session_evals) / session_s * 10.0) / 10.0)
         << " evaluations/s on " << ev.threads() << " thread" << (ev.threads() == 1 ? "" : "s") << ")";
   out << "\n";
+  if (const Evaluator::Effort e = ev.effort(); ev.early_stop() && e.evaluations > 0 && e.full_s > 0) {
+    // The best-point check above counts too: one evaluation, run to the end.
+    out << "early stop: " << e.stopped << " of " << e.evaluations << " runs stopped once worse than their "
+        << "particle's best; simulated "
+        << format_number(std::round(1000.0 * e.simulated_s / e.full_s) / 10.0) << " % of the full "
+        << format_number(e.full_s) << " s (results unchanged)\n";
+  }
   if (r.failures == r.evaluations) out << "every evaluation failed: best.yaml holds no tuned result\n";
   out << "wrote " << oc.out_dir << "/:";
   for (const auto& f : files) out << " " << f;

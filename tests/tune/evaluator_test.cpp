@@ -215,5 +215,78 @@ TEST(TuneEvaluator, ResultsDoNotDependOnTheThreadCount) {
   }
 }
 
+// Early stopping rests on one claim: at any moment of a run, the partial terms are at most what the whole
+// run gives. At the end of the run they must be exactly the mse terms (same sums, same order), and 0 for the
+// others.
+TEST(TuneEvaluator, PartialTermsOfAFinishedRunAreItsMseTermsBitForBit) {
+  const Rig s(testing::pd_diagram(),
+              kPdTunables +
+                  "objective:\n  terms:\n"
+                  "    - {metric: mse, scope: scope, columns: [x], ref: [r]}\n"
+                  "    - {metric: overshoot, scope: scope, columns: [x], ref: [r]}\n"
+                  "    - {metric: mse, scope: scope, columns: [x, x], ref: 1, weight: 2}\n");
+  ASSERT_TRUE(s.ev->objective().has_lower_bound());
+  ParameterSet set = s.ev->tunable_set(std::vector<double>{9, 1});
+  RunResult run;
+  const auto ctx = s.ev->run_scenario(set, 0, run);
+  ASSERT_TRUE(run.ok) << run.message;
+  ObjectiveWorkspace w;
+  std::vector<double> full(3), partial(3);
+  ASSERT_EQ(s.ev->objective().compute(*ctx, w, full), "");
+  auto p = s.ev->objective().make_partial();
+  const std::size_t rows = ctx->logs()[0].rows();
+  s.ev->objective().partial_terms(*ctx, rows, p, partial);
+  EXPECT_EQ(partial[0], full[0]);
+  EXPECT_EQ(partial[1], 0.0);
+  EXPECT_GT(full[1], 0.0);  // kd = 1 on kp = 9 overshoots
+  EXPECT_EQ(partial[2], full[2]);
+  // Counting more rows than the run has only lowers the bound.
+  p.reset();
+  s.ev->objective().partial_terms(*ctx, rows + 5, p, partial);
+  EXPECT_LT(partial[0], full[0]);
+}
+
+TEST(TuneEvaluator, NoLowerBoundWithoutAnMseTerm) {
+  // Weights are >= 0 (the spec refuses others), so every metric's bound of 0 holds; without an mse term there
+  // is nothing to stop on.
+  const Rig ise(testing::pd_diagram(),
+                kPdTunables + "objective:\n  terms: [{metric: ise, scope: scope, columns: [x], ref: [r]}]\n");
+  EXPECT_FALSE(ise.ev->objective().has_lower_bound());
+  EXPECT_FALSE(ise.ev->early_stop());
+  const Rig off(testing::pd_diagram(),
+                kPdTunables +
+                    "objective:\n  terms: [{metric: mse, scope: scope, columns: [x], ref: [r]}]\n"
+                    "run: {early_stop: false}\n");
+  EXPECT_TRUE(off.ev->objective().has_lower_bound());
+  EXPECT_FALSE(off.ev->early_stop());
+}
+
+TEST(TuneEvaluator, AStoppedEvaluationHoldsALowerBoundAboveItsBound) {
+  const Rig s(testing::pd_diagram(), kPdTunables +
+                                         "objective:\n  terms:\n"
+                                         "    - {metric: mse, scope: scope, columns: [x], ref: [r]}\n");
+  ASSERT_TRUE(s.ev->early_stop());
+  const std::vector<double> points = {25, 5, 1, 0.5};  // the optimum, and a slow, oscillating response
+  std::vector<pso::Evaluation> full(2), within(2);
+  const pso::Problem problem = make_problem(s.spec, *s.ev);
+  s.ev->evaluate(problem, points, full);
+  ASSERT_FALSE(full[0].failed || full[1].failed);
+  ASSERT_GT(full[1].value, full[0].value);
+  // Bounded by the good point's value: the good point runs to the end (it never passes its own value),
+  // the bad one stops with a value between the bound and its true value.
+  const std::vector<double> bounds = {full[0].value, full[0].value};
+  s.ev->evaluate_within(problem, points, bounds, within);
+  EXPECT_FALSE(within[0].stopped);
+  EXPECT_EQ(within[0].value, full[0].value);
+  EXPECT_TRUE(within[1].stopped);
+  EXPECT_FALSE(within[1].failed);
+  EXPECT_GT(within[1].value, bounds[1]);
+  EXPECT_LE(within[1].value, full[1].value);
+  const Evaluator::Effort e = s.ev->effort();
+  EXPECT_EQ(e.evaluations, 4);
+  EXPECT_EQ(e.stopped, 1);
+  EXPECT_LT(e.simulated_s, e.full_s);
+}
+
 }  // namespace
 }  // namespace blocksim::tune

@@ -77,7 +77,7 @@ connections:
 }
 
 std::string pd_spec(const std::string& diagram_file, int particles, int iterations, int seed,
-                    const std::string& extra) {
+                    const std::string& extra, const std::string& metric) {
   return "diagram: " + diagram_file +
          "\n"
          "tunables:\n"
@@ -85,7 +85,9 @@ std::string pd_spec(const std::string& diagram_file, int particles, int iteratio
          "  - {name: kd, lower: 0.5, upper: 20, scale: log}\n"
          "objective:\n"
          "  terms:\n"
-         "    - {metric: ise, scope: scope, columns: [x], ref: [r]}\n"
+         "    - {metric: " +
+         metric +
+         ", scope: scope, columns: [x], ref: [r]}\n"
          "pso: {particles: " +
          std::to_string(particles) + ", iterations: " + std::to_string(iterations) +
          ", seed: " + std::to_string(seed) + "}\n" + extra;

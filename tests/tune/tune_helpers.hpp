@@ -28,9 +28,10 @@ std::string unstable_diagram();
 // y = (c - 1)^2 + 0 * sqrt(2 - c): NaN (a failed run) for c > 2, least at c = 1 (where y = 0).
 std::string nan_region_diagram();
 
-// The spec of the PD tuning (kp in [1, 25], kd in [0.5, 20] log scale, ISE of x against the r column).
+// The spec of the PD tuning (kp in [1, 25], kd in [0.5, 20] log scale, `metric` (ISE) of x against the r
+// column).
 std::string pd_spec(const std::string& diagram_file, int particles, int iterations, int seed = 3,
-                    const std::string& extra = "");
+                    const std::string& extra = "", const std::string& metric = "ise");
 
 std::string read_text(const std::string& path);
 

@@ -221,6 +221,34 @@ TEST(Tuner, ACorruptCheckpointIsRefused) {
   EXPECT_THROW(tune_quietly(spec, dir.file("out"), 1, true), pso::CheckpointError);
 }
 
+// Early stopping must change the work, never the answer: same best point, same best-value history, same
+// best run, with and without it.
+TEST(Tuner, EarlyStoppingGivesTheSameTuningWithLessSimulation) {
+  TempDir dir;
+  dir.write("pd.yaml", testing::pd_diagram());
+  const std::string on = dir.write("on.yaml", testing::pd_spec("pd.yaml", 12, 15, 7, "", "mse"));
+  const std::string off =
+      dir.write("off.yaml", testing::pd_spec("pd.yaml", 12, 15, 7, "run: {early_stop: false}\n", "mse"));
+  TuneArgs a;
+  a.spec = on;
+  a.out = dir.file("on");
+  a.threads = 2;
+  a.plot = false;
+  std::ostringstream o, e;
+  run_tune(a, o, e);
+  tune_quietly(off, dir.file("off"), 2);
+  const auto after_header = [](const std::string& s) { return s.substr(s.find('\n')); };  // names the spec
+  EXPECT_EQ(after_header(read_text(dir.file("on/best.yaml"))),
+            after_header(read_text(dir.file("off/best.yaml"))));
+  for (const char* col : {"iteration", "best", "evaluations", "failures"})
+    EXPECT_EQ(csv_column(dir.file("on/convergence.csv"), col),
+              csv_column(dir.file("off/convergence.csv"), col))
+        << col;
+  EXPECT_EQ(read_text(dir.file("on/response.csv")), read_text(dir.file("off/response.csv")));
+  EXPECT_NE(o.str().find("early stop: "), std::string::npos) << o.str();
+  EXPECT_EQ(o.str().find("early stop: 0 of"), std::string::npos) << o.str();
+}
+
 TEST(TuneOutput, KeysWithBracketsAreQuoted) {
   EXPECT_EQ(yaml_key("kp"), "kp");
   EXPECT_EQ(yaml_key("plant/dyn.payload"), "plant/dyn.payload");
