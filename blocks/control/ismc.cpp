@@ -11,13 +11,22 @@ BlockInfo ismc_info() {
   info.doc =
       "Integral sliding-mode control (the paper's eq. 40 and Figure 4, cleaned up as in DESIGN.md): with "
       "e = q - q_d, de = qd - ref_d, the surface s = de + 2 Lambda e + Lambda^2 int e dt (the integral is a "
-      "state, from 0) and tau = M^(q) (ref_dd - 2 Lambda de - Lambda^2 e) + C^(q, qd) qd + g^(q) + F^(qd) - "
+      "state, from 0 or, with start_on_surface, from the value that puts s(0) on the surface) and tau = "
+      "M^(q) (ref_dd - 2 Lambda de - Lambda^2 e) + C^(q, qd) qd + g^(q) + F^(qd) - "
       "K sw(s) (eq. 41 with its sign typo fixed). Model parameters and sw as for smc. On the surface the "
       "error "
       "obeys e'' + 2 Lambda e' + Lambda^2 e = 0 (critically damped); a constant torque error d moves s to "
       "phi d/K but the integral absorbs it, so the steady error is zero. The integral has no anti-windup: "
       "with tau_max it may wind up while saturated.";
   info.params = sliding_mode_params();
+  info.params.push_back(
+      {.name = "start_on_surface",
+       .type = ParamType::Bool,
+       .default_yaml = "false",
+       .doc =
+           "start the integral at -(de + 2 Lambda e) / Lambda^2 at t = 0, so that s(0) = 0 (Utkin's integral "
+           "sliding mode: no reaching phase; with an exact model a step response does not overshoot). "
+           "false: the integral starts at 0, as eq. 40 reads"});
   info.inputs = sliding_mode_inputs();
   info.outputs = sliding_mode_outputs();
   info.sample_time = "continuous (or discrete with sample_time)";

@@ -33,7 +33,8 @@ class SlidingMode final : public ModelBasedController {
   SlidingMode(const Params& p, Surface surface)
       : ModelBasedController(p, sliding_ports(p.boolean("output_s"))),
         surface_(surface),
-        output_s_(p.boolean("output_s")) {}
+        output_s_(p.boolean("output_s")),
+        on_surface_(surface == Surface::Integral && p.boolean("start_on_surface")) {}
 
   void setup(std::span<const int> /*in*/) override {
     lambda_ = per_joint("lambda"), k_ = per_joint("k"), phi_ = per_joint("phi");
@@ -67,6 +68,21 @@ class SlidingMode final : public ModelBasedController {
     if (output_s_) io.vout(1) = s;
   }
 
+  // Utkin's integral sliding mode: the integral starts at -(de + 2 Lambda e) / Lambda^2, so s(0) = 0 and
+  // there is no reaching phase. With an exact model the error then follows e'' + 2 Lambda e' + Lambda^2 e = 0
+  // from t = 0: (e0 + (de0 + Lambda e0) t) exp(-Lambda t), which for a step (de0 = 0) never overshoots. From
+  // 0 instead, s(0) = 2 Lambda e0 is reached first, with the integral wound up on the way, and the response
+  // overshoots to unwind it.
+  bool start(const BlockIo& io) const override {
+    if (!on_surface_) return false;
+    const auto q = io.vin(in_q), qd = io.vin(in_qd);
+    const robot::VectorJ e = q - io.vin(in_ref), de = qd - io.vin(in_ref_d);
+    auto x = io.x_mut();
+    for (int i = 0; i < n_; ++i)
+      x[static_cast<size_t>(i)] = -(de[i] + 2 * lambda_[i] * e[i]) / (lambda_[i] * lambda_[i]);
+    return true;
+  }
+
   void derivatives(const BlockIo& io) const override {
     if (surface_ == Surface::Integral) io.vxdot() = io.vin(in_q) - io.vin(in_ref);
   }
@@ -74,6 +90,7 @@ class SlidingMode final : public ModelBasedController {
  private:
   Surface surface_;
   bool output_s_;
+  bool on_surface_;  // ismc with start_on_surface
   Eigen::VectorXd lambda_, k_, phi_;
 };
 

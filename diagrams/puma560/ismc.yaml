@@ -1,11 +1,14 @@
 # Figure 4 of the paper: integral sliding-mode control, s = e' + 2 mu e + mu^2 int e (eq. 40 cleaned up),
 # tau = M(q)(q_d'' - 2 mu e' - mu^2 e) + C q' + g - K sat(s/phi). PSO tunes (K, mu). See ismc_tune.yaml.
+# The controller's model is the arm's own (rigid bodies, motor inertia, friction), as in the paper's study;
+# the *_robust diagrams add what it does not know (a payload, a torque disturbance). start_on_surface: the
+# integral starts where s(0) = 0 (Utkin's integral sliding mode: no reaching phase).
 name: ismc
 solver: {method: rk4, t_end: 10.0, dt: 0.001}
-parameters: {K: 50.0, mu: 5.0, phi: 0.05}   # K above the drives' Coulomb friction (about 25 N m, joint 1)
+parameters: {K: 50.0, mu: 5.0, phi: 0.05}
 blocks:
   - {name: ref,    type: step,      params: {time: 0.0, initial: [0, 0, 0], final: [1, 1, 1]}}
-  - {name: ctrl,   type: ismc,      params: {model: ../robots/puma560.yaml, joints: 3, rigid: true, lambda: $mu, k: $K, phi: $phi}}
+  - {name: ctrl,   type: ismc,      params: {model: ../robots/puma560.yaml, joints: 3, lambda: $mu, k: $K, phi: $phi, start_on_surface: true}}
   - {name: plant,  type: subsystem, params: {file: plant.yaml, parameters: {joints: 3}}}
   - {name: err,    type: sum,       params: {signs: "+-"}}
   - {name: joints, type: scope, params: {file: joints.csv, labels: [q1, q2, q3, q1_ref, q2_ref, q3_ref]}}

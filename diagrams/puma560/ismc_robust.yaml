@@ -5,7 +5,7 @@ solver: {method: rk4, t_end: 10.0, dt: 0.001}
 parameters: {payload: 2.0, K: 50.0, mu: 5.0, phi: 0.05}
 blocks:
   - {name: ref,    type: step,      params: {time: 0.0, initial: [0, 0, 0], final: [1, 1, 1]}}
-  - {name: ctrl,   type: ismc,      params: {model: ../robots/puma560.yaml, joints: 3, rigid: true, lambda: $mu, k: $K, phi: $phi}}
+  - {name: ctrl,   type: ismc,      params: {model: ../robots/puma560.yaml, joints: 3, lambda: $mu, k: $K, phi: $phi, start_on_surface: true}}
   - {name: plant,  type: subsystem, params: {file: plant.yaml, parameters: {joints: 3, payload: $payload}}}
   - {name: noise,  type: noise,     params: {variance: 0.5, seed: 7}, sample_time: 0.01}
   - {name: bump,   type: step,      params: {time: 5.0, initial: [0, 0, 0], final: [5, 5, 5]}}

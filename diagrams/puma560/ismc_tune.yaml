@@ -4,7 +4,7 @@
 diagram: ismc.yaml
 tunables:
   - {name: K,  lower: 0.1, upper: 200}
-  - {name: mu, lower: 0.1, upper: 50, scale: log}
+  - {name: mu, lower: 0.1, upper: 100, scale: log}
 objective:
   terms:
     - {metric: mse, scope: joints, columns: [q1, q2, q3], ref: [q1_ref, q2_ref, q3_ref], weight: 1}

@@ -1,11 +1,13 @@
 # Robustness variant: the plant carries a payload the controller does not know ($payload, default 2 kg) and
 # a torque disturbance (band-limited noise plus a 5 N m step at t = 5 s) enters at tau_dist.
+# The derivative term reads the measured velocity (derivative: measured): de/dt of eq. 19 for t > 0, without
+# the impulse that differentiating the step at t = 0 would give (Simulink's filtered form turns it into a kick Kd N).
 name: pid_robust
 solver: {method: rk4, t_end: 10.0, dt: 0.001}
 parameters: {payload: 2.0}
 blocks:
   - {name: ref,    type: step,      params: {time: 0.0, initial: [0, 0, 0], final: [1, 1, 1]}}
-  - {name: ctrl,   type: pid,       params: {kp: [120, 250, 60], ki: [20, 40, 10], kd: [25, 40, 8], n_filter: 200}}
+  - {name: ctrl,   type: pid,       params: {kp: [120, 250, 60], ki: [20, 40, 10], kd: [25, 40, 8], derivative: measured}}
   - {name: plant,  type: subsystem, params: {file: plant.yaml, parameters: {joints: 3, payload: $payload}}}
   - {name: noise,  type: noise,     params: {variance: 0.5, seed: 7}, sample_time: 0.01}
   - {name: bump,   type: step,      params: {time: 5.0, initial: [0, 0, 0], final: [5, 5, 5]}}

@@ -1,11 +1,13 @@
 # Sliding-mode control (paper section 4.2): s = e' + mu e, tau = M(q)(q_d'' - mu e') + C q' + g - K sw(s).
 # PSO tunes (K, mu); phi = 0 is the sign function of the paper (it chatters). See smc_tune.yaml.
+# The controller's model is the arm's own (rigid bodies, motor inertia, friction), as in the paper's study;
+# the *_robust diagrams add what it does not know (a payload, a torque disturbance).
 name: smc
 solver: {method: rk4, t_end: 10.0, dt: 0.001}
-parameters: {K: 50.0, mu: 5.0, phi: 0.0}   # K above the drives' Coulomb friction (about 25 N m, joint 1)
+parameters: {K: 50.0, mu: 5.0, phi: 0.0}
 blocks:
   - {name: ref,    type: step,      params: {time: 0.0, initial: [0, 0, 0], final: [1, 1, 1]}}
-  - {name: ctrl,   type: smc,       params: {model: ../robots/puma560.yaml, joints: 3, rigid: true, lambda: $mu, k: $K, phi: $phi}}
+  - {name: ctrl,   type: smc,       params: {model: ../robots/puma560.yaml, joints: 3, lambda: $mu, k: $K, phi: $phi}}
   - {name: plant,  type: subsystem, params: {file: plant.yaml, parameters: {joints: 3}}}
   - {name: err,    type: sum,       params: {signs: "+-"}}
   - {name: joints, type: scope, params: {file: joints.csv, labels: [q1, q2, q3, q1_ref, q2_ref, q3_ref]}}

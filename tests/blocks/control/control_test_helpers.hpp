@@ -95,6 +95,16 @@ class ArmLoop {
     t += h;
   }
 
+  // Block::start at the current time, as the simulator calls it at t = 0 (after the inputs are set).
+  bool start() {
+    robot::VectorJ qdd;
+    std::vector<double> xdot;
+    eval(t, q, qd, xc, qdd, xdot);
+    const bool changed = ctrl_->start(t);
+    xc = ctrl_->x();
+    return changed;
+  }
+
   // Runs to time t_end in steps of h, calling `each` after every step.
   void run(double t_end, double h, const std::function<void(ArmLoop&)>& each = {}) {
     while (t < t_end - 0.5 * h) {

@@ -78,5 +78,44 @@ TEST(Ismc, IntegralStateIntegratesTheError) {
   EXPECT_DOUBLE_EQ(h.derivatives(0)[0], -0.75);
 }
 
+// start_on_surface: the integral starts where s(0) = 0, so there is no reaching phase. With the exact model
+// and sign switching, e follows the surface's critically damped law from t = 0: e0 (1 + Lambda t)
+// exp(-Lambda t) for a step, which never changes sign (no overshoot); from 0 the same gains overshoot.
+TEST(Ismc, StartOnSurfaceRemovesTheReachingPhaseAndTheOvershoot) {
+  TempDir dir;
+  const double lambda = 2, h = 1e-4;
+  const robot::RobotModel plant = robot::load_robot(dir.write("one_link.yaml", kOneLinkYaml));
+  ArmLoop on(one_link(dir, "ismc", "lambda: 2, k: 10, phi: 0, start_on_surface: true"), plant);
+  ArmLoop off(one_link(dir, "ismc", "lambda: 2, k: 10, phi: 0"), plant);
+  for (ArmLoop* l : {&on, &off}) l->ref[0] = 1.0;
+  EXPECT_TRUE(on.start());
+  EXPECT_FALSE(off.start());
+  EXPECT_DOUBLE_EQ(on.xc[0], -(2 * lambda * -1.0) / (lambda * lambda));  // -(de + 2 L e) / L^2 = 1
+  EXPECT_DOUBLE_EQ(on.output(1)[0], 0.0);
+  EXPECT_DOUBLE_EQ(off.output(1)[0], 2 * lambda * -1.0);
+  double worst = 0, peak_on = 0, peak_off = 0;
+  const double delta = 10 / kOneLinkInertia * h;  // |s| stays within the switching band, as above
+  on.run(4.0, h, [&](ArmLoop& l) {
+    worst = std::max(worst, std::abs((l.q[0] - 1.0) - -1.0 * (1 + lambda * l.t) * std::exp(-lambda * l.t)));
+    peak_on = std::max(peak_on, l.q[0]);
+  });
+  off.run(4.0, h, [&](ArmLoop& l) { peak_off = std::max(peak_off, l.q[0]); });
+  EXPECT_LT(worst, 2 * delta * 2 / (std::exp(1.0) * lambda));
+  EXPECT_LE(peak_on, 1.0 + 2 * delta * 2 / (std::exp(1.0) * lambda));
+  EXPECT_GT(peak_off, 1.01);  // the wound-up integral unwinds through an overshoot
+}
+
+TEST(Ismc, StartSetsTheIntegralFromTheInputs) {
+  TempDir dir;
+  BlockHarness h(one_link(dir, "ismc", "lambda: 3, k: 0, start_on_surface: true"), {1, 0, 0, 1, 1});
+  h.set_input(0, {1.0});   // ref
+  h.set_input(3, {0.25});  // q
+  h.set_input(4, {0.5});   // qd
+  ASSERT_TRUE(h.start(0));
+  EXPECT_DOUBLE_EQ(h.x()[0], -(0.5 + 2 * 3 * -0.75) / 9);
+  h.outputs(0);
+  EXPECT_NEAR(h.output(1)[0], 0.0, 1e-15);
+}
+
 }  // namespace
 }  // namespace blocksim::testing
