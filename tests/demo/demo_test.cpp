@@ -1,5 +1,5 @@
-// Acceptance test of the main job: the demo pipeline at a short budget (QUICK=1) produces well-formed metrics,
-// a report and every figure. The real budget runs in `make demo`.
+// Acceptance test of the main job: the demo pipeline at a short budget (QUICK=1) produces well-formed
+// metrics, a report and every figure. The real budget runs in `make demo`.
 #include <gtest/gtest.h>
 
 #include <cstdlib>
@@ -34,30 +34,37 @@ TEST(Demo, ShortBudgetPipelineProducesEveryOutput) {
   std::istringstream metrics(read(dir.file("metrics.csv")));
   std::string line;
   std::getline(metrics, line);
-  EXPECT_EQ(line, "controller,link,overshoot_pct,rise_time_s,settling_time_s,mse,final_error,peak_torque_nm,chattering");
+  EXPECT_EQ(
+      line,
+      "controller,link,overshoot_pct,rise_time_s,settling_time_s,mse,final_error,peak_torque_nm,chattering");
   int rows = 0;
   while (std::getline(metrics, line)) {
     ++rows;
     EXPECT_EQ(std::count(line.begin(), line.end(), ','), 8) << line;
-    EXPECT_TRUE(line.rfind("PID-PSO,", 0) == 0 || line.rfind("SMC-PSO,", 0) == 0 || line.rfind("ISMC-PSO,", 0) == 0) << line;
+    EXPECT_TRUE(line.rfind("PID-PSO,", 0) == 0 || line.rfind("SMC-PSO,", 0) == 0 ||
+                line.rfind("ISMC-PSO,", 0) == 0)
+        << line;
     std::istringstream cells(line);
     std::string cell;
     std::getline(cells, cell, ','), std::getline(cells, cell, ',');
     for (int c = 2; c < 9 && std::getline(cells, cell, ','); ++c) {
       EXPECT_FALSE(cell.empty()) << line;
-      if (cell != "nan") EXPECT_NO_THROW((void)std::stod(cell)) << line;
+      if (cell != "nan") {
+        EXPECT_NO_THROW((void)std::stod(cell)) << line;
+      }
     }
   }
   EXPECT_EQ(rows, 9);
 
   const std::string report = read(dir.file("report.md"));
-  for (const char* part : {"## Link 1 (paper Table 2)", "## Link 3 (paper Table 4)", "| MSE |", "ISMC-PSO ours",
-                           "## Tuned parameters", "## Where ours is worse"}) {
+  for (const char* part : {"## Link 1 (paper Table 2)", "## Link 3 (paper Table 4)", "| MSE |",
+                           "ISMC-PSO ours", "## Tuned parameters", "## Where ours is worse"}) {
     EXPECT_NE(report.find(part), std::string::npos) << part;
   }
-  for (const char* fig : {"fig5_step_link1.png", "fig5_step_link2.png", "fig5_step_link3.png", "fig6_torque_link1.png",
-                          "fig6_torque_link2.png", "fig6_torque_link3.png", "fig7_error_link1.png", "fig7_error_link2.png",
-                          "fig7_error_link3.png", "fig8_convergence.png"}) {
+  for (const char* fig :
+       {"fig5_step_link1.png", "fig5_step_link2.png", "fig5_step_link3.png", "fig6_torque_link1.png",
+        "fig6_torque_link2.png", "fig6_torque_link3.png", "fig7_error_link1.png", "fig7_error_link2.png",
+        "fig7_error_link3.png", "fig8_convergence.png"}) {
     EXPECT_EQ(read(dir.file(fig)).substr(0, 8), "\x89PNG\r\n\x1a\n") << fig;
   }
   for (const char* fig : {"fig2_plant.svg", "fig3_pid.svg", "fig4_ismc.svg"}) {
