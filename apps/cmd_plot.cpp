@@ -80,6 +80,8 @@ void add_plot_command(CLI::App& app, int& status) {
   cmd->add_option("--xlabel", args->options.xlabel, "x-axis label (default: t [s])");
   cmd->add_option("--ylabel", args->options.ylabel,
                   "y-axis label (default: from the column names and units)");
+  cmd->add_option("--xrange", args->options.xrange, "x-axis limits MIN:MAX (either may be left out: 0.5:)");
+  cmd->add_option("--yrange", args->options.yrange, "y-axis limits MIN:MAX (either may be left out: :250)");
   cmd->add_option("--width", args->options.width, "Width in pixels")
       ->default_val(900)
       ->check(CLI::Range(100, 10000));

@@ -25,19 +25,40 @@ for c in "${controllers[@]}"; do
 done
 tuned=$(date +%s.%N)
 
+# Robustness (the paper's future work): the tuned gains over payloads of 0-5 kg the controller does not know,
+# with a torque disturbance (diagrams/puma560/*_robust_sweep.yaml).
+for c in pid smc ismc; do
+  "$bin" sweep "$src/${c}_robust_sweep.yaml" --params "$out/tune/$c/best.yaml" --out "$out/robust/$c" --quiet
+done
+
 # Metrics per controller and link: step metrics of q_i against q_i_ref, torque metrics of tau_i.
 metrics="$out/metrics.csv"
 echo "controller,link,overshoot_pct,rise_time_s,settling_time_s,mse,final_error,peak_torque_nm,chattering" > "$metrics"
 for c in pid smc ismc; do
   "$bin" metrics "$out/runs/$c/joints.csv" --columns q1 q2 q3 > "$out/runs/$c/joint_metrics.csv"
   "$bin" metrics "$out/runs/$c/torque.csv" --torque tau1 tau2 tau3 > "$out/runs/$c/torque_metrics.csv" 2>/dev/null
+  # Chattering: direction reversals of the torque per second, counting a reversal once the torque has come back
+  # at least 1 N m from its last extreme (smaller wiggles are not felt). Sign switching reverses every few
+  # samples; a smooth torque almost never, and an initial transient, however tall, adds one or two.
+  awk -F, 'NR == 1 { print "column,reversals_per_s"; next }
+    { for (j = 2; j <= 4; j++) { v = $j + 0
+        if (NR == 2) { ext[j] = v; dir[j] = 0; continue }
+        if (dir[j] >= 0 && v > ext[j]) { ext[j] = v; if (dir[j] == 0 && v - first[j] >= 1) dir[j] = 1 }
+        else if (dir[j] <= 0 && v < ext[j]) { ext[j] = v; if (dir[j] == 0 && first[j] - v >= 1) dir[j] = -1 }
+        else if (dir[j] > 0 && ext[j] - v >= 1) { r[j]++; dir[j] = -1; ext[j] = v }
+        else if (dir[j] < 0 && v - ext[j] >= 1) { r[j]++; dir[j] = 1; ext[j] = v } }
+      if (NR == 2) for (j = 2; j <= 4; j++) first[j] = $j + 0
+      t_end = $1 }
+    END { for (j = 2; j <= 4; j++) printf "tau%d,%.6g\n", j - 1, (t_end > 0 ? r[j] / t_end : 0) }' \
+    "$out/runs/$c/torque.csv" > "$out/runs/$c/chattering.csv"
   awk -F, -v c="${label[$c]}" '
     FNR == 1 { for (i = 1; i <= NF; i++) col[FILENAME, $i] = i; next }
     FILENAME ~ /joint_metrics/ { j = substr($1, 2); os[j] = $col[FILENAME, "overshoot_pct"]; rt[j] = $col[FILENAME, "rise_time_s"];
                                  st[j] = $col[FILENAME, "settling_time_s"]; ms[j] = $col[FILENAME, "mse"]; fe[j] = $col[FILENAME, "final_error"] }
-    FILENAME ~ /torque_metrics/ { j = substr($1, 4); pk[j] = $col[FILENAME, "peak_abs"]; ch[j] = $col[FILENAME, "total_variation_per_s"] }
+    FILENAME ~ /torque_metrics/ { j = substr($1, 4); pk[j] = $col[FILENAME, "peak_abs"] }
+    FILENAME ~ /chattering/ { ch[substr($1, 4)] = $2 }
     END { for (j = 1; j <= 3; j++) print c "," j "," os[j] "," rt[j] "," st[j] "," ms[j] "," fe[j] "," pk[j] "," ch[j] }
-  ' "$out/runs/$c/joint_metrics.csv" "$out/runs/$c/torque_metrics.csv" >> "$metrics"
+  ' "$out/runs/$c/joint_metrics.csv" "$out/runs/$c/torque_metrics.csv" "$out/runs/$c/chattering.csv" >> "$metrics"
 done
 
 # Figures 5-8 (gnuplot through `blocksim plot`) and 2-4 (Graphviz through `blocksim graph`).
@@ -46,8 +67,11 @@ for j in 1 2 3; do
   "$bin" plot "$r/pid/joints.csv" "$r/smc/joints.csv" "$r/ismc/joints.csv" "$r/ismc/joints.csv" \
     --columns "q$j" "q$j" "q$j" "q${j}_ref" --labels PID-PSO SMC-PSO ISMC-PSO reference \
     --title "Figure 5: step response, link $j" --ylabel "q$j [rad]" -o "$out/fig5_step_link$j.png"
+  # The first second, at the scale of the switching gain: an unlimited model-based controller opens with a
+  # spike of kN m that would flatten everything else.
   "$bin" plot "$r/smc/torque.csv" "$r/ismc/torque.csv" --columns "tau$j" --labels SMC-PSO ISMC-PSO \
-    --title "Figure 6: torque, link $j" --ylabel "tau$j [N m]" -o "$out/fig6_torque_link$j.png"
+    --xrange 0:1 --yrange -600:600 --title "Figure 6: torque, link $j (first second)" --ylabel "tau$j [N m]" \
+    -o "$out/fig6_torque_link$j.png"
   "$bin" plot "$r/pid/error.csv" "$r/smc/error.csv" "$r/ismc/error.csv" --columns "e$j" \
     --labels PID-PSO SMC-PSO ISMC-PSO --title "Figure 7: error, link $j" --ylabel "e$j [rad]" -o "$out/fig7_error_link$j.png"
 done

@@ -2,10 +2,12 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cmath>
 #include <filesystem>
 #include <set>
 
 #include "blocks/framework/input_error.hpp"
+#include "blocks/framework/number_format.hpp"
 #include "scheduler/metrics/column_name.hpp"
 
 namespace blocksim::metrics {
@@ -45,6 +47,34 @@ std::vector<std::string> distinct_names(const std::vector<std::string>& paths) {
 
 bool is_ref(const std::string& name) {
   return name.size() > 4 && name.compare(name.size() - 4, 4, "_ref") == 0;
+}
+
+// "MIN:MAX" with either side empty (automatic), as gnuplot's set xrange [MIN:MAX]. Errors name the option
+// (like the other option errors here, at the output file).
+void parse_range(const std::string& text, const char* option, const std::string& output,
+                 std::optional<double>& lo, std::optional<double>& hi) {
+  if (text.empty()) return;
+  const size_t colon = text.find(':');
+  const auto bad = [&] {
+    return InputError({output, 0, 0},
+                      std::string(option) + " '" + text + "': expected MIN:MAX (either may be left out)");
+  };
+  if (colon == std::string::npos || text.find(':', colon + 1) != std::string::npos) throw bad();
+  const auto part = [&](const std::string& p, std::optional<double>& out) {
+    if (p.empty()) return;
+    size_t used = 0;
+    double v = 0;
+    try {
+      v = std::stod(p, &used);
+    } catch (const std::exception&) {
+      throw bad();
+    }
+    if (used != p.size() || !std::isfinite(v)) throw bad();
+    out = v;
+  };
+  part(text.substr(0, colon), lo);
+  part(text.substr(colon + 1), hi);
+  if (lo && hi && !(*lo < *hi)) throw bad();
 }
 
 }  // namespace
@@ -140,6 +170,8 @@ PlotSpec make_plot_spec(const std::vector<Table>& tables, const PlotOptions& o) 
     spec.lines.push_back(std::move(line));
   }
 
+  parse_range(o.xrange, "--xrange", o.output, spec.xmin, spec.xmax);
+  parse_range(o.yrange, "--yrange", o.output, spec.ymin, spec.ymax);
   if (!o.xlabel.empty()) {
     spec.xlabel = o.xlabel;
   } else {
@@ -193,6 +225,9 @@ std::string gnuplot_script(const PlotSpec& s) {
   // Above the plot, in rows: the plot keeps the full width however many lines, and nothing is hidden.
   g += "set key outside top center horizontal box width 1\n";
   g += "set autoscale xfixmin\nset autoscale xfixmax\n";
+  const auto limit = [](const std::optional<double>& v) { return v ? format_number(*v) : std::string("*"); };
+  if (s.xmin || s.xmax) g += "set xrange [" + limit(s.xmin) + ":" + limit(s.xmax) + "]\n";
+  if (s.ymin || s.ymax) g += "set yrange [" + limit(s.ymin) + ":" + limit(s.ymax) + "]\n";
   g += "plot";
   int colour = 0;  // data lines take gnuplot's colours in turn; references are black dashes
   for (size_t i = 0; i < s.lines.size(); ++i) {

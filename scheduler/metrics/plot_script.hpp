@@ -13,6 +13,7 @@
 //   replaces the names: one label per line, or one per file (then ": <column>" is added when a file shows
 //   several columns).
 // - Reference columns (`*_ref`) are drawn dashed.
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -27,6 +28,7 @@ struct PlotOptions {
   std::vector<std::string> columns;   // empty: every column but t, in each file
   std::vector<std::string> labels;    // empty: names from files and columns
   std::string title, xlabel, ylabel;  // empty: none / derived from the headers
+  std::string xrange, yrange;         // "MIN:MAX" (either may be empty: automatic); empty: automatic
   int width = 900, height = 540;      // pixels (SVG: user units)
 };
 
@@ -41,6 +43,7 @@ struct PlotSpec {
   std::string output;
   ImageFormat format = ImageFormat::Png;
   std::string title, xlabel, ylabel;
+  std::optional<double> xmin, xmax, ymin, ymax;  // axis limits; unset: automatic
   int width = 900, height = 540;
   std::vector<PlotLine> lines;
 };

@@ -173,5 +173,27 @@ TEST(GnuplotScript, SvgScriptWithoutTitleOrYlabel) {
   EXPECT_NE(g.find("plot 'a.csv' skip 1 using 1:4 with lines linetype 1 title 'x'\n"), std::string::npos);
 }
 
+TEST(PlotSpec, AxisRangesAreMinMaxWithEitherSideOptional) {
+  PlotOptions o;
+  o.output = "out.png";
+  o.xrange = "0.5:";
+  o.yrange = "-250:250";
+  const PlotSpec s = make_plot_spec({joints("a/joints.csv")}, o);
+  EXPECT_EQ(s.xmin, 0.5);
+  EXPECT_FALSE(s.xmax.has_value());
+  EXPECT_EQ(s.ymin, -250.0);
+  EXPECT_EQ(s.ymax, 250.0);
+  const std::string g = gnuplot_script(s);
+  EXPECT_NE(g.find("set xrange [0.5:*]\n"), std::string::npos) << g;
+  EXPECT_NE(g.find("set yrange [-250:250]\n"), std::string::npos) << g;
+  PlotOptions plain;
+  plain.output = "o.png";
+  EXPECT_EQ(gnuplot_script(make_plot_spec({joints("a/joints.csv")}, plain)).find("range"), std::string::npos);
+  for (const char* bad : {"1", "a:2", "2:1", "1:2:3", "nan:1"}) {
+    o.xrange = bad;
+    EXPECT_THROW(make_plot_spec({joints("a/joints.csv")}, o), InputError) << bad;
+  }
+}
+
 }  // namespace
 }  // namespace blocksim::metrics
