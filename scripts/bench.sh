@@ -9,7 +9,7 @@ out=out/bench
 mkdir -p "$out"
 
 status=0
-for prog in "$build"/bench/*_bench; do
+for prog in "$build"/bin/*_bench; do
   [ -x "$prog" ] || continue
   name=$(basename "$prog")
   echo "== $name"
@@ -20,11 +20,11 @@ for prog in "$build"/bench/*_bench; do
 done
 
 alloc_log=$out/step_alloc.txt
-if [ -x "$build/tests/alloc_tests" ]; then
+if [ -x "$build/bin/alloc_tests" ]; then
   echo "== alloc_tests"
-  "$build/tests/alloc_tests" --gtest_filter='StepAllocation.*' | tee "$alloc_log" || status=1
+  "$build/bin/alloc_tests" --gtest_filter='StepAllocation.*' | tee "$alloc_log" || status=1
 else
-  echo "bench.sh: $build/tests/alloc_tests not built" >&2
+  echo "bench.sh: $build/bin/alloc_tests not built" >&2
   : >"$alloc_log"
 fi
 
