@@ -58,7 +58,8 @@ TEST(Demo, ShortBudgetPipelineProducesEveryOutput) {
 
   const std::string report = read(dir.file("report.md"));
   for (const char* part : {"## Link 1 (paper Table 2)", "## Link 3 (paper Table 4)", "| MSE |",
-                           "ISMC-PSO ours", "## Tuned parameters", "## Where ours is worse"}) {
+                           "ISMC-PSO ours", "## Tuned parameters", "## Where ours is worse",
+                           "## The paper's ordering", "## Robustness", "| payload (kg) |"}) {
     EXPECT_NE(report.find(part), std::string::npos) << part;
   }
   for (const char* fig :
@@ -66,6 +67,18 @@ TEST(Demo, ShortBudgetPipelineProducesEveryOutput) {
         "fig6_torque_link2.png", "fig6_torque_link3.png", "fig7_error_link1.png", "fig7_error_link2.png",
         "fig7_error_link3.png", "fig8_convergence.png"}) {
     EXPECT_EQ(read(dir.file(fig)).substr(0, 8), "\x89PNG\r\n\x1a\n") << fig;
+  }
+  // The robustness sweeps: one row per payload 0..5 kg, every run ok.
+  for (const char* c : {"pid", "smc", "ismc"}) {
+    std::istringstream sweep(read(dir.file(std::string("robust/") + c + "/sweep.csv")));
+    std::getline(sweep, line);
+    EXPECT_EQ(line.substr(0, 12), "run,payload,") << c;
+    int n = 0;
+    while (std::getline(sweep, line)) {
+      ++n;
+      EXPECT_NE(line.find(",ok,"), std::string::npos) << c << ": " << line;
+    }
+    EXPECT_EQ(n, 6) << c;
   }
   for (const char* fig : {"fig2_plant.svg", "fig3_pid.svg", "fig4_ismc.svg"}) {
     EXPECT_NE(read(dir.file(fig)).find("<svg"), std::string::npos) << fig;
