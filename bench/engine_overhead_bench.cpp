@@ -49,22 +49,24 @@ struct EngineRun {
 
 // The same closed loop by hand. Written from ismc_6dof.yaml + plant.yaml + blocks/control/sliding_mode.cpp:
 //   ref = 1 rad step at t = 0 on all joints (ref' = ref'' = 0), e = q - ref, de = qd,
-//   s = de + 2 L e + L^2 xi, xi' = e,  tau = M^(q)(-2 L de - L^2 e) + C^ qd + g^ - K sat(s / phi)
-//   (M^, C^, g^ from the rigid-only model: one rne call), plant qdd = fdyn(full model with motor inertia and
-//   friction, tau). The diagram also evaluates forward kinematics (plant/fk -> tool, a terminator) at every
-//   stage; it is done here too, so both sides do the same work.
+//   s = de + 2 L e + L^2 xi, xi' = e, xi(0) = -(de + 2 L e) / L^2 = 2 / L (start_on_surface),
+//   tau = M^(q)(-2 L de - L^2 e) + C^ qd + g^ + F^(qd) - K sat(s / phi) (the controller's model is the arm's
+//   own: one rne call), plant qdd = fdyn(the same model, tau). The diagram's forward kinematics (plant/fk ->
+//   tool, a terminator) feeds nothing observable, so the engine does not run it, and a hand-written loop
+//   would not either.
 class HandLoop {
  public:
   static constexpr int n = 6;
   static constexpr int kStates = 3 * n;  // xi, q, qd
+  static constexpr double kLambda = 5.0;
   using State = std::array<double, kStates>;
 
   HandLoop()
-      : plant_(robot::load_robot(BLOCKSIM_SOURCE_DIR "/diagrams/robots/puma560.yaml")),
-        ctrl_(robot::rigid_only(plant_)) {}
+      : plant_(robot::load_robot(BLOCKSIM_SOURCE_DIR "/diagrams/robots/puma560.yaml")), ctrl_(plant_) {}
 
   double run(double t_end = 10.0, double h = 1e-3) {
-    State x{};  // xi = 0, q0 = 0, qd0 = 0 (robot_dynamics defaults)
+    State x{};  // q0 = 0, qd0 = 0 (robot_dynamics defaults); xi on the surface
+    for (int j = 0; j < n; ++j) x[j] = 2.0 / kLambda;
     const long steps = std::lround(t_end / h);
     State k1, k2, k3, k4, y;
     for (long i = 0; i < steps; ++i) {
@@ -86,16 +88,12 @@ class HandLoop {
  private:
   void f(double /*t*/, const State& x, State& xdot) {
     const Eigen::Map<const Eigen::VectorXd> xi(x.data(), n), q(x.data() + n, n), qd(x.data() + 2 * n, n);
-    const double L = 5.0, K = 50.0, phi = 0.05;  // ismc_6dof.yaml parameters (lambda = mu)
-    VectorJ e = q.array() - 1.0;                 // step final value 1, active from t = 0
+    const double L = kLambda, K = 50.0, phi = 0.05;  // ismc_6dof.yaml parameters (lambda = mu)
+    VectorJ e = q.array() - 1.0;                     // step final value 1, active from t = 0
     const VectorJ s = qd + 2 * L * e + L * L * xi;
     const VectorJ v = -2 * L * qd - L * L * e;
     VectorJ tau = robot::rne(ctrl_, ws_ctrl_, q, qd, v);
     for (int i = 0; i < n; ++i) tau[i] -= K * std::clamp(s[i] / phi, -1.0, 1.0);
-    const robot::Pose T = robot::fkine(plant_, q);  // plant/fk: p, rotvec, T go to terminators
-    const Eigen::AngleAxisd aa(Eigen::Matrix3d(T.block<3, 3>(0, 0)));
-    benchmark::DoNotOptimize(T);
-    benchmark::DoNotOptimize(aa);
     robot::fdyn(plant_, ws_plant_, q, qd, tau, qdd_);
     for (int i = 0; i < n; ++i) xdot[i] = e[i], xdot[n + i] = qd[i], xdot[2 * n + i] = qdd_[i];
   }
