@@ -116,10 +116,15 @@ ParameterSet Evaluator::tunable_set(std::span<const double> point) const {
 
 std::unique_ptr<Context> Evaluator::run_scenario(const ParameterSet& set, std::size_t scenario,
                                                  RunResult& result) const {
+  return run_scenario(set, scenario, run_options_, result);
+}
+
+std::unique_ptr<Context> Evaluator::run_scenario(const ParameterSet& set, std::size_t scenario,
+                                                 const RunOptions& options, RunResult& result) const {
   ParameterSet all = spec_.scenarios[scenario].set;
   all.append(set);
   auto ctx = std::make_unique<Context>(diagram_, all);
-  result = simulate(*ctx, solver_, run_options_);
+  result = simulate(*ctx, solver_, options);
   return ctx;
 }
 
@@ -158,15 +163,12 @@ PointResult Evaluator::evaluate_with(const ParameterSet& set, Workspace& w, doub
   const bool bounded = early_stop_ && bound < std::numeric_limits<double>::infinity();
   for (std::size_t s = 0; s < nscen && !r.run_failed; ++s) {
     try {
-      RunResult run;
-      ParameterSet all = spec_.scenarios[s].set;
-      all.append(set);
-      const auto ctx = std::make_unique<Context>(diagram_, all);
       std::copy(r.terms.begin(), r.terms.end(), w.done.begin());
       w.partial.reset();
       EarlyStop monitor(objective_, total_rows_, nscen, bound, w.done, w.partial, w.values);
       w.options.monitor = bounded ? &monitor : nullptr;
-      run = simulate(*ctx, solver_, w.options);
+      RunResult run;
+      const auto ctx = run_scenario(set, s, w.options, run);
       count(run, run.stopped);
       if (run.stopped) {
         r.stopped = true;

@@ -78,6 +78,8 @@ class Evaluator final : public pso::Evaluator {
   Workspace make_workspace() const;
   // `bound`: stop early once the objective is sure to exceed it (+inf: never).
   PointResult evaluate_with(const ParameterSet& set, Workspace& w, double bound) const;
+  std::unique_ptr<Context> run_scenario(const ParameterSet& set, std::size_t scenario,
+                                        const RunOptions& options, RunResult& result) const;
   void count(const RunResult& run, bool stopped) const;
 
   std::shared_ptr<const Diagram> diagram_;
