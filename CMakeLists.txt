@@ -12,8 +12,15 @@ set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 
 option(BLOCKSIM_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
 option(BLOCKSIM_TESTS "Build the tests" ON)
-option(BLOCKSIM_BENCH "Build the benchmarks" ON)
+option(BLOCKSIM_BENCH "Build the benchmarks (make bench turns it on)" OFF)
 option(BLOCKSIM_PCH "Precompile Eigen, yaml-cpp and GoogleTest headers (faster builds)" ON)
+
+# ccache, where installed, makes a rebuild of unchanged sources (another build folder, a fresh clone) a copy.
+find_program(BLOCKSIM_CCACHE ccache)
+if(BLOCKSIM_CCACHE AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${CMAKE_COMMAND} -E env CCACHE_BASEDIR=${CMAKE_SOURCE_DIR}
+      CCACHE_SLOPPINESS=pch_defines,time_macros,include_file_mtime,include_file_ctime ${BLOCKSIM_CCACHE})
+endif()
 
 add_compile_options(-Wall -Wextra -Wpedantic)
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
@@ -34,47 +41,33 @@ find_package(Threads REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(MUPARSER REQUIRED IMPORTED_TARGET muparser)
 
-# Sources are globbed per folder so that adding a block is adding a file pair (plus its register.cpp line).
-function(blocksim_library name)
-  cmake_parse_arguments(ARG "" "" "DIRS;EXCLUDE;DEPS" ${ARGN})
-  set(srcs)
-  foreach(dir ${ARG_DIRS})
-    file(GLOB_RECURSE found CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/${dir}/*.cpp)
-    list(APPEND srcs ${found})
-  endforeach()
-  foreach(ex ${ARG_EXCLUDE})
-    list(FILTER srcs EXCLUDE REGEX "${CMAKE_SOURCE_DIR}/${ex}/")
-  endforeach()
-  if(srcs)
-    add_library(${name} STATIC ${srcs})
-    target_include_directories(${name} PUBLIC ${CMAKE_SOURCE_DIR})
-    target_link_libraries(${name} PUBLIC ${ARG_DEPS})
-  else()  # a library whose first file has not been written yet
-    add_library(${name} INTERFACE)
-    target_include_directories(${name} INTERFACE ${CMAKE_SOURCE_DIR})
-    target_link_libraries(${name} INTERFACE ${ARG_DEPS})
-  endif()
+# One library per top-level folder, linked in one direction (docs/ARCHITECTURE.md):
+#   util <- robot <- blocks <- scheduler <- tuning -> analysis -> util; apps link them all.
+# Sources are globbed per folder, so that adding a block is adding a file (plus its register.cpp line).
+function(blocksim_library name dir)
+  file(GLOB_RECURSE srcs CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/${dir}/*.cpp)
+  add_library(${name} STATIC ${srcs})
+  target_include_directories(${name} PUBLIC ${CMAKE_SOURCE_DIR})
+  target_link_libraries(${name} PUBLIC ${ARGN})
 endfunction()
 
-blocksim_library(blocksim_framework DIRS blocks/framework DEPS Eigen3::Eigen yaml-cpp)
-blocksim_library(blocksim_robot_model DIRS blocks/robot/model DEPS blocksim_framework yaml-cpp)
-blocksim_library(blocksim_pso DIRS scheduler/pso DEPS Threads::Threads)
-blocksim_library(blocksim_metrics DIRS scheduler/metrics DEPS blocksim_framework)
-blocksim_library(blocksim_blocks DIRS blocks EXCLUDE blocks/framework blocks/robot/model
-                 DEPS blocksim_framework blocksim_robot_model PkgConfig::MUPARSER)
-blocksim_library(blocksim_scheduler DIRS scheduler EXCLUDE scheduler/pso scheduler/metrics
-                 DEPS blocksim_blocks blocksim_pso blocksim_metrics yaml-cpp PkgConfig::MUPARSER Threads::Threads)
+blocksim_library(blocksim_util util yaml-cpp)                      # input errors, YAML checks, numbers
+blocksim_library(blocksim_robot robot blocksim_util Eigen3::Eigen)  # robot models: kinematics, dynamics, files
+blocksim_library(blocksim_blocks blocks blocksim_robot PkgConfig::MUPARSER)  # the block library
+blocksim_library(blocksim_scheduler scheduler blocksim_blocks yaml-cpp PkgConfig::MUPARSER)  # the engine
+blocksim_library(blocksim_analysis analysis blocksim_util)           # CSV tables, metrics, plots
+blocksim_library(blocksim_tuning tuning blocksim_scheduler blocksim_analysis Threads::Threads)  # PSO, tune, sweep
 
 # Eigen and yaml-cpp are parsed once per library instead of once per file.
 if(BLOCKSIM_PCH)
-  foreach(lib blocksim_robot_model blocksim_blocks blocksim_scheduler)
+  foreach(lib blocksim_robot blocksim_blocks blocksim_scheduler blocksim_tuning)
     target_precompile_headers(${lib} PRIVATE <Eigen/Dense> <yaml-cpp/yaml.h> <string> <vector>)
   endforeach()
 endif()
 
 file(GLOB_RECURSE app_srcs CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/apps/*.cpp)
 add_executable(blocksim ${app_srcs})
-target_link_libraries(blocksim PRIVATE blocksim_scheduler CLI11::CLI11)
+target_link_libraries(blocksim PRIVATE blocksim_tuning CLI11::CLI11)
 if(BLOCKSIM_PCH)  # CLI11 is header-only and took a dozen seconds per command file
   target_precompile_headers(blocksim PRIVATE <CLI/CLI.hpp> <Eigen/Dense> <string> <vector>)
 endif()
@@ -99,11 +92,8 @@ if(BLOCKSIM_FUZZ)
     message(FATAL_ERROR "BLOCKSIM_FUZZ needs clang++ (libFuzzer): configure with -DCMAKE_CXX_COMPILER=clang++")
   endif()
   set(fuzz_flags -fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
-  foreach(lib blocksim_framework blocksim_robot_model blocksim_pso blocksim_metrics blocksim_blocks blocksim_scheduler)
-    get_target_property(kind ${lib} TYPE)
-    if(kind STREQUAL "STATIC_LIBRARY")
-      target_compile_options(${lib} PRIVATE ${fuzz_flags})
-    endif()
+  foreach(lib blocksim_util blocksim_robot blocksim_blocks blocksim_scheduler blocksim_analysis blocksim_tuning)
+    target_compile_options(${lib} PRIVATE ${fuzz_flags})
   endforeach()
   target_compile_options(blocksim PRIVATE ${fuzz_flags})  # links against the instrumented libraries
   target_link_options(blocksim PRIVATE -fsanitize=fuzzer-no-link,address,undefined)

@@ -1,10 +1,15 @@
 # Thin wrapper over CMake. Every target first installs missing Debian packages (scripts/setup-deps.sh).
+#   make demo            the main job (builds only the blocksim program)
+#   make test            every test, Release build
+#   make check-sanitize  every test again under AddressSanitizer + UndefinedBehaviorSanitizer
+#   make fuzz            libFuzzer over the diagram loader (FUZZ_SECONDS, default 60)
+#   make bench           the benchmarks (builds them into the same Release folder)
 BUILD      ?= build
 ASAN_BUILD ?= build-asan
 JOBS       ?= $(shell nproc)
 CMAKE_GEN  := $(shell command -v ninja >/dev/null 2>&1 && echo "-G Ninja")
 
-.PHONY: all deps build demo test test-release test-asan bench clean format
+.PHONY: all deps build blocksim demo test check-sanitize bench clean format fuzz
 
 all: build
 
@@ -17,23 +22,26 @@ $(BUILD)/CMakeCache.txt: | deps
 build: deps $(BUILD)/CMakeCache.txt
 	@cmake --build $(BUILD) -j $(JOBS)
 
-demo: build
+blocksim: deps $(BUILD)/CMakeCache.txt
+	@cmake --build $(BUILD) -j $(JOBS) --target blocksim
+
+demo: blocksim
 	@scripts/demo.sh $(BUILD)
 
-test: test-release test-asan
-
-test-release: build
+test: build
 	@cd $(BUILD) && ctest --output-on-failure -j $(JOBS)
 
 $(ASAN_BUILD)/CMakeCache.txt: | deps
-	@cmake -S . -B $(ASAN_BUILD) $(CMAKE_GEN) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1" -DBLOCKSIM_SANITIZE=ON \
-	  -DBLOCKSIM_BENCH=OFF >/dev/null
+	@cmake -S . -B $(ASAN_BUILD) $(CMAKE_GEN) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1" \
+	  -DBLOCKSIM_SANITIZE=ON >/dev/null
 
-test-asan: deps $(ASAN_BUILD)/CMakeCache.txt
+check-sanitize: deps $(ASAN_BUILD)/CMakeCache.txt
 	@cmake --build $(ASAN_BUILD) -j $(JOBS)
 	@cd $(ASAN_BUILD) && BLOCKSIM_SANITIZED=1 ctest --output-on-failure -j $(JOBS)
 
-bench: build
+bench: deps $(BUILD)/CMakeCache.txt
+	@cmake -S . -B $(BUILD) -DBLOCKSIM_BENCH=ON >/dev/null
+	@cmake --build $(BUILD) -j $(JOBS)
 	@scripts/bench.sh $(BUILD)
 
 format:
@@ -46,6 +54,5 @@ clean:
 # clang/libFuzzer is not installed, fails on any crash.
 FUZZ_BUILD   ?= build-fuzz-clang
 FUZZ_SECONDS ?= 60
-.PHONY: fuzz
 fuzz: deps
 	@JOBS=$(JOBS) tests/fuzz/run.sh $(FUZZ_BUILD) $(FUZZ_SECONDS)

@@ -2,7 +2,7 @@
 
 #include <iostream>
 
-#include "blocks/framework/input_error.hpp"
+#include "util/input_error.hpp"
 
 namespace blocksim::cli {
 

@@ -4,7 +4,7 @@
 
 #include "apps/cli_common.hpp"
 #include "apps/commands.hpp"
-#include "blocks/framework/number_format.hpp"
+#include "util/number_format.hpp"
 #include "blocks/framework/registry.hpp"
 
 namespace blocksim::cli {

@@ -1,6 +1,6 @@
 // `blocksim metrics CSV [--ref VALUE|COLUMN] [--columns a,b] [--band F] [--torque a,b] [--cutoff HZ]
 //  [--format csv|md]`: step-response, error and torque figures of a scope file, one row per column.
-// The definitions live in scheduler/metrics/step_metrics.hpp and torque_metrics.hpp.
+// The definitions live in analysis/step_metrics.hpp and torque_metrics.hpp.
 #include <cstdlib>
 #include <iostream>
 #include <memory>
@@ -9,9 +9,9 @@
 #include <vector>
 
 #include "apps/commands.hpp"
-#include "blocks/framework/input_error.hpp"
-#include "scheduler/metrics/csv_table.hpp"
-#include "scheduler/metrics/metrics_report.hpp"
+#include "util/input_error.hpp"
+#include "analysis/csv_table.hpp"
+#include "analysis/metrics_report.hpp"
 
 namespace blocksim::cli {
 

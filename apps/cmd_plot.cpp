@@ -1,5 +1,5 @@
 // `blocksim plot CSV… -o FILE.png|.svg [--columns a,b] [--labels …] [--title …] [--xlabel …] [--ylabel …]`:
-// line plots of scope files through gnuplot. Naming and unit conventions: scheduler/metrics/plot_script.hpp.
+// line plots of scope files through gnuplot. Naming and unit conventions: analysis/plot_script.hpp.
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -8,10 +8,10 @@
 #include <vector>
 
 #include "apps/commands.hpp"
-#include "blocks/framework/input_error.hpp"
-#include "scheduler/metrics/csv_table.hpp"
-#include "scheduler/metrics/gnuplot.hpp"
-#include "scheduler/metrics/plot_script.hpp"
+#include "util/input_error.hpp"
+#include "analysis/csv_table.hpp"
+#include "analysis/gnuplot.hpp"
+#include "analysis/plot_script.hpp"
 
 namespace blocksim::cli {
 

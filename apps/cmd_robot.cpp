@@ -13,8 +13,8 @@
 
 #include "apps/cli_common.hpp"
 #include "apps/commands.hpp"
-#include "blocks/framework/number_format.hpp"
-#include "blocks/robot/model/robot.hpp"
+#include "util/number_format.hpp"
+#include "robot/robot.hpp"
 
 namespace blocksim::cli {
 

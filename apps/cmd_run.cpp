@@ -3,7 +3,7 @@
 
 #include "apps/cli_common.hpp"
 #include "apps/commands.hpp"
-#include "blocks/framework/number_format.hpp"
+#include "util/number_format.hpp"
 #include "scheduler/context.hpp"
 #include "scheduler/scope_writer.hpp"
 #include "scheduler/simulator.hpp"

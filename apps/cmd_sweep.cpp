@@ -1,12 +1,12 @@
 // blocksim sweep SPEC [--params FILE] [--set NAME=VALUE]… [--out DIR] [--threads N]
-// The tune spec's objective over a grid or a Monte-Carlo sample of parameters (scheduler/tune/sweep.hpp).
+// The tune spec's objective over a grid or a Monte-Carlo sample of parameters (tuning/sweep.hpp).
 #include <unistd.h>
 
 #include <iostream>
 
 #include "apps/cli_common.hpp"
 #include "apps/commands.hpp"
-#include "scheduler/tune/sweep.hpp"
+#include "tuning/sweep.hpp"
 
 namespace blocksim::cli {
 

@@ -1,5 +1,5 @@
 // blocksim tune SPEC [--out DIR] [--seed N] [--threads N] [--resume] [--iterations N] [--particles N]
-// PSO over a diagram's parameters (scheduler/tune/). SIGINT/SIGTERM stop after the current iteration, with a
+// PSO over a diagram's parameters (tuning/). SIGINT/SIGTERM stop after the current iteration, with a
 // checkpoint that --resume continues exactly; a second signal ends the program at once.
 #include <unistd.h>
 
@@ -9,8 +9,8 @@
 
 #include "apps/cli_common.hpp"
 #include "apps/commands.hpp"
-#include "scheduler/pso/checkpoint.hpp"
-#include "scheduler/tune/tuner.hpp"
+#include "tuning/pso/checkpoint.hpp"
+#include "tuning/tuner.hpp"
 
 namespace blocksim::cli {
 

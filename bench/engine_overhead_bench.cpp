@@ -14,7 +14,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "blocks/robot/model/robot.hpp"
+#include "robot/robot.hpp"
 #include "scheduler/context.hpp"
 #include "scheduler/diagram.hpp"
 #include "scheduler/simulator.hpp"

@@ -14,8 +14,8 @@
 #include <string>
 #include <vector>
 
-#include "scheduler/pso/run.hpp"
-#include "scheduler/pso/test_functions.hpp"
+#include "tuning/pso/run.hpp"
+#include "tuning/pso/test_functions.hpp"
 
 #ifdef BLOCKSIM_HAVE_PAGMO
 #include <pagmo/algorithms/pso.hpp>

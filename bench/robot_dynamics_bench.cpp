@@ -5,7 +5,7 @@
 
 #include <random>
 
-#include "blocks/robot/model/robot.hpp"
+#include "robot/robot.hpp"
 
 namespace {
 

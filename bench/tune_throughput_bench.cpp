@@ -16,9 +16,9 @@
 #include <string>
 #include <vector>
 
-#include "scheduler/pso/rng.hpp"
-#include "scheduler/tune/evaluator.hpp"
-#include "scheduler/tune/spec.hpp"
+#include "tuning/pso/rng.hpp"
+#include "tuning/evaluator.hpp"
+#include "tuning/spec.hpp"
 
 namespace {
 

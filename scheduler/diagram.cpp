@@ -7,7 +7,7 @@
 #include <queue>
 #include <set>
 
-#include "blocks/framework/number_format.hpp"
+#include "util/number_format.hpp"
 #include "scheduler/flatten.hpp"
 
 namespace blocksim {
@@ -499,35 +499,56 @@ std::shared_ptr<const Diagram> DiagramCompiler::compile(const std::string& path,
     d->in_w_[b] = in;
   }
 
-  // Execution order: topological over direct-feedthrough edges; a cycle is an algebraic loop.
-  std::vector<std::vector<int>> succ(n);
-  std::vector<int> indeg(n, 0);
+  // Execution order: topological over direct-feedthrough edges; a cycle is an algebraic loop. A block with
+  // feedthrough inputs and outputs that read only its states (OutputPort::feedthrough false) gets a second,
+  // early node n + b with no inputs: readers of those outputs wait for it, not for the block's own inputs.
+  auto splits = [&](size_t b) {
+    bool state_out = false, any_ft_in = false;
+    for (const auto& o : blocks[b]->outputs_decl()) state_out = state_out || !o.feedthrough;
+    for (const auto& i : blocks[b]->inputs()) any_ft_in = any_ft_in || i.feedthrough;
+    return state_out && any_ft_in;
+  };
+  std::vector<std::vector<int>> succ(2 * n);
+  std::vector<int> indeg(2 * n, 0);
+  std::vector<char> early(n, 0);
+  for (size_t b = 0; b < n; ++b) early[b] = splits(b) ? 1 : 0;
   for (size_t b = 0; b < n; ++b) {
     const auto& decl = blocks[b]->inputs();
     for (size_t i = 0; i < decl.size(); ++i) {
       const OutputRef s = d->sources_[b][i];
       if (s.valid() && decl[i].feedthrough) {
-        succ[static_cast<size_t>(s.block)].push_back(static_cast<int>(b));
+        const auto src = static_cast<size_t>(s.block);
+        const bool from_early =
+            early[src] && !blocks[src]->outputs_decl()[static_cast<size_t>(s.port)].feedthrough;
+        succ[from_early ? n + src : src].push_back(static_cast<int>(b));
         ++indeg[b];
       }
     }
   }
+  for (size_t b = 0; b < n; ++b) {
+    if (!early[b]) indeg[n + b] = -1;  // no early node
+  }
   // Smallest index first: order follows the file where the data flow allows it (stable, readable). A heap,
   // so that thousands of independent blocks do not make this quadratic.
-  std::priority_queue<int, std::vector<int>, std::greater<int>> ready;
-  for (size_t b = 0; b < n; ++b) {
+  // Early nodes sort before every block (index n + b is larger, so they are keyed by b − n here).
+  auto key = [&](int node) { return node >= static_cast<int>(n) ? node - 2 * static_cast<int>(n) : node; };
+  auto later = [&](int a, int b) { return key(a) > key(b); };
+  std::priority_queue<int, std::vector<int>, decltype(later)> ready(later);
+  for (size_t b = 0; b < 2 * n; ++b) {
     if (indeg[b] == 0) ready.push(static_cast<int>(b));
   }
   std::vector<int> order;
+  size_t placed = 0;
   while (!ready.empty()) {
-    const int b = ready.top();
+    const int node = ready.top();
     ready.pop();
-    order.push_back(b);
-    for (int s : succ[static_cast<size_t>(b)]) {
+    order.push_back(node % static_cast<int>(n));
+    if (node < static_cast<int>(n)) ++placed;
+    for (int s : succ[static_cast<size_t>(node)]) {
       if (--indeg[static_cast<size_t>(s)] == 0) ready.push(s);
     }
   }
-  if (order.size() != n) {
+  if (placed != n) {
     // Walk backwards along feedthrough inputs among the blocks left: that finds a cycle.
     std::vector<int> left;
     for (size_t b = 0; b < n; ++b) {
@@ -543,7 +564,10 @@ std::shared_ptr<const Diagram> DiagramCompiler::compile(const std::string& path,
       int next = -1;
       for (size_t i = 0; i < decl.size() && next < 0; ++i) {
         const OutputRef s = d->sources_[static_cast<size_t>(cur)][i];
-        if (s.valid() && decl[i].feedthrough && indeg[static_cast<size_t>(s.block)] > 0) next = s.block;
+        if (s.valid() && decl[i].feedthrough && indeg[static_cast<size_t>(s.block)] > 0 &&
+            !(early[static_cast<size_t>(s.block)] &&
+              !blocks[static_cast<size_t>(s.block)]->outputs_decl()[static_cast<size_t>(s.port)].feedthrough))
+          next = s.block;
       }
       cur = next;
     }

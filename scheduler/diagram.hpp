@@ -54,6 +54,8 @@ class Diagram {
   int num_blocks() const { return static_cast<int>(blocks_.size()); }
   const FlatBlock& block(int b) const { return blocks_[static_cast<size_t>(b)]; }
   int find_block(const std::string& name) const;  // -1 if none
+  // The order in which outputs are computed. A block whose state outputs others read before its feedthrough
+  // inputs are ready (a plant that reports the torque its drives applied) is in it twice.
   const std::vector<int>& order() const { return order_; }
   OutputRef source(int b, int input) const { return sources_[static_cast<size_t>(b)][static_cast<size_t>(input)]; }
   int input_width(int b, int i) const { return in_w_[static_cast<size_t>(b)][static_cast<size_t>(i)]; }

@@ -4,8 +4,8 @@
 #include <filesystem>
 #include <set>
 
-#include "blocks/framework/number_format.hpp"
-#include "blocks/framework/yaml_util.hpp"
+#include "util/number_format.hpp"
+#include "util/yaml_util.hpp"
 
 namespace blocksim {
 

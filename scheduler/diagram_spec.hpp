@@ -1,5 +1,5 @@
 #pragma once
-// A diagram file as written (contract format in DESIGN.md), before subsystems are flattened.
+// A diagram file as written (format: README, "Diagram files"), before subsystems are flattened.
 #include <map>
 #include <optional>
 #include <string>

@@ -4,7 +4,7 @@
 #include <filesystem>
 #include <map>
 
-#include "blocks/framework/yaml_util.hpp"
+#include "util/yaml_util.hpp"
 
 namespace blocksim {
 

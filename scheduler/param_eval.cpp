@@ -1,6 +1,6 @@
 #include "scheduler/param_eval.hpp"
 
-#include "blocks/framework/yaml_util.hpp"
+#include "util/yaml_util.hpp"
 
 namespace blocksim {
 

@@ -6,8 +6,8 @@
 #include <cmath>
 #include <cstdlib>
 
-#include "blocks/framework/number_format.hpp"
-#include "blocks/framework/yaml_util.hpp"
+#include "util/number_format.hpp"
+#include "util/yaml_util.hpp"
 
 namespace blocksim {
 

@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cctype>
 
-#include "blocks/framework/yaml_util.hpp"
+#include "util/yaml_util.hpp"
 
 namespace blocksim {
 

@@ -4,7 +4,7 @@
 #include <filesystem>
 #include <stdexcept>
 
-#include "blocks/framework/number_format.hpp"
+#include "util/number_format.hpp"
 
 namespace blocksim {
 

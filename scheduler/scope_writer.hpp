@@ -1,5 +1,5 @@
 #pragma once
-// Writes a run's scope logs as CSV (DESIGN.md "Scope output"). Each file is written to FILE.partial and renamed
+// Writes a run's scope logs as CSV (README, "Scopes"). Each file is written to FILE.partial and renamed
 // to FILE only when the run succeeded, so an existing file is replaced only by a complete one; a failed run
 // leaves FILE.partial, valid CSV up to its last complete row.
 #include <string>

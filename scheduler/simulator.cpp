@@ -4,7 +4,7 @@
 #include <chrono>
 #include <cmath>
 
-#include "blocks/framework/number_format.hpp"
+#include "util/number_format.hpp"
 
 namespace blocksim {
 

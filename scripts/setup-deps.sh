@@ -2,7 +2,7 @@
 # Installs the Debian packages blocksim needs, and only those that are missing.
 # Silent when everything is present; as root it installs with apt-get, otherwise it says what to run.
 set -euo pipefail
-packages=(cmake ninja-build g++ clang libeigen3-dev libyaml-cpp-dev libgtest-dev libgmock-dev libbenchmark-dev
+packages=(cmake ninja-build ccache g++ clang libeigen3-dev libyaml-cpp-dev libgtest-dev libgmock-dev libbenchmark-dev
           libcli11-dev libmuparser-dev gnuplot-nox graphviz)
 missing=()
 for p in "${packages[@]}"; do

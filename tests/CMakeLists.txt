@@ -1,7 +1,10 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-# One test program per folder under tests/ (tests/robot -> robot_tests), each file *_test.cpp.
+# One test program per folder under tests/ (tests/robot -> robot_tests, tests/tuning with its pso/ -> tuning_tests),
+# each file *_test.cpp, with that folder's *_helpers.cpp. tests/support/ is shared: headers, plus the counting
+# allocator (alloc_guard.cpp), which replaces malloc for the whole program it is in and so is linked into
+# alloc_tests only.
 # The test programs share one precompiled header of GoogleTest and Eigen (the first program builds it, the
 # others reuse it): parsing those two dominated the compile time of a test file.
 set(pch_owner "")
@@ -11,8 +14,11 @@ foreach(group ${groups})
     get_filename_component(name ${group} NAME)
     file(GLOB_RECURSE srcs CONFIGURE_DEPENDS ${group}/*_test.cpp ${group}/*_helpers.cpp)
     if(srcs)
+      if(name STREQUAL "alloc")
+        list(APPEND srcs ${CMAKE_CURRENT_SOURCE_DIR}/support/alloc_guard.cpp)
+      endif()
       add_executable(${name}_tests ${srcs})
-      target_link_libraries(${name}_tests PRIVATE blocksim_scheduler GTest::gtest GTest::gtest_main)
+      target_link_libraries(${name}_tests PRIVATE blocksim_tuning GTest::gtest GTest::gtest_main)
       target_compile_definitions(${name}_tests PRIVATE
         BLOCKSIM_SOURCE_DIR="${CMAKE_SOURCE_DIR}" BLOCKSIM_BINARY="$<TARGET_FILE:blocksim>")
       add_dependencies(${name}_tests blocksim)

@@ -9,7 +9,7 @@ BlockInfo ismc_info() {
   info.type = "ismc";
   info.kind = "control";
   info.doc =
-      "Integral sliding-mode control (the paper's eq. 40 and Figure 4, cleaned up as in DESIGN.md): with "
+      "Integral sliding-mode control (the paper's eq. 40 and Figure 4, cleaned up as in docs/CONTROLLERS.md): with "
       "e = q - q_d, de = qd - ref_d, the surface s = de + 2 Lambda e + Lambda^2 int e dt (the integral is a "
       "state, from 0 or, with start_on_surface, from the value that puts s(0) on the surface) and tau = "
       "M^(q) (ref_dd - 2 Lambda de - Lambda^2 e) + C^(q, qd) qd + g^(q) + F^(qd) - "

@@ -3,11 +3,11 @@
 // apply a desired joint acceleration v through the model's inverse dynamics,
 //   tau = M^(q) v + C^(q, qd) qd + g^(q) + F^(qd)
 // (one recursive Newton-Euler pass, no mass matrix needed). F^ is the drive friction of the controller's
-// model, zero with rigid: true or a robot file without friction; DESIGN's "M^ v + C^ qd + g^" is the rigid
+// model, zero with rigid: true or a robot file without friction; docs/CONTROLLERS.md's "M^ v + C^ qd + g^" is the rigid
 // case.
 #include <memory>
 
-#include "blocks/control/controller_model.hpp"
+#include "blocks/robot/robot_model_param.hpp"
 #include "blocks/control/joint_controller.hpp"
 
 namespace blocksim {
@@ -15,9 +15,9 @@ namespace blocksim {
 class ModelBasedController : public JointController {
  protected:
   ModelBasedController(const Params& p, const JointPortSet& ports)
-      : JointController(p, ports, controller_joints(p)) {}
+      : JointController(p, ports, robot_model_joints(p)) {}
 
-  void load_model() { model_ = load_controller_model(params_, "model", n_); }
+  void load_model() { model_ = load_robot_model(params_, "model", n_); }
 
   // Inverse dynamics of the controller's model at the measured state (q, qd) for acceleration v.
   robot::VectorJ inverse_dynamics(const BlockIo& io, const robot::VectorJ& v) const {

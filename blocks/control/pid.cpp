@@ -2,7 +2,7 @@
 
 #include <memory>
 
-#include "blocks/control/controller_model.hpp"
+#include "blocks/robot/robot_model_param.hpp"
 #include "blocks/control/joint_controller.hpp"
 
 namespace blocksim {
@@ -20,7 +20,7 @@ JointPortSet pid_ports() {
 class Pid final : public JointController {
  public:
   explicit Pid(const Params& p)
-      : JointController(p, pid_ports(), controller_joints(p)),
+      : JointController(p, pid_ports(), robot_model_joints(p)),
         measured_(p.string("derivative") == "measured") {
     const std::string& d = p.string("derivative");
     if (d != "filtered" && d != "measured")
@@ -35,7 +35,7 @@ class Pid final : public JointController {
     if (measured_ && !connected_at_finalize(in_qd)) {
       params_.fail("derivative", "is 'measured' but input 'qd' is not connected");
     }
-    if (params_.has("gravity_model")) model_ = load_controller_model(params_, "gravity_model", n_);
+    if (params_.has("gravity_model")) model_ = load_robot_model(params_, "gravity_model", n_);
     set_states(measured_ ? n_ : 2 * n_, 0);
   }
 
@@ -45,7 +45,7 @@ class Pid final : public JointController {
     const size_t n = tau.size();
     for (size_t i = 0; i < n; ++i) {
       const auto k = static_cast<Eigen::Index>(i);
-      const double e = q[i] - ref[i];  // DESIGN's e = q - q_d; the paper's eq. 20 uses q_d - q and +gains
+      const double e = q[i] - ref[i];  // docs/CONTROLLERS.md's e = q - q_d; the paper's eq. 20 uses q_d - q and +gains
       tau[i] = -(kp_[k] * e + ki_[k] * x[i] + kd_[k] * rate(io, i, e));
     }
     if (model_) {
@@ -137,7 +137,7 @@ BlockInfo pid_info() {
        .doc = "'filtered' (N s/(s + N) of e; qd and ref_d are not read) or 'measured' (qd - ref_d)"},
       tau_max_param(),
   };
-  for (auto& spec : controller_model_params("gravity_model",
+  for (auto& spec : robot_model_params("gravity_model",
                                             "robot file for the gravity feed-forward g(q) "
                                             "(optional; default: none)",
                                             /*required=*/false, /*with_rigid=*/false)) {

@@ -1,6 +1,6 @@
 #include "blocks/control/sliding_mode.hpp"
 
-#include "blocks/control/controller_model.hpp"
+#include "blocks/robot/robot_model_param.hpp"
 #include "blocks/control/model_based.hpp"
 
 namespace blocksim {
@@ -17,7 +17,7 @@ JointPortSet sliding_ports(bool output_s) {
 
 // Equation numbers are the paper's (section 4.2). Its X is our q, its mu our Lambda (lambda), its
 // e = X - X_d (eq. 23) our e = q - q_d. The printed equations have typos; what is implemented is the standard
-// form (Slotine & Li, Applied Nonlinear Control, ch. 7), as DESIGN.md "The paper, cleaned up" states:
+// form (Slotine & Li, Applied Nonlinear Control, ch. 7), as docs/CONTROLLERS.md states:
 //   eq. 27 prints S dS/dt <= eta |S|: the reaching condition is S dS/dt <= -eta |S|.
 //   eq. 40 prints (Xd - Xd_d) + 2 mu (Xd - Xd_d) + mu^2 (X - X_d) for (d/dt + mu)^2 int e: it is
 //          de + 2 mu e + mu^2 int e dt.
@@ -102,7 +102,7 @@ std::unique_ptr<Block> make_sliding_mode(const Params& p, Surface surface) {
 
 std::vector<ParamSpec> sliding_mode_params() {
   std::vector<ParamSpec> out =
-      controller_model_params("model", "the controller's robot model", /*required=*/true,
+      robot_model_params("model", "the controller's robot model", /*required=*/true,
                               /*with_rigid=*/true);
   out.push_back(
       {.name = "lambda",

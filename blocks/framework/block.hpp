@@ -25,6 +25,11 @@ struct InputPort {
 struct OutputPort {
   std::string name;
   int width = kInherit;
+  // Does this output read the block's feedthrough inputs? false for an output computed from states alone (a
+  // plant's q), so that a loop through it is no algebraic loop even when another output of the same block
+  // passes an input through (the torque a plant's drives applied). Such a block is computed twice per
+  // evaluation: early for its state outputs, and again once its feedthrough inputs are ready.
+  bool feedthrough = true;
 };
 
 // What a block sees during one calculation: time, its inputs, outputs and states. Views into the Context.
@@ -116,8 +121,8 @@ class Block {
     inputs_.push_back({std::move(name), width, feedthrough, optional});
     return static_cast<int>(inputs_.size()) - 1;
   }
-  int add_output(std::string name, int width = kInherit) {
-    outputs_.push_back({std::move(name), width});
+  int add_output(std::string name, int width = kInherit, bool feedthrough = true) {
+    outputs_.push_back({std::move(name), width, feedthrough});
     return static_cast<int>(outputs_.size()) - 1;
   }
   void set_states(int continuous, int discrete) { nx_ = continuous, nz_ = discrete; }

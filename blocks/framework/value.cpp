@@ -1,6 +1,6 @@
 #include "blocks/framework/value.hpp"
 
-#include "blocks/framework/number_format.hpp"
+#include "util/number_format.hpp"
 
 namespace blocksim {
 

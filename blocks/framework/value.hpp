@@ -4,7 +4,7 @@
 #include <string>
 #include <vector>
 
-#include "blocks/framework/input_error.hpp"
+#include "util/input_error.hpp"
 
 namespace blocksim {
 

@@ -1,7 +1,7 @@
 #include "blocks/framework/registry.hpp"
 #include "blocks/robot/robot_dynamics.hpp"
 #include "blocks/robot/robot_ik.hpp"
-#include "blocks/robot/robot_kinematics_blocks.hpp"
+#include "blocks/robot/robot_fk_and_inverse_dynamics.hpp"
 
 namespace blocksim {
 

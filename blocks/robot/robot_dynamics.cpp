@@ -2,8 +2,8 @@
 
 #include <limits>
 
-#include "blocks/control/controller_model.hpp"
-#include "blocks/robot/model/robot.hpp"
+#include "blocks/robot/robot_model_param.hpp"
+#include "robot/robot.hpp"
 
 namespace blocksim {
 
@@ -12,8 +12,8 @@ namespace {
 class RobotDynamics final : public Block {
  public:
   explicit RobotDynamics(const Params& p) {
-    const int n = controller_joints(p) > 0 ? controller_joints(p) : full_joints(p);
-    model_ = load_controller_model(p, "model", n);
+    const int n = robot_model_joints(p) > 0 ? robot_model_joints(p) : full_joints(p);
+    model_ = load_robot_model(p, "model", n);
     if (!p.boolean("friction")) {
       own_ = robot::without_friction(*model_);
       model_ptr_ = &own_;
@@ -61,18 +61,7 @@ class RobotDynamics final : public Block {
   }
 
  private:
-  static int full_joints(const Params& p) {
-    // Without `joints`, all of the robot's joints. load_controller_model() refuses more joints than the robot
-    // has, so the largest n it accepts is the robot's own (files are parsed once: the cache keeps them).
-    for (int n = robot::kMaxJoints; n >= 1; --n) {
-      try {
-        return load_controller_model(p, "model", n)->n;
-      } catch (const InputError&) {
-        if (n == 1) throw;
-      }
-    }
-    return 1;
-  }
+  static int full_joints(const Params& p) { return load_full_robot_model(p, "model")->n; }
 
   robot::VectorJ initial(const Params& p, const std::string& name) const {
     const Eigen::VectorXd v = p.vector(name);
@@ -104,7 +93,7 @@ BlockInfo robot_dynamics_info() {
       "tau_dist, "
       "with motor inertia G^2 Jm in M and viscous + Coulomb drive friction F. States q, q'; forward dynamics "
       "by the inertia matrix and Cholesky. A mass matrix that is not positive definite stops the run.";
-  info.params = controller_model_params("model", "the robot", true, false);
+  info.params = robot_model_params("model", "the robot", true, false);
   info.params[0].doc =
       "robot file: a name (puma560) found next to the diagram, in its robots/ or ../robots/ folder or "
       "in ./diagrams/robots, or a path relative to the diagram";

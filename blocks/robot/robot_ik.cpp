@@ -2,8 +2,8 @@
 
 #include <limits>
 
-#include "blocks/control/controller_model.hpp"
-#include "blocks/robot/model/robot.hpp"
+#include "blocks/robot/robot_model_param.hpp"
+#include "robot/robot.hpp"
 
 namespace blocksim {
 
@@ -12,10 +12,10 @@ namespace {
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 int all_joints(const Params& p) {
-  if (controller_joints(p) > 0) return controller_joints(p);
+  if (robot_model_joints(p) > 0) return robot_model_joints(p);
   for (int n = robot::kMaxJoints; n > 1; --n) {  // the largest n the robot accepts is its own
     try {
-      return load_controller_model(p, "model", n)->n;
+      return load_robot_model(p, "model", n)->n;
     } catch (const InputError&) {
     }
   }
@@ -29,7 +29,7 @@ int all_joints(const Params& p) {
 class RobotIk final : public Block {
  public:
   explicit RobotIk(const Params& p)
-      : params_(p), n_(all_joints(p)), model_(load_controller_model(p, "model", n_)) {
+      : params_(p), n_(all_joints(p)), model_(load_robot_model(p, "model", n_)) {
     if (!robot::parse_puma_config(p.string("config"), config_))
       p.fail("config", "uses letters other than l/r (arm), u/d (elbow), n/f (wrist)");
     const Eigen::VectorXd q0 = p.vector("q0");
@@ -95,7 +95,7 @@ BlockInfo robot_ik_info() {
       "PUMA-like arms with a pose target use the closed form (branch chosen by config, as the Robotics "
       "Toolbox's ikine6s); other cases use damped least squares from q0. An unreachable target stops the run "
       "(NaN on q, naming this block).";
-  info.params = controller_model_params("model", "the robot", true, false);
+  info.params = robot_model_params("model", "the robot", true, false);
   info.params.resize(5);  // model, joints, locked, payload, mass_scale (kinematics ignore the last two)
   info.params.push_back({.name = "config",
                          .type = ParamType::String,

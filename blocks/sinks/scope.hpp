@@ -1,5 +1,5 @@
 #pragma once
-// scope: records its inputs u1…un at every log time; the run writes them as CSV (DESIGN.md, "Scope output").
+// scope: records its inputs u1…un at every log time; the run writes them as CSV (README, "Scopes").
 // The block itself computes nothing: the simulator copies its inputs into the Context's log.
 #include "blocks/framework/registry.hpp"
 

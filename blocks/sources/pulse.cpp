@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-#include "blocks/framework/number_format.hpp"
+#include "util/number_format.hpp"
 
 namespace blocksim {
 

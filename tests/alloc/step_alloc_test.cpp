@@ -6,6 +6,8 @@
 // Not built with AddressSanitizer, which owns malloc itself.
 #include <gtest/gtest.h>
 
+#include "tests/support/alloc_guard.hpp"
+
 #include <cstdio>
 #include <memory>
 
@@ -13,97 +15,30 @@
 #include "scheduler/diagram.hpp"
 #include "scheduler/simulator.hpp"
 
-#if defined(__SANITIZE_ADDRESS__)
-#define BLOCKSIM_COUNT_ALLOCS 0
-#elif defined(__has_feature)
-#if __has_feature(address_sanitizer)
-#define BLOCKSIM_COUNT_ALLOCS 0
-#endif
-#endif
-#ifndef BLOCKSIM_COUNT_ALLOCS
-#define BLOCKSIM_COUNT_ALLOCS 1
-#endif
-
-#if BLOCKSIM_COUNT_ALLOCS
-#include <atomic>
-#include <cstdlib>
-#include <new>
-
-namespace {
-std::atomic<long> g_allocations{0};
-}
-extern "C" void* __libc_malloc(size_t);
-extern "C" void* __libc_calloc(size_t, size_t);
-extern "C" void* __libc_realloc(void*, size_t);
-extern "C" void* __libc_memalign(size_t, size_t);
-extern "C" void* malloc(size_t n) {
-  ++g_allocations;
-  return __libc_malloc(n);
-}
-extern "C" void* calloc(size_t a, size_t b) {
-  ++g_allocations;
-  return __libc_calloc(a, b);
-}
-extern "C" void* realloc(void* p, size_t n) {
-  ++g_allocations;
-  return __libc_realloc(p, n);
-}
-extern "C" void* aligned_alloc(size_t al, size_t n) {
-  ++g_allocations;
-  return __libc_memalign(al, n);
-}
-extern "C" int posix_memalign(void** out, size_t al, size_t n) {
-  ++g_allocations;
-  *out = __libc_memalign(al, n);
-  return *out ? 0 : 12;
-}
-void* operator new(size_t n) {
-  void* p = malloc(n);  // counted there
-  if (!p) throw std::bad_alloc();
-  return p;
-}
-void* operator new[](size_t n) {
-  void* p = malloc(n);
-  if (!p) throw std::bad_alloc();
-  return p;
-}
-void operator delete(void* p) noexcept {
-  std::free(p);
-}
-void operator delete(void* p, size_t) noexcept {
-  std::free(p);
-}
-void operator delete[](void* p) noexcept {
-  std::free(p);
-}
-void operator delete[](void* p, size_t) noexcept {
-  std::free(p);
-}
-#endif
 
 namespace blocksim {
 namespace {
 
-#if BLOCKSIM_COUNT_ALLOCS
+#if BLOCKSIM_ALLOCATIONS_COUNTED
 // Allocations made by one simulate() of `t_end` seconds.
 long count_run(Context& ctx, SolverSpec solver, double t_end, RunResult& result) {
   solver.t_end = t_end;
   RunOptions no_logs;
   no_logs.record = false;
-  const long before = g_allocations.load();
+  const long before = ::blocksim::testing::allocation_count();
   result = simulate(ctx, solver, no_logs);
-  return g_allocations.load() - before;
+  return ::blocksim::testing::allocation_count() - before;
 }
 #endif
 
 void expect_no_per_step_allocation(const char* file) {
-#if !BLOCKSIM_COUNT_ALLOCS
+#if !BLOCKSIM_ALLOCATIONS_COUNTED
   (void)file;
   GTEST_SKIP() << "allocation counting is off under AddressSanitizer";
 #else
-  const long before_load = g_allocations.load();
+  const long before_load = ::blocksim::testing::allocation_count();
   const auto diagram = Diagram::load(std::string(BLOCKSIM_SOURCE_DIR "/diagrams/puma560/") + file);
-  ASSERT_GT(g_allocations.load(), before_load) << "the counter is not live: loading a diagram allocates";
+  ASSERT_GT(::blocksim::testing::allocation_count(), before_load) << "the counter is not live: loading a diagram allocates";
   Context ctx(diagram);
   RunResult r;
   count_run(ctx, diagram->solver(), 1.0, r);  // warm-up: first-run buffers

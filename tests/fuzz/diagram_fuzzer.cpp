@@ -14,7 +14,7 @@
 #include <fstream>
 #include <string>
 
-#include "blocks/framework/input_error.hpp"
+#include "util/input_error.hpp"
 #include "scheduler/context.hpp"
 #include "scheduler/diagram.hpp"
 #include "scheduler/simulator.hpp"

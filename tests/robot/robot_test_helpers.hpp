@@ -2,7 +2,7 @@
 // Shared by the robot library tests: the shipped models and random joint states.
 #include <random>
 
-#include "blocks/robot/model/robot.hpp"
+#include "robot/robot.hpp"
 
 namespace blocksim::robot::testing {
 

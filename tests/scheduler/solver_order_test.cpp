@@ -4,7 +4,7 @@
 
 #include <cmath>
 
-#include "blocks/framework/number_format.hpp"
+#include "util/number_format.hpp"
 #include "tests/support/run_helpers.hpp"
 
 namespace blocksim {

@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "blocks/robot/model/robot.hpp"
+#include "robot/robot.hpp"
 #include "tests/support/block_harness.hpp"
 #include "tests/support/temp_dir.hpp"
 

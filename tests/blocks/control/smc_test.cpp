@@ -4,7 +4,7 @@
 
 #include <cmath>
 
-#include "blocks/framework/input_error.hpp"
+#include "util/input_error.hpp"
 #include "tests/blocks/control/control_test_helpers.hpp"
 
 namespace blocksim::testing {

@@ -2,7 +2,7 @@
 // forward dynamics returns the acceleration put in; the gravity load holds the arm still; fk matches fkine.
 #include <gtest/gtest.h>
 
-#include "blocks/robot/model/robot.hpp"
+#include "robot/robot.hpp"
 #include "tests/support/block_harness.hpp"
 
 namespace blocksim {

@@ -3,7 +3,7 @@
 
 #include <cmath>
 
-#include "blocks/robot/model/robot.hpp"
+#include "robot/robot.hpp"
 #include "tests/support/block_harness.hpp"
 
 namespace blocksim {

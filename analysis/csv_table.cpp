@@ -1,0 +1,167 @@
+#include "analysis/csv_table.hpp"
+
+#include <charconv>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "util/input_error.hpp"
+#include "util/number_format.hpp"
+#include "analysis/column_name.hpp"
+
+namespace blocksim::metrics {
+
+namespace {
+
+struct Cell {
+  std::string text;
+  int col;  // 1-based column of the cell's first character
+};
+
+// Splits one line (without its newline) into cells. Quotes follow RFC 4180 within a line.
+std::vector<Cell> split_line(std::string_view line, const std::string& file, int line_no) {
+  std::vector<Cell> cells;
+  size_t i = 0;
+  while (true) {
+    Cell cell{"", static_cast<int>(i) + 1};
+    if (i < line.size() && line[i] == '"') {
+      ++i;
+      bool closed = false;
+      while (i < line.size()) {
+        if (line[i] == '"') {
+          if (i + 1 < line.size() && line[i + 1] == '"') {
+            cell.text += '"';
+            i += 2;
+            continue;
+          }
+          closed = true;
+          ++i;
+          break;
+        }
+        cell.text += line[i++];
+      }
+      if (!closed) throw InputError({file, line_no, cell.col}, "unterminated quoted cell");
+      if (i < line.size() && line[i] != ',')
+        throw InputError({file, line_no, static_cast<int>(i) + 1}, "unexpected text after a quoted cell");
+    } else {
+      const size_t end = std::min(line.find(',', i), line.size());
+      cell.text.assign(line.substr(i, end - i));
+      i = end;
+    }
+    cells.push_back(std::move(cell));
+    if (i >= line.size()) break;
+    ++i;  // the comma
+  }
+  return cells;
+}
+
+std::string_view trim(std::string_view s) {
+  while (!s.empty() && (s.front() == ' ' || s.front() == '\t')) s.remove_prefix(1);
+  while (!s.empty() && (s.back() == ' ' || s.back() == '\t')) s.remove_suffix(1);
+  return s;
+}
+
+double parse_number(const Cell& cell, const std::string& file, int line_no) {
+  std::string_view s = trim(cell.text);
+  if (s.empty()) throw InputError({file, line_no, cell.col}, "empty cell, expected a number");
+  std::string_view digits = s;
+  if (digits.front() == '+') digits.remove_prefix(1);  // from_chars does not take a leading '+'
+  double v = 0;
+  const auto res = std::from_chars(digits.data(), digits.data() + digits.size(), v);
+  if (res.ec == std::errc::result_out_of_range)
+    throw InputError({file, line_no, cell.col}, "'" + std::string(s) + "' is out of the range of a double");
+  if (res.ec != std::errc() || res.ptr != digits.data() + digits.size())
+    throw InputError({file, line_no, cell.col}, "'" + std::string(s) + "' is not a number");
+  return v;
+}
+
+}  // namespace
+
+std::optional<std::size_t> Table::find(std::string_view name) const {
+  for (size_t c = 0; c < names.size(); ++c)
+    if (names[c] == name) return c;
+  for (size_t c = 0; c < names.size(); ++c)
+    if (split_unit(names[c]).name == name) return c;
+  return std::nullopt;
+}
+
+Table parse_csv_table(std::string_view text, const std::string& file) {
+  Table table;
+  table.file = file;
+  std::vector<double> row_major;
+  bool have_header = false;
+  int line_no = 0;
+  double last_t = 0;
+  size_t pos = 0;
+  while (pos < text.size()) {
+    size_t end = text.find('\n', pos);
+    if (end == std::string_view::npos) end = text.size();
+    std::string_view line = text.substr(pos, end - pos);
+    pos = end + 1;
+    ++line_no;
+    if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
+    if (trim(line).empty()) continue;
+    std::vector<Cell> cells = split_line(line, file, line_no);
+
+    if (!have_header) {
+      have_header = true;
+      for (const Cell& cell : cells) {
+        const std::string name(trim(cell.text));
+        if (name.empty()) throw InputError({file, line_no, cell.col}, "empty column name in the header");
+        for (size_t c = 0; c < table.names.size(); ++c) {
+          if (table.names[c] == name)
+            throw InputError({file, line_no, cell.col},
+                             "duplicate column '" + name + "' (also column " + std::to_string(c + 1) + ")");
+        }
+        table.names.push_back(name);
+        table.header_cols.push_back(cell.col);
+      }
+      if (split_unit(table.names[0]).name != "t")
+        throw InputError({file, line_no, 1}, "the first column is '" + table.names[0] + "', expected 't'",
+                         {"scope files start with the header `t,<label>,...`"});
+      continue;
+    }
+
+    const size_t n = table.names.size();
+    if (cells.size() != n) {
+      const int col = cells.size() > n ? cells[n].col : static_cast<int>(line.size()) + 1;
+      throw InputError({file, line_no, col}, "row has " + std::to_string(cells.size()) +
+                                                 " cells, the header has " + std::to_string(n) + " columns");
+    }
+    for (size_t c = 0; c < n; ++c) {
+      const double v = parse_number(cells[c], file, line_no);
+      if (c == 0) {
+        if (!std::isfinite(v)) throw InputError({file, line_no, cells[0].col}, "time is not a finite number");
+        if (table.rows > 0 && v < last_t)
+          throw InputError({file, line_no, cells[0].col}, "time goes backwards: t=" + format_number(v) +
+                                                              " after t=" + format_number(last_t));
+        last_t = v;
+      }
+      row_major.push_back(v);
+    }
+    ++table.rows;
+  }
+  if (!have_header)
+    throw InputError({file, 1, 1}, "empty file, expected a header line",
+                     {"scope files start with the header `t,<label>,...`"});
+
+  const size_t n = table.names.size();
+  table.data.resize(row_major.size());
+  for (size_t r = 0; r < table.rows; ++r)
+    for (size_t c = 0; c < n; ++c) table.data[c * table.rows + r] = row_major[r * n + c];
+  return table;
+}
+
+Table read_csv_table(const std::string& path) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec))
+    throw InputError({path, 0, 0}, "is a directory, expected a CSV file");
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError({path, 0, 0}, "cannot open file");
+  std::ostringstream buf;
+  buf << in.rdbuf();
+  return parse_csv_table(buf.str(), path);
+}
+
+}  // namespace blocksim::metrics

@@ -1,0 +1,91 @@
+#include "blocks/robot/robot_fk_and_inverse_dynamics.hpp"
+
+#include "blocks/robot/robot_model_param.hpp"
+#include "robot/robot.hpp"
+
+namespace blocksim {
+
+namespace {
+
+int joints_of(const Params& p) {
+  if (robot_model_joints(p) > 0) return robot_model_joints(p);
+  for (int n = robot::kMaxJoints; n > 1; --n) {  // all joints: the largest n the robot accepts
+    try {
+      return load_robot_model(p, "model", n)->n;
+    } catch (const InputError&) {
+    }
+  }
+  return 1;
+}
+
+class RobotFk final : public Block {
+ public:
+  explicit RobotFk(const Params& p) : n_(joints_of(p)), model_(load_robot_model(p, "model", n_)) {
+    add_input("q", n_);
+    add_output("p", 3);
+    add_output("rotvec", 3);
+    add_output("T", 16);
+  }
+  void outputs(const BlockIo& io) const override {
+    const robot::Pose T = robot::fkine(*model_, io.vin(0));
+    io.vout(0) = T.block<3, 1>(0, 3);
+    const Eigen::AngleAxisd aa(Eigen::Matrix3d(T.block<3, 3>(0, 0)));
+    io.vout(1) = aa.angle() * aa.axis();
+    auto t = io.out(2);
+    for (int r = 0; r < 4; ++r)
+      for (int c = 0; c < 4; ++c) t[static_cast<size_t>(4 * r + c)] = T(r, c);  // row-major, as written on paper
+  }
+
+ private:
+  int n_;
+  std::shared_ptr<const robot::RobotModel> model_;
+};
+
+class RobotInverseDynamics final : public Block {
+ public:
+  explicit RobotInverseDynamics(const Params& p) : n_(joints_of(p)), model_(load_robot_model(p, "model", n_)) {
+    add_input("q", n_);
+    add_input("qd", n_);
+    add_input("qdd", n_);
+    add_output("tau", n_);
+  }
+  void outputs(const BlockIo& io) const override { io.vout(0) = robot::rne(*model_, ws_, io.vin(0), io.vin(1), io.vin(2)); }
+
+ private:
+  int n_;
+  std::shared_ptr<const robot::RobotModel> model_;
+  mutable robot::Workspace ws_;  // per-Context scratch (one thread at a time), see robot_dynamics.cpp
+};
+
+}  // namespace
+
+BlockInfo robot_fk_info() {
+  BlockInfo info;
+  info.type = "robot_fk";
+  info.kind = "robot";
+  info.doc = "Forward kinematics: the tool frame of the robot at joint angles q (joints after the first n locked).";
+  info.params = robot_model_params("model", "the robot", true, false);
+  info.params.resize(5);  // model, joints, locked, payload, mass_scale (kinematics ignore the last two)
+  info.inputs = {{"q", "n", "joint angles (rad)"}};
+  info.outputs = {{"p", "3", "tool position in the base frame (m)"},
+                  {"rotvec", "3", "tool orientation as a rotation vector (axis times angle, rad)"},
+                  {"T", "16", "the 4x4 pose, row-major"}};
+  info.sample_time = "inherited";
+  info.make = [](const Params& p) { return std::make_unique<RobotFk>(p); };
+  return info;
+}
+
+BlockInfo robot_inverse_dynamics_info() {
+  BlockInfo info;
+  info.type = "robot_inverse_dynamics";
+  info.kind = "robot";
+  info.doc = "Inverse dynamics by recursive Newton-Euler: tau = M(q) q'' + C(q,q') q' + g(q) + F(q').";
+  info.params = robot_model_params("model", "the robot", true, true);
+  info.inputs = {{"q", "n", "joint angles (rad)"}, {"qd", "n", "joint rates (rad/s)"}, {"qdd", "n", "joint accelerations"}};
+  info.outputs = {{"tau", "n", "joint torques (N m)"}};
+  info.sample_time = "inherited";
+  info.make = [](const Params& p) { return std::make_unique<RobotInverseDynamics>(p); };
+  return info;
+}
+
+}  // namespace blocksim

@@ -1,0 +1,117 @@
+#include "blocks/robot/robot_model_param.hpp"
+
+#include <filesystem>
+
+#include "util/input_error.hpp"
+#include "robot/robot_file.hpp"
+#include "robot/variant.hpp"
+
+namespace blocksim {
+
+namespace fs = std::filesystem;
+
+std::vector<ParamSpec> robot_model_params(const std::string& model_param, const std::string& what,
+                                               bool required, bool with_rigid) {
+  std::vector<ParamSpec> out = {
+      {.name = model_param,
+       .type = ParamType::String,
+       .default_yaml = "",
+       .required = required,
+       .doc = what + ": a path relative to the diagram, or a name (puma560) found next to it or in robots/ "
+                     "or diagrams/robots/ of its folder or one above"},
+      {.name = "joints",
+       .type = ParamType::Integer,
+       .default_yaml = "",
+       .lower = 1,
+       .upper = robot::kMaxJoints,
+       .doc = "controlled joints n: the model's first n (default: the width of the wired inputs)"},
+      {.name = "locked",
+       .type = ParamType::Vector,
+       .default_yaml = "0",
+       .doc = "angles (rad) of the joints after the first n, locked in the controller's model (one number "
+              "for all, or one per locked joint)"},
+      {.name = "payload",
+       .type = ParamType::Real,
+       .default_yaml = "0",
+       .lower = 0,
+       .doc = "point mass (kg) at the tool frame that the controller assumes"},
+      {.name = "mass_scale",
+       .type = ParamType::Real,
+       .default_yaml = "1",
+       .lower = 0,
+       .doc = "multiplies the link masses and inertias of the controller's model (model mismatch studies)"},
+  };
+  if (with_rigid) {
+    out.push_back({.name = "rigid",
+                   .type = ParamType::Bool,
+                   .default_yaml = "false",
+                   .doc = "leave motor inertia and friction out of the controller's model"});
+  }
+  return out;
+}
+
+int robot_model_joints(const Params& p) {
+  return p.has("joints") ? p.integer("joints") : 0;
+}
+
+namespace {
+
+std::string find_robot_file(const Params& p, const std::string& param, const std::string& name) {
+  std::string found = robot::find_robot_file(name, p.base_dir());
+  if (!found.empty()) return found;
+  InputError err(p.loc(param), "block '" + p.block_name() + "', parameter '" + param + "': no robot file '" + name + "'");
+  const std::string guess = closest_match(fs::path(name).stem().string(), robot::known_robots(p.base_dir()));
+  if (!guess.empty()) err.add_note("did you mean '" + guess + "'?");
+  err.add_note(
+      "looked next to the diagram, in robots/ and diagrams/robots/ of its folder and the folders "
+      "above it, and in ./diagrams/robots");
+  throw err;
+}
+
+std::string canonical_key(const std::string& file) {
+  std::error_code ec;
+  const fs::path canonical = fs::weakly_canonical(fs::path(file), ec);
+  return ec ? file : canonical.string();
+}
+
+}  // namespace
+
+std::shared_ptr<const robot::RobotModel> load_full_robot_model(const Params& p, const std::string& model_param) {
+  const std::string file = find_robot_file(p, model_param, p.string(model_param));
+  // The full model, once per diagram, under its own key: several blocks of one diagram share it.
+  return p.cache().get_or_load<robot::RobotModel>("robot:" + canonical_key(file), [&] {
+    return std::make_shared<const robot::RobotModel>(robot::load_robot(file));
+  });
+}
+
+std::shared_ptr<const robot::RobotModel> load_robot_model(const Params& p, const std::string& model_param, int n,
+                                                          double friction_scale) {
+  const auto full = load_full_robot_model(p, model_param);
+  const std::string file = find_robot_file(p, model_param, p.string(model_param));
+  if (n > full->n) {
+    p.fail_block("block '" + p.block_name() + "' controls " + std::to_string(n) + " joints but robot '" + full->name + "' (" + file +
+                 ") has " + std::to_string(full->n));
+  }
+  robot::ModelVariant v;
+  v.n = n;
+  const int n_locked = full->n - n;
+  const Eigen::VectorXd given = p.vector("locked");
+  v.locked = robot::VectorJ::Zero(n_locked);
+  if (given.size() == 1) {
+    v.locked.setConstant(given(0));
+  } else if (given.size() == n_locked) {
+    v.locked = given;
+  } else {
+    p.fail("locked", "has " + std::to_string(given.size()) + " angles but " + std::to_string(n_locked) +
+                         " joint(s) are locked (give 1 or " + std::to_string(n_locked) + ")");
+  }
+  v.payload = p.real("payload");
+  v.mass_scale = p.real("mass_scale");
+  v.rigid = p.has("rigid") && p.boolean("rigid");
+  v.friction_scale = friction_scale;
+  return p.cache().get_or_load<robot::RobotModel>("variant:" + canonical_key(file) + "|" + v.key(), [&] {
+    return std::make_shared<const robot::RobotModel>(robot::make_variant(*full, v));
+  });
+}
+
+}  // namespace blocksim

@@ -1,0 +1,51 @@
+#pragma once
+// Rigid-body dynamics of the chain, M(q) qdd + C(q, qd) qd + g(q) + F(qd) = tau, where M includes the motor
+// inertias G^2 Jm on its diagonal and F is the viscous + Coulomb friction of the drives (both part of the
+// model; rigid_only() removes them). Recursive Newton-Euler for inverse dynamics, composite rigid bodies for
+// M, and M + Cholesky for forward dynamics, all over fixed-size types in joint frames: no heap allocation,
+// one sin/cos per joint per call.
+#include <array>
+
+#include "robot/model.hpp"
+
+namespace blocksim::robot {
+
+// Per-thread scratch (Pinocchio's Data). Construct once (any model up to kMaxJoints), reuse for every call;
+// never share one between threads. Its contents are internal.
+struct Workspace {
+  std::array<double, kMaxJoints> ct{}, st{};    // cos/sin of the joint rotation about z
+  std::array<Eigen::Vector3d, kMaxJoints> p{};  // joint frame origin in the previous joint frame
+  std::array<Eigen::Vector3d, kMaxJoints> w{}, dw{}, acc{}, f{}, nn{};
+  std::array<double, kMaxJoints> mc{};           // composite masses (CRBA)
+  std::array<Eigen::Vector3d, kMaxJoints> hc{};  // composite first moments
+  std::array<std::array<double, 6>, kMaxJoints>
+      Ic{};   // composite inertias about the origin (xx yy zz xy yz xz)
+  MatrixJ M;  // inertia matrix / its Cholesky factor (fdyn)
+  VectorJ tmp;
+};
+
+// Full inverse dynamics: tau = M qdd + C qd + g + F(qd).
+VectorJ rne(const RobotModel& model, Workspace& ws, JointIn q, JointIn qd, JointIn qdd);
+// Gravity load g(q) (the torque that holds the arm still).
+VectorJ gravload(const RobotModel& model, Workspace& ws, JointIn q);
+// Coriolis and centripetal torques C(q, qd) qd (no gravity, no friction).
+VectorJ coriolis(const RobotModel& model, Workspace& ws, JointIn q, JointIn qd);
+// C(q, qd) qd + g(q) in one pass (what computed-torque and sliding-mode controllers need next to M).
+VectorJ nonlinear(const RobotModel& model, Workspace& ws, JointIn q, JointIn qd);
+// Drive friction F(qd) on the link side: G^2 B qd + |G| Tc(sign qd) (zero at qd = 0).
+VectorJ friction(const RobotModel& model, JointIn qd);
+// Inertia matrix M(q), motor inertias included.
+MatrixJ inertia(const RobotModel& model, Workspace& ws, JointIn q);
+// Coriolis matrix C(q, qd) with C qd = coriolis(q, qd) and Mdot - 2C skew-symmetric (Christoffel symbols,
+// from finite differences of M: for tests and analysis, not for the simulation loop).
+MatrixJ coriolis_matrix(const RobotModel& model, Workspace& ws, JointIn q, JointIn qd);
+
+// Forward dynamics qdd = M^-1 (tau - C qd - g - F). Returns false, leaving qdd unspecified, when M(q) is not
+// positive definite (a model without inertia about some joint axis).
+bool fdyn(const RobotModel& model, Workspace& ws, JointIn q, JointIn qd, JointIn tau, VectorJ& qdd);
+
+// Kinetic energy 0.5 qd' M qd and potential energy -sum m_i g . p_ci (zero at the base), for energy checks.
+double kinetic_energy(const RobotModel& model, Workspace& ws, JointIn q, JointIn qd);
+double potential_energy(const RobotModel& model, JointIn q);
+
+}  // namespace blocksim::robot

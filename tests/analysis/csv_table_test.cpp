@@ -1,0 +1,102 @@
+// Reading scope CSV files, and the FILE:LINE:COL of every kind of bad input.
+#include "analysis/csv_table.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "util/input_error.hpp"
+
+namespace blocksim::metrics {
+namespace {
+
+// The formatted error for parsing `text` as file "f.csv", or "" if it parses.
+std::string error_of(const std::string& text) {
+  try {
+    parse_csv_table(text, "f.csv");
+  } catch (const InputError& e) {
+    return e.formatted();
+  }
+  return "";
+}
+
+TEST(CsvTable, ParsesIntoColumns) {
+  const Table t = parse_csv_table("t,q1[rad],tau1 (Nm)\n0,1,2\n0.5,3,4\n1,5,6\n", "f.csv");
+  ASSERT_EQ(t.columns(), 3u);
+  ASSERT_EQ(t.rows, 3u);
+  EXPECT_EQ(t.names[1], "q1[rad]");
+  EXPECT_EQ(t.names[2], "tau1 (Nm)");
+  EXPECT_EQ(t.time()[1], 0.5);
+  EXPECT_EQ(t.column(1)[2], 5);
+  EXPECT_EQ(t.column(2)[0], 2);
+  EXPECT_EQ(t.data.size(), 9u);
+  EXPECT_EQ(t.data[3], 1);  // column-major: column 1 starts at index rows
+  EXPECT_EQ(t.header_cols[2], 11);
+}
+
+TEST(CsvTable, FindsColumnsByHeaderOrBareName) {
+  const Table t = parse_csv_table("t,q1[rad],q1_ref[rad],e\n0,1,2,3\n", "f.csv");
+  EXPECT_EQ(t.find("q1[rad]"), 1u);
+  EXPECT_EQ(t.find("q1"), 1u);
+  EXPECT_EQ(t.find("q1_ref"), 2u);
+  EXPECT_EQ(t.find("e"), 3u);
+  EXPECT_FALSE(t.find("q2").has_value());
+}
+
+TEST(CsvTable, AcceptsCrLfBlankLinesQuotesSignsAndNan) {
+  const Table t = parse_csv_table("t,\"a,b\",c\r\n\r\n0,+1,nan\r\n1, 2 ,-inf\r\n\n", "f.csv");
+  EXPECT_EQ(t.names[1], "a,b");
+  EXPECT_EQ(t.rows, 2u);
+  EXPECT_EQ(t.column(1)[0], 1);
+  EXPECT_EQ(t.column(1)[1], 2);
+  EXPECT_TRUE(std::isnan(t.column(2)[0]));
+  EXPECT_TRUE(std::isinf(t.column(2)[1]));
+}
+
+TEST(CsvTable, HeaderOnlyHasNoRows) {
+  EXPECT_EQ(parse_csv_table("t,a\n", "f.csv").rows, 0u);
+}
+
+TEST(CsvTable, NonNumberCellIsReportedAtItsColumn) {
+  EXPECT_EQ(error_of("t,a,b\n0,1,2\n1,2,x3\n"), "f.csv:3:5: error: 'x3' is not a number");
+  EXPECT_EQ(error_of("t,a\n0,1.5.2\n"), "f.csv:2:3: error: '1.5.2' is not a number");
+  EXPECT_EQ(error_of("t,a\n0,\n"), "f.csv:2:3: error: empty cell, expected a number");
+}
+
+TEST(CsvTable, RaggedRowsAreReported) {
+  EXPECT_EQ(error_of("t,a,b\n0,1,2\n1,2\n"), "f.csv:3:4: error: row has 2 cells, the header has 3 columns");
+  EXPECT_EQ(error_of("t,a\n0,1,2\n"), "f.csv:2:5: error: row has 3 cells, the header has 2 columns");
+}
+
+TEST(CsvTable, MissingTimeColumnIsReported) {
+  const std::string e = error_of("time,a\n0,1\n");
+  EXPECT_EQ(e.substr(0, e.find('\n')), "f.csv:1:1: error: the first column is 'time', expected 't'");
+  EXPECT_NE(e.find("note: scope files start with the header"), std::string::npos);
+  EXPECT_EQ(error_of("t[s],a\n0,1\n"), "");  // a unit on t is fine
+}
+
+TEST(CsvTable, OtherHeaderProblems) {
+  EXPECT_EQ(error_of("").substr(0, 40), "f.csv:1:1: error: empty file, expected a");
+  EXPECT_EQ(error_of("t,a,,b\n"), "f.csv:1:5: error: empty column name in the header");
+  EXPECT_EQ(error_of("t,a,a\n"), "f.csv:1:5: error: duplicate column 'a' (also column 2)");
+  EXPECT_EQ(error_of("t,\"a\n"), "f.csv:1:3: error: unterminated quoted cell");
+}
+
+TEST(CsvTable, TimeMustNotGoBackwards) {
+  EXPECT_EQ(error_of("t,a\n0,1\n0.5,1\n0.25,1\n"),
+            "f.csv:4:1: error: time goes backwards: t=0.25 after t=0.5");
+  EXPECT_EQ(error_of("t,a\n0,1\nnan,1\n"), "f.csv:3:1: error: time is not a finite number");
+  EXPECT_EQ(error_of("t,a\n0,1\n0,2\n"), "");  // repeated times are allowed
+}
+
+TEST(CsvTable, MissingFileIsReported) {
+  try {
+    read_csv_table("/nonexistent/x.csv");
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.formatted(), "/nonexistent/x.csv: error: cannot open file");
+  }
+}
+
+}  // namespace
+}  // namespace blocksim::metrics

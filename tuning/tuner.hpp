@@ -1,0 +1,48 @@
+#pragma once
+// `blocksim tune`: a tune spec driven to the end by the PSO core, with a checkpoint after every iteration,
+// progress on stderr, and the outputs (best.yaml, convergence.csv/.png, the best run's scopes, a summary).
+// Kept out of apps/ so it can be tested in-process; the command adds only argument parsing and signals.
+#include <atomic>
+#include <cstdint>
+#include <iosfwd>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "tuning/pso/run.hpp"
+
+namespace blocksim::tune {
+
+struct TuneArgs {
+  std::string spec;
+  std::string out;  // "" = out/tune/<spec file stem>/
+  std::optional<std::uint64_t> seed;
+  std::optional<std::size_t> iterations, particles;
+  unsigned threads = 0;  // 0 = all cores
+  bool resume = false;
+  // Checked after every iteration: when set, the run stops there (checkpoint written, resumable).
+  const std::atomic<bool>* stop = nullptr;
+  bool terminal = false;  // progress bar (stderr is a terminal) or plain lines
+  bool plot = true;       // convergence.png through gnuplot
+  bool quiet = false;     // no progress and no summary
+};
+
+struct TuneOutcome {
+  bool interrupted = false;
+  pso::RunResult result;
+  std::string out_dir;
+  std::string checkpoint;
+  std::vector<std::string> names;  // tunables, in spec order
+};
+
+// The checkpoint file inside an output directory.
+std::string checkpoint_path(const std::string& out_dir);
+// out/tune/<stem>/ for a spec path.
+std::string default_out_dir(const std::string& spec);
+
+// Throws InputError for a bad spec, CheckpointError for a checkpoint that cannot be resumed, and
+// std::runtime_error for files that cannot be written. The summary goes to `out`, progress and notes to
+// `err`.
+TuneOutcome run_tune(const TuneArgs& args, std::ostream& out, std::ostream& err);
+
+}  // namespace blocksim::tune
