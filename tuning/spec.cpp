@@ -309,7 +309,7 @@ class Parser {
     if (const YAML::Node v = n["variant"]) {
       const std::string s = yaml_string(v, file_, "variant");
       const auto parsed = pso::parse_variant(s);
-      if (!parsed) choice_error(v, "variant", s, {"inertia", "constriction"});
+      if (!parsed) choice_error(v, "variant", s, {"inertia", "constriction", "random"});
       o = pso::Options::defaults(*parsed);  // constriction brings its own c1 = c2 = 2.05
     }
     if (const YAML::Node v = n["particles"]) o.particles = yaml_whole(v, file_, "particles", 1, 100000);

@@ -40,7 +40,15 @@ double inertia_weight(const Options& o, std::size_t move) {
 }
 
 std::string_view to_string(Variant v) {
-  return v == Variant::inertia ? "inertia" : "constriction";
+  switch (v) {
+    case Variant::inertia:
+      return "inertia";
+    case Variant::constriction:
+      return "constriction";
+    case Variant::random:
+      return "random";
+  }
+  return "inertia";
 }
 std::string_view to_string(Topology t) {
   return t == Topology::global ? "global" : "ring";
@@ -52,6 +60,7 @@ std::string_view to_string(BoundHandling b) {
 std::optional<Variant> parse_variant(std::string_view s) {
   if (s == "inertia") return Variant::inertia;
   if (s == "constriction") return Variant::constriction;
+  if (s == "random") return Variant::random;
   return std::nullopt;
 }
 std::optional<Topology> parse_topology(std::string_view s) {

@@ -179,6 +179,13 @@ void Swarm::move() {
   const double scale = constriction ? chi_ : 1.0;
   const double c1 = options_.c1, c2 = options_.c2;
   const bool reflect = options_.bounds == BoundHandling::reflect;
+  if (options_.variant == Variant::random) {
+    for (std::size_t i = 0; i < options_.particles; ++i) {
+      for (std::size_t d = 0; d < dim_; ++d)
+        state_.x[i * dim_ + d] = lo_[d] + state_.rng[i].uniform() * (hi_[d] - lo_[d]);
+    }
+    return;
+  }
   for (std::size_t i = 0; i < options_.particles; ++i) {
     Xoshiro256ss& rng = state_.rng[i];
     double* x = &state_.x[i * dim_];

@@ -79,7 +79,8 @@ std::string case_name(const ::testing::TestParamInfo<BoundsTest::ParamType>& inf
 INSTANTIATE_TEST_SUITE_P(Rules, BoundsTest,
                          ::testing::Combine(::testing::Values(BoundHandling::clamp, BoundHandling::reflect),
                                             ::testing::Values(0.2, 1.0, 3.0),
-                                            ::testing::Values(Variant::inertia, Variant::constriction)),
+                                            ::testing::Values(Variant::inertia, Variant::constriction,
+                                                              Variant::random)),
                          case_name);
 
 TEST(Bounds, ClampStopsAtTheBoundAndZeroesThatVelocity) {

@@ -88,5 +88,15 @@ TEST(PsoQuality, RandomSearchMissesTheThresholds) {
   }
 }
 
+// The same control through the swarm: `variant: random` resamples every particle uniformly each iteration, so
+// at the same budget it lands where the hand-written sampling above does, far from every swarm threshold.
+TEST(PsoQuality, RandomVariantIsRandomSearch) {
+  Options o = Options::defaults(Variant::random);
+  for (const auto& [function, loosest] :
+       {std::pair{"sphere", 0.05}, {"rosenbrock", 40.0}, {"rastrigin", 30.0}, {"ackley", 3.0}}) {
+    EXPECT_GT(median_best(function, o), 2.0 * loosest) << function;
+  }
+}
+
 }  // namespace
 }  // namespace blocksim::pso
