@@ -1,7 +1,7 @@
 #pragma once
-// Where a robot name or path written in a diagram is found. First match wins: a path relative to the diagram's
-// folder (or absolute), a file of that name next to the diagram, then robots/ and diagrams/robots/ of the
-// diagram's folder and each folder above it, then ./diagrams/robots (robot_search_dirs).
+// Where a robot name or path written in a diagram is found. First match wins: a path relative to the
+// diagram's folder (or absolute), a file of that name next to the diagram, then robots/ and diagrams/robots/
+// of the diagram's folder and each folder above it, then ./diagrams/robots (robot_search_dirs).
 #include <string>
 #include <vector>
 

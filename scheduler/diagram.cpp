@@ -7,8 +7,8 @@
 #include <queue>
 #include <set>
 
-#include "util/number_format.hpp"
 #include "scheduler/flatten.hpp"
+#include "util/number_format.hpp"
 
 namespace blocksim {
 

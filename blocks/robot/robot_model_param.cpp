@@ -2,16 +2,16 @@
 
 #include <filesystem>
 
-#include "util/input_error.hpp"
 #include "robot/robot_file.hpp"
 #include "robot/variant.hpp"
+#include "util/input_error.hpp"
 
 namespace blocksim {
 
 namespace fs = std::filesystem;
 
 std::vector<ParamSpec> robot_model_params(const std::string& model_param, const std::string& what,
-                                               bool required, bool with_rigid) {
+                                          bool required, bool with_rigid) {
   std::vector<ParamSpec> out = {
       {.name = model_param,
        .type = ParamType::String,
@@ -59,7 +59,8 @@ namespace {
 std::string find_robot_file(const Params& p, const std::string& param, const std::string& name) {
   std::string found = robot::find_robot_file(name, p.base_dir());
   if (!found.empty()) return found;
-  InputError err(p.loc(param), "block '" + p.block_name() + "', parameter '" + param + "': no robot file '" + name + "'");
+  InputError err(p.loc(param),
+                 "block '" + p.block_name() + "', parameter '" + param + "': no robot file '" + name + "'");
   const std::string guess = closest_match(fs::path(name).stem().string(), robot::known_robots(p.base_dir()));
   if (!guess.empty()) err.add_note("did you mean '" + guess + "'?");
   err.add_note(
@@ -76,7 +77,8 @@ std::string canonical_key(const std::string& file) {
 
 }  // namespace
 
-std::shared_ptr<const robot::RobotModel> load_full_robot_model(const Params& p, const std::string& model_param) {
+std::shared_ptr<const robot::RobotModel> load_full_robot_model(const Params& p,
+                                                               const std::string& model_param) {
   const std::string file = find_robot_file(p, model_param, p.string(model_param));
   // The full model, once per diagram, under its own key: several blocks of one diagram share it.
   return p.cache().get_or_load<robot::RobotModel>("robot:" + canonical_key(file), [&] {
@@ -84,13 +86,13 @@ std::shared_ptr<const robot::RobotModel> load_full_robot_model(const Params& p, 
   });
 }
 
-std::shared_ptr<const robot::RobotModel> load_robot_model(const Params& p, const std::string& model_param, int n,
-                                                          double friction_scale) {
+std::shared_ptr<const robot::RobotModel> load_robot_model(const Params& p, const std::string& model_param,
+                                                          int n, double friction_scale) {
   const auto full = load_full_robot_model(p, model_param);
   const std::string file = find_robot_file(p, model_param, p.string(model_param));
   if (n > full->n) {
-    p.fail_block("block '" + p.block_name() + "' controls " + std::to_string(n) + " joints but robot '" + full->name + "' (" + file +
-                 ") has " + std::to_string(full->n));
+    p.fail_block("block '" + p.block_name() + "' controls " + std::to_string(n) + " joints but robot '" +
+                 full->name + "' (" + file + ") has " + std::to_string(full->n));
   }
   robot::ModelVariant v;
   v.n = n;

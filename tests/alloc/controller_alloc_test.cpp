@@ -7,7 +7,6 @@
 
 #include "tests/blocks/control/control_test_helpers.hpp"
 
-
 namespace blocksim::testing {
 namespace {
 

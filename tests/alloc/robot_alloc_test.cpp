@@ -7,7 +7,6 @@
 
 #include "tests/robot/robot_test_helpers.hpp"
 
-
 namespace blocksim::robot {
 namespace {
 

@@ -15,7 +15,6 @@
 #include "scheduler/diagram.hpp"
 #include "scheduler/simulator.hpp"
 
-
 namespace blocksim {
 namespace {
 
@@ -38,7 +37,8 @@ void expect_no_per_step_allocation(const char* file) {
 #else
   const long before_load = ::blocksim::testing::allocation_count();
   const auto diagram = Diagram::load(std::string(BLOCKSIM_SOURCE_DIR "/diagrams/puma560/") + file);
-  ASSERT_GT(::blocksim::testing::allocation_count(), before_load) << "the counter is not live: loading a diagram allocates";
+  ASSERT_GT(::blocksim::testing::allocation_count(), before_load)
+      << "the counter is not live: loading a diagram allocates";
   Context ctx(diagram);
   RunResult r;
   count_run(ctx, diagram->solver(), 1.0, r);  // warm-up: first-run buffers

@@ -1,9 +1,10 @@
 #pragma once
-// Heap allocations counted, in the style of Drake's LimitMalloc. tests/support/alloc_guard.cpp replaces malloc,
-// calloc, realloc, aligned_alloc, posix_memalign and operator new for the whole program it is linked into, so it
-// is linked into one program only (alloc_tests): every other test program keeps the real allocator. Eigen
-// allocates with malloc and the engine with operator new: both are counted. Under AddressSanitizer, which owns
-// malloc itself, nothing is counted: BLOCKSIM_ALLOCATIONS_COUNTED is 0 and the tests skip.
+// Heap allocations counted, in the style of Drake's LimitMalloc. tests/support/alloc_guard.cpp replaces
+// malloc, calloc, realloc, aligned_alloc, posix_memalign and operator new for the whole program it is linked
+// into, so it is linked into one program only (alloc_tests): every other test program keeps the real
+// allocator. Eigen allocates with malloc and the engine with operator new: both are counted. Under
+// AddressSanitizer, which owns malloc itself, nothing is counted: BLOCKSIM_ALLOCATIONS_COUNTED is 0 and the
+// tests skip.
 
 #if defined(__SANITIZE_ADDRESS__)
 #define BLOCKSIM_ALLOCATIONS_COUNTED 0
