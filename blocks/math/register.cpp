@@ -5,6 +5,7 @@
 #include "blocks/math/gain.hpp"
 #include "blocks/math/mux.hpp"
 #include "blocks/math/product.hpp"
+#include "blocks/math/quantizer.hpp"
 #include "blocks/math/saturation.hpp"
 #include "blocks/math/sum.hpp"
 
@@ -19,6 +20,7 @@ void register_math_blocks(Registry& r) {
   r.add(saturation_info());
   r.add(abs_info());
   r.add(function_info());
+  r.add(quantizer_info());
 }
 
 }  // namespace blocksim
