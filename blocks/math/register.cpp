@@ -3,6 +3,7 @@
 #include "blocks/math/demux.hpp"
 #include "blocks/math/function.hpp"
 #include "blocks/math/gain.hpp"
+#include "blocks/math/lookup_1d.hpp"
 #include "blocks/math/mux.hpp"
 #include "blocks/math/product.hpp"
 #include "blocks/math/quantizer.hpp"
@@ -21,6 +22,7 @@ void register_math_blocks(Registry& r) {
   r.add(abs_info());
   r.add(function_info());
   r.add(quantizer_info());
+  r.add(lookup_1d_info());
 }
 
 }  // namespace blocksim

@@ -1,0 +1,92 @@
+#include "blocks/math/lookup_1d.hpp"
+
+#include <algorithm>
+#include <string>
+
+namespace blocksim {
+
+namespace {
+
+class Lookup1d final : public Block {
+ public:
+  explicit Lookup1d(const Params& p) : x_(p.vector("x")), y_(p.vector("y")) {
+    if (x_.size() < 2) p.fail("x", "needs at least two breakpoints");
+    if (y_.size() != x_.size()) {
+      p.fail("y", "has " + std::to_string(y_.size()) + " values but x has " + std::to_string(x_.size()) +
+                      " breakpoints (give one value per breakpoint)");
+    }
+    for (Eigen::Index i = 1; i < x_.size(); ++i) {
+      // Strictly: a repeated breakpoint would make the slope of its segment 0/0.
+      if (!(x_(i) > x_(i - 1))) {
+        p.fail("x", "must be strictly increasing (breakpoint " + std::to_string(i + 1) +
+                        " is not above the one "
+                        "before it)");
+      }
+    }
+    const std::string& e = p.string("extrapolate");
+    if (e != "clip" && e != "linear") p.fail("extrapolate", "must be 'clip' or 'linear', not '" + e + "'");
+    linear_ = e == "linear";
+    add_input("u");
+    add_output("y");
+  }
+
+  void outputs(const BlockIo& io) const override {
+    auto y = io.out(0);
+    const auto u = io.in(0);
+    for (size_t i = 0; i < y.size(); ++i) y[i] = at(u[i]);
+  }
+
+ private:
+  double at(double u) const {
+    const Eigen::Index n = x_.size();
+    if (!linear_) {  // clip: the end values hold outside [x_1, x_n]
+      if (u <= x_(0)) return y_(0);
+      if (u >= x_(n - 1)) return y_(n - 1);
+    }
+    // Segment [x_j, x_j+1] with x_j <= u < x_j+1; outside the table the end segments are extended (linear).
+    const double* first = x_.data();
+    const auto above = std::upper_bound(first + 1, first + n - 1, u);
+    const Eigen::Index j = (above - first) - 1;
+    const double s = (u - x_(j)) / (x_(j + 1) - x_(j));
+    return y_(j) + s * (y_(j + 1) - y_(j));
+  }
+
+  Eigen::VectorXd x_, y_;
+  bool linear_ = false;
+};
+
+}  // namespace
+
+BlockInfo lookup_1d_info() {
+  BlockInfo info;
+  info.type = "lookup_1d";
+  info.kind = "math";
+  info.doc =
+      "1-D lookup table: y = the piecewise-linear interpolation of the points (x_i, y_i) at u, for each "
+      "component of u with the same table. Outside [x_1, x_n] the end values hold (extrapolate: clip, "
+      "Simulink's 'Clip') or the first/last segment is extended (extrapolate: linear). No state: its sample "
+      "time is that of its input.";
+  info.params = {
+      {.name = "x",
+       .type = ParamType::Vector,
+       .default_yaml = "",
+       .required = true,
+       .doc = "breakpoints, strictly increasing (at least two)"},
+      {.name = "y",
+       .type = ParamType::Vector,
+       .default_yaml = "",
+       .required = true,
+       .doc = "table values, one per breakpoint"},
+      {.name = "extrapolate",
+       .type = ParamType::String,
+       .default_yaml = "clip",
+       .doc = "'clip' (hold the end values) or 'linear' (extend the end segments)"},
+  };
+  info.inputs = {{"u", "inherited", "points to look up"}};
+  info.outputs = {{"y", "width of u", "the interpolated table value at each component of u"}};
+  info.sample_time = "inherited";
+  info.make = [](const Params& p) { return std::make_unique<Lookup1d>(p); };
+  return info;
+}
+
+}  // namespace blocksim
