@@ -1,3 +1,4 @@
+#include "blocks/discrete/delay.hpp"
 #include "blocks/discrete/discrete_integrator.hpp"
 #include "blocks/discrete/unit_delay.hpp"
 #include "blocks/discrete/zero_order_hold.hpp"
@@ -9,6 +10,7 @@ void register_discrete_blocks(Registry& r) {
   r.add(unit_delay_info());
   r.add(zero_order_hold_info());
   r.add(discrete_integrator_info());
+  r.add(delay_info());
 }
 
 }  // namespace blocksim
