@@ -1,4 +1,5 @@
 #include "blocks/discrete/delay.hpp"
+#include "blocks/discrete/discrete_derivative.hpp"
 #include "blocks/discrete/discrete_integrator.hpp"
 #include "blocks/discrete/rate_limiter.hpp"
 #include "blocks/discrete/unit_delay.hpp"
@@ -13,6 +14,7 @@ void register_discrete_blocks(Registry& r) {
   r.add(discrete_integrator_info());
   r.add(delay_info());
   r.add(rate_limiter_info());
+  r.add(discrete_derivative_info());
 }
 
 }  // namespace blocksim

@@ -1,0 +1,97 @@
+#include "blocks/discrete/discrete_derivative.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+#include "blocks/math/broadcast.hpp"
+
+namespace blocksim {
+
+namespace {
+
+// Discrete state, n = signal width: z[0..n) u[k-1], z[n..2n) y[k-1], z[2n] 1 once the first hit is done.
+// The flag is state, not a member, so a reset Context starts again without a difference kick.
+class DiscreteDerivative final : public Block {
+ public:
+  explicit DiscreteDerivative(const Params& p) : params_(p) {
+    const int n = common_width(p, {"tau"});
+    add_input("u", n > 1 ? n : kInherit);  // direct feedthrough: y[k] reads u[k]
+    add_output("y", n > 1 ? n : kInherit);
+  }
+
+  bool needs_sample_time() const override { return true; }
+
+  void finalize(std::span<int> in, std::span<const int> out) override {
+    n_ = out[0];
+    if (in[0] != n_) {
+      params_.fail_block("block '" + params_.block_name() + "': input u has width " + std::to_string(in[0]) +
+                         " but tau has " + std::to_string(n_) + " components");
+    }
+    tau_ = broadcast(params_, "tau", n_, "the signal width");
+    set_states(0, 2 * n_ + 1);
+  }
+
+  void outputs(const BlockIo& io) const override { estimate(io, io.out(0)); }
+
+  void update(const BlockIo& io) const override {
+    auto z = io.z();
+    estimate(io, z.subspan(static_cast<size_t>(n_), static_cast<size_t>(n_)));  // y[k] -> y[k-1]
+    const auto u = io.in(0);
+    std::copy(u.begin(), u.end(), z.begin());
+    z[2 * static_cast<size_t>(n_)] = 1;
+  }
+
+ private:
+  // y[k] from u[k] and the state of the previous hit. Before the first hit there is no u[k-1]: taking
+  // u[-1] = u[0] makes d[0] = 0, so an encoder that starts at a non-zero angle gives no velocity spike.
+  void estimate(const BlockIo& io, std::span<double> y) const {
+    const auto u = io.in(0);
+    const auto z = io.z();
+    const bool first = z[2 * static_cast<size_t>(n_)] == 0;
+    for (size_t i = 0; i < y.size(); ++i) {
+      const double tau = tau_(static_cast<Eigen::Index>(i));
+      const double d = first ? 0.0 : (u[i] - z[i]) / io.period;
+      // a = exp(-T/tau) puts the pole where the continuous lag 1/(tau s + 1) has it after sampling at T
+      // (pole matching), so the filter keeps its time constant at any T/tau, is stable for every tau > 0
+      // (0 < a < 1; forward Euler, a = 1 - T/tau, goes unstable for T > 2 tau) and has unit DC gain, so a
+      // constant velocity is passed exactly. d[k] enters at k, not k-1: no extra sample of lag. The exp is
+      // computed here because T is only known at run time; it is a few ns per component and hit.
+      const double a = tau > 0 ? std::exp(-io.period / tau) : 0.0;
+      y[i] = a * z[static_cast<size_t>(n_) + i] + (1 - a) * d;
+    }
+  }
+
+  Params params_;  // tau is expanded to the signal width in finalize()
+  int n_ = 0;
+  Eigen::VectorXd tau_;
+};
+
+}  // namespace
+
+BlockInfo discrete_derivative_info() {
+  BlockInfo info;
+  info.type = "discrete_derivative";
+  info.kind = "discrete";
+  info.doc =
+      "Discrete derivative, the velocity estimate of a sampled controller (encoder angle -> rate): at each "
+      "sample hit k the backward difference d[k] = (u[k] - u[k-1]) / T with T the block's sample_time, "
+      "d[0] = 0 (u[-1] = u[0], so a non-zero initial value gives no kick), then, if tau > 0, the first-order "
+      "low-pass y[k] = a y[k-1] + (1 - a) d[k], a = exp(-T/tau), y[-1] = 0: the sampled pole of "
+      "1/(tau s + 1), stable and with unit DC gain for every T/tau. tau = 0: y = d. Needs a block-level "
+      "sample_time; direct feedthrough.";
+  info.params = {
+      {.name = "tau",
+       .type = ParamType::Vector,
+       .default_yaml = "0",
+       .lower = 0,
+       .doc = "time constant of the low-pass in s (0 = no filter; a number, or one per component)"},
+  };
+  info.inputs = {{"u", "inherited (or the length of tau)", "signal to differentiate (an angle, say)"}};
+  info.outputs = {{"y", "width of u", "its rate of change per second, filtered if tau > 0"}};
+  info.sample_time = "discrete (needs sample_time)";
+  info.make = [](const Params& p) { return std::make_unique<DiscreteDerivative>(p); };
+  return info;
+}
+
+}  // namespace blocksim
