@@ -2,6 +2,7 @@
 #include "blocks/sources/clock.hpp"
 #include "blocks/sources/constant.hpp"
 #include "blocks/sources/noise.hpp"
+#include "blocks/sources/piecewise.hpp"
 #include "blocks/sources/pulse.hpp"
 #include "blocks/sources/ramp.hpp"
 #include "blocks/sources/sine.hpp"
@@ -17,6 +18,7 @@ void register_source_blocks(Registry& r) {
   r.add(pulse_info());
   r.add(clock_info());
   r.add(noise_info());
+  r.add(piecewise_info());
 }
 
 }  // namespace blocksim
