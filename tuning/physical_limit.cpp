@@ -1,6 +1,7 @@
 #include "tuning/physical_limit.hpp"
 
 #include <Eigen/Sparse>
+
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
@@ -12,38 +13,34 @@ namespace blocksim::tune {
 
 namespace {
 
-// w = C q for q = (q_1..q_N), q_0 = 0: w_0 = q_1 (bounded by a dt^2 / 2, the reach of one sample from rest),
-// w_j = q_{j+1} - 2 q_j + q_{j-1} (bounded by a dt^2). Rows are scaled by 1/bound so that the box is [-1, 1].
-Eigen::SparseMatrix<double> scaled_second_difference(int n, double b0, double b) {
+// The constraint map in sample space: x = S C q for q = (q_1..q_m), q_0 = 0, with x_0 = q_1 / (a dt^2 / 2)
+// (one sample from rest) and x_j = (q_{j+1} - 2 q_j + q_{j-1}) / (a dt^2), so that the relaxation is |x|
+// <= 1. Banded: the barrier method's Newton systems are pentadiagonal.
+Eigen::SparseMatrix<double> scaled_second_difference(int m, double b0, double b) {
   std::vector<Eigen::Triplet<double>> t;
-  t.reserve(static_cast<size_t>(3 * n));
+  t.reserve(static_cast<size_t>(3 * m));
   t.emplace_back(0, 0, 1 / b0);
-  for (int j = 1; j < n; ++j) {
+  for (int j = 1; j < m; ++j) {
     t.emplace_back(j, j, 1 / b);
     t.emplace_back(j, j - 1, -2 / b);
     if (j >= 2) t.emplace_back(j, j - 2, 1 / b);
   }
-  Eigen::SparseMatrix<double> c(n, n);
+  Eigen::SparseMatrix<double> c(m, m);
   c.setFromTriplets(t.begin(), t.end());
   return c;
 }
 
-// The Fenchel dual value at y (one entry per sample k = 1..N) of
-//   min_w 1/2 ||r - L w||^2 + 1/2 step^2 (the k = 0 sample)  s.t. |w_j| <= bound_j,   L = C^-1:
-//   g(y) = y.r - 1/2 ||y||^2 - sum_j bound_j |(L^T y)_j| + 1/2 step^2 <= the primal minimum, for every y.
-// (L^T y)_j = sum_{k >= j} (k - j + 1) y_k over 1-based samples k, with w_0 reaching q_k as k q_1: two
+// The Fenchel dual of  min_q 1/2 ||r - q||^2  s.t. q = L w, |w_j| <= bound_j  at any y:
+//   y.r - 1/2 ||y||^2 - sum_j bound_j |(L^T y)_j|  <=  the minimum.
+// (For feasible w: 1/2 ||r - L w||^2 >= y.(r - L w) - 1/2 ||y||^2 >= y.r - 1/2 ||y||^2 - sum bound_j |(L^T
+// y)_j|.) q_k = sum_{j <= k} (k - j + 1) w_j (0-based), so (L^T y)_j = sum_{k >= j} (k - j + 1) y_k: two
 // reverse cumulative sums.
-double dual_value(const Eigen::VectorXd& y, double step, double b0, double b) {
-  const Eigen::Index n = y.size();
-  double value = 0.5 * step * step;
-  for (Eigen::Index k = 0; k < n; ++k) value += y(k) * step - 0.5 * y(k) * y(k);
-  // s1_j = sum_{k >= j} y_k, s2_j = sum_{k >= j} s1_k = sum_{k >= j} (k - j + 1) y_k (0-based k, j).
+double dual_value(const Eigen::VectorXd& r, const Eigen::VectorXd& y, double b0, double b) {
+  double value = y.dot(r) - 0.5 * y.squaredNorm();
   double s1 = 0, s2 = 0;
-  for (Eigen::Index j = n - 1; j >= 0; --j) {
+  for (Eigen::Index j = y.size() - 1; j >= 0; --j) {
     s1 += y(j);
     s2 += s1;
-    // w_j (0-based) enters q_k for k >= j with weight (k - j + 1); w_0 = q_1 enters q_k with weight k + 1 -
-    // 0.
     value -= (j == 0 ? b0 : b) * std::abs(s2);
   }
   return value;
@@ -55,55 +52,68 @@ DoubleIntegratorBound double_integrator_mse_bound(double step, double a_max, dou
   if (!(a_max > 0) || !(dt > 0) || !(t_end > dt)) throw std::invalid_argument("double_integrator_mse_bound");
   const int n = static_cast<int>(std::lround(t_end / dt));  // samples 1..n move; sample 0 is at rest
   const double b = a_max * dt * dt, b0 = 0.5 * b;
-  const Eigen::SparseMatrix<double> c = scaled_second_difference(n, b0, b);
-  const Eigen::SparseMatrix<double> ctc = Eigen::SparseMatrix<double>(c.transpose()) * c;
-  const Eigen::VectorXd r = Eigen::VectorXd::Constant(n, step);
-
-  // ADMM on min 1/2 ||r - q||^2 s.t. z = C q in [-1, 1]; the q-update is one banded solve.
-  double rho = 1.0 / ctc.diagonal().mean();
-  Eigen::SparseMatrix<double> id(n, n);
+  // The first m samples only: dropping the later ones (their errors and constraints) can only lower the
+  // minimum, so a bound of the window bounds the whole horizon. Four times the time-optimal move is long
+  // enough that the best trajectory has arrived well inside it, so the window costs the bound nothing.
+  const double t_move = 2 * std::sqrt(std::abs(step) / a_max);
+  const int m = std::clamp(static_cast<int>(std::ceil(4 * t_move / dt)) + 10, 2, n);
+  const Eigen::SparseMatrix<double> c = scaled_second_difference(m, b0, b);
+  const Eigen::SparseMatrix<double> ct = c.transpose();
+  const Eigen::VectorXd r = Eigen::VectorXd::Constant(m, step);
+  Eigen::SparseMatrix<double> id(m, m);
   id.setIdentity();
-  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> solver;
-  solver.compute(id + rho * ctc);
-  Eigen::VectorXd q = Eigen::VectorXd::Zero(n), z = Eigen::VectorXd::Zero(n), u = Eigen::VectorXd::Zero(n);
+
+  // Primal barrier method on q: minimise t/2 ||r - q||^2 - sum log(1 - x_j^2), x = C q; Newton steps.
+  Eigen::VectorXd q = Eigen::VectorXd::Zero(m);
+  auto f = [&](const Eigen::VectorXd& v) { return 0.5 * (r - v).squaredNorm(); };
+  double t = 1.0 / std::max(1e-300, f(q));
+  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> ldlt;
+  bool analysed = false;
   DoubleIntegratorBound out;
-  double best_lower = -1, best_primal = 1e300;
-  const int max_iter = 20000;
-  for (int it = 1; it <= max_iter; ++it) {
-    q = solver.solve(r + rho * (c.transpose() * (z - u)));
-    const Eigen::VectorXd cq = c * q;
-    const Eigen::VectorXd z_old = z;
-    z = (cq + u).cwiseMax(-1.0).cwiseMin(1.0);
-    u += cq - z;
-    // Residual balancing keeps ADMM fast across the orders of magnitude between a_max dt^2 and the step.
-    const double primal_res = (cq - z).norm(), dual_res = rho * (c.transpose() * (z - z_old)).norm();
-    bool refactor = false;
-    if (primal_res > 10 * dual_res)
-      rho *= 2, u /= 2, refactor = true;
-    else if (dual_res > 10 * primal_res)
-      rho /= 2, u *= 2, refactor = true;
-    if (refactor) solver.compute(id + rho * ctc);
-    if (it % 50 == 0 || it == max_iter) {
-      // A feasible trajectory from z (the box-projected second differences), and the dual at its residual.
-      Eigen::VectorXd qf(n);
-      double prev = 0, cur = 0;
-      for (int k = 0; k < n; ++k) {
-        const double w = z(k) * (k == 0 ? b0 : b);
-        const double next = k == 0 ? w : 2 * cur - prev + w;
-        prev = cur, cur = next;
-        qf(k) = next;
+  double best_lower = 0, best_primal = f(q);
+  Eigen::VectorXd x(m), d1(m), d2(m);
+  for (int outer = 0; outer < 60; ++outer) {
+    for (int inner = 0; inner < 60; ++inner) {
+      x = c * q;
+      for (int j = 0; j < m; ++j) {
+        const double d = 1 - x(j) * x(j);
+        d1(j) = 2 * x(j) / d;                     // d/dx of -log(1 - x^2)
+        d2(j) = 2 * (1 + x(j) * x(j)) / (d * d);  // and its second derivative
       }
-      const double primal = 0.5 * step * step + 0.5 * (r - qf).squaredNorm();
-      const double lower = dual_value(r - qf, step, b0, b);
-      best_primal = std::min(best_primal, primal);
-      best_lower = std::max(best_lower, lower);
-      out.iterations = it;
-      if (best_primal - best_lower <= 1e-6 * best_primal) break;
+      const Eigen::VectorXd grad = t * (q - r) + ct * d1;
+      const Eigen::SparseMatrix<double> hess = t * id + ct * d2.asDiagonal() * c;
+      if (!analysed) ldlt.analyzePattern(hess), analysed = true;
+      ldlt.factorize(hess);
+      const Eigen::VectorXd dq = -ldlt.solve(grad);
+      const double decrement = -grad.dot(dq);
+      ++out.iterations;
+      if (decrement < 1e-9) break;
+      // Stay strictly inside the box, then backtrack on the barrier objective.
+      const Eigen::VectorXd dx = c * dq;
+      double s = 1.0;
+      for (int j = 0; j < m; ++j) {
+        if (dx(j) > 0) s = std::min(s, 0.99 * (1 - x(j)) / dx(j));
+        if (dx(j) < 0) s = std::min(s, 0.99 * (-1 - x(j)) / dx(j));
+      }
+      auto phi = [&](const Eigen::VectorXd& v) {
+        const Eigen::VectorXd xv = c * v;
+        double barrier = 0;
+        for (int j = 0; j < m; ++j) barrier -= std::log(1 - xv(j) * xv(j));
+        return t * f(v) + barrier;
+      };
+      const double phi0 = phi(q);
+      while (s > 1e-12 && phi(q + s * dq) > phi0 - 0.25 * s * decrement) s *= 0.5;
+      q += s * dq;
     }
+    best_primal = std::min(best_primal, f(q));
+    best_lower = std::max(best_lower, dual_value(r, r - q, b0, b));
+    if (best_primal - best_lower <= 1e-7 * best_primal) break;
+    t *= 20;
   }
+  // Sample 0 (e = step) is in every trajectory's MSE; the samples beyond the window add >= 0 to the bound.
   const double samples = n + 1.0;
-  out.lower = 2 * std::max(best_lower, 0.0) / samples;
-  out.primal = 2 * best_primal / samples;
+  out.lower = (step * step + 2 * best_lower) / samples;
+  out.primal = (step * step + 2 * best_primal) / samples;
   return out;
 }
 

@@ -20,7 +20,7 @@ namespace blocksim::tune {
 
 struct DoubleIntegratorBound {
   double lower = 0;   // certified: no sampled trajectory with |q''| <= a_max has a smaller MSE
-  double primal = 0;  // MSE of the best relaxed trajectory found (>= lower; the gap says how tight)
+  double primal = 0;  // the window's MSE of the best relaxed trajectory found (>= lower: the solver's gap)
   int iterations = 0;
 };
 
