@@ -4,8 +4,9 @@
 #include <cmath>
 #include <filesystem>
 
-#include "util/number_format.hpp"
+#include "analysis/reversals.hpp"
 #include "analysis/step_metrics.hpp"
+#include "util/number_format.hpp"
 
 namespace blocksim::tune {
 
@@ -132,6 +133,8 @@ double CompiledObjective::column_metric(const Resolved& r, const Column& c, cons
   const Term& t = *r.spec;
   extract(log, c.y, w.y);
   if (w.y.size() < 2) return std::nan("");  // a run of zero length measures nothing
+  if (t.metric == Metric::reversals) return metrics::reversals_per_s(w.t, w.y, t.threshold);
+  if (t.metric == Metric::rms) return metrics::root_mean_square(w.y);
   if (!needs_reference(t.metric)) {
     const metrics::TorqueMetrics m = metrics::torque_metrics(w.t, w.y, {t.cutoff_hz}, w.torque);
     if (t.metric == Metric::peak) return m.peak_abs;

@@ -31,6 +31,8 @@ constexpr MetricName kMetrics[] = {
     {Metric::peak, "peak"},
     {Metric::chattering, "chattering"},
     {Metric::total_variation, "total_variation"},
+    {Metric::reversals, "reversals"},
+    {Metric::rms, "rms"},
 };
 
 // A whole number in [lo, hi] (counts and seeds are written as plain integers).
@@ -222,7 +224,8 @@ class Parser {
 
   void parse_term(const YAML::Node& t) {
     require_map(t, file_, "an objective term");
-    check_keys(t, file_, {"metric", "scope", "columns", "ref", "weight", "name", "band", "cutoff_hz"},
+    check_keys(t, file_,
+               {"metric", "scope", "columns", "ref", "weight", "name", "band", "cutoff_hz", "threshold"},
                "an objective term");
     Term term;
     term.loc = loc(t);
@@ -293,6 +296,12 @@ class Parser {
         throw InputError(loc(t["cutoff_hz"]), "'cutoff_hz' applies to metric chattering only");
       term.cutoff_hz = number(t["cutoff_hz"], "cutoff_hz");
       if (!(term.cutoff_hz > 0)) throw InputError(loc(t["cutoff_hz"]), "cutoff_hz must be > 0");
+    }
+    if (t["threshold"]) {
+      if (term.metric != Metric::reversals)
+        throw InputError(loc(t["threshold"]), "'threshold' applies to metric reversals only");
+      term.threshold = number(t["threshold"], "threshold");
+      if (!(term.threshold > 0)) throw InputError(loc(t["threshold"]), "threshold must be > 0");
     }
     term.name = t["name"] ? yaml_string(t["name"], file_, "name") : m + "_" + term.scope;
     spec_.terms.push_back(std::move(term));
@@ -476,7 +485,8 @@ class Parser {
           c += "~" + (t.refs[i].is_column ? t.refs[i].column : format_number(t.refs[i].value));
       }
       c += ")*" + format_number(t.weight) + "/band=" + format_number(t.band) +
-           "/cutoff=" + format_number(t.cutoff_hz) + ";";
+           "/cutoff=" + format_number(t.cutoff_hz) +
+           (t.metric == Metric::reversals ? "/threshold=" + format_number(t.threshold) : std::string()) + ";";
     }
     c += "scenarios=";
     for (const auto& s : spec_.scenarios) {
@@ -518,7 +528,8 @@ std::optional<Metric> parse_metric(const std::string& s) {
 }
 
 bool needs_reference(Metric m) {
-  return m != Metric::peak && m != Metric::chattering && m != Metric::total_variation;
+  return m != Metric::peak && m != Metric::chattering && m != Metric::total_variation &&
+         m != Metric::reversals && m != Metric::rms;
 }
 
 std::vector<std::string> metric_names() {

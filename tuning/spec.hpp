@@ -44,6 +44,8 @@ enum class Metric {
   peak,                // max |y|
   chattering,          // share of the signal's power above cutoff_hz (0..1): the library's chattering index
   total_variation,     // sum |y_i - y_{i-1}| per second
+  reversals,           // direction reversals of at least `threshold` per second (analysis/reversals.hpp)
+  rms,                 // sqrt(mean y^2): effort of a torque
 };
 const char* to_string(Metric m);
 std::optional<Metric> parse_metric(const std::string& s);
@@ -74,6 +76,7 @@ struct Term {
   double weight = 1.0;
   double band = 0.02;      // settling band (fraction of the step)
   double cutoff_hz = 5.0;  // chattering cut-off
+  double threshold = 1.0;  // reversals: the swing that counts as a reversal (the signal's unit)
   SourceLoc loc, scope_loc;
 };
 
