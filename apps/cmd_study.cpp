@@ -1,0 +1,35 @@
+// blocksim study STUDY.yaml [--out DIR] [--quick] [--threads N] [--only ID,ID]
+// A whole experiment declared in YAML (tuning/study_spec.hpp): tune, run, sweep, measure, draw, report.
+#include <unistd.h>
+
+#include <iostream>
+
+#include "apps/cli_common.hpp"
+#include "apps/commands.hpp"
+#include "tuning/study_run.hpp"
+
+namespace blocksim::cli {
+
+void add_study_command(CLI::App& app, int& status) {
+  auto* cmd = app.add_subcommand(
+      "study", "Run a study: tune, run and sweep its controllers, write metrics.csv, figures and report.md");
+  auto args = std::make_shared<tune::StudyArgs>();
+  cmd->add_option("study", args->study, "Study file (YAML)")->required();
+  cmd->add_option("--out", args->out, "Output directory (default out/<study>/)");
+  cmd->add_flag("--quick", args->quick, "The short budget of the study's quick section");
+  cmd->add_option("--threads", args->threads, "Worker threads (default: all cores)")
+      ->check(CLI::Range(0u, 1024u));
+  cmd->add_option("--only", args->only, "Only these controller or yardstick ids (comma-separated)")
+      ->delimiter(',');
+  cmd->add_flag("-q,--quiet", args->quiet, "No progress and no summary");
+  cmd->callback([args, &status] {
+    status = guarded([&] {
+      tune::StudyArgs a = *args;
+      a.terminal = ::isatty(STDERR_FILENO) == 1;
+      tune::run_study(a, std::cout, std::cerr);
+      return 0;
+    });
+  });
+}
+
+}  // namespace blocksim::cli

@@ -1,0 +1,103 @@
+#pragma once
+// What `blocksim study` publishes, from results already in memory: metrics.csv and report.md. Pure text
+// generation (no files, no runs), so every number of the report is tested here; tuning/study_run.cpp measures
+// and fills StudyResults.
+#include <cstddef>
+#include <map>
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace blocksim::tune {
+
+// One controller on one link (the metrics.csv row). Step figures follow analysis/step_metrics.hpp (NaN: never
+// rose / never settled); chattering is metrics::reversals_per_s of the torque.
+struct LinkResult {
+  double overshoot_pct = 0, rise_time_s = 0, settling_time_s = 0, mse = 0, final_error = 0;
+  double peak_torque_nm = 0, chattering = 0;
+  std::optional<double> tau_limit_nm, mse_lower_bound, mse_open_loop_best;
+};
+
+struct TunedParameter {
+  std::string name;
+  double value = 0, lower = 0, upper = 0;
+  bool log_scale = false;
+};
+
+struct TuneSummary {
+  std::vector<TunedParameter> parameters;
+  std::string objective;  // the objective in words ("1 × mse(joints: q1, q2, q3)")
+  double best = 0;
+  std::size_t evaluations = 0, failures = 0, iterations = 0;
+  double seconds = 0;
+};
+
+struct SweepRow {
+  std::vector<double> axes;
+  std::map<std::string, double> terms;
+  std::string status;  // ok, undefined, failed
+};
+struct SweepTable {
+  std::vector<std::string> axes, terms;
+  std::vector<SweepRow> rows;
+};
+
+struct AxisResult {  // a Cartesian coordinate of the tool
+  std::string axis;
+  double overshoot_pct = 0, rise_time_s = 0, settling_time_s = 0, mse = 0, final_error = 0;
+};
+
+struct EntryResult {
+  std::string name, id;
+  std::vector<LinkResult> links;  // controllers only; one per link
+  TuneSummary tune;
+  std::optional<SweepTable> sweep;
+  std::vector<AxisResult> cartesian;
+};
+
+struct LinkBound {
+  double lower = 0, primal = 0;
+};
+
+struct StudyResults {
+  std::string title, setup;
+  std::map<std::string, std::string> notes;  // section -> Markdown (StudySpec::notes)
+  bool quick = false;
+  int links = 0;
+  std::vector<EntryResult> controllers, yardsticks;
+  // (controller name, link) -> metrics.csv column -> value; the reference's own rows.
+  std::map<std::pair<std::string, int>, std::map<std::string, double>> reference;
+  bool has_reference = false;
+  std::string reference_label = "reference";
+  std::vector<std::string> reference_tables;  // per link, or empty
+  bool has_tau_limit = false, has_lower_bound = false, has_open_loop = false;
+  std::vector<LinkBound> lower_bounds;  // per link when has_lower_bound
+  std::string open_loop_name;
+  double chattering_threshold = 1.0;
+  std::vector<std::string> robustness_terms;                       // empty: every term of the first sweep
+  std::map<std::string, std::string> robustness_labels;            // axis / term name -> heading
+  std::vector<std::string> figures;                                // pictures for the figure grid, in order
+  std::vector<std::pair<std::string, std::string>> diagram_links;  // file, caption
+  double tune_seconds = 0, total_seconds = 0;
+};
+
+// The metrics.csv columns: the paper's nine, with tau_limit_nm, mse_lower_bound and mse_open_loop_best where
+// the study has them.
+std::vector<std::string> metrics_columns(const StudyResults& r);
+std::string metrics_csv(const StudyResults& r);
+
+// -1 when `value` lies within 1 % of the range from `lower`, +1 within 1 % from `upper`, else 0; a log-scale
+// tunable measures the distance in log(value). Exactly 1 % counts as on the bound.
+int bound_flag(const TunedParameter& p, double fraction = 0.01);
+
+// The report's ✓: ours is at least as good as the reference (smaller is better). An undefined (NaN) value of
+// ours is never as good; an undefined or missing reference value is beaten by any defined one of ours.
+bool at_least_as_good(double ours, std::optional<double> reference);
+
+// "%.4g", or "never" for NaN (rise or settling that did not happen).
+std::string fmt4(double v);
+
+std::string study_report(const StudyResults& r);
+
+}  // namespace blocksim::tune

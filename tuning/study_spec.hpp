@@ -1,0 +1,111 @@
+#pragma once
+// The study file (`blocksim study STUDY.yaml`): an experiment declared in YAML. Which controllers are tuned
+// (tune specs), run (diagrams) and swept (sweep specs); where the measured signals are in their scopes; which
+// reference table they are compared with; which figures are drawn; the prose of the report. Loaded with
+// FILE:LINE:COL errors and "did you mean" for unknown keys and names. The format is in the README
+// ("Studies: `blocksim study`").
+//
+// Paths are relative to the study file and are stored resolved (relative to the working directory). In
+// templates, `{i}` stands for the link number (1-based) and, in `cartesian.diagram`, `{id}` for the
+// controller's id.
+#include <cstddef>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "util/input_error.hpp"
+
+namespace blocksim::tune {
+
+struct StudyEntry {                  // a controller row or a yardstick
+  std::string name;                  // as shown in tables and legends
+  std::string id;                    // folder name under tune/, runs/, robust/
+  std::string tune, diagram, sweep;  // resolved paths; sweep "" when not given
+  std::string role;                  // yardsticks: "open_loop" or ""
+  SourceLoc loc, id_loc;
+};
+
+struct StudySignal {
+  std::string file, column, reference;  // templates with {i}; reference "" when none
+  SourceLoc loc;
+};
+
+struct StudyFigure {
+  bool enabled = true;
+  std::string file, title, ylabel;       // templates with {i}
+  std::string xrange, yrange;            // "MIN:MAX" or ""
+  std::vector<std::string> controllers;  // names; empty: every controller
+  SourceLoc loc;
+};
+
+struct StudyDiagramFigure {
+  std::string diagram;  // resolved
+  std::string file;     // under the output folder: .svg, .png or .dot
+  std::string caption;  // link text in the report ("" = the file name)
+  SourceLoc loc;
+};
+
+struct StudyReference {
+  std::string file;  // resolved CSV: controller,link,<metrics.csv column>...
+  std::string label = "reference";
+  std::vector<std::string> tables;  // per link, the reference's own caption ("Table 2"); may be empty
+  SourceLoc loc;
+};
+
+struct StudyLowerBound {
+  std::string model;  // resolved robot file
+  int joints = 0;     // 0: the model's own
+  double step = 1.0, t_end = 10.0, dt = 0.001;
+  std::vector<double> q_lo, q_hi, qd_max;
+  int grid = 5;
+  SourceLoc loc;
+};
+
+struct StudyCartesian {
+  std::string diagram;  // template with {id}, resolved when it has none; "" = read `file` from the run itself
+  std::string file;
+  std::vector<std::string> columns, references;
+  SourceLoc loc;
+};
+
+struct StudyRobustness {
+  std::vector<std::string> terms;  // sweep.csv term columns shown; empty: all of the first sweep's terms
+  std::map<std::string, std::string> labels;  // axis or term name -> heading
+  SourceLoc loc;
+};
+
+struct StudySpec {
+  std::string file;  // as given
+  std::string study;
+  std::string title, setup;
+  int links = 1;
+  std::optional<StudyReference> reference;
+  std::vector<StudyEntry> controllers, yardsticks;
+  StudySignal position, torque, error;
+  bool has_error_signal = false;
+  std::vector<double> torque_limit;  // empty, or one per link
+  double chattering_threshold = 1.0;
+  std::optional<StudyLowerBound> lower_bound;
+  std::optional<StudyCartesian> cartesian;
+  StudyRobustness robustness;
+  StudyFigure step, torque_fig, error_fig, convergence;
+  std::vector<StudyDiagramFigure> diagrams;
+  std::optional<std::size_t> quick_particles, quick_iterations;
+  std::map<std::string, std::string> notes;  // section -> Markdown (sections: kNoteSections)
+  SourceLoc root_loc;
+};
+
+// Where `notes:` blocks go in the report.
+extern const std::vector<std::string> kNoteSections;
+
+// Throws InputError.
+StudySpec load_study(const std::string& path);
+
+// `text` with {i} replaced by the link number (and {id} by `id` when given).
+std::string expand(const std::string& text, int link, const std::string& id = "");
+
+// The entry (controller or yardstick) with this id, or nullptr.
+const StudyEntry* find_entry(const StudySpec& s, const std::string& id);
+
+}  // namespace blocksim::tune
