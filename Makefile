@@ -1,5 +1,5 @@
 # Thin wrapper over CMake. Every target first installs missing Debian packages (scripts/setup-deps.sh).
-#   make demo            the main job (builds only the blocksim program)
+#   make demo            the main job: blocksim study diagrams/puma560/paper_study.yaml (QUICK=1: --quick)
 #   make test            every test, Release build
 #   make check-sanitize  every test again under AddressSanitizer + UndefinedBehaviorSanitizer
 #   make fuzz            libFuzzer over the diagram loader (FUZZ_SECONDS, default 60)

@@ -1,5 +1,6 @@
-// Acceptance test of the main job: the demo pipeline at a short budget (QUICK=1) produces well-formed
-// metrics, a report and every figure. The real budget runs in `make demo`.
+// Acceptance test of the main job: the paper study (diagrams/puma560/paper_study.yaml) at its short budget
+// (`blocksim study --quick`, what `QUICK=1 make demo` runs) produces well-formed metrics, a report and every
+// figure. The real budget runs in `make demo`.
 #include <gtest/gtest.h>
 
 #include <cstdlib>
@@ -26,9 +27,9 @@ TEST(Demo, ShortBudgetPipelineProducesEveryOutput) {
     GTEST_SKIP() << "gnuplot and graphviz are needed for the figures";
   }
   testing::TempDir dir;
-  const fs::path build = fs::path(BLOCKSIM_BINARY).parent_path().parent_path();
-  const std::string cmd = "cd '" + std::string(BLOCKSIM_SOURCE_DIR) + "' && QUICK=1 OUT='" + dir.path() +
-                          "' scripts/demo.sh '" + build.string() + "' > '" + dir.file("log") + "' 2>&1";
+  const std::string cmd = "cd '" + std::string(BLOCKSIM_SOURCE_DIR) + "' && '" + BLOCKSIM_BINARY +
+                          "' study diagrams/puma560/paper_study.yaml --quick --out '" + dir.path() + "' > '" +
+                          dir.file("log") + "' 2>&1";
   ASSERT_EQ(std::system(cmd.c_str()), 0) << read(dir.file("log"));
 
   std::istringstream metrics(read(dir.file("metrics.csv")));
@@ -58,8 +59,9 @@ TEST(Demo, ShortBudgetPipelineProducesEveryOutput) {
 
   const std::string report = read(dir.file("report.md"));
   for (const char* part : {"## Link 1 (paper Table 2)", "## Link 3 (paper Table 4)", "| MSE |",
-                           "ISMC-PSO ours", "## Tuned parameters", "## Where ours is worse",
-                           "## The paper's ordering", "## Robustness", "| payload (kg) |"}) {
+                           "ISMC-PSO ours", "## Tuned parameters", "| `ctrl.kp[0]` |",
+                           "## Where ours is worse", "## The ordering", "## Robustness", "| payload (kg) |",
+                           "Short-budget run", "## Reasons that apply", "![](fig6_torque_link3.png)"}) {
     EXPECT_NE(report.find(part), std::string::npos) << part;
   }
   for (const char* fig :

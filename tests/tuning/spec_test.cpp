@@ -121,7 +121,7 @@ TEST(TuneSpec, UnknownMetricWithSuggestionAndList) {
             "s.yaml:6:16: error: unknown metric 'mes'\n"
             "s.yaml:6:16: note: did you mean 'mse'?\n"
             "s.yaml:6:16: note: the metrics are: mse, iae, ise, itae, overshoot, rise_time, settling_time, "
-            "steady_state_error, final_error, peak, chattering, total_variation");
+            "steady_state_error, final_error, peak, chattering, total_variation, reversals, rms");
 }
 
 TEST(TuneSpec, UnknownTermKeyWithSuggestion) {

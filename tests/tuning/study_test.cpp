@@ -1,0 +1,421 @@
+// The study file's errors (FILE:LINE:COL, did you mean), the report's arithmetic (on-bound flags, ratios, ✓)
+// and one whole quick study on a small diagram, checked against `blocksim metrics` on the same files.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <sstream>
+
+#include "analysis/reversals.hpp"
+#include "tests/tuning/tune_helpers.hpp"
+#include "tuning/evaluator.hpp"
+#include "tuning/study_report.hpp"
+#include "tuning/study_run.hpp"
+#include "tuning/study_spec.hpp"
+
+namespace blocksim::tune {
+namespace {
+
+using testing::TempDir;
+namespace fs = std::filesystem;
+
+// A unit-ish mass (mass m) under PD control of a unit step; scopes resp.csv (x1, x1_ref) and force.csv (f1).
+const char* kDiagram = R"(name: pd_mass
+solver: {method: rk4, t_end: 4.0, dt: 0.005, log_dt: 0.01}
+parameters: {kp: 4.0, kd: 1.0, m: 1.0}
+blocks:
+  - {name: ref, type: step, params: {time: 0.0, initial: 0.0, final: 1.0}}
+  - {name: err, type: sum, params: {signs: "+-"}}
+  - {name: p, type: gain, params: {k: $kp}}
+  - {name: d, type: gain, params: {k: $kd}}
+  - {name: u, type: sum, params: {signs: "+-"}}
+  - {name: acc, type: gain, params: {k: "1/$m"}}
+  - {name: vel, type: integrator, params: {x0: 0.0}}
+  - {name: pos, type: integrator, params: {x0: 0.0}}
+  - {name: resp, type: scope, params: {file: resp.csv, labels: [x1, x1_ref]}}
+  - {name: force, type: scope, params: {file: force.csv, labels: [f1]}}
+connections:
+  - ref -> err.u1
+  - pos -> err.u2
+  - err -> p
+  - p -> u.u1
+  - vel -> d
+  - d -> u.u2
+  - u -> acc
+  - acc -> vel
+  - vel -> pos
+  - pos -> resp.u1
+  - ref -> resp.u2
+  - u -> force
+)";
+const char* kTune = R"(diagram: pd.yaml
+tunables:
+  - {name: kp, lower: 1, upper: 25}
+  - {name: kd, lower: 0.5, upper: 20, scale: log}
+objective:
+  terms: [{metric: mse, scope: resp, columns: [x1], ref: [x1_ref]}]
+pso: {particles: 6, iterations: 5, seed: 2}
+)";
+const char* kSweep = R"(diagram: pd.yaml
+objective:
+  terms:
+    - {name: mse, metric: mse, scope: resp, columns: [x1], ref: [x1_ref]}
+    - {name: peak_force, metric: peak, scope: force, columns: [f1], weight: 0}
+sweep: {grid: {m: [1, 2]}}
+)";
+
+const std::string kStudyBody =
+    "controllers:\n"
+    "  - {name: PD, id: pd, tune: tune.yaml, diagram: pd.yaml, sweep: sweep.yaml}\n"
+    "signals:\n"
+    "  position: {file: resp.csv, column: \"x{i}\", reference: \"x{i}_ref\"}\n"
+    "  torque: {file: force.csv, column: \"f{i}\"}\n";
+
+// Writes the files and a study; returns the formatted error of loading it with the folder removed, or "".
+std::string error_of(const std::string& study) {
+  TempDir dir;
+  dir.write("pd.yaml", kDiagram);
+  dir.write("tune.yaml", kTune);
+  dir.write("sweep.yaml", kSweep);
+  const std::string path = dir.write("s.yaml", study);
+  try {
+    load_study(path);
+  } catch (const InputError& e) {
+    std::string out = e.formatted();
+    const std::string prefix = dir.path() + "/";
+    for (auto pos = out.find(prefix); pos != std::string::npos; pos = out.find(prefix))
+      out.erase(pos, prefix.size());
+    return out;
+  }
+  return "";
+}
+
+TEST(StudySpec, GoodStudyIsAccepted) {
+  EXPECT_EQ(error_of("study: s\nlinks: 1\n" + kStudyBody), "");
+}
+
+TEST(StudySpec, UnknownKeyWithSuggestion) {
+  EXPECT_EQ(error_of("study: s\ncontrolers: []\n" + kStudyBody),
+            "s.yaml:2:1: error: unknown key 'controlers' in a study file\n"
+            "s.yaml:2:1: note: did you mean 'controllers'?");
+  EXPECT_EQ(error_of(kStudyBody + "figures: {stpe: {}}\n"),
+            "s.yaml:6:11: error: unknown key 'stpe' in figures\n"
+            "s.yaml:6:11: note: did you mean 'step'?");
+}
+
+TEST(StudySpec, MissingFile) {
+  EXPECT_EQ(
+      error_of(
+          "controllers:\n  - {name: PD, id: pd, tune: nothere.yaml, diagram: pd.yaml}\n"
+          "signals: {position: {file: a.csv, column: x, reference: r}, torque: {file: f.csv, column: f}}\n"),
+      "s.yaml:2:30: error: tune file 'nothere.yaml' not found (looked for nothere.yaml)");
+}
+
+TEST(StudySpec, BadLinks) {
+  EXPECT_EQ(error_of("links: 0\n" + kStudyBody), "s.yaml:1:8: error: links must be between 1 and 6, got 0");
+  EXPECT_EQ(error_of("links: two\n" + kStudyBody),
+            "s.yaml:1:8: error: links must be a whole number, got 'two'");
+  EXPECT_EQ(error_of("links: 2\ntorque_limit: [1]\n" + kStudyBody),
+            "s.yaml:2:15: error: torque_limit has 1 values for 2 links (one per link)");
+}
+
+TEST(StudySpec, ControllerIdTwice) {
+  EXPECT_EQ(
+      error_of(
+          "controllers:\n"
+          "  - {name: PD, id: pd, tune: tune.yaml, diagram: pd.yaml}\n"
+          "  - {name: PD2, id: pd, tune: tune.yaml, diagram: pd.yaml}\n"
+          "signals: {position: {file: a.csv, column: x, reference: r}, torque: {file: f.csv, column: f}}\n"),
+      "s.yaml:3:21: error: id 'pd' is used twice\n"
+      "s.yaml:3:21: note: first used at s.yaml:2:20");
+}
+
+TEST(StudySpec, UnknownControllerInAFigure) {
+  EXPECT_EQ(error_of(kStudyBody + "figures: {torque: {controllers: [PDD]}}\n"),
+            "s.yaml:6:34: error: no controller is named 'PDD'\n"
+            "s.yaml:6:34: note: did you mean 'PD'?");
+}
+
+TEST(StudySpec, MissingSignals) {
+  EXPECT_EQ(
+      error_of("controllers:\n  - {name: PD, id: pd, tune: tune.yaml, diagram: pd.yaml}\n"),
+      "s.yaml:1:1: error: the study has no 'signals' (where position and torque are in the scope files)");
+}
+
+TEST(StudySpec, Templates) {
+  EXPECT_EQ(expand("q{i}_ref", 3), "q3_ref");
+  EXPECT_EQ(expand("{id}_fk.yaml", 0, "pid"), "pid_fk.yaml");
+  EXPECT_EQ(expand("{id}", 1), "{id}");
+}
+
+// ---- the report's arithmetic ----
+
+TEST(StudyReport, OnBoundFlagAtExactlyOnePercent) {
+  EXPECT_EQ(bound_flag({"k", 1.0, 0, 100, false}), -1);
+  EXPECT_EQ(bound_flag({"k", 1.0001, 0, 100, false}), 0);
+  EXPECT_EQ(bound_flag({"k", 99.0, 0, 100, false}), 1);
+  EXPECT_EQ(bound_flag({"k", 98.999, 0, 100, false}), 0);
+  EXPECT_EQ(bound_flag({"k", 0.0, 0, 100, false}), -1);
+  EXPECT_EQ(bound_flag({"k", 50, 0, 100, false}), 0);
+}
+
+TEST(StudyReport, OnBoundFlagOnTheLogRange) {
+  // [1, 10^4]: 1 % of the log range is 0.04 decades.
+  EXPECT_EQ(bound_flag({"k", std::pow(10.0, 0.04), 1, 1e4, true}), -1);
+  EXPECT_EQ(bound_flag({"k", std::pow(10.0, 0.0401), 1, 1e4, true}), 0);
+  EXPECT_EQ(bound_flag({"k", std::pow(10.0, 3.96), 1, 1e4, true}), 1);
+  EXPECT_EQ(bound_flag({"k", std::pow(10.0, 3.9599), 1, 1e4, true}), 0);
+  // 2 is 0.01 % of the linear range from 1, but 7.5 % of the log range.
+  EXPECT_EQ(bound_flag({"k", 2, 1, 1e4, false}), -1);
+  EXPECT_EQ(bound_flag({"k", 2, 1, 1e4, true}), 0);
+}
+
+TEST(StudyReport, CheckMarkRule) {
+  EXPECT_TRUE(at_least_as_good(1.0, 1.0));
+  EXPECT_TRUE(at_least_as_good(0.5, 1.0));
+  EXPECT_FALSE(at_least_as_good(1.5, 1.0));
+  EXPECT_FALSE(at_least_as_good(std::nan(""), 1.0));
+  EXPECT_TRUE(at_least_as_good(1.0, std::nan("")));
+  EXPECT_TRUE(at_least_as_good(1.0, std::nullopt));
+  EXPECT_EQ(fmt4(std::nan("")), "never");
+  EXPECT_EQ(fmt4(0.000123456), "0.0001235");
+}
+
+StudyResults one_controller() {
+  StudyResults r;
+  r.title = "T";
+  r.links = 1;
+  EntryResult e;
+  e.name = "PD";
+  e.id = "pd";
+  LinkResult l;
+  l.overshoot_pct = 5, l.rise_time_s = 0.2, l.settling_time_s = std::nan(""), l.mse = 0.02,
+  l.final_error = 0.001, l.peak_torque_nm = 200, l.chattering = 1.5;
+  e.links.push_back(l);
+  e.tune.parameters = {{"kp", 25, 1, 25, false}, {"kd", 3, 0.5, 20, true}};
+  e.tune.objective = "1 × mse(resp: x1)";
+  e.tune.best = 0.02;
+  r.controllers.push_back(e);
+  return r;
+}
+
+TEST(StudyReport, PaperColumnsByDefault) {
+  const StudyResults r = one_controller();
+  EXPECT_EQ(
+      metrics_csv(r),
+      "controller,link,overshoot_pct,rise_time_s,settling_time_s,mse,final_error,peak_torque_nm,chattering\n"
+      "PD,1,5,0.2,nan,0.02,0.001,200,1.5\n");
+}
+
+TEST(StudyReport, RatioColumnsAndRows) {
+  StudyResults r = one_controller();
+  r.has_tau_limit = r.has_lower_bound = r.has_open_loop = true;
+  r.open_loop_name = "open loop";
+  r.lower_bounds = {{0.01, 0.012}};
+  auto& l = r.controllers[0].links[0];
+  l.tau_limit_nm = 100, l.mse_lower_bound = 0.01, l.mse_open_loop_best = 0.04;
+  EXPECT_EQ(
+      metrics_csv(r),
+      "controller,link,overshoot_pct,rise_time_s,settling_time_s,mse,final_error,peak_torque_nm,tau_limit_nm,"
+      "chattering,mse_lower_bound,mse_open_loop_best\n"
+      "PD,1,5,0.2,nan,0.02,0.001,200,100,1.5,0.01,0.04\n");
+  const std::string md = study_report(r);
+  EXPECT_NE(md.find("| MSE / lower bound | 2 |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| MSE / best open loop | 0.5 |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| Peak torque (N m; the drive's limit 100) | 200 (2× limit) |"), std::string::npos)
+      << md;
+  EXPECT_NE(md.find("Lower bound on the MSE of link 1: 0.01 (the relaxation's best trajectory: 0.012)"),
+            std::string::npos)
+      << md;
+}
+
+TEST(StudyReport, ReferenceColumnsAndCheckMarks) {
+  StudyResults r = one_controller();
+  r.has_reference = true;
+  r.reference_label = "paper";
+  r.reference_tables = {"Table 2"};
+  r.reference[{"PD", 1}] = {
+      {"overshoot_pct", 4}, {"rise_time_s", 0.2}, {"settling_time_s", 3}, {"mse", 0.03}};
+  const std::string md = study_report(r);
+  EXPECT_NE(md.find("## Link 1 (paper Table 2)"), std::string::npos) << md;
+  EXPECT_NE(md.find("| criterion | PD paper | PD ours |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| Overshoot % | 4 | 5 |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| Rise time (s) | 0.2 | 0.2 ✓ |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| Settling time (s) | 3 | never |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| MSE | 0.03 | 0.02 ✓ |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| Final error (rad) | – | 0.001 ✓ |"), std::string::npos) << md;
+  EXPECT_NE(md.find("- **PD**: link 1 Overshoot % (5 vs 4); link 1 Settling time (s) (never vs 3);"),
+            std::string::npos)
+      << md;
+  // kp = 25 is its upper bound; kd = 3 is inside [0.5, 20].
+  EXPECT_NE(md.find("| `kp` | 25 | 1 | 25 | linear | ⚠ upper |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| `kd` | 3 | 0.5 | 20 | log |  |"), std::string::npos) << md;
+}
+
+TEST(StudyReport, ReferenceTableErrors) {
+  TempDir dir;
+  const std::string bad = dir.write("r.csv", "controller,link,mse\nPD,1,x\n");
+  try {
+    read_reference_csv(bad);
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.loc().line, 2);
+    EXPECT_EQ(e.loc().col, 6);
+  }
+  const auto ok = read_reference_csv(dir.write("ok.csv", "controller,link,mse\nPD,1,0.5\n"));
+  EXPECT_EQ(ok.at({"PD", 1}).at("mse"), 0.5);
+}
+
+// ---- one whole study ----
+
+std::vector<std::string> csv_fields(const std::string& line) {
+  std::vector<std::string> out;
+  std::stringstream ss(line);
+  std::string cell;
+  while (std::getline(ss, cell, ',')) out.push_back(cell);
+  return out;
+}
+
+TEST(Study, QuickStudyWritesEveryOutputAndAgreesWithBlocksimMetrics) {
+  TempDir dir;
+  dir.write("pd.yaml", kDiagram);
+  dir.write("tune.yaml", kTune);
+  dir.write("sweep.yaml", kSweep);
+  dir.write("ref.csv", "controller,link,overshoot_pct,mse\nPD,1,100,1\n");
+  const std::string study =
+      dir.write("s.yaml",
+                "study: small\ntitle: A small study\nsetup: The set-up.\nlinks: 1\n"
+                "reference: ref.csv\n" +
+                    kStudyBody +
+                    "figures: {error: off, diagrams: [{diagram: pd.yaml, file: pd.dot}]}\n"
+                    "quick: {particles: 3, iterations: 2}\n"
+                    "notes: {end: The end note.}\n");
+  StudyArgs a;
+  a.study = study;
+  a.out = dir.file("out");
+  a.quick = true;
+  a.threads = 1;
+  a.quiet = true;
+  std::ostringstream out, err;
+  const StudyOutcome oc = run_study(a, out, err);
+  const fs::path o(a.out);
+  for (const char* f :
+       {"metrics.csv", "report.md", "tune/pd/best.yaml", "tune/pd/convergence.csv", "runs/pd/resp.csv",
+        "runs/pd/force.csv", "robust/pd/sweep.csv", "pd.dot", "tune_pd.txt"})
+    EXPECT_TRUE(fs::exists(o / f)) << f;
+  // The quick budget: 3 particles x 2 iterations.
+  EXPECT_EQ(oc.results.controllers.at(0).tune.evaluations, 6u);
+
+  const std::string metrics = testing::read_text((o / "metrics.csv").string());
+  std::stringstream ms(metrics);
+  std::string header, row;
+  std::getline(ms, header), std::getline(ms, row);
+  EXPECT_EQ(
+      header,
+      "controller,link,overshoot_pct,rise_time_s,settling_time_s,mse,final_error,peak_torque_nm,chattering");
+  const auto ours = csv_fields(row);
+  ASSERT_EQ(ours.size(), 9u) << row;
+  EXPECT_EQ(ours[0], "PD");
+  EXPECT_EQ(ours[1], "1");
+
+  // `blocksim metrics` on the same files gives the same numbers, to the bit.
+  const auto step = testing::run_blocksim({"metrics", (o / "runs/pd/resp.csv").string(), "--columns", "x1"});
+  ASSERT_EQ(step.status, 0) << step.err;
+  std::stringstream ss(step.out);
+  std::string sh, sr;
+  std::getline(ss, sh), std::getline(ss, sr);
+  const auto names = csv_fields(sh), vals = csv_fields(sr);
+  const auto cell = [&](const std::string& n) {
+    for (std::size_t k = 0; k < names.size(); ++k)
+      if (names[k] == n) return vals.at(k);
+    return std::string("?");
+  };
+  EXPECT_EQ(ours[2], cell("overshoot_pct"));
+  EXPECT_EQ(ours[3], cell("rise_time_s"));
+  EXPECT_EQ(ours[4], cell("settling_time_s"));
+  EXPECT_EQ(ours[5], cell("mse"));
+  EXPECT_EQ(ours[6], cell("final_error"));
+  const auto torque =
+      testing::run_blocksim({"metrics", (o / "runs/pd/force.csv").string(), "--torque", "f1"});
+  ASSERT_EQ(torque.status, 0) << torque.err;
+  std::stringstream ts(torque.out);
+  std::getline(ts, sh), std::getline(ts, sr);
+  const auto tn = csv_fields(sh), tv = csv_fields(sr);
+  for (std::size_t k = 0; k < tn.size(); ++k)
+    if (tn[k] == "peak_abs") {
+      EXPECT_EQ(ours[7], tv.at(k));
+    }
+
+  const std::string report = testing::read_text((o / "report.md").string());
+  for (const char* part :
+       {"# A small study", "The set-up.", "| criterion | PD reference | PD ours |", "## Tuned parameters",
+        "| `kp` |", "## Robustness", "| m |", "The end note.", "[pd.dot](pd.dot)"})
+    EXPECT_NE(report.find(part), std::string::npos) << part << "\n" << report;
+  EXPECT_NE(report.find("Short-budget run"), std::string::npos);
+}
+
+TEST(Study, OnlyNamesAKnownId) {
+  TempDir dir;
+  dir.write("pd.yaml", kDiagram);
+  dir.write("tune.yaml", kTune);
+  dir.write("sweep.yaml", kSweep);
+  StudyArgs a;
+  a.study = dir.write("s.yaml", kStudyBody);
+  a.out = dir.file("out");
+  a.only = {"pdd"};
+  std::ostringstream out, err;
+  try {
+    run_study(a, out, err);
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.formatted(),
+              "<command line>: error: --only: the study has no controller or yardstick 'pdd'\n"
+              "<command line>: note: did you mean 'pd'?");
+  }
+}
+
+}  // namespace
+}  // namespace blocksim::tune
+
+namespace blocksim::tune {
+namespace {
+
+// The tune objective's `reversals` and `rms` are the analysis functions on the run's own column.
+TEST(StudyObjective, ReversalsAndRmsTerms) {
+  TempDir dir;
+  dir.write("pd.yaml", kDiagram);
+  const std::string spec =
+      dir.write("s.yaml",
+                "diagram: pd.yaml\n"
+                "objective:\n"
+                "  terms:\n"
+                "    - {metric: reversals, scope: force, columns: [f1], threshold: 0.01, weight: 1}\n"
+                "    - {metric: rms, scope: force, columns: [f1], weight: 0}\n");
+  const Spec s = load_spec(spec);
+  Evaluator ev(Diagram::load(s.diagram), s, 1);
+  const PointResult p = ev.evaluate_one({});
+  ASSERT_TRUE(p.ok) << p.error;
+  RunResult run;
+  const auto ctx = ev.run_scenario({}, 0, run);
+  ASSERT_TRUE(run.ok);
+  const ScopeLog& log = *ctx->log("force");
+  std::vector<double> t, f;
+  for (std::size_t r = 0; r < log.rows(); ++r) t.push_back(log.at(r, 0)), f.push_back(log.at(r, 1));
+  EXPECT_EQ(p.terms[0], metrics::reversals_per_s(t, f, 0.01));
+  EXPECT_GT(p.terms[0], 0.0);  // kp 4, kd 1: an underdamped response, its force swings
+  EXPECT_EQ(p.terms[1], metrics::root_mean_square(f));
+  // threshold belongs to reversals only.
+  dir.write("bad.yaml",
+            "diagram: pd.yaml\nobjective:\n  terms:\n    - {metric: rms, scope: force, columns: [f1], "
+            "threshold: 1}\n");
+  try {
+    load_spec(dir.file("bad.yaml"));
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()), "'threshold' applies to metric reversals only");
+    EXPECT_EQ(e.loc().line, 4);
+  }
+}
+
+}  // namespace
+}  // namespace blocksim::tune
