@@ -20,9 +20,9 @@ namespace fs = std::filesystem;
 
 const std::vector<std::string> kTopKeys = {"name", "description", "convention", "gravity",
                                            "base", "tool",        "links",      "configurations"};
-const std::vector<std::string> kLinkKeys = {"type",   "a",    "alpha", "d",   "theta",
-                                            "offset", "qlim", "mass",  "com", "inertia",
-                                            "lumped", "Jm",   "G",     "B",   "Tc"};
+const std::vector<std::string> kLinkKeys = {"type", "a",    "alpha", "d",       "theta",         "offset",
+                                            "qlim", "mass", "com",   "inertia", "lumped",        "Jm",
+                                            "G",    "B",    "Tc",    "tau_max", "encoder_counts"};
 
 class Reader {
  public:
@@ -257,6 +257,17 @@ Link read_link(const Reader& rd, const YAML::Node& n, int index) {
       rd.fail(n["Tc"], what + ": Tc is one number or [Tc+, Tc-]");
     if (l.tc_pos < 0 || l.tc_neg > 0)
       rd.fail(n["Tc"], what + ": Coulomb friction must oppose motion: Tc+ >= 0 and Tc- <= 0");
+  }
+  if (n["tau_max"]) {
+    l.tau_max = rd.number(n["tau_max"], what + " tau_max");
+    if (!(l.tau_max > 0)) rd.fail(n["tau_max"], what + ": drive torque limit tau_max must be > 0");
+  }
+  if (n["encoder_counts"]) {
+    const double c = rd.number(n["encoder_counts"], what + " encoder_counts");
+    if (!(c >= 1) || c != std::floor(c) || c > 1e15)
+      rd.fail(n["encoder_counts"],
+              what + ": encoder_counts (counts per motor revolution) must be a whole number >= 1");
+    l.encoder_counts = static_cast<long long>(c);
   }
   return l;
 }

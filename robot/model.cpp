@@ -1,6 +1,7 @@
 #include "robot/model.hpp"
 
 #include <cmath>
+#include <numbers>
 #include <stdexcept>
 
 namespace blocksim::robot {
@@ -56,6 +57,11 @@ std::vector<std::string> RobotModel::config_names() const {
   std::vector<std::string> out;
   for (const auto& c : configs) out.push_back(c.first);
   return out;
+}
+
+double encoder_resolution(const Link& link) {
+  if (link.encoder_counts <= 0) return 0;
+  return 2 * std::numbers::pi / (static_cast<double>(link.encoder_counts) * std::abs(link.G));
 }
 
 Pose link_transform(const RobotModel& model, int i, double q) {

@@ -38,7 +38,16 @@ struct Link {
   // 0,
   // <= 0). On the link side they become G^2 Jm, G^2 B and |G| Tc.
   double Jm = 0, G = 1, B = 0, tc_pos = 0, tc_neg = 0;
+  // Drive limits and sensing. tau_max: the largest torque (force, prismatic) the drive applies at the joint
+  // (> 0; infinity = unlimited). encoder_counts: counts per motor revolution of the position encoder (0 =
+  // none: the angle is known exactly); the joint-side resolution is 2 pi / (counts |G|) (encoder_resolution).
+  double tau_max = std::numeric_limits<double>::infinity();
+  long long encoder_counts = 0;
 };
+
+// The joint-side resolution of a link's encoder, 2 pi / (encoder_counts |G|) rad (m for a prismatic joint);
+// 0 when the link has no encoder.
+double encoder_resolution(const Link& link);
 
 // What the dynamics kernels read, computed once by finalize(): every chain is handled in joint frames (the
 // modified-DH frame of each link, z on its joint axis), into which standard-DH inertial data are transformed.

@@ -1,6 +1,7 @@
 // Robot file loading: the shipped files load, and each kind of mistake is an InputError at its file:line:col.
 #include <gtest/gtest.h>
 
+#include <limits>
 #include <numbers>
 
 #include "tests/robot/robot_test_helpers.hpp"
@@ -109,6 +110,12 @@ TEST(Loader, Rejections) {
       {replace(kGood, "{a: 1,", "{theta: 0.3, a: 1,"), "use 'offset'", 4},
       {"links:\n  - {}\n  - {}\n  - {}\n  - {}\n  - {}\n  - {}\n  - {}\n", "at most 6 joints", 2},
       {"links: [\n", "", 0},  // YAML syntax error: reported with the parser's position
+      {replace(kGood, "{a: 1,", "{tau_max: 0, a: 1,"), "tau_max must be > 0", 4},
+      {replace(kGood, "{a: 1,", "{tau_max: -5, a: 1,"), "tau_max must be > 0", 4},
+      {replace(kGood, "{a: 1,", "{tau_max: lots, a: 1,"), "expected a number", 4},
+      {replace(kGood, "{a: 1,", "{encoder_counts: 0, a: 1,"), "whole number >= 1", 4},
+      {replace(kGood, "{a: 1,", "{encoder_counts: 1000.5, a: 1,"), "whole number >= 1", 4},
+      {replace(kGood, "{a: 1,", "{encoder_counts: -4000, a: 1,"), "whole number >= 1", 4},
   };
   for (const auto& c : cases) {
     const InputError e = error_of(c.text);
@@ -119,6 +126,47 @@ TEST(Loader, Rejections) {
     }
     EXPECT_EQ(e.loc().file, "bad.yaml");
   }
+}
+
+// Drive data: the PUMA file's limits and encoders; a file without them is unlimited and exact; an error is
+// at the value's own line and column.
+TEST(Loader, DriveLimitsAndEncoders) {
+  const RobotModel& p = testing::puma560();
+  const double tau_max[] = {97.6, 186.4, 89.4, 24.2, 20.1, 21.3};
+  for (int i = 0; i < 6; ++i) {
+    EXPECT_EQ(p.links[static_cast<size_t>(i)].tau_max, tau_max[i]) << i;
+    EXPECT_EQ(p.links[static_cast<size_t>(i)].encoder_counts, 4000) << i;
+  }
+  // Joint 1: 2 pi / (4000 * 62.6111) rad, about 2.5e-5.
+  EXPECT_DOUBLE_EQ(encoder_resolution(p.links[0]), 2 * std::numbers::pi / (4000 * 62.6111));
+  EXPECT_NEAR(encoder_resolution(p.links[0]), 2.508814e-5, 1e-11);
+  const RobotModel m = load_robot_yaml(kGood, "good.yaml");
+  EXPECT_EQ(m.links[0].tau_max, std::numeric_limits<double>::infinity());
+  EXPECT_EQ(m.links[0].encoder_counts, 0);
+  EXPECT_EQ(encoder_resolution(m.links[0]), 0.0);
+  for (int i = 0; i < testing::puma560_paper().n; ++i) {  // the paper gives no drive data
+    EXPECT_EQ(testing::puma560_paper().links[static_cast<size_t>(i)].tau_max,
+              std::numeric_limits<double>::infinity());
+  }
+  const InputError e = error_of(replace(kGood, "d: 0.2,", "d: 0.2, tau_max: -1,"));
+  EXPECT_EQ(e.loc().line, 5);
+  EXPECT_EQ(e.loc().col, 46);
+  EXPECT_EQ(e.formatted().substr(0, 14), "bad.yaml:5:46:") << e.formatted();
+}
+
+// The model variants keep the drive data of the joints they drive.
+TEST(Loader, VariantsKeepDriveData) {
+  const RobotModel& p = testing::puma560();
+  for (const RobotModel& v :
+       {reduced(p, 3, VectorJ::Zero(3)), with_payload(p, 2.0), rigid_only(p), without_friction(p)}) {
+    for (int i = 0; i < v.n; ++i) {
+      EXPECT_EQ(v.links[static_cast<size_t>(i)].tau_max, p.links[static_cast<size_t>(i)].tau_max) << v.name;
+      EXPECT_EQ(v.links[static_cast<size_t>(i)].encoder_counts, 4000) << v.name;
+    }
+  }
+  const RobotModel r = reduced(p, 3, VectorJ::Zero(3));
+  EXPECT_EQ(r.links[3].tau_max, std::numeric_limits<double>::infinity());  // locked joints: no drive
+  EXPECT_EQ(r.links[3].encoder_counts, 0);
 }
 
 TEST(Loader, LumpedSkipsOnlyTheTriangleCheck) {
