@@ -1,5 +1,7 @@
 #include "blocks/robot/robot_dynamics.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <limits>
 
 #include "blocks/robot/robot_model_param.hpp"
@@ -13,7 +15,9 @@ class RobotDynamics final : public Block {
  public:
   explicit RobotDynamics(const Params& p) {
     const int n = robot_model_joints(p) > 0 ? robot_model_joints(p) : full_joints(p);
-    model_ = load_robot_model(p, "model", n);
+    const double friction_scale = p.real("friction_scale");
+    if (!(friction_scale >= 0)) p.fail("friction_scale", "must be >= 0");
+    model_ = load_robot_model(p, "model", n, friction_scale);
     if (!p.boolean("friction")) {
       own_ = robot::without_friction(*model_);
       model_ptr_ = &own_;
@@ -23,10 +27,24 @@ class RobotDynamics final : public Block {
     n_ = n;
     q0_ = initial(p, "q0");
     qd0_ = initial(p, "qd0");
-    add_input("tau", n, /*feedthrough=*/false);
+    // The drives: torque limits and encoders of the robot file, none with ideal: true (the paper's arm).
+    const bool ideal = p.boolean("ideal");
+    tau_max_ = robot::VectorJ::Constant(n, std::numeric_limits<double>::infinity());
+    resolution_ = robot::VectorJ::Zero(n);
+    for (int i = 0; i < n && !ideal; ++i) {
+      const robot::Link& link = model_ptr_->links[static_cast<size_t>(i)];
+      tau_max_(i) = link.tau_max;
+      resolution_(i) = robot::encoder_resolution(link);
+      limited_ = limited_ || std::isfinite(link.tau_max);
+    }
+    // outputs() reads tau (for tau_applied) but q, qd and q_enc come from the states alone: a controller ->
+    // plant -> controller loop is no algebraic loop.
+    add_input("tau", n, /*feedthrough=*/true);
     add_input("tau_dist", n, /*feedthrough=*/false, /*optional=*/true);
-    add_output("q", n);
-    add_output("qd", n);
+    add_output("q", n, /*feedthrough=*/false);
+    add_output("qd", n, /*feedthrough=*/false);
+    add_output("q_enc", n, /*feedthrough=*/false);
+    add_output("tau_applied", n, /*feedthrough=*/true);
     set_states(2 * n, 0);
   }
 
@@ -39,16 +57,32 @@ class RobotDynamics final : public Block {
 
   void outputs(const BlockIo& io) const override {
     const auto x = io.x();
-    auto q = io.out(0), qd = io.out(1);
-    for (int i = 0; i < n_; ++i)
-      q[static_cast<size_t>(i)] = x[static_cast<size_t>(i)],
-      qd[static_cast<size_t>(i)] = x[static_cast<size_t>(n_ + i)];
+    const auto tau = io.in(0);
+    auto q = io.out(0), qd = io.out(1), q_enc = io.out(2), applied = io.out(3);
+    for (int i = 0; i < n_; ++i) {
+      const auto k = static_cast<size_t>(i);
+      q[k] = x[k];
+      qd[k] = x[static_cast<size_t>(n_ + i)];
+      // The encoder: the nearest multiple of its joint-side resolution.
+      const double r = resolution_(i);
+      q_enc[k] = r > 0 ? std::round(x[k] / r) * r : x[k];
+      applied[k] = drive(tau[k], i);
+    }
   }
 
   void derivatives(const BlockIo& io) const override {
     const double* x = io.x().data();
     const Eigen::Map<const Eigen::VectorXd> q(x, n_), qd(x + n_, n_);
-    const robot::VectorJ tau = io.vin(0) + io.vin(1);
+    robot::VectorJ tau;
+    if (limited_) {
+      // The drives saturate the command; the disturbance is external and is not limited.
+      tau.resize(n_);
+      const auto cmd = io.in(0), dist = io.in(1);
+      for (int i = 0; i < n_; ++i)
+        tau(i) = drive(cmd[static_cast<size_t>(i)], i) + dist[static_cast<size_t>(i)];
+    } else {
+      tau = io.vin(0) + io.vin(1);
+    }
     const bool ok = robot::fdyn(*model_ptr_, ws_, q, qd, tau, qdd_);
     if (!ok) io.fault("the mass matrix is not positive definite");
     auto xdot = io.xdot();
@@ -71,11 +105,17 @@ class RobotDynamics final : public Block {
     return v;
   }
 
+  // What drive i applies for the command u: u clamped to +-tau_max (u itself when unlimited).
+  double drive(double u, int i) const { return std::clamp(u, -tau_max_(i), tau_max_(i)); }
+
   std::shared_ptr<const robot::RobotModel> model_;
   robot::RobotModel own_;
   const robot::RobotModel* model_ptr_ = nullptr;
   int n_ = 0;
   robot::VectorJ q0_, qd0_;
+  robot::VectorJ tau_max_;     // per joint, infinity: unlimited
+  robot::VectorJ resolution_;  // encoder resolution per joint (rad), 0: exact angle
+  bool limited_ = false;       // some joint has a finite tau_max
   // Scratch for the dynamics: a block instance belongs to one Context, used by one thread at a time, so this
   // is per-run working memory like the Context's own buffers, never shared state between runs.
   mutable robot::Workspace ws_;
@@ -89,10 +129,19 @@ BlockInfo robot_dynamics_info() {
   info.type = "robot_dynamics";
   info.kind = "robot";
   info.doc =
-      "Rigid-body dynamics of a serial robot (the plant): M(q) q'' + C(q,q') q' + g(q) + F(q') = tau + "
-      "tau_dist, "
-      "with motor inertia G^2 Jm in M and viscous + Coulomb drive friction F. States q, q'; forward dynamics "
-      "by the inertia matrix and Cholesky. A mass matrix that is not positive definite stops the run.";
+      "Rigid-body dynamics of a serial robot (the plant): M(q) q'' + C(q,q') q' + g(q) + F(q') = tau_applied "
+      "+ "
+      "tau_dist, with motor inertia G^2 Jm in M and viscous + Coulomb drive friction F. States q, q'; "
+      "forward "
+      "dynamics by the inertia matrix and Cholesky. The drives obey the robot file: tau_applied = clamp(tau, "
+      "-tau_max, tau_max) per joint where the file gives tau_max (the disturbance tau_dist is external and "
+      "not "
+      "limited), and q_enc is q rounded to the encoder's joint resolution 2 pi / (encoder_counts |G|) where "
+      "the "
+      "file gives encoder_counts. ideal: true removes both (the paper's idealised arm). q, qd and q_enc are "
+      "computed from the states alone (no direct feedthrough), tau_applied from tau (direct feedthrough), so "
+      "a controller -> plant -> controller loop is no algebraic loop. A mass matrix that is not positive "
+      "definite stops the run.";
   info.params = robot_model_params("model", "the robot", true, false);
   info.params[0].doc =
       "robot file: a name (puma560) found next to the diagram, in its robots/ or ../robots/ folder or "
@@ -106,9 +155,29 @@ BlockInfo robot_dynamics_info() {
       {.name = "qd0", .type = ParamType::Vector, .default_yaml = "0", .doc = "initial joint rates (rad/s)"});
   info.params.push_back(
       {.name = "friction", .type = ParamType::Bool, .default_yaml = "true", .doc = "include drive friction"});
-  info.inputs = {{"tau", "n", "joint torques (N m)"},
-                 {"tau_dist", "n", "disturbance torques, added to tau (optional)"}};
-  info.outputs = {{"q", "n", "joint angles (rad)"}, {"qd", "n", "joint rates (rad/s)"}};
+  info.params.push_back({.name = "friction_scale",
+                         .type = ParamType::Real,
+                         .default_yaml = "1",
+                         .lower = 0,
+                         .doc = "multiplies the drives' viscous and Coulomb friction (>= 0): a plant whose "
+                                "friction differs from the data the controller knows"});
+  info.params.push_back({.name = "ideal",
+                         .type = ParamType::Bool,
+                         .default_yaml = "false",
+                         .doc = "true: ignore the robot file's drive limits tau_max and encoders "
+                                "encoder_counts (tau_applied = tau, q_enc = q): the paper's idealised arm"});
+  info.inputs = {
+      {"tau", "n", "commanded joint torques (N m), clamped by the drives to the file's tau_max"},
+      {"tau_dist", "n", "disturbance torques, added to the applied torque, not limited (optional)"}};
+  info.outputs = {
+      {"q", "n", "joint angles (rad)"},
+      {"qd", "n", "joint rates (rad/s)"},
+      {"q_enc", "n",
+       "joint angles as the encoders report them: q rounded to the nearest multiple of 2 pi / "
+       "(encoder_counts |G|) (q without encoders or with ideal: true)"},
+      {"tau_applied", "n",
+       "the torques the drives applied: clamp(tau, -tau_max, tau_max) (tau without limits or with "
+       "ideal: true; tau_dist not included)"}};
   info.sample_time = "continuous";
   info.make = [](const Params& p) { return std::make_unique<RobotDynamics>(p); };
   return info;

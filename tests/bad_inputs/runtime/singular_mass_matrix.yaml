@@ -6,7 +6,11 @@ blocks:
   - {name: arm, type: robot_dynamics, params: {model: robots/massless.yaml}}
   - {name: scope, type: scope, params: {file: q.csv}}
   - {name: qd, type: terminator}
+  - {name: enc, type: terminator}
+  - {name: applied, type: terminator}
 connections:
   - tau -> arm.tau
   - arm.q -> scope.u1
   - arm.qd -> qd
+  - arm.q_enc -> enc
+  - arm.tau_applied -> applied
