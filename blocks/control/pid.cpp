@@ -2,8 +2,8 @@
 
 #include <memory>
 
-#include "blocks/robot/robot_model_param.hpp"
 #include "blocks/control/joint_controller.hpp"
+#include "blocks/robot/robot_model_param.hpp"
 
 namespace blocksim {
 
@@ -21,7 +21,8 @@ class Pid final : public JointController {
  public:
   explicit Pid(const Params& p)
       : JointController(p, pid_ports(), robot_model_joints(p)),
-        measured_(p.string("derivative") == "measured") {
+        measured_(p.string("derivative") == "measured"),
+        anti_windup_(p.boolean("anti_windup")) {
     const std::string& d = p.string("derivative");
     if (d != "filtered" && d != "measured")
       p.fail("derivative", "must be 'filtered' or 'measured', not '" + d + "'");
@@ -45,7 +46,8 @@ class Pid final : public JointController {
     const size_t n = tau.size();
     for (size_t i = 0; i < n; ++i) {
       const auto k = static_cast<Eigen::Index>(i);
-      const double e = q[i] - ref[i];  // docs/CONTROLLERS.md's e = q - q_d; the paper's eq. 20 uses q_d - q and +gains
+      const double e =
+          q[i] - ref[i];  // docs/CONTROLLERS.md's e = q - q_d; the paper's eq. 20 uses q_d - q and +gains
       tau[i] = -(kp_[k] * e + ki_[k] * x[i] + kd_[k] * rate(io, i, e));
     }
     if (model_) {
@@ -68,7 +70,7 @@ class Pid final : public JointController {
       // limit while integrating would push it further out. The integral enters tau as -Ki int e, so it
       // pushes tau up when e < 0.
       bool hold = false;
-      if (limited()) {
+      if (anti_windup_ && limited()) {
         const double lim = tau_max(static_cast<int>(i)), push = -ki_[k] * e;
         hold = (tau[i] >= lim && push > 0) || (tau[i] <= -lim && push < 0);
       }
@@ -87,6 +89,7 @@ class Pid final : public JointController {
   }
 
   bool measured_;
+  bool anti_windup_;
   Eigen::VectorXd kp_, ki_, kd_, nf_;
   std::shared_ptr<const robot::RobotModel> model_;  // gravity feed-forward (null: none)
   // Scratch for the dynamics call inside const outputs(). A block instance belongs to one Context, and a
@@ -107,7 +110,8 @@ BlockInfo pid_info() {
       "reference gives a derivative kick Kd N that decays with time constant 1/N); derivative: measured "
       "uses qd - ref_d instead. With gravity_model the controller adds the gravity load g(q) of its own "
       "robot model (feed-forward). With tau_max the output is clamped per joint and the integral of a "
-      "saturated joint stops while its error drives it further into the limit (clamping anti-windup). "
+      "saturated joint stops while its error drives it further into the limit (clamping anti-windup; "
+      "anti_windup: false turns it off). "
       "Run discrete (sample_time T), the states advance by forward Euler: keep T N < 2.";
   info.params = {
       {.name = "kp",
@@ -136,11 +140,18 @@ BlockInfo pid_info() {
        .default_yaml = "filtered",
        .doc = "'filtered' (N s/(s + N) of e; qd and ref_d are not read) or 'measured' (qd - ref_d)"},
       tau_max_param(),
+      {.name = "anti_windup",
+       .type = ParamType::Bool,
+       .default_yaml = "true",
+       .doc =
+           "with tau_max: hold the integral of a joint whose torque is saturated while its error would push "
+           "it further into the limit (clamping anti-windup; no effect without tau_max). false: the "
+           "integral always integrates e and may wind up"},
   };
   for (auto& spec : robot_model_params("gravity_model",
-                                            "robot file for the gravity feed-forward g(q) "
-                                            "(optional; default: none)",
-                                            /*required=*/false, /*with_rigid=*/false)) {
+                                       "robot file for the gravity feed-forward g(q) "
+                                       "(optional; default: none)",
+                                       /*required=*/false, /*with_rigid=*/false)) {
     info.params.push_back(spec);
   }
   info.inputs = joint_input_docs(pid_ports());

@@ -1,7 +1,7 @@
 #include "blocks/control/sliding_mode.hpp"
 
-#include "blocks/robot/robot_model_param.hpp"
 #include "blocks/control/model_based.hpp"
+#include "blocks/robot/robot_model_param.hpp"
 
 namespace blocksim {
 
@@ -34,7 +34,8 @@ class SlidingMode final : public ModelBasedController {
       : ModelBasedController(p, sliding_ports(p.boolean("output_s"))),
         surface_(surface),
         output_s_(p.boolean("output_s")),
-        on_surface_(surface == Surface::Integral && p.boolean("start_on_surface")) {}
+        on_surface_(surface == Surface::Integral && p.boolean("start_on_surface")),
+        anti_windup_(surface == Surface::Integral && p.boolean("anti_windup")) {}
 
   void setup(std::span<const int> /*in*/) override {
     lambda_ = per_joint("lambda"), k_ = per_joint("k"), phi_ = per_joint("phi");
@@ -83,14 +84,33 @@ class SlidingMode final : public ModelBasedController {
     return true;
   }
 
+  // ismc: d/dt int e = e, with clamping anti-windup under tau_max (the rule of pid, Simulink's "clamping"):
+  // the integral x_i enters only tau_i, through -K_i sw(s_i) with s_i = ... + Lambda_i^2 x_i and sw
+  // non-decreasing, so d tau_i / d x_i = -K_i Lambda_i^2 sw'(s_i) <= 0: integrating e_i pushes tau_i in the
+  // direction of -e_i. A joint whose output sits on +tau_max holds its integral while e_i < 0 (that would
+  // raise tau_i further), one on -tau_max while e_i > 0. The M^ Lambda^2 e term is not the integral and is
+  // not touched. Per joint: x_i affects no other joint's torque.
   void derivatives(const BlockIo& io) const override {
-    if (surface_ == Surface::Integral) io.vxdot() = io.vin(in_q) - io.vin(in_ref);
+    if (surface_ != Surface::Integral) return;
+    const auto q = io.in(in_q), ref = io.in(in_ref);
+    const auto tau = io.out(0);  // the engine runs outputs() at this same point first (Simulink's order)
+    auto xdot = io.xdot();
+    for (size_t i = 0; i < xdot.size(); ++i) {
+      const double e = q[i] - ref[i];
+      bool hold = false;
+      if (anti_windup_ && limited()) {
+        const double lim = tau_max(static_cast<int>(i)), push = -e;
+        hold = (tau[i] >= lim && push > 0) || (tau[i] <= -lim && push < 0);
+      }
+      xdot[i] = hold ? 0.0 : e;
+    }
   }
 
  private:
   Surface surface_;
   bool output_s_;
-  bool on_surface_;  // ismc with start_on_surface
+  bool on_surface_;   // ismc with start_on_surface
+  bool anti_windup_;  // ismc with anti_windup (acts only with tau_max)
   Eigen::VectorXd lambda_, k_, phi_;
 };
 
@@ -101,9 +121,8 @@ std::unique_ptr<Block> make_sliding_mode(const Params& p, Surface surface) {
 }
 
 std::vector<ParamSpec> sliding_mode_params() {
-  std::vector<ParamSpec> out =
-      robot_model_params("model", "the controller's robot model", /*required=*/true,
-                              /*with_rigid=*/true);
+  std::vector<ParamSpec> out = robot_model_params("model", "the controller's robot model", /*required=*/true,
+                                                  /*with_rigid=*/true);
   out.push_back(
       {.name = "lambda",
        .type = ParamType::Vector,

@@ -3,6 +3,7 @@
 // engine advances the controller's states by forward Euler at its hits.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "tests/blocks/control/control_test_helpers.hpp"
@@ -124,6 +125,54 @@ connections:
     EXPECT_NEAR(q.back(), 1.0, 1e-3) << type;
     EXPECT_LT(std::abs(s.back()), 1e-3) << type;
   }
+}
+
+// A real drive: the link's file limits it to 1 N m and the ismc knows that limit (tau_max: 1). A 1 rad step
+// from an integral at 0 saturates the torque for most of the move (1 N m / 0.275 kg m^2 = 3.6 rad/s^2).
+// Without anti-windup the integral winds up over the whole saturated phase and unwinds through an overshoot;
+// with it, the integral is held while saturated and the step overshoots less. Both settle.
+TEST(ControllerDiagram, SaturatedIsmcStepOvershootsLessWithAntiWindup) {
+  double peak[2] = {0, 0}, tail_error[2] = {0, 0};  // [0]: with anti-windup; tail: max |q - 1| for t >= 6 s
+  for (const bool aw : {true, false}) {
+    TempDir dir;
+    dir.write("robots/flat_link.yaml", R"(name: flat_link
+gravity: [0, 0, -9.81]
+links:
+  - {a: 0.5, alpha: 0, d: 0, mass: 2, com: [-0.25, 0, 0], inertia: [0.05, 0.05, 0.05, 0, 0, 0], Jm: 1.0e-3, G: 10,
+     tau_max: 1}
+)");
+    auto d = load_text(dir, std::string(R"(name: ismc_saturated
+solver: {method: rk4, t_end: 8.0, dt: 0.001, log_dt: 0.01}
+blocks:
+  - {name: ref,   type: constant, params: {value: 1.0}}
+  - {name: ctrl,  type: ismc, params: {model: flat_link, lambda: 4, k: 5, phi: 0.05, tau_max: 1, anti_windup: )") +
+                                (aw ? "true" : "false") + R"(}}
+  - {name: arm,   type: robot_dynamics, params: {model: flat_link}}
+  - {name: scope, type: scope, params: {file: q.csv, labels: [q, tau]}}
+  - {name: enc,   type: terminator}
+connections:
+  - ref -> ctrl.ref
+  - arm.q -> ctrl.q
+  - arm.qd -> ctrl.qd
+  - ctrl -> arm.tau
+  - arm.q -> scope.u1
+  - arm.tau_applied -> scope.u2
+  - arm.q_enc -> enc
+)");
+    Context ctx(d);
+    ASSERT_TRUE(simulate(ctx, d->solver()).ok);
+    const auto t = column(ctx, "scope", "t"), q = column(ctx, "scope", "q"),
+               tau = column(ctx, "scope", "tau");
+    EXPECT_DOUBLE_EQ(tau[0], 1.0);  // saturated from the start
+    peak[aw ? 0 : 1] = *std::max_element(q.begin(), q.end());
+    for (size_t k = 0; k < q.size(); ++k) {
+      if (t[k] >= 6.0) tail_error[aw ? 0 : 1] = std::max(tail_error[aw ? 0 : 1], std::abs(q[k] - 1.0));
+    }
+  }
+  EXPECT_LT(peak[0], peak[1] - 0.05) << "with " << peak[0] << ", without " << peak[1];
+  EXPECT_GT(peak[1], 1.05);        // the wound-up integral really overshoots
+  EXPECT_LT(tail_error[0], 1e-3);  // with anti-windup: settled
+  EXPECT_GT(tail_error[1], 0.1);   // without: still swinging
 }
 
 }  // namespace

@@ -117,5 +117,64 @@ TEST(Ismc, StartSetsTheIntegralFromTheInputs) {
   EXPECT_NEAR(h.output(1)[0], 0.0, 1e-15);
 }
 
+// Anti-windup by hand. one_link, ref = 0, qd = 0, q = e = +-0.5: tau = M^ (-Lambda^2 e) + g(q) - K sat(s/phi)
+// with s = 2 Lambda e + Lambda^2 x, g(0.5) = 4.905 cos 0.5 = 4.30 N m. With Lambda = 1, K = 10, phi = 0.1:
+//   x = -10: s ~ -9, sat = -1, tau = -0.275 e + 4.30 + 10 ~ 14 > tau_max = 2: saturated high;
+//   x = +10: s ~ +11, sat = +1, tau ~ 4.30 - 10 ~ -5.6 < -2: saturated low.
+// The integral enters tau as -K sw(s), s increasing in x: integrating e moves tau towards -e. So at the upper
+// limit e < 0 would push further (hold: x' = 0) and e > 0 pulls back (x' = e); at the lower limit the
+// reverse.
+TEST(Ismc, AntiWindupHoldsOnlyWhenDrivingFurtherIntoTheLimit) {
+  TempDir dir;
+  for (const bool on : {true, false}) {
+    BlockHarness h(one_link(dir, "ismc",
+                            std::string("lambda: 1, k: 10, phi: 0.1, tau_max: 2, anti_windup: ") +
+                                (on ? "true" : "false")),
+                   {1, 0, 0, 1, 1});
+    h.set_input(0, {0.0});  // ref
+    h.set_input(4, {0.0});  // qd
+    for (const double x : {-10.0, 10.0}) {
+      for (const double e : {-0.5, 0.5}) {
+        h.set_input(3, {e});
+        h.x() = {x};
+        EXPECT_DOUBLE_EQ(h.outputs(0)[0], x < 0 ? 2.0 : -2.0);
+        const bool further = (x < 0 && e < 0) || (x > 0 && e > 0);
+        EXPECT_DOUBLE_EQ(h.derivatives(0)[0], on && further ? 0.0 : e)
+            << "on=" << on << " x=" << x << " e=" << e;
+      }
+    }
+  }
+  // Not saturated (the same state under a limit of 100 N m): the integral integrates e.
+  BlockHarness h(one_link(dir, "ismc", "lambda: 1, k: 10, phi: 0.1, tau_max: 100"), {1, 0, 0, 1, 1});
+  h.set_input(0, {0.0});
+  h.set_input(3, {-0.5});
+  h.set_input(4, {0.0});
+  h.x() = {-10.0};
+  EXPECT_GT(h.outputs(0)[0], 2.0);
+  EXPECT_LT(h.output(0)[0], 100.0);
+  EXPECT_DOUBLE_EQ(h.derivatives(0)[0], -0.5);
+}
+
+// Per joint: a two-joint chain where joint 1 sits on its limit and joint 2 does not; only joint 1 holds.
+TEST(Ismc, AntiWindupIsPerJoint) {
+  TempDir dir;
+  const std::string file = dir.write("two_link.yaml", R"(name: two_link
+gravity: [0, 0, -9.81]
+links:
+  - {a: 0.5, alpha: 0, d: 0, mass: 2, com: [-0.25, 0, 0], inertia: [0.05, 0.05, 0.05, 0, 0, 0]}
+  - {a: 0.5, alpha: 0, d: 0, mass: 1, com: [-0.25, 0, 0], inertia: [0.02, 0.02, 0.02, 0, 0, 0]}
+)");
+  BlockHarness h(make_block("ismc", "{model: '" + file + "', lambda: 1, k: [10, 0.1], phi: 0.1, tau_max: 2}"),
+                 {2, 0, 0, 2, 2});
+  h.set_input(0, {0.0, 0.0});
+  h.set_input(3, {-0.01, -0.01});  // e < 0 on both: pushes both torques up
+  h.set_input(4, {0.0, 0.0});
+  h.x() = {-10.0, -10.0};
+  const auto tau = h.outputs(0);
+  EXPECT_DOUBLE_EQ(tau[0], 2.0);     // K = 10: saturated high
+  EXPECT_LT(std::abs(tau[1]), 2.0);  // K = 0.1: far inside
+  EXPECT_EQ(h.derivatives(0), (std::vector<double>{0.0, -0.01}));
+}
+
 }  // namespace
 }  // namespace blocksim::testing

@@ -4,8 +4,8 @@
 
 #include <cmath>
 
-#include "util/input_error.hpp"
 #include "tests/blocks/control/control_test_helpers.hpp"
+#include "util/input_error.hpp"
 
 namespace blocksim::testing {
 namespace {
@@ -163,6 +163,20 @@ TEST(Pid, AntiWindupHoldsOnlyWhenDrivingFurtherIntoTheLimit) {
   h.x() = {-1.0, 0.0};
   EXPECT_DOUBLE_EQ(h.outputs(0)[0], 1.0);
   EXPECT_DOUBLE_EQ(h.derivatives(0)[0], -0.5);
+}
+
+// anti_windup: false: the same saturated states integrate e whatever the direction.
+TEST(Pid, AntiWindupOffAlwaysIntegrates) {
+  BlockHarness h(make_block("pid", "{kp: 0, ki: 1, tau_max: 2, anti_windup: false}"), {1, 0, 1, 0});
+  h.set_input(kRef, {0.0});
+  for (const double x : {-10.0, 10.0}) {
+    for (const double e : {-0.5, 0.5}) {
+      h.set_input(kQ, {e});
+      h.x() = {x, 0.0};
+      EXPECT_DOUBLE_EQ(h.outputs(0)[0], x < 0 ? 2.0 : -2.0);
+      EXPECT_DOUBLE_EQ(h.derivatives(0)[0], e) << "x=" << x << " e=" << e;
+    }
+  }
 }
 
 // A reference the actuator cannot reach (y' = -y + u needs u = 10 > tau_max = 2): Kp e alone saturates at
