@@ -1,10 +1,11 @@
 # Figure 2 of the paper: the PUMA 560 plant. Rigid-body dynamics M(q) q'' + C(q, q') q' + g(q) + F(q') = tau
 # (+ tau_dist), integrated from q0, with forward kinematics for the end-effector position.
 # Used as a subsystem by the controller diagrams; `joints` is the number of driven joints (the paper's study case
-# drives the first three, the wrist locked at zero). `ideal` (default true, the paper's setting) ignores the
-# robot file's drive torque limits and encoders; ideal: false gives the real arm (torques clamped to tau_max).
+# drives the first three, the wrist locked at zero). `ideal` (default 1 = true, the paper's setting; diagram
+# parameters are numbers) ignores the robot file's drive torque limits and encoders; ideal: 0 gives the real arm
+# (torques clamped to tau_max, encoder-rounded q_enc).
 name: puma560_plant
-parameters: {joints: 3, payload: 0.0, ideal: true}
+parameters: {joints: 3, payload: 0.0, ideal: 1}
 blocks:
   - {name: tau,      type: inport,  params: {index: 1}}
   - {name: tau_dist, type: inport,  params: {index: 2}}
