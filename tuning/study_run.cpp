@@ -381,10 +381,14 @@ StudyOutcome run_study(const StudyArgs& a, std::ostream& out, std::ostream& err)
         return out;
       };
       box.q_lo = vec(b.q_lo), box.q_hi = vec(b.q_hi), box.qd_max = vec(b.qd_max), box.grid = b.grid;
-      if (spec.torque_limit.size() != static_cast<std::size_t>(model.n))
-        throw InputError(b.loc, "lower_bound needs torque_limit with one value per joint of the model (" +
-                                    std::to_string(model.n) + ")");
-      const robot::VectorJ tau_max = vec(spec.torque_limit);
+      // The drives' limits come from the robot file, as the plant applies them.
+      robot::VectorJ tau_max(model.n);
+      for (int j = 0; j < model.n; ++j) {
+        tau_max(j) = model.links[static_cast<std::size_t>(j)].tau_max;
+        if (!std::isfinite(tau_max(j)))
+          throw InputError(b.loc, "lower_bound: robot file '" + b.model + "' gives joint " + std::to_string(j + 1) +
+                                      " no tau_max: an unlimited drive has no least MSE");
+      }
       if (!a.quiet) err << "== lower bound on the MSE (" << b.model << ")\n";
       for (int i = 1; i <= spec.links; ++i) {
         const double amax = max_joint_acceleration(model, i - 1, box, tau_max);

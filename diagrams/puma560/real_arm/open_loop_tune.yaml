@@ -1,16 +1,16 @@
-# The open-loop yardstick of the real-arm study: switch times a_i, b_i and hold torques h_i of open_loop.yaml on
+# The open-loop yardstick of the real-arm study: switch times a_i, r_i a_i and hold torques h_i of open_loop.yaml on
 # the nominal arm, the whole 10 s horizon (a hold torque that is slightly off drifts, and the drift counts).
 # A large swarm and budget: every controller's MSE is given as a ratio to this one, so it must be a strong one.
 diagram: open_loop.yaml
 tunables:
-  - {name: a1, lower: 0.01, upper: 1.0}
-  - {name: b1, lower: 0.01, upper: 1.0}
+  - {name: a1, lower: 0.02, upper: 0.5, scale: log}
+  - {name: r1, lower: 0.1, upper: 2.0}
   - {name: h1, lower: -20, upper: 20}
-  - {name: a2, lower: 0.01, upper: 1.0}
-  - {name: b2, lower: 0.01, upper: 1.0}
+  - {name: a2, lower: 0.02, upper: 0.5, scale: log}
+  - {name: r2, lower: 0.1, upper: 2.0}
   - {name: h2, lower: -100, upper: 100}
-  - {name: a3, lower: 0.01, upper: 1.0}
-  - {name: b3, lower: 0.01, upper: 1.0}
+  - {name: a3, lower: 0.02, upper: 0.5, scale: log}
+  - {name: r3, lower: 0.1, upper: 2.0}
   - {name: h3, lower: -50, upper: 50}
 objective:
   terms:

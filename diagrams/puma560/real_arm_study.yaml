@@ -1,0 +1,69 @@
+# The paper's experiment on a real PUMA 560 (`make demo`, second study): drive limits, sampled control at 1 kHz
+# with a one-sample computation delay, encoder angles and an estimated rate, and a plant the controller does not
+# know exactly. PSO tunes PID, SMC and ISMC over uncertainty scenarios; the result is bracketed by what physics
+# allows: a certified lower bound of the MSE and the best open-loop torque profile PSO finds.
+#   blocksim study diagrams/puma560/real_arm_study.yaml            full budget
+#   blocksim study diagrams/puma560/real_arm_study.yaml --quick    the short budget of `quick:`
+study: real_arm
+title: "The real PUMA 560: PID, SMC and ISMC tuned by PSO under drive limits, sampling, sensors and uncertainty"
+setup: |
+  The experiment is the paper study's: a 1 rad step at t = 0 on each of the first three joints from q = 0, wrist
+  locked at zero, 10 s, the plant integrated with rk4 at 1 ms, MSE over the 10 001 samples logged every 1 ms
+  (eq. 50). What makes the arm real (`diagrams/puma560/real_arm/`):
+  - **Drives.** The plant applies at most 97.6 / 186.4 / 89.4 N m on joints 1–3 (`tau_max` in
+    `diagrams/robots/puma560.yaml`, values widely used with the Robotics Toolbox model); the torque figures and
+    the peak torques are what the drives applied.
+  - **Sampled control.** Every controller runs at 1 kHz (zero-order hold) and its torque reaches the drives one
+    sample later (computation delay).
+  - **Sensors.** The controller reads the motor encoders (an assumed 1000-line quadrature encoder per motor:
+    2π/(4000·G) rad at the joint, 2.5e-5 rad on joint 1), never the true angle; the rate is a filtered
+    difference of the encoder angles (2 ms time constant), never the true q̇.
+  - **Uncertainty.** The controller's model is the nominal arm. The tuning scenarios are what it does not know:
+    payloads of 0 / 2.5 / 5 kg at the tool, drive friction −30 % / +30 %, a 10 N m torque step on every joint at
+    t = 2 s. Tuning runs are 4 s long (the response is over within a second; the disturbance comes at 2 s); the
+    tables are from 10 s runs of the tuned diagrams on the nominal arm.
+  - **Anti-windup.** PID and ISMC hold their integral per joint while the output is saturated and integrating
+    would push further (clamping).
+  - **The objective** (`real_arm/*_tune.yaml`): the mean over the scenarios of the paper's MSE plus 2e-7 ×
+    torque reversals per second (chattering) plus 1e-7 × RMS torque (effort), both summed over the joints.
+    SMC keeps the paper's sign switching (φ = 0): its chattering is what ISMC is compared against.
+links: 3
+controllers:
+  - {name: PID-PSO,  id: pid,  tune: real_arm/pid_tune.yaml,  diagram: real_arm/pid.yaml,  sweep: real_arm/pid_sweep.yaml}
+  - {name: SMC-PSO,  id: smc,  tune: real_arm/smc_tune.yaml,  diagram: real_arm/smc.yaml,  sweep: real_arm/smc_sweep.yaml}
+  - {name: ISMC-PSO, id: ismc, tune: real_arm/ismc_tune.yaml, diagram: real_arm/ismc.yaml, sweep: real_arm/ismc_sweep.yaml}
+yardsticks:
+  - {name: open loop, id: open_loop, role: open_loop, tune: real_arm/open_loop_tune.yaml, diagram: real_arm/open_loop.yaml}
+signals:
+  position: {file: joints.csv, column: "q{i}", reference: "q{i}_ref"}
+  torque:   {file: torque.csv, column: "tau{i}"}
+  error:    {file: error.csv,  column: "e{i}"}
+torque_limit: [97.6, 186.4, 89.4]
+chattering: {threshold: 1.0}
+lower_bound:
+  model: ../robots/puma560.yaml
+  joints: 3
+  step: 1.0
+  t_end: 10
+  dt: 0.001
+  # The motion's box: every run below stays inside it (the report gives the largest |q'| reached).
+  q_lo: [-0.3, -0.3, -0.3]
+  q_hi: [1.5, 1.5, 1.5]
+  qd_max: [12, 12, 12]
+  grid: 5
+robustness:
+  terms: [mse, overshoot, final_error, peak_torque, reversals]
+  labels: {payload: "payload (kg)", friction_scale: "friction ×", dist: "disturbance (N m)", mse: MSE,
+           overshoot: "overshoot %", final_error: "final error", peak_torque: "peak torque (N m)",
+           reversals: "reversals/s"}
+figures:
+  step:   {ylabel: "q{i} [rad]", xrange: [0, 1.5]}
+  torque: {controllers: [SMC-PSO, ISMC-PSO], xrange: [0, 1], title: "Figure 6: applied torque, link {i} (first second)",
+           ylabel: "tau{i} [N m]"}
+  error:  {ylabel: "e{i} [rad]", xrange: [0, 1.5]}
+  convergence: {ylabel: "best objective"}
+  diagrams:
+    - {diagram: real_arm/open_loop.yaml, file: fig2_plant.svg, caption: "the real plant, driven open loop"}
+    - {diagram: real_arm/pid.yaml,   file: fig3_pid.svg,   caption: "PID, sampled"}
+    - {diagram: real_arm/ismc.yaml,  file: fig4_ismc.svg,  caption: "ISMC, sampled"}
+quick: {particles: 4, iterations: 2}
