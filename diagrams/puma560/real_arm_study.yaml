@@ -51,6 +51,9 @@ lower_bound:
   q_hi: [1.5, 1.5, 1.5]
   qd_max: [12, 12, 12]
   grid: 5
+# The Cartesian variant of Figure 3: a step of the tool point (from its place at q = 0 to its place at
+# q = (0.3, -0.3, -0.3)) through inverse kinematics, each tuned controller, the plant and forward kinematics.
+cartesian: {diagram: "real_arm/cartesian_{id}.yaml", file: tool.csv, columns: [x, y, z], reference: [x_ref, y_ref, z_ref]}
 robustness:
   terms: [mse, overshoot, final_error, peak_torque, reversals]
   labels: {payload: "payload (kg)", friction_scale: "friction ×", dist: "disturbance (N m)", mse: MSE,
