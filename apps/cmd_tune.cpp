@@ -1,4 +1,5 @@
 // blocksim tune SPEC [--out DIR] [--seed N] [--threads N] [--resume] [--iterations N] [--particles N]
+//                    [--variant inertia|constriction|random]
 // PSO over a diagram's parameters (tuning/). SIGINT/SIGTERM stop after the current iteration, with a
 // checkpoint that --resume continues exactly; a second signal ends the program at once.
 #include <unistd.h>
@@ -64,12 +65,18 @@ void add_tune_command(CLI::App& app, int& status) {
       ->check(CLI::PositiveNumber);
   cmd->add_option("--particles", args->particles, "Particles (overrides pso.particles)")
       ->check(CLI::PositiveNumber);
+  auto variant = std::make_shared<std::string>();
+  cmd->add_option(
+         "--variant", *variant,
+         "PSO variant (overrides pso.variant; another variant than the spec's brings its own w, c1, c2)")
+      ->check(CLI::IsMember({"inertia", "constriction", "random"}));
   cmd->add_flag("--resume", args->resume, "Continue from the checkpoint in the output directory");
   cmd->add_flag("--no-plot", *no_plot, "Do not draw convergence.png");
   cmd->add_flag("-q,--quiet", args->quiet, "No progress and no summary");
-  cmd->callback([args, no_plot, &status] {
+  cmd->callback([args, no_plot, variant, &status] {
     status = guarded([&] {
       tune::TuneArgs a = *args;
+      if (!variant->empty()) a.variant = pso::parse_variant(*variant);
       a.plot = !*no_plot;
       a.terminal = ::isatty(STDERR_FILENO) == 1;
       g_stop.store(false);

@@ -31,6 +31,14 @@ namespace {
 pso::Options options_for(const Spec& spec, const TuneArgs& a) {
   pso::Options o = spec.pso;
   if (a.seed) o.seed = *a.seed;
+  if (a.variant && *a.variant != o.variant) {
+    const pso::Options d = pso::Options::defaults(*a.variant);
+    o.variant = d.variant;
+    o.w_start = d.w_start;
+    o.w_end = d.w_end;
+    o.c1 = d.c1;
+    o.c2 = d.c2;
+  }
   if (a.iterations) o.iterations = *a.iterations;
   if (a.particles) o.particles = *a.particles;
   o.penalty = spec.penalty;

@@ -1,6 +1,6 @@
-// The Cartesian variant of the real-arm study (diagrams/puma560/real_arm/cartesian_*.yaml): a step of the tool
-// point through inverse kinematics, the sampled ISMC, the real plant and forward kinematics, checked against the
-// arm's geometry (the robot library's fkine), not against numbers taken from a run.
+// The Cartesian variant of the real-arm study (diagrams/puma560/real_arm/cartesian_*.yaml): a step of the
+// tool point through inverse kinematics, the sampled ISMC, the real plant and forward kinematics, checked
+// against the arm's geometry (the robot library's fkine), not against numbers taken from a run.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -12,7 +12,9 @@
 namespace blocksim {
 namespace {
 
-std::string source(const std::string& rel) { return std::string(BLOCKSIM_SOURCE_DIR) + "/" + rel; }
+std::string source(const std::string& rel) {
+  return std::string(BLOCKSIM_SOURCE_DIR) + "/" + rel;
+}
 
 // The tool point of the PUMA 560 at q (6 joints).
 Eigen::Vector3d tool_point(const robot::RobotModel& m, const Eigen::VectorXd& q) {
