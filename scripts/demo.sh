@@ -1,11 +1,17 @@
 #!/usr/bin/env bash
-# The main job is the study diagrams/puma560/paper_study.yaml (`blocksim study`, README "Studies"); this wrapper
-# keeps the old entry points:
-#   scripts/demo.sh BUILD_DIR            the paper's budgets (20 particles x 100 iterations per controller)
-#   QUICK=1 scripts/demo.sh BUILD_DIR    the study's `quick:` budget (the acceptance test in `make test` uses it)
-#   OUT=DIR ...                          output folder (default out/paper)
+# The main job: two studies (`blocksim study`, README "Studies"):
+#   diagrams/puma560/paper_study.yaml     the paper's idealised arm, into out/paper/
+#   diagrams/puma560/real_arm_study.yaml  the real arm (drive limits, sampled control, sensors, uncertainty),
+#                                         bracketed by a lower bound and the best open loop, into out/real_arm/
+#   scripts/demo.sh BUILD_DIR            the full budgets
+#   QUICK=1 scripts/demo.sh BUILD_DIR    each study's `quick:` budget
+#   OUT=DIR ...                          output root (default out): DIR/paper, DIR/real_arm
 set -euo pipefail
 build=${1:-build}
-args=(--out "${OUT:-out/paper}")
-if [ "${QUICK:-0}" = 1 ]; then args+=(--quick); fi
-exec "$build/bin/blocksim" study diagrams/puma560/paper_study.yaml "${args[@]}"
+root=${OUT:-out}
+quick=()
+if [ "${QUICK:-0}" = 1 ]; then quick=(--quick); fi
+start=$(date +%s)
+"$build/bin/blocksim" study diagrams/puma560/paper_study.yaml --out "$root/paper" "${quick[@]}"
+"$build/bin/blocksim" study diagrams/puma560/real_arm_study.yaml --out "$root/real_arm" "${quick[@]}"
+echo "make demo: both studies in $(( $(date +%s) - start )) s (after the build)"

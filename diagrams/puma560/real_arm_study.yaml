@@ -24,8 +24,8 @@ setup: |
     tables are from 10 s runs of the tuned diagrams on the nominal arm.
   - **Anti-windup.** PID and ISMC hold their integral per joint while the output is saturated and integrating
     would push further (clamping).
-  - **The objective** (`real_arm/*_tune.yaml`): the mean over the scenarios of the paper's MSE plus 2e-7 ×
-    torque reversals per second (chattering) plus 1e-7 × RMS torque (effort), both summed over the joints.
+  - **The objective** (`real_arm/*_tune.yaml`): the mean over the scenarios of the paper's MSE plus 1e-5 ×
+    torque reversals per second (chattering) plus 1e-5 × RMS torque (effort), both the mean over the joints.
     SMC keeps the paper's sign switching (φ = 0): its chattering is what ISMC is compared against.
 links: 3
 controllers:

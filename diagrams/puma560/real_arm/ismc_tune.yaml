@@ -10,13 +10,15 @@ tunables:
   - {name: ctrl.phi, lower: 0.001, upper: 10, scale: log}
 objective:
   # The paper's MSE (eq. 50) of the three joints, plus what a designer also pays for (weights in the README):
-  #  - chattering: torque reversals per second (a reversal counts once the torque has come back 1 N m), weight
-  #    2e-7: 100 reversals/s on each joint, sign switching at 1 kHz, costs about 2e-5 of MSE;
-  #  - effort: the root mean square of the applied torque (N m), weight 1e-7: 30 N m costs 3e-6 of MSE.
+  #  - chattering: torque reversals per second (a reversal counts once the torque has come back 1 N m), mean
+  #    over the joints, weight 1e-5: 100 reversals/s costs 1e-3, about a tenth of a good MSE, so a gain that buys
+  #    a little MSE with a lot of switching is not worth it;
+  #  - effort: the root mean square of the applied torque (N m), mean over the joints, weight 1e-5: 40 N m costs
+  #    4e-4.
   terms:
     - {metric: mse, scope: joints, columns: [q1, q2, q3], ref: [q1_ref, q2_ref, q3_ref], weight: 1}
-    - {metric: reversals, scope: torque, columns: [tau1, tau2, tau3], weight: 2.0e-7}
-    - {metric: rms, scope: torque, columns: [tau1, tau2, tau3], weight: 1.0e-7}
+    - {metric: reversals, scope: torque, columns: [tau1, tau2, tau3], weight: 1.0e-5}
+    - {metric: rms, scope: torque, columns: [tau1, tau2, tau3], weight: 1.0e-5}
   # What the controller does not know: payloads of 0 / 2.5 / 5 kg, drive friction -30 % / +30 %, a 10 N m
   # torque step on every joint at t = 2 s.
   scenarios:
