@@ -2,11 +2,18 @@ find_package(GTest REQUIRED)
 include(GoogleTest)
 
 # One test program per folder under tests/ (tests/robot -> robot_tests, tests/tuning with its pso/ -> tuning_tests),
-# each file *_test.cpp, with that folder's *_helpers.cpp. tests/support/ is shared: headers, plus the counting
-# allocator (alloc_guard.cpp), which replaces malloc for the whole program it is in and so is linked into
-# alloc_tests only.
+# each file *_test.cpp, with that folder's *_helpers.cpp. tests/support/ is shared: headers, its *.cpp (running
+# the blocksim binary, ...) compiled once into blocksim_test_support and linked into every test program, plus
+# the counting allocator (alloc_guard.cpp), which replaces malloc for the whole program it is in and so is
+# linked into alloc_tests only.
 # The test programs share one precompiled header of GoogleTest and Eigen (the first program builds it, the
 # others reuse it): parsing those two dominated the compile time of a test file.
+file(GLOB support_srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/support/*.cpp)
+list(REMOVE_ITEM support_srcs ${CMAKE_CURRENT_SOURCE_DIR}/support/alloc_guard.cpp)
+add_library(blocksim_test_support OBJECT ${support_srcs})
+target_link_libraries(blocksim_test_support PUBLIC blocksim_tuning GTest::gtest)
+target_compile_definitions(blocksim_test_support PRIVATE BLOCKSIM_BINARY="$<TARGET_FILE:blocksim>")
+
 set(pch_owner "")
 file(GLOB groups LIST_DIRECTORIES true CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*)
 foreach(group ${groups})
@@ -18,7 +25,7 @@ foreach(group ${groups})
         list(APPEND srcs ${CMAKE_CURRENT_SOURCE_DIR}/support/alloc_guard.cpp)
       endif()
       add_executable(${name}_tests ${srcs})
-      target_link_libraries(${name}_tests PRIVATE blocksim_tuning GTest::gtest GTest::gtest_main)
+      target_link_libraries(${name}_tests PRIVATE blocksim_test_support blocksim_tuning GTest::gtest GTest::gtest_main)
       target_compile_definitions(${name}_tests PRIVATE
         BLOCKSIM_SOURCE_DIR="${CMAKE_SOURCE_DIR}" BLOCKSIM_BINARY="$<TARGET_FILE:blocksim>")
       add_dependencies(${name}_tests blocksim)

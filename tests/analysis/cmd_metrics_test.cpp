@@ -5,8 +5,8 @@
 #include <sstream>
 #include <vector>
 
+#include "tests/support/run_blocksim.hpp"
 #include "util/number_format.hpp"
-#include "tests/analysis/cli_helpers.hpp"
 
 namespace blocksim::testing {
 namespace {
@@ -37,10 +37,10 @@ std::vector<std::vector<std::string>> parse_lines(const std::string& text) {
 }
 
 TEST(CmdMetrics, FirstOrderStepThroughTheCommand) {
-  const ScratchDir dir("cmd");
+  const TempDir dir;
   const double tau = 0.4;
-  const std::string csv = dir.file("joints.csv", first_order_csv(tau));
-  const CommandResult r = run_blocksim("metrics '" + csv + "' --torque tau1");
+  const std::string csv = dir.write("joints.csv", first_order_csv(tau));
+  const ProcessResult r = run_blocksim({"metrics", csv, "--torque", "tau1"});
   ASSERT_EQ(r.status, 0) << r.err;
   const auto rows = parse_lines(r.out);
   ASSERT_EQ(rows.size(), 3u) << r.out;
@@ -60,47 +60,47 @@ TEST(CmdMetrics, FirstOrderStepThroughTheCommand) {
 }
 
 TEST(CmdMetrics, NeverSettlingPrintsNan) {
-  const ScratchDir dir("cmd");
-  const std::string csv = dir.file("half.csv", "t,y\n0,0\n1,0.2\n2,0.5\n");
-  const CommandResult r = run_blocksim("metrics '" + csv + "' --ref 1 --format md");
+  const TempDir dir;
+  const std::string csv = dir.write("half.csv", "t,y\n0,0\n1,0.2\n2,0.5\n");
+  const ProcessResult r = run_blocksim({"metrics", csv, "--ref", "1", "--format", "md"});
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_NE(r.out.find("| y | 0 | nan | nan |"), std::string::npos) << r.out;
 }
 
 TEST(CmdMetrics, BandOption) {
-  const ScratchDir dir("cmd");
-  const std::string csv = dir.file("ramp.csv", "t,y\n0,0\n1,0.5\n2,1\n3,1\n");
-  const CommandResult r = run_blocksim("metrics '" + csv + "' --ref 1 --band 0.1");
+  const TempDir dir;
+  const std::string csv = dir.write("ramp.csv", "t,y\n0,0\n1,0.5\n2,1\n3,1\n");
+  const ProcessResult r = run_blocksim({"metrics", csv, "--ref", "1", "--band", "0.1"});
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_EQ(parse_lines(r.out)[1][3], "1.8");  // within 10 % from y = 0.9, at t = 1.8
 }
 
 TEST(CmdMetrics, InputErrorsExitWith2AndALocation) {
-  const ScratchDir dir("cmd");
-  const std::string bad = dir.file("bad.csv", "t,a\n0,1\n1,x\n");
-  CommandResult r = run_blocksim("metrics '" + bad + "' --ref 1");
+  const TempDir dir;
+  const std::string bad = dir.write("bad.csv", "t,a\n0,1\n1,x\n");
+  ProcessResult r = run_blocksim({"metrics", bad, "--ref", "1"});
   EXPECT_EQ(r.status, 2);
   EXPECT_EQ(r.err, bad + ":3:3: error: 'x' is not a number\n");
   EXPECT_EQ(r.out, "");
 
-  const std::string ragged = dir.file("ragged.csv", "t,a,b\n0,1,2\n1,2\n");
-  r = run_blocksim("metrics '" + ragged + "' --ref 1");
+  const std::string ragged = dir.write("ragged.csv", "t,a,b\n0,1,2\n1,2\n");
+  r = run_blocksim({"metrics", ragged, "--ref", "1"});
   EXPECT_EQ(r.status, 2);
   EXPECT_EQ(r.err, ragged + ":3:4: error: row has 2 cells, the header has 3 columns\n");
 
-  r = run_blocksim("metrics '" + dir.path().string() + "/missing.csv'");
+  r = run_blocksim({"metrics", dir.path() + "/missing.csv"});
   EXPECT_EQ(r.status, 2);
   EXPECT_NE(r.err.find("missing.csv: error: cannot open file"), std::string::npos);
 
-  const std::string ok = dir.file("ok.csv", "t,q1\n0,0\n1,1\n");
-  r = run_blocksim("metrics '" + ok + "' --ref q9");
+  const std::string ok = dir.write("ok.csv", "t,q1\n0,0\n1,1\n");
+  r = run_blocksim({"metrics", ok, "--ref", "q9"});
   EXPECT_EQ(r.status, 2);
   EXPECT_NE(r.err.find(":1:1: error: --ref 'q9' is neither a number nor a column"), std::string::npos);
   EXPECT_NE(r.err.find("note: did you mean 'q1'?"), std::string::npos);
 
-  r = run_blocksim("metrics '" + ok + "' --ref 1 --band 1.5");
+  r = run_blocksim({"metrics", ok, "--ref", "1", "--band", "1.5"});
   EXPECT_EQ(r.status, 2);
-  r = run_blocksim("metrics '" + ok + "' --ref 1 --format xml");
+  r = run_blocksim({"metrics", ok, "--ref", "1", "--format", "xml"});
   EXPECT_EQ(r.status, 2);
 }
 

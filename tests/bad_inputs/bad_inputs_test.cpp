@@ -2,10 +2,8 @@
 // exact first line of stderr (golden NAME.expected), the exit status, no crash, no hang, and no output file
 // left behind that looks complete. Runtime faults (runtime/) must stop with exit 1 and leave only valid
 // .partial CSV files.
-#include <fcntl.h>
 #include <gtest/gtest.h>
 #include <signal.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -21,64 +19,28 @@
 #include <string>
 #include <vector>
 
-#include "tests/support/temp_dir.hpp"
+#include "tests/support/run_blocksim.hpp"
 
 namespace blocksim {
 namespace {
 
 namespace fs = std::filesystem;
+using testing::read_file;
 using testing::TempDir;
 
 const fs::path kCorpus = fs::path(BLOCKSIM_SOURCE_DIR) / "tests" / "bad_inputs";
 // A hang guard, not a timing: the child gets SIGALRM after this long (generous for sanitizer builds).
 constexpr unsigned kTimeoutSeconds = 120;
 
-std::string read_file(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
 std::string first_line(const std::string& s) {
   return s.substr(0, s.find('\n'));
 }
 
-struct Outcome {
-  int exit_code = -1;  // -1 when killed by a signal
-  int signal = 0;
-  std::string out, err;
-};
+using Outcome = testing::ProcessResult;
 
-// Runs blocksim with `args` in folder `cwd`; stdout and stderr go to files (no pipe can fill up and block).
+// Runs blocksim with `args` in folder `cwd`, under the hang guard.
 Outcome run_blocksim(const std::vector<std::string>& args, const fs::path& cwd) {
-  TempDir io;
-  const std::string out_path = io.file("stdout"), err_path = io.file("stderr");
-  std::vector<std::string> argv_s = {BLOCKSIM_BINARY};
-  argv_s.insert(argv_s.end(), args.begin(), args.end());
-  std::vector<char*> argv;
-  for (auto& a : argv_s) argv.push_back(a.data());
-  argv.push_back(nullptr);
-  const pid_t pid = fork();
-  if (pid == 0) {
-    const int o = open(out_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0600);
-    const int e = open(err_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0600);
-    if (o < 0 || e < 0 || dup2(o, 1) < 0 || dup2(e, 2) < 0 || chdir(cwd.c_str()) != 0) _exit(127);
-    alarm(kTimeoutSeconds);  // survives exec: a hung blocksim dies of SIGALRM
-    execv(argv[0], argv.data());
-    _exit(127);
-  }
-  Outcome r;
-  int status = 0;
-  if (pid < 0 || waitpid(pid, &status, 0) != pid) {
-    r.err = "fork/waitpid failed";
-    return r;
-  }
-  if (WIFEXITED(status)) r.exit_code = WEXITSTATUS(status);
-  if (WIFSIGNALED(status)) r.signal = WTERMSIG(status);
-  r.out = read_file(out_path);
-  r.err = read_file(err_path);
-  return r;
+  return testing::run_blocksim(args, testing::ProcessOptions().in(cwd.string()).timeout(kTimeoutSeconds));
 }
 
 // What went wrong besides the message: a signal, a hang, or a sanitizer report (ASan/UBSan/LSan exit non-zero
@@ -322,11 +284,11 @@ TEST_P(BadInput, FailsWithTheExpectedMessage) {
   const Outcome r = run_blocksim(command_for(e, out.path()), cwd);
   expect_no_crash(r);
   const int want_exit = e.kind == Kind::Runtime ? 1 : 2;
-  if (!e.known_defect.empty() && (r.exit_code != want_exit || first_line(r.err) != e.golden)) {
-    GTEST_SKIP() << "known defect (" << e.known_defect << "): exit " << r.exit_code << ", first line '"
+  if (!e.known_defect.empty() && (r.status != want_exit || first_line(r.err) != e.golden)) {
+    GTEST_SKIP() << "known defect (" << e.known_defect << "): exit " << r.status << ", first line '"
                  << first_line(r.err) << "'; wanted exit " << want_exit << ", '" << e.golden << "'";
   }
-  EXPECT_EQ(r.exit_code, want_exit) << "stderr:\n" << r.err;
+  EXPECT_EQ(r.status, want_exit) << "stderr:\n" << r.err;
   EXPECT_EQ(first_line(r.err), e.golden) << "full stderr:\n" << r.err;
   if (e.kind == Kind::Runtime) return;  // the .partial files have their own test
   EXPECT_EQ(files_in(out.path()), std::vector<std::string>{}) << "a failed command left files behind";
@@ -355,10 +317,10 @@ TEST_P(BadDiagram, RunFailsTheSameWay) {
   }
   const Outcome r = run_blocksim({"run", e.rel, "--out", out.path() + "/o"}, cwd);
   expect_no_crash(r);
-  if (!e.known_defect.empty() && (r.exit_code != 2 || first_line(r.err) != e.golden)) {
+  if (!e.known_defect.empty() && (r.status != 2 || first_line(r.err) != e.golden)) {
     GTEST_SKIP() << "known defect (" << e.known_defect << ")";
   }
-  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_EQ(r.status, 2) << r.err;
   EXPECT_EQ(first_line(r.err), e.golden) << r.err;
   EXPECT_EQ(files_in(out.path()), std::vector<std::string>{});
 }
@@ -375,7 +337,7 @@ TEST_P(RuntimeFault, LeavesOnlyValidPartialFiles) {
   TempDir out;
   const Outcome r = run_blocksim({"run", e.rel, "--out", out.path()}, kCorpus);
   expect_no_crash(r);
-  ASSERT_EQ(r.exit_code, 1) << r.err;
+  ASSERT_EQ(r.status, 1) << r.err;
   EXPECT_TRUE(std::regex_search(first_line(r.err), std::regex("^error: block '[^']+'.* at t=[0-9.e+-]+")))
       << r.err;
   const auto files = files_in(out.path());
@@ -390,7 +352,7 @@ TEST_P(RuntimeFault, LeavesOnlyValidPartialFiles) {
 TEST_P(RuntimeFault, KeepsTheOldCompleteFile) {
   const Entry& e = GetParam();
   TempDir first, second;
-  ASSERT_EQ(run_blocksim({"run", e.rel, "--out", first.path()}, kCorpus).exit_code, 1);
+  ASSERT_EQ(run_blocksim({"run", e.rel, "--out", first.path()}, kCorpus).status, 1);
   const std::string old = "t,x\n0,42\n";
   std::vector<fs::path> finals;
   for (const auto& f : files_in(first.path())) {
@@ -402,7 +364,7 @@ TEST_P(RuntimeFault, KeepsTheOldCompleteFile) {
   ASSERT_FALSE(finals.empty());
   const Outcome r = run_blocksim({"run", e.rel, "--out", second.path()}, kCorpus);
   expect_no_crash(r);
-  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_EQ(r.status, 1);
   for (const auto& f : finals) EXPECT_EQ(read_file(f), old) << f << " was replaced by a failed run";
 }
 

@@ -2,36 +2,31 @@
 // metrics, a report and every figure. The real budget runs in `make demo`.
 #include <gtest/gtest.h>
 
-#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 
-#include "tests/support/temp_dir.hpp"
+#include "tests/support/run_blocksim.hpp"
 
 namespace blocksim {
 namespace {
 
 namespace fs = std::filesystem;
 
-std::string read(const std::string& path) {
-  std::ifstream f(path, std::ios::binary);
-  std::stringstream ss;
-  ss << f.rdbuf();
-  return ss.str();
-}
+using testing::read_file;
 
 TEST(Demo, ShortBudgetPipelineProducesEveryOutput) {
-  if (std::system("command -v gnuplot >/dev/null 2>&1 && command -v dot >/dev/null 2>&1") != 0) {
+  if (!testing::have_command("gnuplot") || !testing::have_command("dot")) {
     GTEST_SKIP() << "gnuplot and graphviz are needed for the figures";
   }
   testing::TempDir dir;
   const fs::path build = fs::path(BLOCKSIM_BINARY).parent_path().parent_path();
-  const std::string cmd = "cd '" + std::string(BLOCKSIM_SOURCE_DIR) + "' && QUICK=1 OUT='" + dir.path() +
-                          "' scripts/demo.sh '" + build.string() + "' > '" + dir.file("log") + "' 2>&1";
-  ASSERT_EQ(std::system(cmd.c_str()), 0) << read(dir.file("log"));
+  const testing::ProcessResult r = testing::run_program(
+      std::string(BLOCKSIM_SOURCE_DIR) + "/scripts/demo.sh", {build.string()},
+      testing::ProcessOptions().in(BLOCKSIM_SOURCE_DIR).set_env("QUICK", "1").set_env("OUT", dir.path()));
+  ASSERT_EQ(r.status, 0) << r.out << r.err;
 
-  std::istringstream metrics(read(dir.file("metrics.csv")));
+  std::istringstream metrics(read_file(dir.file("metrics.csv")));
   std::string line;
   std::getline(metrics, line);
   EXPECT_EQ(
@@ -56,7 +51,7 @@ TEST(Demo, ShortBudgetPipelineProducesEveryOutput) {
   }
   EXPECT_EQ(rows, 9);
 
-  const std::string report = read(dir.file("report.md"));
+  const std::string report = read_file(dir.file("report.md"));
   for (const char* part : {"## Link 1 (paper Table 2)", "## Link 3 (paper Table 4)", "| MSE |",
                            "ISMC-PSO ours", "## Tuned parameters", "## Where ours is worse",
                            "## The paper's ordering", "## Robustness", "| payload (kg) |"}) {
@@ -66,11 +61,11 @@ TEST(Demo, ShortBudgetPipelineProducesEveryOutput) {
        {"fig5_step_link1.png", "fig5_step_link2.png", "fig5_step_link3.png", "fig6_torque_link1.png",
         "fig6_torque_link2.png", "fig6_torque_link3.png", "fig7_error_link1.png", "fig7_error_link2.png",
         "fig7_error_link3.png", "fig8_convergence.png"}) {
-    EXPECT_EQ(read(dir.file(fig)).substr(0, 8), "\x89PNG\r\n\x1a\n") << fig;
+    EXPECT_EQ(read_file(dir.file(fig)).substr(0, 8), "\x89PNG\r\n\x1a\n") << fig;
   }
   // The robustness sweeps: one row per payload 0..5 kg, every run ok.
   for (const char* c : {"pid", "smc", "ismc"}) {
-    std::istringstream sweep(read(dir.file(std::string("robust/") + c + "/sweep.csv")));
+    std::istringstream sweep(read_file(dir.file(std::string("robust/") + c + "/sweep.csv")));
     std::getline(sweep, line);
     EXPECT_EQ(line.substr(0, 12), "run,payload,") << c;
     int n = 0;
@@ -81,7 +76,7 @@ TEST(Demo, ShortBudgetPipelineProducesEveryOutput) {
     EXPECT_EQ(n, 6) << c;
   }
   for (const char* fig : {"fig2_plant.svg", "fig3_pid.svg", "fig4_ismc.svg"}) {
-    EXPECT_NE(read(dir.file(fig)).find("<svg"), std::string::npos) << fig;
+    EXPECT_NE(read_file(dir.file(fig)).find("<svg"), std::string::npos) << fig;
   }
 }
 

@@ -1,10 +1,12 @@
 #pragma once
-// A fresh temporary folder per test, removed afterwards; write() puts a file in it.
+// A fresh temporary folder per test, removed afterwards; write() puts a file in it, read_file() reads one
+// back. The one temporary-folder class of the tests.
 #include <gtest/gtest.h>
 
 #include <filesystem>
 #include <fstream>
 #include <random>
+#include <sstream>
 #include <string>
 
 namespace blocksim::testing {
@@ -40,5 +42,13 @@ class TempDir {
  private:
   std::filesystem::path path_;
 };
+
+// The whole of a file as bytes ("" if it cannot be read).
+inline std::string read_file(const std::filesystem::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
 
 }  // namespace blocksim::testing

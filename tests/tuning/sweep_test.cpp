@@ -8,8 +8,8 @@
 #include <set>
 #include <sstream>
 
-#include "scheduler/context.hpp"
 #include "analysis/step_metrics.hpp"
+#include "scheduler/context.hpp"
 #include "scheduler/simulator.hpp"
 #include "tests/support/run_helpers.hpp"
 #include "tests/tuning/tune_helpers.hpp"
@@ -18,7 +18,7 @@ namespace blocksim::tune {
 namespace {
 
 using testing::csv_column;
-using testing::read_text;
+using testing::read_file;
 using testing::TempDir;
 
 SweepOutcome sweep_quietly(const std::string& spec, const std::string& out, unsigned threads,
@@ -60,7 +60,7 @@ TEST(Sweep, GridRowsAreTheCartesianProductWithDirectRunValues) {
   EXPECT_EQ(oc.runs, 6u);
   EXPECT_EQ(oc.failed, 0u);
   const std::string csv = dir.file("out/sweep.csv");
-  EXPECT_EQ(read_text(csv).substr(0, read_text(csv).find('\n')), "run,kp,kd,ise_scope,os,total,status,error");
+  EXPECT_EQ(read_file(csv).substr(0, read_file(csv).find('\n')), "run,kp,kd,ise_scope,os,total,status,error");
   const auto kp = csv_column(csv, "kp"), kd = csv_column(csv, "kd"), ise = csv_column(csv, "ise_scope"),
              os = csv_column(csv, "os"), total = csv_column(csv, "total");
   EXPECT_EQ(kp, (std::vector<double>{1, 1, 4, 4, 9, 9}));  // first axis slowest
@@ -83,7 +83,7 @@ TEST(Sweep, MonteCarloSamplesAreSeededAndInsideTheirRanges) {
                               "sweep: {samples: 7, seed: 11, ranges: {kp: [2, 3], kd: [1, 1]}}\n");
   sweep_quietly(spec, dir.file("a"), 1);
   sweep_quietly(spec, dir.file("b"), 2);
-  EXPECT_EQ(read_text(dir.file("a/sweep.csv")), read_text(dir.file("b/sweep.csv")));
+  EXPECT_EQ(read_file(dir.file("a/sweep.csv")), read_file(dir.file("b/sweep.csv")));
   const auto kp = csv_column(dir.file("a/sweep.csv"), "kp"), kd = csv_column(dir.file("a/sweep.csv"), "kd");
   ASSERT_EQ(kp.size(), 7u);
   EXPECT_EQ(std::set<double>(kp.begin(), kp.end()).size(), 7u);
@@ -123,7 +123,7 @@ TEST(Sweep, FailedAndUndefinedRunsAreRowsWithTheirReason) {
   EXPECT_EQ(oc.runs, 3u);
   EXPECT_EQ(oc.failed, 1u);
   EXPECT_EQ(oc.undefined, 1u);
-  std::istringstream lines(read_text(dir.file("out/sweep.csv")));
+  std::istringstream lines(read_file(dir.file("out/sweep.csv")));
   std::string header, r1, r2, r3;
   std::getline(lines, header);
   std::getline(lines, r1);

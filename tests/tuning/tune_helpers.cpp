@@ -1,17 +1,11 @@
 #include "tests/tuning/tune_helpers.hpp"
 
-#include <fcntl.h>
-#include <sys/wait.h>
-#include <unistd.h>
-
 #include <cstdlib>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
 
 #include "util/number_format.hpp"
-
-extern char** environ;
 
 namespace blocksim::testing {
 
@@ -93,15 +87,8 @@ std::string pd_spec(const std::string& diagram_file, int particles, int iteratio
          ", seed: " + std::to_string(seed) + "}\n" + extra;
 }
 
-std::string read_text(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
 std::vector<double> csv_column(const std::string& path, const std::string& name) {
-  std::istringstream in(read_text(path));
+  std::istringstream in(read_file(path));
   std::string line;
   if (!std::getline(in, line)) throw std::runtime_error("empty " + path);
   std::vector<std::string> header;
@@ -121,54 +108,6 @@ std::vector<double> csv_column(const std::string& path, const std::string& name)
     out.push_back(std::strtod(cell.c_str(), nullptr));
   }
   return out;
-}
-
-pid_t start_blocksim(const std::vector<std::string>& args, const std::string& dir, const std::string& path) {
-  const std::string out = dir + "/stdout.txt", err = dir + "/stderr.txt";
-  std::vector<std::string> argv_s = {BLOCKSIM_BINARY};
-  argv_s.insert(argv_s.end(), args.begin(), args.end());
-  std::vector<char*> argv;
-  for (auto& s : argv_s) argv.push_back(s.data());
-  argv.push_back(nullptr);
-  // The environment is prepared before fork: the child only calls async-signal-safe functions.
-  std::vector<std::string> env_s;
-  for (char** e = environ; *e; ++e) {
-    const std::string var = *e;
-    if (path.empty() || var.rfind("PATH=", 0) != 0) env_s.push_back(var);
-  }
-  if (!path.empty()) env_s.push_back("PATH=" + path);
-  std::vector<char*> envp;
-  for (auto& s : env_s) envp.push_back(s.data());
-  envp.push_back(nullptr);
-  const pid_t pid = ::fork();
-  if (pid < 0) throw std::runtime_error("fork failed");
-  if (pid == 0) {
-    const int fo = ::open(out.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    const int fe = ::open(err.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    if (fo < 0 || fe < 0) ::_exit(127);
-    ::dup2(fo, 1);
-    ::dup2(fe, 2);
-    ::execve(argv[0], argv.data(), envp.data());
-    ::_exit(127);
-  }
-  return pid;
-}
-
-Exit wait_blocksim(pid_t pid, const std::string& dir) {
-  int st = 0;
-  while (::waitpid(pid, &st, 0) < 0) {
-  }
-  Exit e;
-  if (WIFEXITED(st)) e.status = WEXITSTATUS(st);
-  if (WIFSIGNALED(st)) e.signal = WTERMSIG(st);
-  e.out = read_text(dir + "/stdout.txt");
-  e.err = read_text(dir + "/stderr.txt");
-  return e;
-}
-
-Exit run_blocksim(const std::vector<std::string>& args, const std::string& path) {
-  const TempDir io;
-  return wait_blocksim(start_blocksim(args, io.path(), path), io.path());
 }
 
 long checkpoint_iteration(const std::string& path) {

@@ -1,8 +1,5 @@
 #pragma once
-// Small diagrams with known answers for the tuner tests, and running the blocksim program as a real process
-// (the resume test kills it).
-#include <sys/types.h>
-
+// Small diagrams with known answers for the tuner tests, and reading what the tuner wrote.
 #include <string>
 #include <vector>
 
@@ -33,23 +30,8 @@ std::string nan_region_diagram();
 std::string pd_spec(const std::string& diagram_file, int particles, int iterations, int seed = 3,
                     const std::string& extra = "", const std::string& metric = "ise");
 
-std::string read_text(const std::string& path);
-
 // The numeric column `name` of a CSV file written by the tuner.
 std::vector<double> csv_column(const std::string& path, const std::string& name);
-
-struct Exit {
-  int status = -1;  // exit status, or -1 when killed by a signal
-  int signal = 0;   // the signal that ended it, 0 if it exited
-  std::string out, err;
-};
-
-// Runs blocksim with `args`, waiting for it; stdout and stderr captured. `path` replaces PATH when not empty.
-Exit run_blocksim(const std::vector<std::string>& args, const std::string& path = "");
-// Starts blocksim with `args` in the background (output to files in `dir`); returns its pid.
-pid_t start_blocksim(const std::vector<std::string>& args, const std::string& dir,
-                     const std::string& path = "");
-Exit wait_blocksim(pid_t pid, const std::string& dir);
 
 // The iteration count in a checkpoint file ("state iteration N"), or -1 if it does not exist yet.
 long checkpoint_iteration(const std::string& path);

@@ -10,18 +10,18 @@
 #include <fstream>
 #include <sstream>
 
-#include "util/input_error.hpp"
 #include "scheduler/parameter_set.hpp"
-#include "tuning/pso/checkpoint.hpp"
-#include "tuning/output.hpp"
 #include "tests/tuning/tune_helpers.hpp"
+#include "tuning/output.hpp"
+#include "tuning/pso/checkpoint.hpp"
+#include "util/input_error.hpp"
 
 namespace blocksim::tune {
 namespace {
 
 using testing::csv_column;
 using testing::pd_ise;
-using testing::read_text;
+using testing::read_file;
 using testing::TempDir;
 
 TuneOutcome tune_quietly(const std::string& spec, const std::string& out, unsigned threads,
@@ -78,7 +78,7 @@ TEST(Tuner, FindsTheKnownOptimumAndBeatsTheHandTunedBaseline) {
     }
   }
   EXPECT_EQ(best_col.back(), oc.result.best_value);
-  const std::string conv = read_text(dir.file("out/convergence.csv"));
+  const std::string conv = read_file(dir.file("out/convergence.csv"));
   EXPECT_EQ(conv.substr(0, conv.find('\n')), "iteration,best,mean,worst,evaluations,failures,seconds");
 
   // The best run's scope: x converges to the reference.
@@ -94,12 +94,12 @@ TEST(Tuner, OneAndTwoThreadsGiveBitIdenticalResults) {
   const std::string spec = dir.write("tune.yaml", testing::pd_spec("pd.yaml", 12, 15, 7));
   tune_quietly(spec, dir.file("one"), 1);
   tune_quietly(spec, dir.file("two"), 2);
-  EXPECT_EQ(read_text(dir.file("one/best.yaml")), read_text(dir.file("two/best.yaml")));
+  EXPECT_EQ(read_file(dir.file("one/best.yaml")), read_file(dir.file("two/best.yaml")));
   for (const char* col : {"iteration", "best", "mean", "worst", "evaluations", "failures"})
     EXPECT_EQ(csv_column(dir.file("one/convergence.csv"), col),
               csv_column(dir.file("two/convergence.csv"), col))
         << col;
-  EXPECT_EQ(read_text(dir.file("one/response.csv")), read_text(dir.file("two/response.csv")));
+  EXPECT_EQ(read_file(dir.file("one/response.csv")), read_file(dir.file("two/response.csv")));
 }
 
 TEST(Tuner, ASeedChangesTheSearchButNotTheAnswerQuality) {
@@ -146,11 +146,11 @@ TEST(Tuner, ResumingAFinishedRunReproducesItsOutputs) {
   dir.write("pd.yaml", testing::pd_diagram());
   const std::string spec = dir.write("tune.yaml", testing::pd_spec("pd.yaml", 8, 6));
   tune_quietly(spec, dir.file("out"), 1);
-  const std::string best = read_text(dir.file("out/best.yaml"));
+  const std::string best = read_file(dir.file("out/best.yaml"));
   std::filesystem::remove(dir.file("out/best.yaml"));
   const TuneOutcome again = tune_quietly(spec, dir.file("out"), 2, true);
   EXPECT_EQ(again.result.iterations, 6u);
-  EXPECT_EQ(read_text(dir.file("out/best.yaml")), best);
+  EXPECT_EQ(read_file(dir.file("out/best.yaml")), best);
 }
 
 TEST(Tuner, ResumingFromAnotherWorkingDirectoryIsTheSameTuning) {
@@ -209,7 +209,7 @@ TEST(Tuner, ACorruptCheckpointIsRefused) {
   const std::string spec = dir.write("tune.yaml", testing::pd_spec("pd.yaml", 4, 3));
   tune_quietly(spec, dir.file("out"), 1);
   const std::string ckpt = checkpoint_path(dir.file("out"));
-  const std::string text = read_text(ckpt);
+  const std::string text = read_file(ckpt);
   std::ofstream(ckpt, std::ios::binary | std::ios::trunc) << text.substr(0, text.size() / 2);
   try {
     tune_quietly(spec, dir.file("out"), 1, true);
@@ -238,13 +238,13 @@ TEST(Tuner, EarlyStoppingGivesTheSameTuningWithLessSimulation) {
   run_tune(a, o, e);
   tune_quietly(off, dir.file("off"), 2);
   const auto after_header = [](const std::string& s) { return s.substr(s.find('\n')); };  // names the spec
-  EXPECT_EQ(after_header(read_text(dir.file("on/best.yaml"))),
-            after_header(read_text(dir.file("off/best.yaml"))));
+  EXPECT_EQ(after_header(read_file(dir.file("on/best.yaml"))),
+            after_header(read_file(dir.file("off/best.yaml"))));
   for (const char* col : {"iteration", "best", "evaluations", "failures"})
     EXPECT_EQ(csv_column(dir.file("on/convergence.csv"), col),
               csv_column(dir.file("off/convergence.csv"), col))
         << col;
-  EXPECT_EQ(read_text(dir.file("on/response.csv")), read_text(dir.file("off/response.csv")));
+  EXPECT_EQ(read_file(dir.file("on/response.csv")), read_file(dir.file("off/response.csv")));
   EXPECT_NE(o.str().find("early stop: "), std::string::npos) << o.str();
   EXPECT_EQ(o.str().find("early stop: 0 of"), std::string::npos) << o.str();
 }

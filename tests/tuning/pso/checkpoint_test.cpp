@@ -8,9 +8,8 @@
 #include <limits>
 #include <sstream>
 
-#include <unistd.h>
-
 #include "pso_test_support.hpp"
+#include "tests/support/temp_dir.hpp"
 #include "tuning/pso/checkpoint.hpp"
 
 namespace blocksim::pso {
@@ -21,15 +20,8 @@ using testing::SameTrajectory;
 
 class CheckpointTest : public ::testing::Test {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("blocksim_pso_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()) +
-            "_" + std::to_string(::getpid()));
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-  fs::path dir_;
+  const blocksim::testing::TempDir tmp_;
+  const fs::path dir_{tmp_.path()};
 };
 
 // Part of the box fails, so the state holds infinities (unevaluated pbest values) as well as ordinary
