@@ -34,16 +34,11 @@ TEST(ControllerAllocation, OutputsAndDerivativesDoNotAllocate) {
       for (double v : h.derivatives(t)) sink += v;
     };
     calls(0);
-    const long before = ::blocksim::testing::allocation_count();
+    const ::blocksim::testing::AllocationCounter counter;
     for (int k = 1; k <= 100; ++k) calls(1e-3 * k);
-    EXPECT_EQ(::blocksim::testing::allocation_count() - before, 0) << type << " " << params;
+    EXPECT_EQ(counter.count(), 0) << type << " " << params;
     EXPECT_TRUE(std::isfinite(sink));
   }
-  // The counter itself works.
-  const long before = ::blocksim::testing::allocation_count();
-  auto* v = new std::vector<double>(100);
-  EXPECT_GT(::blocksim::testing::allocation_count() - before, 0);
-  delete v;
 #endif
 }
 

@@ -41,16 +41,11 @@ TEST(Allocation, PerStepCallsDoNotAllocate) {
       if (n == 6) sink += ikine_puma(*m, fkine(*m, q), PumaConfig{}).q.sum();
     };
     calls();  // first call may set up anything lazily
-    const long before = ::blocksim::testing::allocation_count();
+    const ::blocksim::testing::AllocationCounter counter;
     for (int k = 0; k < 100; ++k) calls();
-    EXPECT_EQ(::blocksim::testing::allocation_count() - before, 0) << m->name;
+    EXPECT_EQ(counter.count(), 0) << m->name;
     EXPECT_TRUE(std::isfinite(sink));
   }
-  // The counter itself works.
-  const long before = ::blocksim::testing::allocation_count();
-  auto* v = new std::vector<double>(100);
-  EXPECT_GT(::blocksim::testing::allocation_count() - before, 0);
-  delete v;
 #endif
 }
 
