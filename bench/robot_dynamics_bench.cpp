@@ -32,61 +32,51 @@ struct States {
   }
 };
 
-void BM_rne(benchmark::State& state) {
+// Times `step(m, ws, q, qd, qdd)` on the arm of state.range(0) joints, cycling through the ring of states.
+template <class Step>
+void over_states(benchmark::State& state, Step step) {
   const int n = static_cast<int>(state.range(0));
   const RobotModel& m = puma(n);
   const States s(n);
   Workspace ws;
   int i = 0;
   for (auto _ : state) {
-    VectorJ tau = rne(m, ws, s.q[i], s.qd[i], s.qdd[i]);
-    benchmark::DoNotOptimize(tau.data());
+    step(m, ws, s.q[i], s.qd[i], s.qdd[i]);
     i = (i + 1) % States::kCount;
   }
+}
+
+void BM_rne(benchmark::State& state) {
+  over_states(state, [](const auto& m, auto& ws, const auto& q, const auto& qd, const auto& qdd) {
+    VectorJ tau = rne(m, ws, q, qd, qdd);
+    benchmark::DoNotOptimize(tau.data());
+  });
 }
 
 void BM_inertia(benchmark::State& state) {
-  const int n = static_cast<int>(state.range(0));
-  const RobotModel& m = puma(n);
-  const States s(n);
-  Workspace ws;
-  int i = 0;
-  for (auto _ : state) {
-    MatrixJ M = inertia(m, ws, s.q[i]);
+  over_states(state, [](const auto& m, auto& ws, const auto& q, const auto&, const auto&) {
+    MatrixJ M = inertia(m, ws, q);
     benchmark::DoNotOptimize(M.data());
-    i = (i + 1) % States::kCount;
-  }
+  });
 }
 
 void BM_fdyn(benchmark::State& state) {
-  const int n = static_cast<int>(state.range(0));
-  const RobotModel& m = puma(n);
-  const States s(n);
-  Workspace ws;
   VectorJ qdd;
-  int i = 0;
-  for (auto _ : state) {
-    const bool ok = fdyn(m, ws, s.q[i], s.qd[i], s.qdd[i], qdd);
+  over_states(state, [&qdd](const auto& m, auto& ws, const auto& q, const auto& qd, const auto& tau) {
+    const bool ok = fdyn(m, ws, q, qd, tau, qdd);
     benchmark::DoNotOptimize(ok);
     benchmark::DoNotOptimize(qdd.data());
-    i = (i + 1) % States::kCount;
-  }
+  });
 }
 
 // What a sliding-mode controller evaluates per step on its own model: M(q) and C(q, qd) qd + g(q).
 void BM_controller_terms(benchmark::State& state) {
-  const int n = static_cast<int>(state.range(0));
-  const RobotModel& m = puma(n);
-  const States s(n);
-  Workspace ws;
-  int i = 0;
-  for (auto _ : state) {
-    MatrixJ M = inertia(m, ws, s.q[i]);
-    VectorJ h = nonlinear(m, ws, s.q[i], s.qd[i]);
+  over_states(state, [](const auto& m, auto& ws, const auto& q, const auto& qd, const auto&) {
+    MatrixJ M = inertia(m, ws, q);
+    VectorJ h = nonlinear(m, ws, q, qd);
     benchmark::DoNotOptimize(M.data());
     benchmark::DoNotOptimize(h.data());
-    i = (i + 1) % States::kCount;
-  }
+  });
 }
 
 BENCHMARK(BM_rne)->Arg(3)->Arg(6);
