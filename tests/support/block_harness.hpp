@@ -3,9 +3,11 @@
 // outputs()/derivatives()/update() by hand, with the same BlockIo the simulator uses.
 #include <gtest/gtest.h>
 
+#include <initializer_list>
 #include <memory>
 #include <span>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "blocks/framework/block.hpp"
@@ -104,6 +106,12 @@ class BlockHarness {
   std::vector<double> x_, xdot_, z_;
   BlockIo io_;
 };
+
+// The first component of output 0 at each time t (a major step there) is exactly `want`:
+// expect_output_at(h, {{0.0, 0}, {0.5, 2}}).
+inline void expect_output_at(BlockHarness& h, std::initializer_list<std::pair<double, double>> at) {
+  for (const auto& [t, want] : at) EXPECT_EQ(h.outputs(t)[0], want) << "at t = " << t;
+}
 
 // Builds a block through the library registry, so tests also exercise the registered factory.
 inline std::unique_ptr<Block> make_block(const std::string& type, const Params& p) {

@@ -46,16 +46,21 @@ connections:
   EXPECT_NEAR(y.back(), r, 1e-3);  // integral action
 }
 
-// A link turning about the vertical (no gravity torque) without friction: M q'' = tau with M = 0.275, built
-// from a gain and two integrators. computed_torque finds its robot file by name in robots/ next to the
-// diagram; with the exact model e = -(1 + w t) exp(-w t) for Kp = w^2, Kd = 2 w (w = 4).
-TEST(ControllerDiagram, ComputedTorqueOnDoubleIntegratorMatchesClosedForm) {
-  TempDir dir;
+// One link turning about the vertical, as robots/flat_link.yaml next to the diagram (found by name).
+void write_flat_link(const TempDir& dir) {
   dir.write("robots/flat_link.yaml", R"(name: flat_link
 gravity: [0, 0, -9.81]
 links:
   - {a: 0.5, alpha: 0, d: 0, mass: 2, com: [-0.25, 0, 0], inertia: [0.05, 0.05, 0.05, 0, 0, 0], Jm: 1.0e-3, G: 10}
 )");
+}
+
+// A link turning about the vertical (no gravity torque) without friction: M q'' = tau with M = 0.275, built
+// from a gain and two integrators. computed_torque finds its robot file by name in robots/ next to the
+// diagram; with the exact model e = -(1 + w t) exp(-w t) for Kp = w^2, Kd = 2 w (w = 4).
+TEST(ControllerDiagram, ComputedTorqueOnDoubleIntegratorMatchesClosedForm) {
+  TempDir dir;
+  write_flat_link(dir);
   auto d = load_text(dir, R"(name: ct_link
 solver: {method: rk4, t_end: 2.0, dt: 0.001, log_dt: 0.01}
 blocks:
@@ -89,11 +94,7 @@ connections:
 TEST(ControllerDiagram, DiscreteSlidingModeSettles) {
   for (const char* type : {"smc", "ismc"}) {
     TempDir dir;
-    dir.write("robots/flat_link.yaml", R"(name: flat_link
-gravity: [0, 0, -9.81]
-links:
-  - {a: 0.5, alpha: 0, d: 0, mass: 2, com: [-0.25, 0, 0], inertia: [0.05, 0.05, 0.05, 0, 0, 0], Jm: 1.0e-3, G: 10}
-)");
+    write_flat_link(dir);
     auto d = load_text(
         dir,
         std::string(R"(name: sm_link

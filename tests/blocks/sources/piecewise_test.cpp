@@ -9,6 +9,7 @@ namespace blocksim {
 namespace {
 
 using testing::BlockHarness;
+using testing::expect_output_at;
 using testing::make_block;
 
 // Knots (0, 0), (1, 2), (3, -2).
@@ -18,31 +19,18 @@ const char* kHold = "{times: [0, 1, 3], values: [0, 2, -2], interpolation: hold}
 TEST(PiecewiseBlock, LinearInterpolationByHand) {
   BlockHarness h(make_block("piecewise", kLinear), {});
   EXPECT_EQ(h.output_width(0), 1);
-  EXPECT_EQ(h.outputs(0.0)[0], 0);
-  EXPECT_EQ(h.outputs(0.5)[0], 1);
-  EXPECT_EQ(h.outputs(1.0)[0], 2);
-  EXPECT_EQ(h.outputs(1.5)[0], 1);
-  EXPECT_EQ(h.outputs(2.0)[0], 0);
-  EXPECT_EQ(h.outputs(3.0)[0], -2);
+  expect_output_at(h, {{0.0, 0}, {0.5, 1}, {1.0, 2}, {1.5, 1}, {2.0, 0}, {3.0, -2}});
   EXPECT_EQ(h.outputs(10.0)[0], -2);  // after the last time the last value holds
 }
 
 TEST(PiecewiseBlock, FirstValueHoldsBeforeTheFirstTime) {
   BlockHarness h(make_block("piecewise", "{times: [1, 2], values: [5, 7]}"), {});
-  EXPECT_EQ(h.outputs(0.0)[0], 5);
-  EXPECT_EQ(h.outputs(0.75)[0], 5);
-  EXPECT_EQ(h.outputs(1.5)[0], 6);
-  EXPECT_EQ(h.outputs(3.0)[0], 7);
+  expect_output_at(h, {{0.0, 5}, {0.75, 5}, {1.5, 6}, {3.0, 7}});
 }
 
 TEST(PiecewiseBlock, HoldIsTheValueOfTheLastTimeNotAfterT) {
   BlockHarness h(make_block("piecewise", kHold), {});
-  EXPECT_EQ(h.outputs(0.0)[0], 0);
-  EXPECT_EQ(h.outputs(0.99)[0], 0);
-  EXPECT_EQ(h.outputs(1.0)[0], 2);
-  EXPECT_EQ(h.outputs(2.9)[0], 2);
-  EXPECT_EQ(h.outputs(3.0)[0], -2);
-  EXPECT_EQ(h.outputs(50.0)[0], -2);
+  expect_output_at(h, {{0.0, 0}, {0.99, 0}, {1.0, 2}, {2.9, 2}, {3.0, -2}, {50.0, -2}});
 }
 
 TEST(PiecewiseBlock, HoldReadsMajorStepTimeSoEdgesAreNotSmeared) {
@@ -86,13 +74,7 @@ TEST(PiecewiseBlock, RepeatedHoldProfile) {
   BlockHarness h(
       make_block("piecewise", "{times: [0.5, 1, 2], values: [1, 2, 3], interpolation: hold, repeat: true}"),
       {});
-  EXPECT_EQ(h.outputs(0.2)[0], 1);
-  EXPECT_EQ(h.outputs(0.5)[0], 1);
-  EXPECT_EQ(h.outputs(1.0)[0], 2);
-  EXPECT_EQ(h.outputs(1.99)[0], 2);
-  EXPECT_EQ(h.outputs(2.0)[0], 1);
-  EXPECT_EQ(h.outputs(3.0)[0], 2);
-  EXPECT_EQ(h.outputs(201.5)[0], 2);
+  expect_output_at(h, {{0.2, 1}, {0.5, 1}, {1.0, 2}, {1.99, 2}, {2.0, 1}, {3.0, 2}, {201.5, 2}});
   EXPECT_EQ(h.breakpoints(4.5), (std::vector<double>{0.5, 1, 2, 2.5, 3, 4, 4.5}));
 }
 

@@ -9,6 +9,7 @@ namespace blocksim {
 namespace {
 
 using testing::BlockHarness;
+using testing::expect_output_at;
 using testing::make_block;
 
 // amplitude 2, period 1, high for 0.25 s of each period, first rise at 0.5 s.
@@ -16,15 +17,8 @@ const char* kPulse = "{amplitude: 2, period: 1, duty: 0.25, delay: 0.5}";
 
 TEST(PulseBlock, HighForDutyTimesPeriodAfterEachRise) {
   BlockHarness h(make_block("pulse", kPulse), {});
-  EXPECT_EQ(h.outputs(0.0)[0], 0);
-  EXPECT_EQ(h.outputs(0.49)[0], 0);
-  EXPECT_EQ(h.outputs(0.5)[0], 2);
-  EXPECT_EQ(h.outputs(0.74)[0], 2);
-  EXPECT_EQ(h.outputs(0.75)[0], 0);
-  EXPECT_EQ(h.outputs(1.49)[0], 0);
-  EXPECT_EQ(h.outputs(1.5)[0], 2);
-  EXPECT_EQ(h.outputs(101.6)[0], 2);
-  EXPECT_EQ(h.outputs(101.8)[0], 0);
+  expect_output_at(
+      h, {{0.0, 0}, {0.49, 0}, {0.5, 2}, {0.74, 2}, {0.75, 0}, {1.49, 0}, {1.5, 2}, {101.6, 2}, {101.8, 0}});
 }
 
 TEST(PulseBlock, EdgesAreBreakpoints) {
@@ -60,9 +54,7 @@ TEST(PulseBlock, DutyZeroIsNeverHighAndDutyOneIsHighAfterDelay) {
   EXPECT_EQ(off.outputs(0.3)[0], 0);
   EXPECT_TRUE(off.breakpoints(10).empty());
   BlockHarness on(make_block("pulse", "{duty: 1, delay: 2}"), {});
-  EXPECT_EQ(on.outputs(1.9)[0], 0);
-  EXPECT_EQ(on.outputs(2.0)[0], 1);
-  EXPECT_EQ(on.outputs(7.99)[0], 1);
+  expect_output_at(on, {{1.9, 0}, {2.0, 1}, {7.99, 1}});
   EXPECT_EQ(on.breakpoints(10), (std::vector<double>{2}));
 }
 

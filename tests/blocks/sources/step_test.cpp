@@ -6,14 +6,12 @@ namespace blocksim {
 namespace {
 
 using testing::BlockHarness;
+using testing::expect_output_at;
 using testing::make_block;
 
 TEST(StepBlock, InitialBeforeFinalFromTheStepTimeOn) {
   BlockHarness h(make_block("step", "{time: 1.5, initial: -1, final: 4}"), {});
-  EXPECT_EQ(h.outputs(0.0)[0], -1);
-  EXPECT_EQ(h.outputs(1.4999)[0], -1);
-  EXPECT_EQ(h.outputs(1.5)[0], 4);
-  EXPECT_EQ(h.outputs(3.0)[0], 4);
+  expect_output_at(h, {{0.0, -1}, {1.4999, -1}, {1.5, 4}, {3.0, 4}});
 }
 
 // A solver step that ends exactly on the edge evaluates its last stage at t = 1.5 while the major step began

@@ -83,13 +83,19 @@ INSTANTIATE_TEST_SUITE_P(Rules, BoundsTest,
                                                               Variant::random)),
                          case_name);
 
-TEST(Bounds, ClampStopsAtTheBoundAndZeroesThatVelocity) {
-  // One particle, f = x on [0, 1]: it is its own best, so v' = w v. Large w and vmax drive it out of the box
-  // at once; clamp parks it on a bound with zero velocity.
+// f = x on [0, 1], one dimension.
+Problem identity_on_unit_box() {
   Problem p;
   p.lower = {0.0};
   p.upper = {1.0};
   p.objective = [](std::span<const double> x) { return x[0]; };
+  return p;
+}
+
+TEST(Bounds, ClampStopsAtTheBoundAndZeroesThatVelocity) {
+  // One particle, f = x on [0, 1]: it is its own best, so v' = w v. Large w and vmax drive it out of the box
+  // at once; clamp parks it on a bound with zero velocity.
+  const Problem p = identity_on_unit_box();
   Options o;
   o.particles = 1;
   o.w_start = o.w_end = 50.0;
@@ -108,10 +114,7 @@ TEST(Bounds, ClampStopsAtTheBoundAndZeroesThatVelocity) {
 }
 
 TEST(Bounds, ReflectMirrorsThePositionAndReversesTheVelocity) {
-  Problem p;
-  p.lower = {0.0};
-  p.upper = {1.0};
-  p.objective = [](std::span<const double> x) { return x[0]; };
+  const Problem p = identity_on_unit_box();
   Options o;
   o.particles = 1;
   o.bounds = BoundHandling::reflect;
