@@ -3,41 +3,16 @@
 #include <algorithm>
 #include <string>
 
-#include "blocks/math/port_widths.hpp"
+#include "blocks/math/elementwise.hpp"
 
 namespace blocksim {
 
 namespace {
 
-class Product final : public Block {
+class Product final : public ElementwiseBlock {
  public:
-  explicit Product(const Params& p) : params_(p) {
-    for (char c : p.string("ops")) {
-      if (c == '*' || c == '/') {
-        divide_.push_back(c == '/');
-      } else if (c != '|' && c != ' ') {
-        p.fail("ops", std::string("unknown operation '") + c + "' (use '*' and '/', one per input)");
-      }
-    }
-    if (divide_.empty()) p.fail("ops", "needs at least one '*' or '/'");
-    if (divide_.size() == 1) {
-      add_input("u");
-      add_output("y", 1);  // one input: product of its components (or its reciprocal), as in Simulink
-    } else {
-      for (size_t i = 0; i < divide_.size(); ++i) add_input(numbered("u", i + 1));
-      add_output("y");
-    }
-  }
-
-  void finalize(std::span<int> in, std::span<const int> out) override {
-    if (divide_.size() == 1) return;
-    for (size_t i = 0; i < in.size(); ++i) {
-      if (in[i] != 1 && in[i] != out[0]) {
-        params_.fail_block("block '" + params_.block_name() + "': input u" + std::to_string(i + 1) +
-                           " has width " + std::to_string(in[i]) + " but the widest input has width " +
-                           std::to_string(out[0]) + " (inputs must have that width or 1)");
-      }
-    }
+  explicit Product(const Params& p) : ElementwiseBlock(p, "ops", "*/", "operation") {
+    for (char c : ops()) divide_.push_back(c == '/');
   }
 
   // Division by zero gives ±Inf or NaN, which the simulator reports with this block's name.
@@ -60,7 +35,6 @@ class Product final : public Block {
   }
 
  private:
-  Params params_;  // for errors found in finalize()
   std::vector<bool> divide_;
 };
 

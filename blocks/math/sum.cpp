@@ -3,41 +3,16 @@
 #include <algorithm>
 #include <string>
 
-#include "blocks/math/port_widths.hpp"
+#include "blocks/math/elementwise.hpp"
 
 namespace blocksim {
 
 namespace {
 
-class Sum final : public Block {
+class Sum final : public ElementwiseBlock {
  public:
-  explicit Sum(const Params& p) : params_(p) {
-    for (char c : p.string("signs")) {
-      if (c == '+' || c == '-') {
-        sign_.push_back(c == '+' ? 1.0 : -1.0);
-      } else if (c != '|' && c != ' ') {  // Simulink allows '|' as a spacer
-        p.fail("signs", std::string("unknown sign '") + c + "' (use '+' and '-', one per input)");
-      }
-    }
-    if (sign_.empty()) p.fail("signs", "needs at least one '+' or '-'");
-    if (sign_.size() == 1) {
-      add_input("u");
-      add_output("y", 1);  // one input: the (signed) sum of its components, as in Simulink
-    } else {
-      for (size_t i = 0; i < sign_.size(); ++i) add_input(numbered("u", i + 1));
-      add_output("y");  // widest input; scalars are broadcast
-    }
-  }
-
-  void finalize(std::span<int> in, std::span<const int> out) override {
-    if (sign_.size() == 1) return;
-    for (size_t i = 0; i < in.size(); ++i) {
-      if (in[i] != 1 && in[i] != out[0]) {
-        params_.fail_block("block '" + params_.block_name() + "': input u" + std::to_string(i + 1) +
-                           " has width " + std::to_string(in[i]) + " but the widest input has width " +
-                           std::to_string(out[0]) + " (inputs must have that width or 1)");
-      }
-    }
+  explicit Sum(const Params& p) : ElementwiseBlock(p, "signs", "+-", "sign") {
+    for (char c : ops()) sign_.push_back(c == '+' ? 1.0 : -1.0);
   }
 
   void outputs(const BlockIo& io) const override {
@@ -61,7 +36,6 @@ class Sum final : public Block {
   }
 
  private:
-  Params params_;  // for errors found in finalize()
   std::vector<double> sign_;
 };
 
@@ -73,8 +47,7 @@ BlockInfo sum_info() {
   info.kind = "math";
   info.doc =
       "Sum of its inputs with signs: signs \"+-+\" gives y = u1 - u2 + u3. Inputs of width 1 are broadcast "
-      "to "
-      "the widest input. With a single sign the block has one input u and outputs the signed sum of its "
+      "to the widest input. With a single sign the block has one input u and outputs the signed sum of its "
       "components (width 1), as Simulink does. '|' in signs is ignored (a spacer, as in Simulink).";
   info.params = {{.name = "signs",
                   .type = ParamType::String,

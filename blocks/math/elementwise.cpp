@@ -1,0 +1,39 @@
+#include "blocks/math/elementwise.hpp"
+
+#include "blocks/math/port_widths.hpp"
+
+namespace blocksim {
+
+ElementwiseBlock::ElementwiseBlock(const Params& p, const std::string& param, const char (&ops)[3],
+                                   const std::string& what)
+    : params_(p) {
+  const std::string a(1, ops[0]), b(1, ops[1]);
+  for (char c : p.string(param)) {
+    if (c == ops[0] || c == ops[1]) {
+      ops_.push_back(c);
+    } else if (c != '|' && c != ' ') {
+      p.fail(param, "unknown " + what + " '" + c + "' (use '" + a + "' and '" + b + "', one per input)");
+    }
+  }
+  if (ops_.empty()) p.fail(param, "needs at least one '" + a + "' or '" + b + "'");
+  if (reduces()) {
+    add_input("u");
+    add_output("y", 1);  // one input: reduced over its components, as in Simulink
+  } else {
+    for (size_t i = 0; i < ops_.size(); ++i) add_input(numbered("u", i + 1));
+    add_output("y");  // widest input; scalars are broadcast
+  }
+}
+
+void ElementwiseBlock::finalize(std::span<int> in, std::span<const int> out) {
+  if (reduces()) return;
+  for (size_t i = 0; i < in.size(); ++i) {
+    if (in[i] != 1 && in[i] != out[0]) {
+      params_.fail_block("block '" + params_.block_name() + "': input u" + std::to_string(i + 1) +
+                         " has width " + std::to_string(in[i]) + " but the widest input has width " +
+                         std::to_string(out[0]) + " (inputs must have that width or 1)");
+    }
+  }
+}
+
+}  // namespace blocksim

@@ -1,0 +1,31 @@
+#pragma once
+// The shape sum and product share: one operator character per input, from a string parameter ("+-+",
+// "*/"); with one operator, one input u reduced over its components (output width 1); with n, inputs u1…un
+// and an output as wide as the widest input, inputs of width 1 broadcast to it.
+#include <span>
+#include <string>
+
+#include "blocks/framework/block.hpp"
+#include "blocks/framework/params.hpp"
+
+namespace blocksim {
+
+class ElementwiseBlock : public Block {
+ protected:
+  // `ops` holds the two operator characters allowed (say "+-"), `what` names one in errors ("sign"). Spaces
+  // and '|' (a spacer, as in Simulink) are skipped.
+  ElementwiseBlock(const Params& p, const std::string& param, const char (&ops)[3], const std::string& what);
+
+  // Every input of width 1 or the output's (with more than one input).
+  void finalize(std::span<int> in, std::span<const int> out) override;
+
+  // The operator characters, one per input.
+  const std::string& ops() const { return ops_; }
+  bool reduces() const { return ops_.size() == 1; }
+
+ private:
+  Params params_;  // for errors found in finalize()
+  std::string ops_;
+};
+
+}  // namespace blocksim
