@@ -1,15 +1,12 @@
 #include "blocks/continuous/integrator.hpp"
 
 #include <algorithm>
-#include <limits>
 
 #include "blocks/math/broadcast.hpp"
 
 namespace blocksim {
 
 namespace {
-
-constexpr double kInf = std::numeric_limits<double>::infinity();
 
 class Integrator final : public Block {
  public:
@@ -22,23 +19,13 @@ class Integrator final : public Block {
 
   void finalize(std::span<int> in, std::span<const int> out) override {
     const int n = out[0];
-    if (in[0] != n) {
-      params_.fail_block("block '" + params_.block_name() + "': input u has width " + std::to_string(in[0]) +
-                         " but the output has width " + std::to_string(n) + " (from x0 or the limits)");
-    }
-    x0_ = broadcast(params_, "x0", n, "the signal width");
-    lower_ = broadcast_or(params_, "lower", n, -kInf, "the signal width");
-    upper_ = broadcast_or(params_, "upper", n, kInf, "the signal width");
-    for (int i = 0; i < n; ++i) {
-      if (lower_(i) > upper_(i)) params_.fail("lower", "is above upper");
-      if (x0_(i) < lower_(i) || x0_(i) > upper_(i)) params_.fail("x0", "is outside [lower, upper]");
-    }
+    s_ = integrator_state(params_, in[0], n);
     set_states(n, 0);
   }
 
   void initialize(const BlockIo& io) const override {
     auto x = io.x_mut();
-    std::copy(x0_.begin(), x0_.end(), x.begin());
+    std::copy(s_.x0.begin(), s_.x0.end(), x.begin());
   }
 
   // A solver stage may overshoot a limit before constrain() runs: the output is clamped so downstream
@@ -48,7 +35,7 @@ class Integrator final : public Block {
     auto y = io.out(0);
     for (size_t i = 0; i < y.size(); ++i) {
       const auto k = static_cast<Eigen::Index>(i);
-      y[i] = limited_ ? std::clamp(x[i], lower_(k), upper_(k)) : x[i];
+      y[i] = limited_ ? std::clamp(x[i], s_.lower(k), s_.upper(k)) : x[i];
     }
   }
 
@@ -60,7 +47,7 @@ class Integrator final : public Block {
     auto xdot = io.xdot();
     for (size_t i = 0; i < xdot.size(); ++i) {
       const auto k = static_cast<Eigen::Index>(i);
-      const bool held = (x[i] >= upper_(k) && u[i] > 0) || (x[i] <= lower_(k) && u[i] < 0);
+      const bool held = (x[i] >= s_.upper(k) && u[i] > 0) || (x[i] <= s_.lower(k) && u[i] < 0);
       xdot[i] = held ? 0.0 : u[i];
     }
   }
@@ -70,14 +57,14 @@ class Integrator final : public Block {
     auto x = io.x_mut();
     for (size_t i = 0; i < x.size(); ++i) {
       const auto k = static_cast<Eigen::Index>(i);
-      x[i] = std::clamp(x[i], lower_(k), upper_(k));
+      x[i] = std::clamp(x[i], s_.lower(k), s_.upper(k));
     }
   }
 
  private:
   Params params_;  // x0 and the limits are expanded to the signal width in finalize()
   bool limited_;
-  Eigen::VectorXd x0_, lower_, upper_;
+  IntegratorState s_;
 };
 
 }  // namespace
@@ -89,8 +76,7 @@ BlockInfo integrator_info() {
   info.doc =
       "Integrator y = x, dx/dt = u, x(0) = x0. With lower and/or upper it is a limited integrator (Simulink "
       "semantics): the state stays inside [lower, upper], and while it sits on a limit an input pushing "
-      "outward "
-      "is ignored. Single numbers apply to every component; lists fix the width.";
+      "outward is ignored. Single numbers apply to every component; lists fix the width.";
   info.params = {
       {.name = "x0", .type = ParamType::Vector, .default_yaml = "0", .doc = "initial state"},
       {.name = "lower", .type = ParamType::Vector, .default_yaml = "", .doc = "lower limit of the state"},

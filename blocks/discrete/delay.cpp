@@ -29,10 +29,7 @@ class Delay final : public Block {
   bool needs_sample_time() const override { return true; }
 
   void finalize(std::span<int> in, std::span<const int> out) override {
-    if (in[0] != out[0]) {
-      params_.fail_block("block '" + params_.block_name() + "': input u has width " + std::to_string(in[0]) +
-                         " but x0 has " + std::to_string(out[0]) + " components");
-    }
+    require_input_width(params_, in[0], out[0], "x0 has " + std::to_string(out[0]) + " components");
     width_ = out[0];
     if (static_cast<double>(samples_) * width_ > kMaxStored) {
       params_.fail("samples", "times the signal width is more than 1e7 stored values");

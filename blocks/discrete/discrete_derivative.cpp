@@ -24,10 +24,7 @@ class DiscreteDerivative final : public Block {
 
   void finalize(std::span<int> in, std::span<const int> out) override {
     n_ = out[0];
-    if (in[0] != n_) {
-      params_.fail_block("block '" + params_.block_name() + "': input u has width " + std::to_string(in[0]) +
-                         " but tau has " + std::to_string(n_) + " components");
-    }
+    require_input_width(params_, in[0], n_, "tau has " + std::to_string(n_) + " components");
     tau_ = broadcast(params_, "tau", n_, "the signal width");
     set_states(0, 2 * n_ + 1);
   }

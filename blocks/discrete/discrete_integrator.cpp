@@ -1,7 +1,6 @@
 #include "blocks/discrete/discrete_integrator.hpp"
 
 #include <algorithm>
-#include <limits>
 #include <string>
 
 #include "blocks/math/broadcast.hpp"
@@ -9,8 +8,6 @@
 namespace blocksim {
 
 namespace {
-
-constexpr double kInf = std::numeric_limits<double>::infinity();
 
 class DiscreteIntegrator final : public Block {
  public:
@@ -24,21 +21,11 @@ class DiscreteIntegrator final : public Block {
 
   void finalize(std::span<int> in, std::span<const int> out) override {
     const int n = out[0];
-    if (in[0] != n) {
-      params_.fail_block("block '" + params_.block_name() + "': input u has width " + std::to_string(in[0]) +
-                         " but the output has width " + std::to_string(n) + " (from x0 or the limits)");
-    }
-    x0_ = broadcast(params_, "x0", n, "the signal width");
-    lower_ = broadcast_or(params_, "lower", n, -kInf, "the signal width");
-    upper_ = broadcast_or(params_, "upper", n, kInf, "the signal width");
-    for (int i = 0; i < n; ++i) {
-      if (lower_(i) > upper_(i)) params_.fail("lower", "is above upper");
-      if (x0_(i) < lower_(i) || x0_(i) > upper_(i)) params_.fail("x0", "is outside [lower, upper]");
-    }
+    s_ = integrator_state(params_, in[0], n);
     set_states(0, n);
   }
 
-  void initialize(const BlockIo& io) const override { std::copy(x0_.begin(), x0_.end(), io.z().begin()); }
+  void initialize(const BlockIo& io) const override { std::copy(s_.x0.begin(), s_.x0.end(), io.z().begin()); }
 
   // At each hit: outputs() gives x[k], then update() steps to x[k+1] with the period T of this block.
   void outputs(const BlockIo& io) const override {
@@ -50,13 +37,13 @@ class DiscreteIntegrator final : public Block {
     auto z = io.z();
     for (size_t i = 0; i < z.size(); ++i) {
       const auto k = static_cast<Eigen::Index>(i);
-      z[i] = std::clamp(z[i] + io.period * u[i], lower_(k), upper_(k));
+      z[i] = std::clamp(z[i] + io.period * u[i], s_.lower(k), s_.upper(k));
     }
   }
 
  private:
   Params params_;  // x0 and the limits are expanded to the signal width in finalize()
-  Eigen::VectorXd x0_, lower_, upper_;
+  IntegratorState s_;
 };
 
 }  // namespace
@@ -68,8 +55,7 @@ BlockInfo discrete_integrator_info() {
   info.doc =
       "Discrete-time integrator, forward Euler: y[k] = x[k], x[k+1] = x[k] + T u[k] with T the block's "
       "sample_time, x[0] = x0. With lower and/or upper the state is clamped to [lower, upper] after each "
-      "step. "
-      "Needs a block-level sample_time; no direct feedthrough.";
+      "step. Needs a block-level sample_time; no direct feedthrough.";
   info.params = {
       {.name = "x0", .type = ParamType::Vector, .default_yaml = "0", .doc = "initial state"},
       {.name = "lower", .type = ParamType::Vector, .default_yaml = "", .doc = "lower limit of the state"},

@@ -24,10 +24,8 @@ class RateLimiter final : public Block {
 
   void finalize(std::span<int> in, std::span<const int> out) override {
     const int n = out[0];
-    if (in[0] != n) {
-      params_.fail_block("block '" + params_.block_name() + "': input u has width " + std::to_string(in[0]) +
-                         " but the output has width " + std::to_string(n) + " (from rising, falling or y0)");
-    }
+    require_input_width(params_, in[0], n,
+                        "the output has width " + std::to_string(n) + " (from rising, falling or y0)");
     rising_ = broadcast(params_, "rising", n, "the signal width");
     falling_ = broadcast(params_, "falling", n, "the signal width");
     y0_ = broadcast(params_, "y0", n, "the signal width");

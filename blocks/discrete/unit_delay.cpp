@@ -20,10 +20,7 @@ class UnitDelay final : public Block {
   bool needs_sample_time() const override { return true; }
 
   void finalize(std::span<int> in, std::span<const int> out) override {
-    if (in[0] != out[0]) {
-      params_.fail_block("block '" + params_.block_name() + "': input u has width " + std::to_string(in[0]) +
-                         " but x0 has " + std::to_string(out[0]) + " components");
-    }
+    require_input_width(params_, in[0], out[0], "x0 has " + std::to_string(out[0]) + " components");
     x0_ = broadcast(params_, "x0", out[0], "the signal width");
     set_states(0, out[0]);
   }

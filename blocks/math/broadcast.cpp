@@ -1,5 +1,8 @@
 #include "blocks/math/broadcast.hpp"
 
+#include <limits>
+#include <string>
+
 namespace blocksim {
 
 int common_width(const Params& p, std::initializer_list<const char*> names) {
@@ -34,6 +37,28 @@ Eigen::VectorXd broadcast_or(const Params& p, const std::string& name, int n, do
                              const std::string& what) {
   if (!p.has(name)) return Eigen::VectorXd::Constant(n, fallback);
   return broadcast(p, name, n, what);
+}
+
+void require_input_width(const Params& p, int input_width, int n, const std::string& but) {
+  if (input_width != n) {
+    p.fail_block("block '" + p.block_name() + "': input u has width " + std::to_string(input_width) +
+                 " but " + but);
+  }
+}
+
+IntegratorState integrator_state(const Params& p, int input_width, int n) {
+  require_input_width(p, input_width, n,
+                      "the output has width " + std::to_string(n) + " (from x0 or the limits)");
+  constexpr double kInf = std::numeric_limits<double>::infinity();
+  IntegratorState s;
+  s.x0 = broadcast(p, "x0", n, "the signal width");
+  s.lower = broadcast_or(p, "lower", n, -kInf, "the signal width");
+  s.upper = broadcast_or(p, "upper", n, kInf, "the signal width");
+  for (int i = 0; i < n; ++i) {
+    if (s.lower(i) > s.upper(i)) p.fail("lower", "is above upper");
+    if (s.x0(i) < s.lower(i) || s.x0(i) > s.upper(i)) p.fail("x0", "is outside [lower, upper]");
+  }
+  return s;
 }
 
 }  // namespace blocksim

@@ -21,4 +21,18 @@ Eigen::VectorXd broadcast(const Params& p, const std::string& name, int n, const
 Eigen::VectorXd broadcast_or(const Params& p, const std::string& name, int n, double fallback,
                              const std::string& what);
 
+// finalize() of a block whose one input u must be n wide (n fixed by its parameters): fails at the block
+// otherwise, with "input u has width W but " + `but` ("x0 has 3 components").
+void require_input_width(const Params& p, int input_width, int n, const std::string& but);
+
+// The initial state and limits of an integrator (continuous or discrete), as n components each.
+struct IntegratorState {
+  Eigen::VectorXd x0, lower, upper;  // absent limits are -inf and +inf
+};
+
+// finalize() of the integrators: input u must be as wide as the output (n, fixed by x0 or the limits), else
+// it fails at the block; x0, lower and upper are expanded to n, and it fails at lower above upper or at x0
+// outside [lower, upper].
+IntegratorState integrator_state(const Params& p, int input_width, int n);
+
 }  // namespace blocksim
