@@ -47,10 +47,8 @@ BlockInfo derivative_info() {
   info.kind = "continuous";
   info.doc =
       "Filtered derivative, transfer function s/(tau s + 1) per component: y = (u - x)/tau, dx/dt = (u - "
-      "x)/tau. "
-      "It approaches du/dt for time scales much longer than tau. Start with x0 = u(0) to avoid an initial "
-      "kick "
-      "of u(0)/tau.";
+      "x)/tau. It approaches du/dt for time scales much longer than tau. Start with x0 = u(0) to avoid an "
+      "initial kick of u(0)/tau.";
   info.params = {
       {.name = "tau",
        .type = ParamType::Real,

@@ -79,8 +79,7 @@ BlockInfo state_space_info() {
   info.doc =
       "Linear state-space model dx/dt = A x + B u, y = C x + D u, x(0) = x0. With n states, m inputs and q "
       "outputs: A is n x n, B n x m, C q x n, D q x m (or 0). Matrices are lists of rows: a plain list is "
-      "one "
-      "row, so a column B is written [[0], [1]]. Direct feedthrough only when D has a nonzero entry.";
+      "one row, so a column B is written [[0], [1]]. Direct feedthrough only when D has a nonzero entry.";
   info.params = {
       {.name = "A",
        .type = ParamType::Matrix,

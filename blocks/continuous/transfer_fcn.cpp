@@ -86,8 +86,7 @@ BlockInfo transfer_fcn_info() {
   info.doc =
       "SISO transfer function Y(s)/U(s) = num(s)/den(s), coefficients in descending powers of s (num: [1], "
       "den: [1, 2] is 1/(s + 2)). Must be proper. Realised in controllable canonical form (as MATLAB's "
-      "tf2ss), "
-      "zero initial state; direct feedthrough only when num and den have the same degree.";
+      "tf2ss), zero initial state; direct feedthrough only when num and den have the same degree.";
   info.params = {
       {.name = "num",
        .type = ParamType::Vector,

@@ -83,8 +83,7 @@ BlockInfo demux_info() {
   info.kind = "math";
   info.doc =
       "Splits its input u into consecutive pieces y1…yn: a count splits it into equal parts; a list gives "
-      "each "
-      "output's width (one may be -1: whatever is left).";
+      "each output's width (one may be -1: whatever is left).";
   info.params = {{.name = "outputs",
                   .type = ParamType::Vector,
                   .default_yaml = "2",

@@ -69,8 +69,8 @@ BlockInfo gain_info() {
   info.kind = "math";
   info.doc =
       "Gain y = k*u. A number scales every component; a list multiplies elementwise (a scalar input is "
-      "spread "
-      "over its components); a list of lists is a matrix K and gives y = K u with output width rows(K).";
+      "spread over its components); a list of lists is a matrix K and gives y = K u with output width "
+      "rows(K).";
   info.params = {{.name = "k",
                   .type = ParamType::Matrix,
                   .default_yaml = "1",

@@ -71,10 +71,9 @@ BlockInfo noise_info() {
   info.doc =
       "Band-limited white noise, as Simulink's block of that name: at each sample hit a new Gaussian sample "
       "with mean 0 and variance variance/sample_time, held until the next hit. So `variance` is the noise "
-      "power "
-      "(height of the power spectral density) and the noise integrated over a time T has variance variance*T "
-      "whatever the sample time. Reproducible: the stream depends only on seed and the sample index, and "
-      "restarts when the run is reset.";
+      "power (height of the power spectral density) and the noise integrated over a time T has variance "
+      "variance*T whatever the sample time. Reproducible: the stream depends only on seed and the sample "
+      "index, and restarts when the run is reset.";
   info.params = {
       {.name = "variance",
        .type = ParamType::Vector,

@@ -81,8 +81,7 @@ BlockInfo pulse_info() {
   info.kind = "sources";
   info.doc =
       "Pulse train: y = amplitude during [delay + k*period, delay + k*period + duty*period) for k = 0, 1, "
-      "..., "
-      "else 0. Every edge is a solver breakpoint, so edges are exact.";
+      "..., else 0. Every edge is a solver breakpoint, so edges are exact.";
   info.params = {
       {.name = "amplitude",
        .type = ParamType::Vector,

@@ -44,8 +44,7 @@ BlockInfo ramp_info() {
   info.kind = "sources";
   info.doc =
       "Ramp: y = initial for t < start, initial + slope*(t - start) after. Parameters may be lists (one ramp "
-      "per "
-      "output component). The start time is a solver breakpoint.";
+      "per output component). The start time is a solver breakpoint.";
   info.params = {
       {.name = "slope",
        .type = ParamType::Vector,

@@ -39,8 +39,7 @@ BlockInfo sine_info() {
   info.kind = "sources";
   info.doc =
       "Sine wave: y = amplitude*sin(frequency*t + phase) + bias. Parameters may be lists (one wave per "
-      "output "
-      "component).";
+      "output component).";
   info.params = {
       {.name = "amplitude",
        .type = ParamType::Vector,
