@@ -81,6 +81,12 @@ class BlockHarness {
     set_time(t, -1);
     block_->update(io_);
   }
+  // One sample hit as the simulator makes it: outputs at t, then update(t). Returns output 0 of the hit.
+  std::vector<double> hit(double t) {
+    std::vector<double> y = outputs(t);
+    update(t);
+    return y;
+  }
   void constrain() { block_->constrain(io_); }
   bool start(double t) {
     set_time(t, -1);

@@ -32,8 +32,7 @@ TEST(DelayBlock, ThreeSamplesByHand) {
   EXPECT_FALSE(h.block().inputs()[0].feedthrough);
   for (int k = 0; k < 12; ++k) {
     h.set_input(0, {static_cast<double>(k)});
-    EXPECT_EQ(h.outputs(k * 0.5)[0], k < 3 ? -1.0 : k - 3.0) << "hit " << k;
-    h.update(k * 0.5);
+    EXPECT_EQ(h.hit(k * 0.5)[0], k < 3 ? -1.0 : k - 3.0) << "hit " << k;
   }
 }
 
@@ -42,8 +41,7 @@ TEST(DelayBlock, VectorInputWithPerComponentX0) {
   const std::vector<std::vector<double>> expected{{10, 20}, {10, 20}, {0, 0}, {1, -1}, {2, -2}, {3, -3}};
   for (int k = 0; k < 6; ++k) {
     h.set_input(0, {static_cast<double>(k), -static_cast<double>(k)});
-    EXPECT_EQ(h.outputs(k * 0.1), expected[static_cast<size_t>(k)]) << "hit " << k;
-    h.update(k * 0.1);
+    EXPECT_EQ(h.hit(k * 0.1), expected[static_cast<size_t>(k)]) << "hit " << k;
   }
 }
 

@@ -22,8 +22,7 @@ TEST(DiscreteDerivativeBlock, RampGivesExactlyItsSlopeAfterTheFirstSample) {
   for (int k = 0; k < 10; ++k) {
     const double t = k * T;
     h.set_input(0, {3 + 2 * t});
-    EXPECT_EQ(h.outputs(t)[0], k == 0 ? 0.0 : 2.0) << "hit " << k;
-    h.update(t);
+    EXPECT_EQ(h.hit(t)[0], k == 0 ? 0.0 : 2.0) << "hit " << k;
   }
 }
 
@@ -31,8 +30,7 @@ TEST(DiscreteDerivativeBlock, ConstantNonZeroInputGivesZero) {
   BlockHarness h(make_block("discrete_derivative", "{tau: 0.05}"), {2}, 0.001);
   h.set_input(0, {1.3, -40});
   for (int k = 0; k < 5; ++k) {
-    EXPECT_EQ(h.outputs(k * 0.001), (std::vector<double>{0, 0})) << "hit " << k;
-    h.update(k * 0.001);
+    EXPECT_EQ(h.hit(k * 0.001), (std::vector<double>{0, 0})) << "hit " << k;
   }
 }
 
@@ -45,8 +43,7 @@ TEST(DiscreteDerivativeBlock, FilteredRampIsTheFilterStepResponse) {
   for (int k = 0; k < 40; ++k) {
     const double t = k * T;
     h.set_input(0, {5 + s * t});
-    EXPECT_NEAR(h.outputs(t)[0], s * (1 - std::pow(a, k)), 1e-12) << "hit " << k;
-    h.update(t);
+    EXPECT_NEAR(h.hit(t)[0], s * (1 - std::pow(a, k)), 1e-12) << "hit " << k;
   }
 }
 
@@ -55,8 +52,7 @@ TEST(DiscreteDerivativeBlock, PerComponentTimeConstants) {
   BlockHarness h(make_block("discrete_derivative", "{tau: [0, 0.25]}"), {2}, T);
   const double a = std::exp(-T / 0.25);
   h.set_input(0, {1, 1});
-  h.outputs(0);
-  h.update(0);
+  h.hit(0);
   h.set_input(0, {1.5, 1.5});  // difference 0.5 in T = 0.125: d = 4
   const auto y = h.outputs(T);
   EXPECT_EQ(y[0], 4);

@@ -16,8 +16,7 @@ TEST(DiscreteIntegratorBlock, ForwardEulerWithTheSamplePeriod) {
   EXPECT_FALSE(h.block().inputs()[0].feedthrough);
   for (int k = 0; k < 8; ++k) {
     h.set_input(0, {static_cast<double>(k)});  // u[k] = k: sum of u[0..k-1] = k(k-1)/2
-    EXPECT_DOUBLE_EQ(h.outputs(k * T)[0], 1 + T * k * (k - 1) / 2) << "hit " << k;
-    h.update(k * T);
+    EXPECT_DOUBLE_EQ(h.hit(k * T)[0], 1 + T * k * (k - 1) / 2) << "hit " << k;
   }
 }
 

@@ -22,8 +22,7 @@ TEST(RateLimiterBlock, RisingStepGivesARampOfSlopeRising) {
   h.set_input(0, {1});
   for (int k = 0; k < 10; ++k) {
     const double t = k * T;
-    EXPECT_NEAR(h.outputs(t)[0], std::min(2 * (t + T), 1.0), 1e-12) << "hit " << k;
-    h.update(t);
+    EXPECT_NEAR(h.hit(t)[0], std::min(2 * (t + T), 1.0), 1e-12) << "hit " << k;
   }
   EXPECT_EQ(h.output()[0], 1);  // caught up: follows u exactly
 }
@@ -36,8 +35,7 @@ TEST(RateLimiterBlock, FallingStepGivesARampOfSlopeFalling) {
   h.set_input(0, {-1});
   for (int k = 0; k < 25; ++k) {
     const double t = k * T;
-    EXPECT_NEAR(h.outputs(t)[0], std::max(1 - 0.5 * (t + T), -1.0), 1e-12) << "hit " << k;
-    h.update(t);
+    EXPECT_NEAR(h.hit(t)[0], std::max(1 - 0.5 * (t + T), -1.0), 1e-12) << "hit " << k;
   }
   EXPECT_EQ(h.output()[0], -1);
 }
@@ -46,16 +44,14 @@ TEST(RateLimiterBlock, ChangesWithinTheLimitsPassUnchanged) {
   BlockHarness h(make_block("rate_limiter", "{rising: 1, falling: -1}"), {1}, 0.5);
   for (double u : {0.25, 0.5, 0.125, -0.25, 0.0}) {
     h.set_input(0, {u});
-    EXPECT_EQ(h.outputs(0)[0], u);
-    h.update(0);
+    EXPECT_EQ(h.hit(0)[0], u);
   }
 }
 
 TEST(RateLimiterBlock, PerComponentRates) {
   BlockHarness h(make_block("rate_limiter", "{rising: [1, 4], falling: [-2, -1], y0: [0, 1]}"), {2}, 0.25);
   h.set_input(0, {5, -5});
-  EXPECT_EQ(h.outputs(0), (std::vector<double>{0.25, 0.75}));
-  h.update(0);
+  EXPECT_EQ(h.hit(0), (std::vector<double>{0.25, 0.75}));
   h.set_input(0, {-5, 5});
   EXPECT_EQ(h.outputs(0.25), (std::vector<double>{-0.25, 1.75}));
 }

@@ -23,8 +23,7 @@ TEST(UnitDelayBlock, DelaysASequenceByOneSample) {
   BlockHarness h(make_block("unit_delay", "{x0: -1}"), {1}, 0.5);
   for (int k = 0; k < 10; ++k) {
     h.set_input(0, {static_cast<double>(k)});
-    EXPECT_EQ(h.outputs(k * 0.5)[0], k - 1.0) << "hit " << k;
-    h.update(k * 0.5);
+    EXPECT_EQ(h.hit(k * 0.5)[0], k - 1.0) << "hit " << k;
   }
 }
 

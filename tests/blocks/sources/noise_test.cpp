@@ -15,8 +15,7 @@ using testing::make_block;
 std::vector<std::vector<double>> run(BlockHarness& h, int hits, double period) {
   std::vector<std::vector<double>> out;
   for (int k = 0; k < hits; ++k) {
-    out.push_back(h.outputs(k * period));
-    h.update(k * period);
+    out.push_back(h.hit(k * period));
   }
   return out;
 }
