@@ -1,38 +1,34 @@
-// Acceptance test of the main job: the paper study (diagrams/puma560/paper_study.yaml) at its short budget
-// (`blocksim study --quick`, what `QUICK=1 make demo` runs) produces well-formed metrics, a report and every
-// figure. The real budget runs in `make demo`.
+// Acceptance test of the main job: `QUICK=1 scripts/demo.sh` (what `QUICK=1 make demo` runs: the paper study and
+// the real-arm study at their short budgets) produces well-formed metrics, reports and every figure. The real
+// budget runs in `make demo`.
 #include <gtest/gtest.h>
 
-#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 
-#include "tests/support/temp_dir.hpp"
+#include "tests/support/run_blocksim.hpp"
 
 namespace blocksim {
 namespace {
 
 namespace fs = std::filesystem;
 
-std::string read(const std::string& path) {
-  std::ifstream f(path, std::ios::binary);
-  std::stringstream ss;
-  ss << f.rdbuf();
-  return ss.str();
-}
+using testing::read_file;
 
 TEST(Demo, ShortBudgetPipelineProducesEveryOutput) {
-  if (std::system("command -v gnuplot >/dev/null 2>&1 && command -v dot >/dev/null 2>&1") != 0) {
+  if (!testing::have_command("gnuplot") || !testing::have_command("dot")) {
     GTEST_SKIP() << "gnuplot and graphviz are needed for the figures";
   }
   testing::TempDir dir;
-  const std::string cmd = "cd '" + std::string(BLOCKSIM_SOURCE_DIR) + "' && '" + BLOCKSIM_BINARY +
-                          "' study diagrams/puma560/paper_study.yaml --quick --out '" + dir.path() + "' > '" +
-                          dir.file("log") + "' 2>&1";
-  ASSERT_EQ(std::system(cmd.c_str()), 0) << read(dir.file("log"));
+  const fs::path build = fs::path(BLOCKSIM_BINARY).parent_path().parent_path();
+  const testing::ProcessResult r = testing::run_program(
+      std::string(BLOCKSIM_SOURCE_DIR) + "/scripts/demo.sh", {build.string()},
+      testing::ProcessOptions().in(BLOCKSIM_SOURCE_DIR).set_env("QUICK", "1").set_env("OUT", dir.path()));
+  ASSERT_EQ(r.status, 0) << r.out << r.err;
 
-  std::istringstream metrics(read(dir.file("metrics.csv")));
+  const auto paper = [&](const std::string& f) { return dir.file("paper/" + f); };
+  std::istringstream metrics(read_file(paper("metrics.csv")));
   std::string line;
   std::getline(metrics, line);
   EXPECT_EQ(
@@ -57,7 +53,7 @@ TEST(Demo, ShortBudgetPipelineProducesEveryOutput) {
   }
   EXPECT_EQ(rows, 9);
 
-  const std::string report = read(dir.file("report.md"));
+  const std::string report = read_file(paper("report.md"));
   for (const char* part : {"## Link 1 (paper Table 2)", "## Link 3 (paper Table 4)", "| MSE |",
                            "ISMC-PSO ours", "## Tuned parameters", "| `ctrl.kp[0]` |",
                            "## Where ours is worse", "## The ordering", "## Robustness", "| payload (kg) |",
@@ -68,11 +64,11 @@ TEST(Demo, ShortBudgetPipelineProducesEveryOutput) {
        {"fig5_step_link1.png", "fig5_step_link2.png", "fig5_step_link3.png", "fig6_torque_link1.png",
         "fig6_torque_link2.png", "fig6_torque_link3.png", "fig7_error_link1.png", "fig7_error_link2.png",
         "fig7_error_link3.png", "fig8_convergence.png"}) {
-    EXPECT_EQ(read(dir.file(fig)).substr(0, 8), "\x89PNG\r\n\x1a\n") << fig;
+    EXPECT_EQ(read_file(paper(fig)).substr(0, 8), "\x89PNG\r\n\x1a\n") << fig;
   }
   // The robustness sweeps: one row per payload 0..5 kg, every run ok.
   for (const char* c : {"pid", "smc", "ismc"}) {
-    std::istringstream sweep(read(dir.file(std::string("robust/") + c + "/sweep.csv")));
+    std::istringstream sweep(read_file(paper(std::string("robust/") + c + "/sweep.csv")));
     std::getline(sweep, line);
     EXPECT_EQ(line.substr(0, 12), "run,payload,") << c;
     int n = 0;
@@ -83,7 +79,43 @@ TEST(Demo, ShortBudgetPipelineProducesEveryOutput) {
     EXPECT_EQ(n, 6) << c;
   }
   for (const char* fig : {"fig2_plant.svg", "fig3_pid.svg", "fig4_ismc.svg"}) {
-    EXPECT_NE(read(dir.file(fig)).find("<svg"), std::string::npos) << fig;
+    EXPECT_NE(read_file(paper(fig)).find("<svg"), std::string::npos) << fig;
+  }
+
+  // The real-arm study: the contract's metrics header, nine rows, the brackets, and every output.
+  const auto real = [&](const std::string& f) { return dir.file("real_arm/" + f); };
+  std::istringstream real_metrics(read_file(real("metrics.csv")));
+  std::getline(real_metrics, line);
+  EXPECT_EQ(line,
+            "controller,link,overshoot_pct,rise_time_s,settling_time_s,mse,final_error,peak_torque_nm,tau_limit_nm,"
+            "chattering,mse_lower_bound,mse_open_loop_best");
+  int real_rows = 0;
+  while (std::getline(real_metrics, line)) {
+    ++real_rows;
+    // The drives apply at most their limit: peak_torque_nm <= tau_limit_nm (columns 8 and 9).
+    std::vector<std::string> cells;
+    std::stringstream cells_in(line);
+    for (std::string cell; std::getline(cells_in, cell, ',');) cells.push_back(cell);
+    ASSERT_EQ(cells.size(), 12u) << line;
+    EXPECT_LE(std::stod(cells[7]), std::stod(cells[8])) << line;
+    // Every achieved MSE lies above the certified lower bound.
+    EXPECT_GT(std::stod(cells[5]), std::stod(cells[10])) << line;
+  }
+  EXPECT_EQ(real_rows, 9);
+  const std::string real_report = read_file(real("report.md"));
+  for (const char* part : {"## Link 1", "MSE / lower bound", "MSE / best open loop", "## Tuned parameters",
+                           "open loop (yardstick)", "## Robustness", "## Cartesian"}) {
+    EXPECT_NE(real_report.find(part), std::string::npos) << part;
+  }
+  for (const char* c : {"pid", "smc", "ismc"}) {
+    EXPECT_FALSE(read_file(real(std::string("tune/") + c + "/best.yaml")).empty()) << c;
+    EXPECT_FALSE(read_file(real(std::string("tune/") + c + "/convergence.csv")).empty()) << c;
+  }
+  for (const char* fig :
+       {"fig5_step_link1.png", "fig5_step_link2.png", "fig5_step_link3.png", "fig6_torque_link1.png",
+        "fig6_torque_link2.png", "fig6_torque_link3.png", "fig7_error_link1.png", "fig7_error_link2.png",
+        "fig7_error_link3.png", "fig8_convergence.png"}) {
+    EXPECT_EQ(read_file(real(fig)).substr(0, 8), "\x89PNG\r\n\x1a\n") << fig;
   }
 }
 
