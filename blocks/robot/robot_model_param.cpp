@@ -46,6 +46,12 @@ std::vector<ParamSpec> robot_model_params(const std::string& model_param, const 
                    .type = ParamType::Bool,
                    .default_yaml = "false",
                    .doc = "leave motor inertia and friction out of the controller's model"});
+    out.push_back({.name = "friction_comp",
+                   .type = ParamType::Real,
+                   .default_yaml = "1",
+                   .lower = 0,
+                   .doc = "multiplies the drive friction the controller compensates (0: none). On a real arm the "
+                          "Coulomb term switches on the sign of an estimated rate that is encoder noise at rest"});
   }
   return out;
 }
@@ -110,7 +116,7 @@ std::shared_ptr<const robot::RobotModel> load_robot_model(const Params& p, const
   v.payload = p.real("payload");
   v.mass_scale = p.real("mass_scale");
   v.rigid = p.has("rigid") && p.boolean("rigid");
-  v.friction_scale = friction_scale;
+  v.friction_scale = friction_scale * (p.has("friction_comp") ? p.real("friction_comp") : 1.0);
   return p.cache().get_or_load<robot::RobotModel>("variant:" + canonical_key(file) + "|" + v.key(), [&] {
     return std::make_shared<const robot::RobotModel>(robot::make_variant(*full, v));
   });

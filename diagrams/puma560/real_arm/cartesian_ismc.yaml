@@ -15,7 +15,7 @@ blocks:
   - {name: target, type: step,     params: {time: 0.0, initial: [0.4521, -0.15005, 0.4318], final: [0.6873618652178625, 0.05556086370037916, 0.21731205107171342]}}
   - {name: ik,     type: robot_ik, params: {model: puma560, joints: 3, q0: 0}}
   - {name: vel,    type: discrete_derivative, params: {tau: 0.002}, sample_time: 0.001}
-  - {name: ctrl,   type: ismc, params: {model: puma560, joints: 3, lambda: [15, 15, 15], k: [50, 50, 50], phi: 0.05, tau_max: [97.6, 186.4, 89.4], start_on_surface: true}, sample_time: 0.001}
+  - {name: ctrl,   type: ismc, params: {model: puma560, joints: 3, lambda: [15, 15, 15], k: [50, 50, 50], phi: 0.05, tau_max: [97.6, 186.4, 89.4], friction_comp: 0, start_on_surface: true}, sample_time: 0.001}
   - {name: compute, type: unit_delay, params: {x0: 0}, sample_time: 0.001}
   - {name: plant,  type: subsystem, params: {file: plant.yaml, parameters: {joints: 3, payload: $payload, friction_scale: $friction_scale}}}
   - {name: bump,   type: step,     params: {time: 2.0, initial: [0, 0, 0], final: [1, 1, 1]}}

@@ -3,13 +3,15 @@
 # angles, with the rate estimated by a filtered difference (no access to the true q'), and its torque reaches the
 # drives one sample later (computation delay). The plant saturates at the drives' limits; the torque scope shows
 # what they applied. payload, friction_scale and dist are what the controller does not know (real_arm/*_tune.yaml).
+# friction_comp: 0: the controller's model compensates no drive friction. Its Coulomb term switches on the sign of
+# the estimated rate, which at rest is encoder noise: a designer leaves it to the robust term (K).
 name: smc_real
 solver: {method: rk4, t_end: 10.0, dt: 0.001}
 parameters: {payload: 0.0, friction_scale: 1.0, dist: 0.0}
 blocks:
   - {name: ref,    type: step,      params: {time: 0.0, initial: [0, 0, 0], final: [1, 1, 1]}}
   - {name: vel,    type: discrete_derivative, params: {tau: 0.002}, sample_time: 0.001}
-  - {name: ctrl,   type: smc,  params: {model: puma560, joints: 3, lambda: [20, 20, 20], k: [20, 20, 20], phi: 0, tau_max: [97.6, 186.4, 89.4]}, sample_time: 0.001}
+  - {name: ctrl,   type: smc,  params: {model: puma560, joints: 3, lambda: [20, 20, 20], k: [20, 20, 20], phi: 0, tau_max: [97.6, 186.4, 89.4], friction_comp: 0}, sample_time: 0.001}
   - {name: compute, type: unit_delay, params: {x0: 0}, sample_time: 0.001}
   - {name: plant,  type: subsystem, params: {file: plant.yaml, parameters: {joints: 3, payload: $payload, friction_scale: $friction_scale}}}
   - {name: bump,   type: step,      params: {time: 2.0, initial: [0, 0, 0], final: [1, 1, 1]}}

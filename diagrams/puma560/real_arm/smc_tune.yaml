@@ -13,11 +13,14 @@ objective:
   #    over the joints, weight 1e-5: 100 reversals/s costs 1e-3, about a tenth of a good MSE, so a gain that buys
   #    a little MSE with a lot of switching is not worth it;
   #  - effort: the root mean square of the applied torque (N m), mean over the joints, weight 1e-5: 40 N m costs
-  #    4e-4.
+  #    4e-4;
+  #  - the final error |e(t_end)| (rad), mean over the joints, weight 1: an arm that creeps or sticks off target
+  #    after the step (Coulomb friction) pays for it although its MSE hardly shows it.
   terms:
     - {metric: mse, scope: joints, columns: [q1, q2, q3], ref: [q1_ref, q2_ref, q3_ref], weight: 1}
     - {metric: reversals, scope: torque, columns: [tau1, tau2, tau3], weight: 1.0e-5}
     - {metric: rms, scope: torque, columns: [tau1, tau2, tau3], weight: 1.0e-5}
+    - {metric: final_error, scope: joints, columns: [q1, q2, q3], ref: [q1_ref, q2_ref, q3_ref], weight: 1}
   # What the controller does not know: payloads of 0 / 2.5 / 5 kg, drive friction -30 % / +30 %, a 10 N m
   # torque step on every joint at t = 2 s.
   scenarios:
