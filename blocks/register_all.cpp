@@ -10,6 +10,7 @@ void register_discrete_blocks(Registry& r);
 void register_sink_blocks(Registry& r);
 void register_robot_blocks(Registry& r);
 void register_control_blocks(Registry& r);
+void register_structure_blocks(Registry& r);
 
 const Registry& builtin_registry() {
   static const Registry registry = [] {
@@ -21,6 +22,7 @@ const Registry& builtin_registry() {
     register_sink_blocks(r);
     register_robot_blocks(r);
     register_control_blocks(r);
+    register_structure_blocks(r);
     return r;
   }();
   return registry;

@@ -7,16 +7,20 @@
 #include <vector>
 
 #include "scheduler/diagram.hpp"
+#include "scheduler/scope_stream.hpp"
 
 namespace blocksim {
 
 struct ScopeLog {
-  int block = -1;
+  size_t block = 0;
   std::string file;                 // relative to the run's output directory
   std::vector<std::string> labels;  // one per logged column (after t)
   int width = 0;                    // columns after t
   std::vector<double> data;         // row-major: t, values…; capacity reserved for the whole run
   bool enabled = true;              // record() fills it (the Simulator sets this from RunOptions::scopes)
+  // Set while a run streams this log to its CSV file (RunOptions::stream_dir): record() writes the rows there
+  // and `data` stays empty. write_scopes() finishes the file.
+  std::unique_ptr<CsvStream> stream;
   size_t rows() const { return width + 1 > 0 ? data.size() / static_cast<size_t>(width + 1) : 0; }
   double at(size_t row, int col) const {
     return data[row * static_cast<size_t>(width + 1) + static_cast<size_t>(col)];
@@ -42,14 +46,15 @@ class Context {
     BlockIo io;
     bool discrete = false;
     double period = 0, offset = 0;
-    long long hit = 0;                // index of the next sample hit
-    int x_begin = 0;                  // offset of the block's continuous states in x()
-    int out_begin = 0, out_size = 0;  // its outputs in signals()
-    const char* fault = nullptr;      // set through BlockIo::fault(), cleared by reset()
+    long long hit = 0;                   // index of the next sample hit
+    size_t x_begin = 0;                  // offset of the block's continuous states in x()
+    size_t out_begin = 0, out_size = 0;  // its outputs in signals()
+    const char* fault = nullptr;         // set through BlockIo::fault(), cleared by reset()
   };
-  Block& block(int b) { return *blocks_[static_cast<size_t>(b)]; }
-  Slot& slot(int b) { return slots_[static_cast<size_t>(b)]; }
-  int num_blocks() const { return static_cast<int>(blocks_.size()); }
+  Block& block(size_t b) { return *blocks_[b]; }
+  Slot& slot(size_t b) { return slots_[b]; }
+  const Slot& slot(size_t b) const { return slots_[b]; }
+  size_t num_blocks() const { return blocks_.size(); }
   std::vector<double>& x() { return x_; }        // [0, solver_states) integrated by the solver; the rest
   std::vector<double>& xdot() { return xdot_; }  // belongs to discrete blocks and advances at their hits
   int solver_states() const { return nxc_; }
@@ -59,7 +64,11 @@ class Context {
   const std::vector<ScopeLog>& logs() const { return logs_; }
   const ScopeLog* log(const std::string& scope_block) const;  // by block name (or file stem), null if none
   void reserve_log_rows(size_t rows);
-  void record(double t);  // appends one row to every enabled scope log
+  void record(double t);  // appends one row to every enabled scope log (or its stream)
+  // Streams every enabled log to DIR/FILE.partial (header written now); the others, and every log when `dir`
+  // is empty, record in memory. Throws std::runtime_error when a file cannot be created.
+  void open_streams(const std::string& dir);
+  void close_streams();  // writes out and closes the streams; their logs keep the results for write_scopes
 
   // Solver scratch space, allocated once here so the step loop never allocates.
   std::vector<std::vector<double>>& work(size_t vectors);

@@ -70,44 +70,6 @@ void check_defined_before(const ParamScope& scope, size_t index, const ParamExpr
   }
 }
 
-// Scope outputs checked at compile time, so `validate` finds what `run` would: the label count, and a file
-// that stays inside the output directory and is not written by two scopes (the second would replace the
-// first).
-void check_scopes(const Diagram& d) {
-  std::map<std::string, int> writers;
-  for (int b = 0; b < d.num_blocks(); ++b) {
-    const FlatBlock& fb = d.block(b);
-    if (fb.info->type != "scope") continue;
-    int width = 0;
-    for (int w : d.input_widths(b)) width += w;
-    if (auto it = fb.params.find("labels"); it != fb.params.end()) {
-      const Value v = evaluate(it->second.expr, ParamType::StringList, {});
-      if (!v.texts.empty() && static_cast<int>(v.texts.size()) != width) {
-        throw InputError(it->second.expr.loc, "scope '" + fb.name + "' logs " + std::to_string(width) +
-                                                  " columns but has " + std::to_string(v.texts.size()) +
-                                                  " labels");
-      }
-    }
-    const std::string file = scope_file(fb);
-    const SourceLoc loc = fb.params.count("file") ? fb.params.at("file").expr.loc : fb.loc;
-    const std::filesystem::path p(file);
-    bool escapes = p.is_absolute() || p.has_root_name() || file.back() == '/';
-    for (const auto& part : p) escapes = escapes || part == "..";
-    if (escapes) {
-      throw InputError(loc,
-                       "scope '" + fb.name + "': file '" + file +
-                           "' must be a file name relative to the output directory (no '..', no leading '/')",
-                       {"choose the folder with `blocksim run --out DIR`"});
-    }
-    const std::string key = p.lexically_normal().string();
-    if (auto [it, fresh] = writers.emplace(key, b); !fresh) {
-      throw InputError(
-          loc, "scopes '" + d.block(it->second).name + "' and '" + fb.name + "' both write '" + key + "'",
-          {"give one of them another file"});
-    }
-  }
-}
-
 }  // namespace
 
 std::string scope_file(const FlatBlock& fb) {
@@ -121,15 +83,9 @@ std::string scope_file(const FlatBlock& fb) {
   return file;
 }
 
-class DiagramCompiler {
- public:
-  static std::shared_ptr<const Diagram> compile(const std::string& path, const ParameterSet& base,
-                                                const Registry& registry);
-};
-
 int Diagram::find_block(const std::string& name) const {
   for (size_t b = 0; b < blocks_.size(); ++b) {
-    if (blocks_[b].name == name) return static_cast<int>(b);
+    if (blocks_[b].def.name == name) return static_cast<int>(b);
   }
   return -1;
 }
@@ -143,7 +99,7 @@ std::vector<std::pair<std::string, Value>> Diagram::top_parameters() const {
 
 void Diagram::check_targets(const ParameterSet& set) const {
   std::vector<std::string> block_names;
-  for (const auto& b : blocks_) block_names.push_back(b.name);
+  for (const auto& b : blocks_) block_names.push_back(b.def.name);
   for (const auto& a : set.items()) {
     const ParsedTarget t = parse_target(a.target, a.loc);
     if (t.block.empty()) {
@@ -164,7 +120,7 @@ void Diagram::check_targets(const ParameterSet& set) const {
       if (!guess.empty()) err.add_note("did you mean '" + guess + "'?");
       throw err;
     }
-    const BlockInfo& info = *blocks_[static_cast<size_t>(b)].info;
+    const BlockInfo& info = *block(static_cast<size_t>(b)).info;
     if (!find_spec(info, t.name)) {
       std::vector<std::string> known;
       for (const auto& s : info.params) known.push_back(s.name);
@@ -220,7 +176,7 @@ std::vector<std::unique_ptr<Block>> Diagram::build_blocks(const ParameterSet& se
   std::vector<std::unique_ptr<Block>> out;
   out.reserve(blocks_.size());
   for (size_t b = 0; b < blocks_.size(); ++b) {
-    const FlatBlock& fb = blocks_[b];
+    const FlatBlock& fb = blocks_[b].def;
     const ScopeValues& scope = scopes[static_cast<size_t>(fb.scope)];
     std::map<std::string, GivenParam> given = fb.params;
     for (const Assignment* a : per_block[b]) {
@@ -262,30 +218,88 @@ std::vector<std::unique_ptr<Block>> Diagram::instantiate(const ParameterSet& ext
   set.append(extra);
   check_targets(extra);
   auto blocks = build_blocks(set);
+  // The compiled parameters give the compiled widths; only other values can reshape a block.
+  const bool may_reshape = !extra.items().empty();
   for (size_t b = 0; b < blocks.size(); ++b) {
-    std::vector<int> in = in_w_[b];
-    const auto& decl = blocks[b]->inputs();
+    const CompiledBlock& cb = blocks_[b];
+    std::vector<int> in = cb.in_w;
     for (size_t i = 0; i < in.size(); ++i) {
-      if (!sources_[b][i].valid()) in[i] = 0;
+      if (!cb.sources[i].valid()) in[i] = 0;
     }
-    std::vector<int> out(out_w_[b].size(), 0);
-    for (int round = 0; round < 3; ++round) blocks[b]->infer_widths(in, out);
-    for (size_t o = 0; o < out.size(); ++o) {
-      if (out[o] != 0 && out[o] != out_w_[b][o]) {
-        throw InputError(blocks_[b].loc,
-                         "block '" + blocks_[b].name + "': these parameters change the width of output '" +
-                             out_names_[b][o] + "' from " + std::to_string(out_w_[b][o]) + " to " +
-                             std::to_string(out[o]) + "; widths are fixed when the diagram is compiled");
+    if (may_reshape) {
+      std::vector<int> out(cb.out_w.size(), 0);
+      for (int round = 0; round < 3; ++round) blocks[b]->infer_widths(in, out);
+      for (size_t o = 0; o < out.size(); ++o) {
+        if (out[o] != 0 && out[o] != cb.out_w[o]) {
+          throw InputError(cb.def.loc,
+                           "block '" + cb.def.name + "': these parameters change the width of output '" +
+                               cb.out_names[o] + "' from " + std::to_string(cb.out_w[o]) + " to " +
+                               std::to_string(out[o]) + "; widths are fixed when the diagram is compiled");
+        }
       }
     }
-    (void)decl;
-    std::vector<int> fin = in_w_[b];
-    for (size_t i = 0; i < fin.size(); ++i) {
-      if (!sources_[b][i].valid()) fin[i] = 0;
-    }
-    blocks[b]->finalize(fin, out_w_[b]);
+    blocks[b]->finalize(in, cb.out_w);
   }
   return blocks;
+}
+
+// The compiler: named passes over one CompiledBlock record per block, in this order (each may throw
+// InputError): count_wired_inputs, build the block instances of the compiled parameters, resolve_ports,
+// infer_widths, finalize_widths, order_blocks (and report_algebraic_loop when it cannot place them all),
+// lay_out_scopes, lay_out_signals.
+class DiagramCompiler {
+ public:
+  static std::shared_ptr<const Diagram> compile(const std::string& path, const ParameterSet& base,
+                                                const Registry& registry);
+
+ private:
+  DiagramCompiler(FlatDiagram flat, const ParameterSet& base);
+
+  void count_wired_inputs();
+  void resolve_ports();
+  void infer_widths();
+  void finalize_widths();
+  bool order_blocks();
+  [[noreturn]] void report_algebraic_loop() const;
+  void lay_out_scopes();
+  void lay_out_signals();
+
+  CompiledBlock& rec(size_t b) { return d_->blocks_[b]; }
+  const CompiledBlock& rec(size_t b) const { return d_->blocks_[b]; }
+  size_t resolve_port(const FlatEndpoint& ep, bool input) const;
+  std::vector<int> gather_input_widths(size_t b) const;
+  // Does a feedthrough input wired from `s` wait only for the early node of s's block (s is a state output
+  // of a block that is computed twice)?
+  bool reads_early(const OutputRef& s) const {
+    return early_[s.block] && !blocks_[s.block]->outputs_decl()[s.port].feedthrough;
+  }
+
+  std::shared_ptr<Diagram> d_;
+  size_t n_ = 0;
+  std::vector<FlatEdge> edges_;
+  std::vector<std::unique_ptr<Block>> blocks_;  // instances of the compiled parameters
+  std::vector<std::vector<SourceLoc>> wired_at_;
+  std::vector<char> early_;  // per block: has an early node for its state outputs
+  std::vector<int> indeg_;   // per ordering node, after order_blocks: > 0 where a block was not placed
+};
+
+DiagramCompiler::DiagramCompiler(FlatDiagram flat, const ParameterSet& base)
+    : d_(std::make_shared<Diagram>()) {
+  d_->name_ = flat.name;
+  d_->file_ = flat.file;
+  d_->solver_ = flat.solver;
+  d_->scopes_ = std::move(flat.scopes);
+  d_->base_ = base;
+  edges_ = std::move(flat.edges);
+  n_ = flat.blocks.size();
+  d_->blocks_.resize(n_);
+  for (size_t b = 0; b < n_; ++b) {
+    CompiledBlock& cb = rec(b);
+    cb.def = std::move(flat.blocks[b]);
+    cb.discrete = cb.def.sample_time.has_value();
+    cb.period = cb.discrete ? cb.def.sample_time->period : 0;
+    cb.offset = cb.discrete ? cb.def.sample_time->offset : 0;
+  }
 }
 
 std::shared_ptr<const Diagram> Diagram::load(const std::string& path, const ParameterSet& base,
@@ -295,24 +309,28 @@ std::shared_ptr<const Diagram> Diagram::load(const std::string& path, const Para
 
 std::shared_ptr<const Diagram> DiagramCompiler::compile(const std::string& path, const ParameterSet& base,
                                                         const Registry& registry) {
-  FlatDiagram flat = flatten_diagram(path, registry);
-  auto d = std::make_shared<Diagram>();
-  d->name_ = flat.name;
-  d->file_ = flat.file;
-  d->solver_ = flat.solver;
-  d->scopes_ = std::move(flat.scopes);
-  d->blocks_ = std::move(flat.blocks);
-  d->base_ = base;
-  const size_t n = d->blocks_.size();
-  if (n == 0) throw InputError({path, 1, 1}, "the diagram has no blocks");
+  DiagramCompiler c(flatten_diagram(path, registry), base);
+  if (c.n_ == 0) throw InputError({path, 1, 1}, "the diagram has no blocks");
+  c.count_wired_inputs();
+  c.d_->check_targets(base);
+  c.blocks_ = c.d_->build_blocks(base);
+  c.resolve_ports();
+  c.infer_widths();
+  c.finalize_widths();
+  if (!c.order_blocks()) c.report_algebraic_loop();
+  c.lay_out_scopes();
+  c.lay_out_signals();
+  return c.d_;
+}
 
-  // Blocks whose input count follows the wiring (scope): count the uN they receive.
-  for (size_t b = 0; b < n; ++b) {
-    FlatBlock& fb = d->blocks_[b];
+// Blocks whose input count follows the wiring (scope): count the uN they receive.
+void DiagramCompiler::count_wired_inputs() {
+  for (size_t b = 0; b < n_; ++b) {
+    FlatBlock& fb = rec(b).def;
     if (!fb.info->inputs_from_wiring || fb.params.count("inputs")) continue;
     int highest = 0;
-    for (const auto& e : flat.edges) {
-      if (e.to.block != static_cast<int>(b)) continue;
+    for (const auto& e : edges_) {
+      if (e.to.block != b) continue;
       int k = 1;
       if (!e.to.port.empty()) {
         if (e.to.port.size() < 2 || e.to.port[0] != 'u' ||
@@ -332,259 +350,334 @@ std::shared_ptr<const Diagram> DiagramCompiler::compile(const std::string& path,
     count.loc = fb.loc;
     fb.params["inputs"] = {count, fb.loc};
   }
+}
 
-  d->check_targets(base);
-  auto blocks = d->build_blocks(base);
+size_t DiagramCompiler::resolve_port(const FlatEndpoint& ep, bool input) const {
+  const CompiledBlock& cb = rec(ep.block);
+  const auto& names = input ? cb.in_names : cb.out_names;
+  const std::string& bname = cb.def.name;
+  const char* dir = input ? "input" : "output";
+  if (ep.port.empty()) {
+    if (names.size() == 1) return 0;
+    throw InputError(ep.loc,
+                     "block '" + bname + "' has " + std::to_string(names.size()) + " " + dir +
+                         "s; name one as " + bname + ".PORT",
+                     {std::string("its ") + dir + "s are: " + port_list(names)});
+  }
+  for (size_t i = 0; i < names.size(); ++i) {
+    if (names[i] == ep.port) return i;
+  }
+  InputError err(ep.loc, "block '" + bname + "' has no " + dir + " port '" + ep.port + "'");
+  const std::string guess = closest_match(ep.port, names);
+  if (!guess.empty()) err.add_note("did you mean '" + guess + "'?");
+  err.add_note(std::string("its ") + dir + "s are: " + port_list(names));
+  throw err;
+}
 
-  // Ports.
-  d->in_names_.resize(n);
-  d->out_names_.resize(n);
-  for (size_t b = 0; b < n; ++b) {
-    for (const auto& p : blocks[b]->inputs()) d->in_names_[b].push_back(p.name);
-    for (const auto& p : blocks[b]->outputs_decl()) d->out_names_[b].push_back(p.name);
+// Port names from the block instances, every connection to its (block, port) pair, and the checks of the
+// wiring: one source per input, required inputs connected, unconnected outputs (a warning), sample times.
+void DiagramCompiler::resolve_ports() {
+  wired_at_.resize(n_);
+  std::vector<std::vector<char>> output_used(n_);
+  for (size_t b = 0; b < n_; ++b) {
+    CompiledBlock& cb = rec(b);
+    for (const auto& p : blocks_[b]->inputs()) cb.in_names.push_back(p.name);
+    for (const auto& p : blocks_[b]->outputs_decl()) cb.out_names.push_back(p.name);
+    cb.sources.assign(cb.in_names.size(), {});
+    wired_at_[b].assign(cb.in_names.size(), {});
+    output_used[b].assign(cb.out_names.size(), 0);
   }
-  auto resolve = [&](const FlatEndpoint& ep, bool input) -> int {
-    const auto& names =
-        input ? d->in_names_[static_cast<size_t>(ep.block)] : d->out_names_[static_cast<size_t>(ep.block)];
-    const std::string& bname = d->blocks_[static_cast<size_t>(ep.block)].name;
-    const char* dir = input ? "input" : "output";
-    if (ep.port.empty()) {
-      if (names.size() == 1) return 0;
-      throw InputError(ep.loc,
-                       "block '" + bname + "' has " + std::to_string(names.size()) + " " + dir +
-                           "s; name one as " + bname + ".PORT",
-                       {std::string("its ") + dir + "s are: " + port_list(names)});
-    }
-    for (size_t i = 0; i < names.size(); ++i) {
-      if (names[i] == ep.port) return static_cast<int>(i);
-    }
-    InputError err(ep.loc, "block '" + bname + "' has no " + dir + " port '" + ep.port + "'");
-    const std::string guess = closest_match(ep.port, names);
-    if (!guess.empty()) err.add_note("did you mean '" + guess + "'?");
-    err.add_note(std::string("its ") + dir + "s are: " + port_list(names));
-    throw err;
-  };
-  d->sources_.resize(n);
-  std::vector<std::vector<SourceLoc>> wired_at(n);
-  for (size_t b = 0; b < n; ++b) {
-    d->sources_[b].assign(d->in_names_[b].size(), {});
-    wired_at[b].assign(d->in_names_[b].size(), {});
-  }
-  std::vector<std::vector<char>> output_used(n);
-  for (size_t b = 0; b < n; ++b) output_used[b].assign(d->out_names_[b].size(), 0);
-  for (const auto& e : flat.edges) {
-    const int op = resolve(e.from, false);
-    const int ip = resolve(e.to, true);
-    auto& slot = d->sources_[static_cast<size_t>(e.to.block)][static_cast<size_t>(ip)];
-    if (slot.valid()) {
+  for (const auto& e : edges_) {
+    const size_t op = resolve_port(e.from, false);
+    const size_t ip = resolve_port(e.to, true);
+    CompiledBlock& to = rec(e.to.block);
+    OutputRef& src = to.sources[ip];
+    if (src.valid()) {
       throw InputError(e.to.loc,
-                       "input '" + d->in_names_[static_cast<size_t>(e.to.block)][static_cast<size_t>(ip)] +
-                           "' of block '" + d->blocks_[static_cast<size_t>(e.to.block)].name +
-                           "' is already connected",
-                       {"first connected at " +
-                        to_string(wired_at[static_cast<size_t>(e.to.block)][static_cast<size_t>(ip)])});
+                       "input '" + to.in_names[ip] + "' of block '" + to.def.name + "' is already connected",
+                       {"first connected at " + to_string(wired_at_[e.to.block][ip])});
     }
-    slot = {e.from.block, op};
-    wired_at[static_cast<size_t>(e.to.block)][static_cast<size_t>(ip)] = e.to.loc;
-    output_used[static_cast<size_t>(e.from.block)][static_cast<size_t>(op)] = 1;
+    src = {e.from.block, op};
+    wired_at_[e.to.block][ip] = e.to.loc;
+    output_used[e.from.block][op] = 1;
   }
-  for (size_t b = 0; b < n; ++b) {
-    const auto& decl = blocks[b]->inputs();
+  for (size_t b = 0; b < n_; ++b) {
+    const CompiledBlock& cb = rec(b);
+    const auto& decl = blocks_[b]->inputs();
     for (size_t i = 0; i < decl.size(); ++i) {
-      if (!d->sources_[b][i].valid() && !decl[i].optional) {
-        throw InputError(d->blocks_[b].loc, "input '" + decl[i].name + "' of block '" + d->blocks_[b].name +
-                                                "' is not connected");
+      if (!cb.sources[i].valid() && !decl[i].optional) {
+        throw InputError(cb.def.loc,
+                         "input '" + decl[i].name + "' of block '" + cb.def.name + "' is not connected");
       }
     }
     for (size_t o = 0; o < output_used[b].size(); ++o) {
       if (!output_used[b][o]) {
-        d->warnings_.push_back(to_string(d->blocks_[b].loc) + ": warning: output '" + d->out_names_[b][o] +
-                               "' of block '" + d->blocks_[b].name + "' is not connected to anything");
+        d_->warnings_.push_back(to_string(cb.def.loc) + ": warning: output '" + cb.out_names[o] +
+                                "' of block '" + cb.def.name + "' is not connected to anything");
       }
     }
-    if (blocks[b]->needs_sample_time() && !d->blocks_[b].sample_time) {
-      throw InputError(d->blocks_[b].loc, "block '" + d->blocks_[b].name + "' of type '" +
-                                              d->blocks_[b].info->type +
-                                              "' needs a sample_time (its period in seconds)");
+    if (blocks_[b]->needs_sample_time() && !cb.def.sample_time) {
+      throw InputError(cb.def.loc, "block '" + cb.def.name + "' of type '" + cb.def.info->type +
+                                       "' needs a sample_time (its period in seconds)");
     }
   }
+}
 
-  // Widths: a monotone fixpoint (widths only grow), then every block checks its own.
-  d->out_w_.resize(n);
-  d->in_w_.resize(n);
-  for (size_t b = 0; b < n; ++b) d->out_w_[b].assign(d->out_names_[b].size(), 0);
-  auto gather_inputs = [&](size_t b) {
-    std::vector<int> in(d->in_names_[b].size(), 0);
-    for (size_t i = 0; i < in.size(); ++i) {
-      const OutputRef s = d->sources_[b][i];
-      if (s.valid()) in[i] = d->out_w_[static_cast<size_t>(s.block)][static_cast<size_t>(s.port)];
-    }
-    return in;
-  };
-  // A loop that no source of known width reaches (x' = -x) gets scalar signals, as in Simulink: unresolved
-  // outputs become 1 wide and the fixpoint runs again (widths still only grow, so a wider source wins).
-  // A worklist rather than sweeps over all blocks: a chain of n blocks written in reverse order settles in
-  // O(n) visits, where sweeps took n rounds of n blocks (and stopped short after a fixed number of rounds).
-  std::vector<std::vector<int>> consumers(n);  // blocks with an input wired from b
-  for (size_t b = 0; b < n; ++b) {
-    for (const OutputRef& s : d->sources_[b]) {
-      if (s.valid()) consumers[static_cast<size_t>(s.block)].push_back(static_cast<int>(b));
+std::vector<int> DiagramCompiler::gather_input_widths(size_t b) const {
+  const CompiledBlock& cb = rec(b);
+  std::vector<int> in(cb.in_names.size(), 0);
+  for (size_t i = 0; i < in.size(); ++i) {
+    const OutputRef s = cb.sources[i];
+    if (s.valid()) in[i] = rec(s.block).out_w[s.port];
+  }
+  return in;
+}
+
+// Output widths: a monotone fixpoint (widths only grow). A loop that no source of known width reaches
+// (x' = -x) gets scalar signals, as in Simulink: unresolved outputs become 1 wide and the fixpoint runs again
+// (widths still only grow, so a wider source wins). A worklist rather than sweeps over all blocks: a chain of
+// n blocks written in reverse order settles in O(n) visits, where sweeps took n rounds of n blocks.
+void DiagramCompiler::infer_widths() {
+  std::vector<std::vector<size_t>> consumers(n_);  // blocks with an input wired from b
+  for (size_t b = 0; b < n_; ++b) {
+    rec(b).out_w.assign(rec(b).out_names.size(), 0);
+    for (const OutputRef& s : rec(b).sources) {
+      if (s.valid()) consumers[s.block].push_back(b);
     }
   }
+  auto all_resolved = [&] {
+    for (const auto& cb : d_->blocks_)
+      for (int w : cb.out_w)
+        if (w <= 0) return false;
+    return true;
+  };
   for (int pass = 0; pass < 2; ++pass) {
     if (pass == 1) {
-      for (auto& ws : d->out_w_)
-        for (int& w : ws)
+      for (auto& cb : d_->blocks_)
+        for (int& w : cb.out_w)
           if (w <= 0) w = 1;
     }
-    std::deque<int> queue;
-    std::vector<char> queued(n, 1);
-    for (size_t b = 0; b < n; ++b) queue.push_back(static_cast<int>(b));
-    auto enqueue = [&](int b) {
-      if (!queued[static_cast<size_t>(b)]) queued[static_cast<size_t>(b)] = 1, queue.push_back(b);
+    std::deque<size_t> queue;
+    std::vector<char> queued(n_, 1);
+    for (size_t b = 0; b < n_; ++b) queue.push_back(b);
+    auto enqueue = [&](size_t b) {
+      if (!queued[b]) queued[b] = 1, queue.push_back(b);
     };
     while (!queue.empty()) {
-      const auto b = static_cast<size_t>(queue.front());
+      const size_t b = queue.front();
       queue.pop_front();
       queued[b] = 0;
-      const std::vector<int> in = gather_inputs(b);
-      std::vector<int> out = d->out_w_[b];
-      blocks[b]->infer_widths(in, out);
+      CompiledBlock& cb = rec(b);
+      const std::vector<int> in = gather_input_widths(b);
+      std::vector<int> out = cb.out_w;
+      blocks_[b]->infer_widths(in, out);
       bool changed = false;
       for (size_t o = 0; o < out.size(); ++o) {
         if (out[o] > kMaxWidth) {
-          throw InputError(d->blocks_[b].loc, "output '" + d->out_names_[b][o] + "' of block '" +
-                                                  d->blocks_[b].name + "' would be " +
-                                                  std::to_string(out[o]) + " wide; the limit is " +
-                                                  std::to_string(kMaxWidth));
+          throw InputError(cb.def.loc, "output '" + cb.out_names[o] + "' of block '" + cb.def.name +
+                                           "' would be " + std::to_string(out[o]) + " wide; the limit is " +
+                                           std::to_string(kMaxWidth));
         }
-        if (out[o] > d->out_w_[b][o]) d->out_w_[b][o] = out[o], changed = true;
+        if (out[o] > cb.out_w[o]) cb.out_w[o] = out[o], changed = true;
       }
       if (!changed) continue;
-      enqueue(static_cast<int>(b));  // its own outputs are part of what it infers from
-      for (int c : consumers[b]) enqueue(c);
+      enqueue(b);  // its own outputs are part of what it infers from
+      for (size_t c : consumers[b]) enqueue(c);
     }
-    bool resolved = true;
-    for (const auto& ws : d->out_w_)
-      for (int w : ws) resolved = resolved && w > 0;
-    if (resolved) break;
+    if (all_resolved()) break;
   }
-  for (size_t b = 0; b < n; ++b) {
-    for (size_t o = 0; o < d->out_w_[b].size(); ++o) {
-      if (d->out_w_[b][o] <= 0) {
-        throw InputError(d->blocks_[b].loc,
-                         "cannot infer the width of output '" + d->out_names_[b][o] + "' of block '" +
-                             d->blocks_[b].name + "'",
-                         {"nothing that feeds it has a known width; give a source an explicit vector value"});
+  for (const auto& cb : d_->blocks_) {
+    for (size_t o = 0; o < cb.out_w.size(); ++o) {
+      if (cb.out_w[o] <= 0) {
+        throw InputError(
+            cb.def.loc,
+            "cannot infer the width of output '" + cb.out_names[o] + "' of block '" + cb.def.name + "'",
+            {"nothing that feeds it has a known width; give a source an explicit vector value"});
       }
     }
   }
-  for (size_t b = 0; b < n; ++b) {
-    std::vector<int> in = gather_inputs(b);
-    const auto& decl = blocks[b]->inputs();
-    for (size_t i = 0; i < decl.size(); ++i) {
-      const OutputRef s = d->sources_[b][i];
-      if (s.valid() && decl[i].width != kInherit && decl[i].width != in[i]) {
-        const std::string from = d->blocks_[static_cast<size_t>(s.block)].name + "." +
-                                 d->out_names_[static_cast<size_t>(s.block)][static_cast<size_t>(s.port)];
-        throw InputError(wired_at[b][i], "width mismatch: " + from + " has width " + std::to_string(in[i]) +
-                                             " but " + d->blocks_[b].name + "." + decl[i].name +
-                                             " takes width " + std::to_string(decl[i].width));
-      }
-    }
-    blocks[b]->finalize(in, d->out_w_[b]);
-    for (size_t i = 0; i < in.size(); ++i) {
-      if (in[i] <= 0) in[i] = 1;  // an unconnected optional input the block did not size reads one zero
-    }
-    d->in_w_[b] = in;
-  }
+}
 
-  // Execution order: topological over direct-feedthrough edges; a cycle is an algebraic loop. A block with
-  // feedthrough inputs and outputs that read only its states (OutputPort::feedthrough false) gets a second,
-  // early node n + b with no inputs: readers of those outputs wait for it, not for the block's own inputs.
-  auto splits = [&](size_t b) {
-    bool state_out = false, any_ft_in = false;
-    for (const auto& o : blocks[b]->outputs_decl()) state_out = state_out || !o.feedthrough;
-    for (const auto& i : blocks[b]->inputs()) any_ft_in = any_ft_in || i.feedthrough;
-    return state_out && any_ft_in;
-  };
-  std::vector<std::vector<int>> succ(2 * n);
-  std::vector<int> indeg(2 * n, 0);
-  std::vector<char> early(n, 0);
-  for (size_t b = 0; b < n; ++b) early[b] = splits(b) ? 1 : 0;
-  for (size_t b = 0; b < n; ++b) {
-    const auto& decl = blocks[b]->inputs();
+// Every block checks its input widths against its declared ones and its own (finalize); the input widths are
+// the ones it settled on (an unconnected optional input the block did not size reads one zero).
+void DiagramCompiler::finalize_widths() {
+  for (size_t b = 0; b < n_; ++b) {
+    CompiledBlock& cb = rec(b);
+    std::vector<int> in = gather_input_widths(b);
+    const auto& decl = blocks_[b]->inputs();
     for (size_t i = 0; i < decl.size(); ++i) {
-      const OutputRef s = d->sources_[b][i];
+      const OutputRef s = cb.sources[i];
+      if (s.valid() && decl[i].width != kInherit && decl[i].width != in[i]) {
+        const std::string from = rec(s.block).def.name + "." + rec(s.block).out_names[s.port];
+        throw InputError(wired_at_[b][i], "width mismatch: " + from + " has width " + std::to_string(in[i]) +
+                                              " but " + cb.def.name + "." + decl[i].name + " takes width " +
+                                              std::to_string(decl[i].width));
+      }
+    }
+    blocks_[b]->finalize(in, cb.out_w);
+    for (int& w : in) {
+      if (w <= 0) w = 1;
+    }
+    cb.in_w = std::move(in);
+  }
+}
+
+// Execution order: topological over direct-feedthrough edges; a cycle is an algebraic loop. A block with
+// feedthrough inputs and outputs that read only its states (OutputPort::feedthrough false) gets a second,
+// early node n + b with no inputs: readers of those outputs wait for it, not for the block's own inputs.
+// Returns false when some blocks could not be placed (an algebraic loop).
+bool DiagramCompiler::order_blocks() {
+  const size_t n = n_;
+  early_.assign(n, 0);
+  for (size_t b = 0; b < n; ++b) {
+    bool state_out = false, any_ft_in = false;
+    for (const auto& o : blocks_[b]->outputs_decl()) state_out = state_out || !o.feedthrough;
+    for (const auto& i : blocks_[b]->inputs()) any_ft_in = any_ft_in || i.feedthrough;
+    early_[b] = state_out && any_ft_in ? 1 : 0;
+  }
+  std::vector<std::vector<size_t>> succ(2 * n);
+  indeg_.assign(2 * n, 0);
+  for (size_t b = 0; b < n; ++b) {
+    const auto& decl = blocks_[b]->inputs();
+    for (size_t i = 0; i < decl.size(); ++i) {
+      const OutputRef s = rec(b).sources[i];
       if (s.valid() && decl[i].feedthrough) {
-        const auto src = static_cast<size_t>(s.block);
-        const bool from_early =
-            early[src] && !blocks[src]->outputs_decl()[static_cast<size_t>(s.port)].feedthrough;
-        succ[from_early ? n + src : src].push_back(static_cast<int>(b));
-        ++indeg[b];
+        succ[reads_early(s) ? n + s.block : s.block].push_back(b);
+        ++indeg_[b];
       }
     }
   }
   for (size_t b = 0; b < n; ++b) {
-    if (!early[b]) indeg[n + b] = -1;  // no early node
+    if (!early_[b]) indeg_[n + b] = -1;  // no early node
   }
   // Smallest index first: order follows the file where the data flow allows it (stable, readable). A heap,
-  // so that thousands of independent blocks do not make this quadratic.
-  // Early nodes sort before every block (index n + b is larger, so they are keyed by b − n here).
-  auto key = [&](int node) { return node >= static_cast<int>(n) ? node - 2 * static_cast<int>(n) : node; };
-  auto later = [&](int a, int b) { return key(a) > key(b); };
-  std::priority_queue<int, std::vector<int>, decltype(later)> ready(later);
-  for (size_t b = 0; b < 2 * n; ++b) {
-    if (indeg[b] == 0) ready.push(static_cast<int>(b));
+  // so that thousands of independent blocks do not make this quadratic. Early nodes sort before every block.
+  auto rank = [n](size_t node) { return node >= n ? node - n : node + n; };
+  auto later = [&](size_t a, size_t b) { return rank(a) > rank(b); };
+  std::priority_queue<size_t, std::vector<size_t>, decltype(later)> ready(later);
+  for (size_t node = 0; node < 2 * n; ++node) {
+    if (indeg_[node] == 0) ready.push(node);
   }
-  std::vector<int> order;
+  std::vector<size_t> order;
   size_t placed = 0;
   while (!ready.empty()) {
-    const int node = ready.top();
+    const size_t node = ready.top();
     ready.pop();
-    order.push_back(node % static_cast<int>(n));
-    if (node < static_cast<int>(n)) ++placed;
-    for (int s : succ[static_cast<size_t>(node)]) {
-      if (--indeg[static_cast<size_t>(s)] == 0) ready.push(s);
+    order.push_back(node % n);
+    if (node < n) ++placed;
+    for (size_t s : succ[node]) {
+      if (--indeg_[s] == 0) ready.push(s);
     }
   }
-  if (placed != n) {
-    // Walk backwards along feedthrough inputs among the blocks left: that finds a cycle.
-    std::vector<int> left;
-    for (size_t b = 0; b < n; ++b) {
-      if (indeg[b] > 0) left.push_back(static_cast<int>(b));
+  d_->order_ = std::move(order);
+  return placed == n;
+}
+
+// Walks backwards along feedthrough inputs among the blocks order_blocks could not place: that finds a cycle,
+// reported in signal-flow order from the block written first in the file.
+void DiagramCompiler::report_algebraic_loop() const {
+  constexpr size_t kNone = OutputRef::kNone;
+  size_t cur = kNone;
+  for (size_t b = 0; b < n_ && cur == kNone; ++b) {
+    if (indeg_[b] > 0) cur = b;
+  }
+  std::vector<size_t> path;
+  std::vector<size_t> pos(n_, kNone);
+  while (pos[cur] == kNone) {
+    pos[cur] = path.size();
+    path.push_back(cur);
+    const auto& decl = blocks_[cur]->inputs();
+    size_t next = kNone;
+    for (size_t i = 0; i < decl.size() && next == kNone; ++i) {
+      const OutputRef s = rec(cur).sources[i];
+      if (s.valid() && decl[i].feedthrough && indeg_[s.block] > 0 && !reads_early(s)) next = s.block;
     }
-    std::vector<int> path;
-    std::vector<int> pos(n, -1);
-    int cur = left.front();
-    while (pos[static_cast<size_t>(cur)] < 0) {
-      pos[static_cast<size_t>(cur)] = static_cast<int>(path.size());
-      path.push_back(cur);
-      const auto& decl = blocks[static_cast<size_t>(cur)]->inputs();
-      int next = -1;
-      for (size_t i = 0; i < decl.size() && next < 0; ++i) {
-        const OutputRef s = d->sources_[static_cast<size_t>(cur)][i];
-        if (s.valid() && decl[i].feedthrough && indeg[static_cast<size_t>(s.block)] > 0 &&
-            !(early[static_cast<size_t>(s.block)] &&
-              !blocks[static_cast<size_t>(s.block)]->outputs_decl()[static_cast<size_t>(s.port)].feedthrough))
-          next = s.block;
+    cur = next;
+  }
+  std::vector<size_t> cycle(path.begin() + static_cast<std::ptrdiff_t>(pos[cur]), path.end());
+  std::reverse(cycle.begin(), cycle.end());  // in signal-flow order
+  std::rotate(cycle.begin(), std::min_element(cycle.begin(), cycle.end()), cycle.end());
+  std::string names;
+  for (size_t b : cycle) names += rec(b).def.name + " -> ";
+  names += rec(cycle.front()).def.name;
+  throw InputError(rec(cycle.front()).def.loc, "algebraic loop: " + names,
+                   {"every block in it passes its input straight to its output; break the loop with an "
+                    "integrator, a unit_delay or a memory-like block"});
+}
+
+// Each scope's log: its width, its labels (given, or named after the signals it reads) and its file. Checked
+// here, so `validate` finds what `run` would: the label count, and a file that stays inside the output
+// directory and is not written by two scopes (the second would replace the first).
+void DiagramCompiler::lay_out_scopes() {
+  std::map<std::string, size_t> writers;
+  for (size_t b = 0; b < n_; ++b) {
+    CompiledBlock& cb = rec(b);
+    const FlatBlock& fb = cb.def;
+    if (fb.info->role != BlockRole::Scope) continue;
+    ScopeLayout layout;
+    for (int w : cb.in_w) layout.width += w;
+    if (auto it = fb.params.find("labels"); it != fb.params.end()) {
+      const Value v = evaluate(it->second.expr, ParamType::StringList, {});
+      if (!v.texts.empty() && static_cast<int>(v.texts.size()) != layout.width) {
+        throw InputError(it->second.expr.loc, "scope '" + fb.name + "' logs " + std::to_string(layout.width) +
+                                                  " columns but has " + std::to_string(v.texts.size()) +
+                                                  " labels");
       }
-      cur = next;
+      layout.labels = v.texts;
     }
-    std::vector<int> cycle(path.begin() + pos[static_cast<size_t>(cur)], path.end());
-    std::reverse(cycle.begin(), cycle.end());  // in signal-flow order
-    // Start at the block written first in the file, so the message reads the way the user wrote the loop.
-    std::rotate(cycle.begin(), std::min_element(cycle.begin(), cycle.end()), cycle.end());
-    std::string names;
-    for (int b : cycle) names += d->blocks_[static_cast<size_t>(b)].name + " -> ";
-    names += d->blocks_[static_cast<size_t>(cycle.front())].name;
-    throw InputError(d->blocks_[static_cast<size_t>(cycle.front())].loc, "algebraic loop: " + names,
-                     {"every block in it passes its input straight to its output; break the loop with an "
-                      "integrator, a unit_delay or a memory-like block"});
+    layout.file = scope_file(fb);
+    const SourceLoc loc = fb.params.count("file") ? fb.params.at("file").expr.loc : fb.loc;
+    const std::filesystem::path p(layout.file);
+    bool escapes = p.is_absolute() || p.has_root_name() || layout.file.back() == '/';
+    for (const auto& part : p) escapes = escapes || part == "..";
+    if (escapes) {
+      throw InputError(loc,
+                       "scope '" + fb.name + "': file '" + layout.file +
+                           "' must be a file name relative to the output directory (no '..', no leading '/')",
+                       {"choose the folder with `blocksim run --out DIR`"});
+    }
+    const std::string key = p.lexically_normal().string();
+    if (auto [it, fresh] = writers.emplace(key, b); !fresh) {
+      throw InputError(
+          loc, "scopes '" + rec(it->second).def.name + "' and '" + fb.name + "' both write '" + key + "'",
+          {"give one of them another file"});
+    }
+    if (layout.labels.empty()) {
+      for (size_t i = 0; i < cb.in_w.size(); ++i) {
+        const OutputRef src = cb.sources[i];
+        const std::string base = rec(src.block).def.name + "." + rec(src.block).out_names[src.port];
+        const int w = cb.in_w[i];
+        if (w == 1)
+          layout.labels.push_back(base);
+        else
+          for (int k = 0; k < w; ++k) layout.labels.push_back(base + "[" + std::to_string(k) + "]");
+      }
+    }
+    cb.scope = std::move(layout);
   }
-  d->order_ = std::move(order);
-  check_scopes(*d);
-  return d;
+}
+
+// The signal buffer of a Context: every output port, contiguous per block, then one zero region per
+// unconnected optional input.
+void DiagramCompiler::lay_out_signals() {
+  size_t pos = 0;
+  for (auto& cb : d_->blocks_) {
+    cb.out_begin = pos;
+    for (int w : cb.out_w) cb.out_offset.push_back(pos), pos += static_cast<size_t>(w);
+    cb.out_size = pos - cb.out_begin;
+  }
+  for (auto& cb : d_->blocks_) {
+    for (size_t i = 0; i < cb.in_w.size(); ++i) {
+      const OutputRef s = cb.sources[i];
+      if (s.valid()) {
+        cb.in_offset.push_back(rec(s.block).out_offset[s.port]);
+      } else {
+        cb.in_offset.push_back(pos);  // zeros, never written
+        pos += static_cast<size_t>(cb.in_w[i]);
+      }
+    }
+  }
+  d_->num_signals_ = pos;
 }
 
 }  // namespace blocksim

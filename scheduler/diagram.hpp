@@ -17,7 +17,8 @@ namespace blocksim {
 struct ParamScope {
   int parent = -1;
   std::string prefix;  // "" for the top, "plant/" for a subsystem named plant
-  std::vector<std::pair<std::string, ParamExpr>> defaults;  // the file's `parameters`, evaluated in this scope
+  std::vector<std::pair<std::string, ParamExpr>>
+      defaults;                                // the file's `parameters`, evaluated in this scope
   std::map<std::string, ParamExpr> overrides;  // the subsystem block's `parameters`, evaluated in the parent
 };
 
@@ -36,9 +37,32 @@ struct FlatBlock {
 std::string scope_file(const FlatBlock& scope);
 
 struct OutputRef {
-  int block = -1;
-  int port = -1;
-  bool valid() const { return block >= 0; }
+  static constexpr size_t kNone = static_cast<size_t>(-1);
+  size_t block = kNone;
+  size_t port = 0;
+  bool valid() const { return block != kNone; }
+};
+
+// What a scope block logs, laid out at compile time: its file, one label per column after t, the width.
+struct ScopeLayout {
+  std::string file;                 // relative to the run's output directory
+  std::vector<std::string> labels;  // one per logged column (after t)
+  int width = 0;                    // columns after t: the sum of its input widths
+};
+
+// One block of the compiled diagram: its definition and everything the compiler decided about it.
+struct CompiledBlock {
+  FlatBlock def;
+  std::vector<std::string> in_names, out_names;
+  std::vector<OutputRef> sources;  // per input; invalid: an unconnected optional input (it reads zeros)
+  std::vector<int> in_w, out_w;    // widths (an unconnected optional input: as finalize left it, at least 1)
+  // The signal buffer of a Context: every output port at out_offset, then one zero region per unconnected
+  // optional input. in_offset is where each input reads (its source's output, or its zero region).
+  std::vector<size_t> out_offset, in_offset;
+  size_t out_begin = 0, out_size = 0;  // all its outputs, contiguous
+  bool discrete = false;               // has a sample_time
+  double period = 0, offset = 0;
+  std::optional<ScopeLayout> scope;  // a scope block's log
 };
 
 class Diagram {
@@ -52,25 +76,29 @@ class Diagram {
   const std::string& file() const { return file_; }
   const SolverSpec& solver() const { return solver_; }
   int num_blocks() const { return static_cast<int>(blocks_.size()); }
-  const FlatBlock& block(int b) const { return blocks_[static_cast<size_t>(b)]; }
+  const std::vector<CompiledBlock>& blocks() const { return blocks_; }
+  const CompiledBlock& compiled(size_t b) const { return blocks_[b]; }
+  const FlatBlock& block(size_t b) const { return blocks_[b].def; }
   int find_block(const std::string& name) const;  // -1 if none
   // The order in which outputs are computed. A block whose state outputs others read before its feedthrough
   // inputs are ready (a plant that reports the torque its drives applied) is in it twice.
-  const std::vector<int>& order() const { return order_; }
-  OutputRef source(int b, int input) const { return sources_[static_cast<size_t>(b)][static_cast<size_t>(input)]; }
-  int input_width(int b, int i) const { return in_w_[static_cast<size_t>(b)][static_cast<size_t>(i)]; }
-  int output_width(int b, int o) const { return out_w_[static_cast<size_t>(b)][static_cast<size_t>(o)]; }
-  const std::vector<int>& input_widths(int b) const { return in_w_[static_cast<size_t>(b)]; }
-  const std::vector<int>& output_widths(int b) const { return out_w_[static_cast<size_t>(b)]; }
-  const std::vector<std::string>& input_names(int b) const { return in_names_[static_cast<size_t>(b)]; }
-  const std::vector<std::string>& output_names(int b) const { return out_names_[static_cast<size_t>(b)]; }
+  const std::vector<size_t>& order() const { return order_; }
+  OutputRef source(size_t b, size_t input) const { return blocks_[b].sources[input]; }
+  int input_width(size_t b, size_t i) const { return blocks_[b].in_w[i]; }
+  int output_width(size_t b, size_t o) const { return blocks_[b].out_w[o]; }
+  const std::vector<int>& input_widths(size_t b) const { return blocks_[b].in_w; }
+  const std::vector<int>& output_widths(size_t b) const { return blocks_[b].out_w; }
+  const std::vector<std::string>& input_names(size_t b) const { return blocks_[b].in_names; }
+  const std::vector<std::string>& output_names(size_t b) const { return blocks_[b].out_names; }
+  size_t num_signals() const { return num_signals_; }  // doubles in a Context's signal buffer
   const std::vector<std::string>& warnings() const { return warnings_; }
   const ParameterSet& base_parameters() const { return base_; }
   // Diagram parameters of the top scope with their values in this compile.
   std::vector<std::pair<std::string, Value>> top_parameters() const;
 
-  // Builds the block instances of one run: the compiled parameters with `extra` applied on top. Checks that
-  // widths are unchanged (a parameter that reshapes a block needs a recompile: --set does that, PSO cannot).
+  // Builds the block instances of one run: the compiled parameters with `extra` applied on top. With `extra`
+  // given, checks that widths are unchanged (a parameter that reshapes a block needs a recompile: --set does
+  // that, PSO cannot).
   std::vector<std::unique_ptr<Block>> instantiate(const ParameterSet& extra = {}) const;
 
   // Checks that every target of `set` names a parameter of this diagram (with "did you mean").
@@ -84,11 +112,9 @@ class Diagram {
   std::string name_, file_;
   SolverSpec solver_;
   std::vector<ParamScope> scopes_;
-  std::vector<FlatBlock> blocks_;
-  std::vector<std::vector<OutputRef>> sources_;
-  std::vector<std::vector<int>> in_w_, out_w_;
-  std::vector<std::vector<std::string>> in_names_, out_names_;
-  std::vector<int> order_;
+  std::vector<CompiledBlock> blocks_;
+  std::vector<size_t> order_;
+  size_t num_signals_ = 0;
   std::vector<std::string> warnings_;
   ParameterSet base_;
   mutable ResourceCache cache_;  // files loaded by blocks; thread-safe, shared by all runs

@@ -21,7 +21,7 @@ struct Boundary {
 
 struct Node {
   enum class Kind { Block, Subsystem, Inport, Outport } kind;
-  int flat = -1;          // Block: index into flat blocks
+  size_t flat = 0;        // Block: index into flat blocks
   Boundary boundary;      // Subsystem
   std::string port_name;  // Inport/Outport
   SourceLoc loc;
@@ -31,16 +31,18 @@ class Flattener {
  public:
   Flattener(const Registry& registry, FlatDiagram& out) : registry_(registry), out_(out) {}
 
-  Boundary flatten(const DiagramSpec& spec, const std::string& prefix, int scope, std::vector<std::string>& stack);
+  Boundary flatten(const DiagramSpec& spec, const std::string& prefix, int scope,
+                   std::vector<std::string>& stack);
 
  private:
-  Boundary flatten_subsystem(const DiagramSpec& spec, const BlockSpec& b, const std::string& prefix, int scope,
-                             std::vector<std::string>& stack);
+  Boundary flatten_subsystem(const DiagramSpec& spec, const BlockSpec& b, const std::string& prefix,
+                             int scope, std::vector<std::string>& stack);
 
   [[noreturn]] void unknown_type(const BlockSpec& b) {
     InputError err(b.type_loc, "unknown block type '" + b.type + "'");
     auto types = registry_.types();
-    types.insert(types.end(), {"subsystem", "inport", "outport"});
+    const auto structure = registry_.structure_types();
+    types.insert(types.end(), structure.begin(), structure.end());
     const std::string guess = closest_match(b.type, types);
     if (!guess.empty()) err.add_note("did you mean '" + guess + "'?");
     err.add_note("`blocksim blocks` lists every block type");
@@ -51,18 +53,20 @@ class Flattener {
   FlatDiagram& out_;
 };
 
-std::string port_label(const PortRef& r) { return r.port.empty() ? r.block : r.block + "." + r.port; }
+std::string port_label(const PortRef& r) {
+  return r.port.empty() ? r.block : r.block + "." + r.port;
+}
 
 // The one port of a subsystem boundary, or the named one.
 template <class Map>
-auto find_port(const Map& ports, const std::vector<std::string>& order, const PortRef& ref, const SourceLoc& loc,
-               const char* direction) -> decltype(&ports.begin()->second) {
+auto find_port(const Map& ports, const std::vector<std::string>& order, const PortRef& ref,
+               const SourceLoc& loc, const char* direction) -> decltype(&ports.begin()->second) {
   if (ref.port.empty()) {
     if (order.size() != 1) {
       std::string names;
       for (const auto& n : order) names += (names.empty() ? "" : ", ") + n;
-      throw InputError(loc, "subsystem '" + ref.block + "' has " + std::to_string(order.size()) + " " + direction +
-                                " ports; name one (" + names + ")");
+      throw InputError(loc, "subsystem '" + ref.block + "' has " + std::to_string(order.size()) + " " +
+                                direction + " ports; name one (" + names + ")");
     }
     return &ports.at(order.front());
   }
@@ -83,16 +87,19 @@ Boundary Flattener::flatten(const DiagramSpec& spec, const std::string& prefix, 
   for (const auto& b : spec.blocks) {
     Node node;
     node.loc = b.loc;
-    if (b.type == "subsystem") {
+    const BlockInfo* structure = registry_.find_structure(b.type);
+    const BlockRole role = structure ? structure->role : BlockRole::Plain;
+    if (role == BlockRole::Subsystem) {
       node.kind = Node::Kind::Subsystem;
       node.boundary = flatten_subsystem(spec, b, prefix, scope, stack);
-    } else if (b.type == "inport" || b.type == "outport") {
+    } else if (role == BlockRole::Inport || role == BlockRole::Outport) {
       if (stack.size() == 1) {
-        throw InputError(b.type_loc, "'" + b.type + "' block '" + b.name +
-                                         "' makes this diagram a subsystem; it cannot be run on its own",
+        throw InputError(b.type_loc,
+                         "'" + b.type + "' block '" + b.name +
+                             "' makes this diagram a subsystem; it cannot be run on its own",
                          {"include it from another diagram with type: subsystem"});
       }
-      node.kind = b.type == "inport" ? Node::Kind::Inport : Node::Kind::Outport;
+      node.kind = role == BlockRole::Inport ? Node::Kind::Inport : Node::Kind::Outport;
       node.port_name = b.name;
       double index = 1e9 + static_cast<double>(nodes.size());  // unindexed ports keep file order, last
       for (const auto& [k, g] : b.params) {
@@ -104,7 +111,7 @@ Boundary Flattener::flatten(const DiagramSpec& spec, const std::string& prefix, 
       const BlockInfo* info = registry_.find(b.type);
       if (!info) unknown_type(b);
       node.kind = Node::Kind::Block;
-      node.flat = static_cast<int>(out_.blocks.size());
+      node.flat = out_.blocks.size();
       FlatBlock fb;
       fb.name = prefix + b.name;
       fb.info = info;
@@ -156,11 +163,13 @@ Boundary Flattener::flatten(const DiagramSpec& spec, const std::string& prefix, 
         break;
       }
       case Node::Kind::Inport:
-        if (!c.from.port.empty()) throw InputError(c.loc, "inport '" + c.from.block + "' has no ports to name");
+        if (!c.from.port.empty())
+          throw InputError(c.loc, "inport '" + c.from.block + "' has no ports to name");
         from_inport = true;
         break;
       case Node::Kind::Outport:
-        throw InputError(c.loc, "'" + port_label(c.from) + "' is an outport: it has no output inside the subsystem");
+        throw InputError(c.loc,
+                         "'" + port_label(c.from) + "' is an outport: it has no output inside the subsystem");
     }
     std::vector<FlatEndpoint> dests;
     switch (dst.kind) {
@@ -170,7 +179,8 @@ Boundary Flattener::flatten(const DiagramSpec& spec, const std::string& prefix, 
       case Node::Kind::Subsystem: {
         auto* eps = find_port(dst.boundary.inputs, dst.boundary.input_order, c.to, c.loc, "input");
         if (eps->empty()) {
-          throw InputError(c.loc, "input '" + (c.to.port.empty() ? dst.boundary.input_order.front() : c.to.port) +
+          throw InputError(c.loc, "input '" +
+                                      (c.to.port.empty() ? dst.boundary.input_order.front() : c.to.port) +
                                       "' of subsystem '" + c.to.block + "' is wired to nothing inside it");
         }
         dests = *eps;
@@ -178,10 +188,12 @@ Boundary Flattener::flatten(const DiagramSpec& spec, const std::string& prefix, 
         break;
       }
       case Node::Kind::Inport:
-        throw InputError(c.loc, "'" + c.to.block + "' is an inport: nothing can be wired into it inside the subsystem");
+        throw InputError(
+            c.loc, "'" + c.to.block + "' is an inport: nothing can be wired into it inside the subsystem");
       case Node::Kind::Outport:
         if (from_inport) throw InputError(c.loc, "an inport wired straight to an outport is not supported");
-        if (boundary.outputs.count(c.to.block)) throw InputError(c.loc, "outport '" + c.to.block + "' is already wired");
+        if (boundary.outputs.count(c.to.block))
+          throw InputError(c.loc, "outport '" + c.to.block + "' is already wired");
         boundary.outputs[c.to.block] = from;
         continue;
     }
@@ -194,7 +206,8 @@ Boundary Flattener::flatten(const DiagramSpec& spec, const std::string& prefix, 
   }
   for (const auto& name : boundary.output_order) {
     if (!boundary.outputs.count(name)) {
-      throw InputError(nodes.at(name).loc, "outport '" + name + "' is not wired to anything inside the subsystem");
+      throw InputError(nodes.at(name).loc,
+                       "outport '" + name + "' is not wired to anything inside the subsystem");
     }
   }
   return boundary;

@@ -9,7 +9,7 @@
 namespace blocksim {
 
 struct FlatEndpoint {
-  int block = -1;    // index into FlatDiagram::blocks
+  size_t block = 0;  // index into FlatDiagram::blocks
   std::string port;  // as written; "" = the block's only port
   SourceLoc loc;
 };

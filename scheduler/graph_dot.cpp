@@ -19,14 +19,15 @@ std::string escape(const std::string& s) {
 // Nested clusters from the block names' prefixes ("plant/dyn" lives in cluster "plant").
 struct Cluster {
   std::map<std::string, Cluster> children;
-  std::vector<int> blocks;
+  std::vector<size_t> blocks;
 };
 
 void emit(std::ostringstream& os, const Diagram& d, const Cluster& c, const std::string& path, int depth) {
   const std::string indent(static_cast<size_t>(2 * depth + 2), ' ');
-  for (int b : c.blocks) {
+  for (size_t b : c.blocks) {
     const FlatBlock& fb = d.block(b);
-    const std::string shortname = fb.name.substr(fb.name.rfind('/') == std::string::npos ? 0 : fb.name.rfind('/') + 1);
+    const std::string shortname =
+        fb.name.substr(fb.name.rfind('/') == std::string::npos ? 0 : fb.name.rfind('/') + 1);
     std::string label = shortname + "\\n" + fb.info->type;
     if (fb.sample_time) label += "\\nTs=" + std::to_string(fb.sample_time->period);
     os << indent << "\"" << escape(fb.name) << "\" [label=\"" << escape(label) << "\""
@@ -49,10 +50,11 @@ void emit(std::ostringstream& os, const Diagram& d, const Cluster& c, const std:
 std::string to_dot(const Diagram& d) {
   std::ostringstream os;
   os << "digraph \"" << escape(d.name()) << "\" {\n"
-     << "  rankdir=LR; node [shape=box, fontname=\"Helvetica\", fontsize=11]; edge [fontname=\"Helvetica\", fontsize=9];\n"
+     << "  rankdir=LR; node [shape=box, fontname=\"Helvetica\", fontsize=11]; edge [fontname=\"Helvetica\", "
+        "fontsize=9];\n"
      << "  labelloc=t; label=\"" << escape(d.name()) << "\";\n";
   Cluster root;
-  for (int b = 0; b < d.num_blocks(); ++b) {
+  for (size_t b = 0; b < d.blocks().size(); ++b) {
     Cluster* c = &root;
     const std::string& name = d.block(b).name;
     size_t start = 0;
@@ -63,13 +65,13 @@ std::string to_dot(const Diagram& d) {
     c->blocks.push_back(b);
   }
   emit(os, d, root, "", 0);
-  for (int b = 0; b < d.num_blocks(); ++b) {
+  for (size_t b = 0; b < d.blocks().size(); ++b) {
     for (size_t i = 0; i < d.input_names(b).size(); ++i) {
-      const OutputRef s = d.source(b, static_cast<int>(i));
+      const OutputRef s = d.source(b, i);
       if (!s.valid()) continue;
-      const std::string& from_port = d.output_names(s.block)[static_cast<size_t>(s.port)];
+      const std::string& from_port = d.output_names(s.block)[s.port];
       const std::string& to_port = d.input_names(b)[i];
-      std::string label = from_port + "→" + to_port + " [" + std::to_string(d.input_width(b, static_cast<int>(i))) + "]";
+      std::string label = from_port + "→" + to_port + " [" + std::to_string(d.input_width(b, i)) + "]";
       os << "  \"" << escape(d.block(s.block).name) << "\" -> \"" << escape(d.block(b).name) << "\" [label=\""
          << escape(label) << "\"];\n";
     }

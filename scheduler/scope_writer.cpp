@@ -35,14 +35,23 @@ std::vector<WrittenScope> write_scopes(const Context& ctx, const std::string& ou
   std::vector<WrittenScope> out;
   for (const auto& log : ctx.logs()) {
     const fs::path final_path = fs::path(out_dir) / log.file;
-    fs::create_directories(final_path.parent_path());
     const std::string partial = final_path.string() + ".partial";
-    write_csv(log, partial);
     WrittenScope w;
-    w.rows = log.rows();
     w.labels = log.labels;
-    if (w.rows > 0) {
-      for (int c = 1; c <= log.width; ++c) w.last.push_back(log.at(w.rows - 1, c));
+    if (const CsvStream* s = log.stream.get()) {  // streamed during the run: the file is there already
+      if (s->path() != partial)
+        throw std::logic_error("scope file '" + s->path() + "' was streamed elsewhere than '" + partial +
+                               "'");
+      if (!s->ok()) throw std::runtime_error("error while writing '" + partial + "' (disk full?)");
+      w.rows = s->rows();
+      if (w.rows > 0) w.last = s->last();
+    } else {
+      fs::create_directories(final_path.parent_path());
+      write_csv(log, partial);
+      w.rows = log.rows();
+      if (w.rows > 0) {
+        for (int c = 1; c <= log.width; ++c) w.last.push_back(log.at(w.rows - 1, c));
+      }
     }
     if (run_ok) {
       fs::rename(partial, final_path);  // atomic on one file system: readers see old or new, never half

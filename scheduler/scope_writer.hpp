@@ -16,7 +16,8 @@ struct WrittenScope {
   std::vector<double> last;  // final values, one per label
 };
 
-// Throws std::runtime_error when a file cannot be written.
+// Throws std::runtime_error when a file cannot be written. A log that the run streamed
+// (RunOptions::stream_dir, which must be `out_dir`) is already in its FILE.partial: only the rename is left.
 std::vector<WrittenScope> write_scopes(const Context& ctx, const std::string& out_dir, bool run_ok);
 
 // One CSV file from a log (used by write_scopes and by tools that keep logs in memory).

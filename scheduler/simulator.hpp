@@ -1,5 +1,7 @@
 #pragma once
-// The simulation loop and its solvers: euler, rk4 (fixed step) and dopri5 (adaptive Dormand–Prince 5(4)).
+// The simulation loop and its solvers: euler, rk4 (fixed step, scheduler/solver_fixed.cpp) and dopri5
+// (adaptive Dormand–Prince 5(4), scheduler/solver_dopri5.cpp), behind scheduler/solver.hpp over the run state
+// of scheduler/engine.hpp.
 //
 // A major step at time t: every block's outputs in execution order (discrete blocks only at their sample
 // hits; between hits they hold), a check that nothing is NaN/Inf, the scope row if t is a log time, then the
@@ -34,6 +36,10 @@ struct RunOptions {
   double wall_budget_s = 0;                   // > 0: stop with an error past this much wall time
   const std::atomic<bool>* cancel = nullptr;  // set from another thread (SIGINT) to stop early
   RunMonitor* monitor = nullptr;
+  // Non-empty: the recorded scopes stream their rows to STREAM_DIR/FILE.partial as the run goes, in bounded
+  // memory (`blocksim run`), instead of keeping them in their logs (which stay empty, so a monitor sees no
+  // rows); write_scopes(ctx, STREAM_DIR, ok) then renames the files. Empty (the tuner): logs in memory.
+  std::string stream_dir;
 };
 
 struct RunResult {

@@ -18,4 +18,20 @@ std::vector<std::string> Registry::types() const {
   return out;
 }
 
+void Registry::add_structure(BlockInfo info) {
+  const std::string type = info.type;
+  structure_[type] = std::move(info);
+}
+
+const BlockInfo* Registry::find_structure(const std::string& type) const {
+  auto it = structure_.find(type);
+  return it == structure_.end() ? nullptr : &it->second;
+}
+
+std::vector<std::string> Registry::structure_types() const {
+  std::vector<std::string> out;
+  for (const auto& [type, info] : structure_) out.push_back(type);
+  return out;
+}
+
 }  // namespace blocksim

@@ -18,6 +18,11 @@ struct PortDoc {
   std::string doc;
 };
 
+// What the engine does with a block besides running it, so that no part of it compares type names. Scopes
+// get a log (and a CSV file); the structural roles never become blocks: flattening inlines subsystems and
+// joins the wiring through their inports and outports. Their entries have no factory.
+enum class BlockRole { Plain, Scope, Subsystem, Inport, Outport };
+
 struct BlockInfo {
   std::string type;  // YAML type name
   std::string kind;  // sources, math, continuous, discrete, sinks, robot, control, structure
@@ -30,6 +35,7 @@ struct BlockInfo {
   // Blocks with numbered inputs u1…un whose count is a parameter `inputs` (scope): when the user leaves
   // `inputs` out, the loader sets it from the highest uN that the diagram wires.
   bool inputs_from_wiring = false;
+  BlockRole role = BlockRole::Plain;
 };
 
 class Registry {
@@ -39,8 +45,15 @@ class Registry {
   std::vector<std::string> types() const;
   const std::map<std::string, BlockInfo>& all() const { return infos_; }
 
+  // The structural types (subsystem, inport, outport): looked up by the flattener, not block types (find(),
+  // types() and all() do not list them; `blocksim blocks` describes them apart).
+  void add_structure(BlockInfo info);
+  const BlockInfo* find_structure(const std::string& type) const;
+  std::vector<std::string> structure_types() const;
+
  private:
   std::map<std::string, BlockInfo> infos_;
+  std::map<std::string, BlockInfo> structure_;
 };
 
 // Every block type of the library (blocks/register_all.cpp).

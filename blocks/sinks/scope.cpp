@@ -29,6 +29,7 @@ BlockInfo scope_info() {
   info.inputs = {{"u1…un", "inherited", "signals to record"}};
   info.sample_time = "log times (solver log_dt)";
   info.inputs_from_wiring = true;
+  info.role = BlockRole::Scope;
   info.make = [](const Params& p) { return std::make_unique<Scope>(p); };
   return info;
 }

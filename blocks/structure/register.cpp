@@ -1,0 +1,30 @@
+// The structural types: subsystem, inport, outport. Flattening resolves them (scheduler/flatten.cpp); they
+// are registered for their role, have no factory and never become blocks.
+#include "blocks/framework/registry.hpp"
+
+namespace blocksim {
+
+namespace {
+
+BlockInfo structure(std::string type, BlockRole role, std::string doc) {
+  BlockInfo info;
+  info.type = std::move(type);
+  info.kind = "structure";
+  info.doc = std::move(doc);
+  info.role = role;
+  return info;
+}
+
+}  // namespace
+
+void register_structure_blocks(Registry& r) {
+  r.add_structure(
+      structure("subsystem", BlockRole::Subsystem,
+                "Includes another diagram file (params: file, parameters), flattened before compiling."));
+  r.add_structure(structure("inport", BlockRole::Inport,
+                            "An input port of a subsystem file, named by the block name (param: index)."));
+  r.add_structure(structure("outport", BlockRole::Outport,
+                            "An output port of a subsystem file, named by the block name (param: index)."));
+}
+
+}  // namespace blocksim

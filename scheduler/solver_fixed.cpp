@@ -1,0 +1,67 @@
+// The fixed-step solvers: forward Euler and classical Runge–Kutta 4 on the dt grid (shortened to land on
+// breakpoints and sample hits).
+#include <algorithm>
+
+#include "scheduler/engine.hpp"
+#include "scheduler/solver.hpp"
+
+namespace blocksim {
+
+namespace {
+
+// One step of h from (t0, x): x advanced in place.
+void euler_step(Engine& e, double t0, double h, double* x) {
+  const int nx = e.nx();
+  double* k1 = e.work()[0].data();
+  e.eval(t0, x, k1, false);
+  for (int i = 0; i < nx; ++i) x[i] += h * k1[i];
+}
+
+void rk4_step(Engine& e, double t0, double h, double* x) {
+  const int nx = e.nx();
+  auto& w = e.work();
+  double *k1 = w[0].data(), *k2 = w[1].data(), *k3 = w[2].data(), *k4 = w[3].data(), *xt = w[4].data(),
+         *x0 = w[5].data();
+  e.eval(t0, x, k1, false);
+  std::copy(x, x + nx, x0);  // eval() writes each stage's state into the context
+  for (int i = 0; i < nx; ++i) xt[i] = x0[i] + 0.5 * h * k1[i];
+  e.eval(t0 + 0.5 * h, xt, k2, true);
+  for (int i = 0; i < nx; ++i) xt[i] = x0[i] + 0.5 * h * k2[i];
+  e.eval(t0 + 0.5 * h, xt, k3, true);
+  for (int i = 0; i < nx; ++i) xt[i] = x0[i] + h * k3[i];
+  e.eval(t0 + h, xt, k4, true);
+  for (int i = 0; i < nx; ++i) x[i] = x0[i] + h / 6.0 * (k1[i] + 2 * k2[i] + 2 * k3[i] + k4[i]);
+}
+
+// The grid loop both share: step k lands on k·dt unless a breakpoint or a sample hit comes first.
+template <void (*Step)(Engine&, double, double, double*)>
+void run_fixed(Engine& e) {
+  const SolverSpec& s = e.spec();
+  const double tol = e.tol();
+  const int nx = e.nx();
+  double* x = e.x();
+  long long k = 0;
+  while (e.t() < s.t_end - tol) {
+    const double grid = std::min(Engine::grid_time(k + 1, s.dt), s.t_end);
+    const double t_next = std::min(grid, e.next_hit_after(e.t()));
+    const double h = t_next - e.t(), t0 = e.t();
+    if (nx > 0) {
+      Step(e, t0, h, x);
+      e.constrain();
+    }
+    if (t_next >= grid - tol) ++k;
+    ++e.result().steps;
+    if (!e.major(t_next >= grid - tol ? grid : t_next)) return;
+  }
+}
+
+}  // namespace
+
+void run_euler(Engine& engine) {
+  run_fixed<euler_step>(engine);
+}
+void run_rk4(Engine& engine) {
+  run_fixed<rk4_step>(engine);
+}
+
+}  // namespace blocksim
