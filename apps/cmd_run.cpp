@@ -31,8 +31,10 @@ void add_run_command(CLI::App& app, int& status) {
       for (const auto& w : diagram->warnings()) std::cerr << w << "\n";
       const SolverSpec spec = solver_with(*diagram, *solver);
       Context ctx(diagram);
-      const RunResult r = simulate(ctx, spec);
       const std::string dir = output_dir(*out, diagram->name());
+      RunOptions options;
+      options.stream_dir = dir;  // scopes stream to DIR/FILE.partial as the run goes
+      const RunResult r = simulate(ctx, spec, options);
       const auto written = write_scopes(ctx, dir, r.ok);
       if (!r.ok) {
         std::cerr << "error: " << r.message << "\n";
