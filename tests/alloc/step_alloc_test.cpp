@@ -9,6 +9,7 @@
 #include "tests/support/alloc_guard.hpp"
 
 #include <cstdio>
+#include <filesystem>
 #include <memory>
 
 #include "scheduler/context.hpp"
@@ -19,18 +20,21 @@ namespace blocksim {
 namespace {
 
 #if BLOCKSIM_ALLOCATIONS_COUNTED
-// Allocations made by one simulate() of `t_end` seconds.
-long count_run(Context& ctx, SolverSpec solver, double t_end, RunResult& result) {
+// Allocations made by one simulate() of `t_end` seconds: with record=false (as tuning does), or streaming
+// every scope to files in `stream_dir` (as `blocksim run` does).
+long count_run(Context& ctx, SolverSpec solver, double t_end, RunResult& result,
+               const std::string& stream_dir = "") {
   solver.t_end = t_end;
-  RunOptions no_logs;
-  no_logs.record = false;
+  RunOptions options;
+  options.record = !stream_dir.empty();
+  options.stream_dir = stream_dir;
   const long before = ::blocksim::testing::allocation_count();
-  result = simulate(ctx, solver, no_logs);
+  result = simulate(ctx, solver, options);
   return ::blocksim::testing::allocation_count() - before;
 }
 #endif
 
-void expect_no_per_step_allocation(const char* file) {
+void expect_no_per_step_allocation(const char* file, const std::string& stream_dir = "") {
 #if !BLOCKSIM_ALLOCATIONS_COUNTED
   (void)file;
   GTEST_SKIP() << "allocation counting is off under AddressSanitizer";
@@ -41,12 +45,12 @@ void expect_no_per_step_allocation(const char* file) {
       << "the counter is not live: loading a diagram allocates";
   Context ctx(diagram);
   RunResult r;
-  count_run(ctx, diagram->solver(), 1.0, r);  // warm-up: first-run buffers
+  count_run(ctx, diagram->solver(), 1.0, r, stream_dir);  // warm-up: first-run buffers
   ASSERT_TRUE(r.ok) << r.message;
-  const long short_run = count_run(ctx, diagram->solver(), 1.0, r);
+  const long short_run = count_run(ctx, diagram->solver(), 1.0, r, stream_dir);
   ASSERT_TRUE(r.ok) << r.message;
   const long short_steps = r.steps;
-  const long long_run = count_run(ctx, diagram->solver(), 10.0, r);
+  const long long_run = count_run(ctx, diagram->solver(), 10.0, r, stream_dir);
   ASSERT_TRUE(r.ok) << r.message;
   ASSERT_GT(r.steps, 9 * short_steps);  // the long run really has more steps
   EXPECT_EQ(long_run, short_run) << "per-step allocations: " << long_run - short_run << " extra over "
@@ -66,6 +70,14 @@ TEST(StepAllocation, Ismc3LinkDoesNotAllocatePerStep) {
 
 TEST(StepAllocation, Ismc6DofDoesNotAllocatePerStep) {
   expect_no_per_step_allocation("ismc_6dof.yaml");
+}
+
+// Streaming the scopes to CSV (blocksim run): a row is formatted into a fixed buffer, written out when full.
+TEST(StepAllocation, StreamingScopesDoesNotAllocatePerStep) {
+  const auto dir = std::filesystem::temp_directory_path() / "blocksim_step_alloc_stream";
+  expect_no_per_step_allocation("ismc.yaml", dir.string());
+  std::error_code ec;
+  std::filesystem::remove_all(dir, ec);
 }
 
 }  // namespace

@@ -1,0 +1,150 @@
+// Streamed scopes (RunOptions::stream_dir, what `blocksim run` does): the rows go to FILE.partial as the run
+// goes, through a fixed buffer, and the file is the one write_scopes writes from an in-memory log, byte for
+// byte; a run that fails mid-way leaves FILE.partial, valid CSV up to its last complete row.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "scheduler/scope_writer.hpp"
+#include "tests/support/run_helpers.hpp"
+
+namespace blocksim {
+namespace {
+
+using testing::TempDir;
+
+std::string read(const std::string& path) {
+  std::ifstream f(path, std::ios::binary);
+  std::stringstream ss;
+  ss << f.rdbuf();
+  return ss.str();
+}
+
+// Runs `d` once in memory (written to DIR/mem) and once streamed (to DIR/stream); returns both results.
+struct Both {
+  RunResult memory, streamed;
+  std::vector<WrittenScope> memory_files, streamed_files;
+};
+
+Both run_both(const std::shared_ptr<const Diagram>& d, const TempDir& dir) {
+  Both b;
+  Context mem(d);
+  b.memory = simulate(mem, d->solver());
+  b.memory_files = write_scopes(mem, dir.file("mem"), b.memory.ok);
+  Context str(d);
+  RunOptions opt;
+  opt.stream_dir = dir.file("stream");
+  b.streamed = simulate(str, d->solver(), opt);
+  for (const auto& log : str.logs()) EXPECT_EQ(log.data.size(), 0u) << "a streamed log keeps no rows";
+  b.streamed_files = write_scopes(str, dir.file("stream"), b.streamed.ok);
+  return b;
+}
+
+void expect_same_files(const Both& b) {
+  ASSERT_EQ(b.memory_files.size(), b.streamed_files.size());
+  for (size_t i = 0; i < b.memory_files.size(); ++i) {
+    const WrittenScope &m = b.memory_files[i], &s = b.streamed_files[i];
+    EXPECT_EQ(m.rows, s.rows);
+    EXPECT_EQ(m.labels, s.labels);
+    EXPECT_EQ(m.last, s.last);
+    const std::string mem_text = read(m.path), str_text = read(s.path);
+    EXPECT_GT(mem_text.size(), 0u);
+    EXPECT_TRUE(mem_text == str_text) << m.path << " and " << s.path << " differ";
+  }
+}
+
+// Vector and scalar inputs, default and given labels, a file in a subfolder; more than CsvStream::kBuffer
+// bytes per file, so the buffer is written out many times during the run.
+const char* kTwoScopes = R"(name: two
+solver: {method: dopri5, t_end: 40.0, log_dt: 0.001, rtol: 1.0e-8, atol: 1.0e-10}
+blocks:
+  - {name: f,   type: step, params: {time: 1.0, initial: 0.0, final: 1.0}}
+  - {name: net, type: sum, params: {signs: "+-"}}
+  - {name: x,   type: integrator, params: {x0: [0.5, -0.25]}}
+  - {name: c,   type: constant, params: {value: 3}}
+  - {name: a,   type: scope}
+  - {name: b,   type: scope, params: {file: sub/b.csv, labels: [x0, x1, c]}}
+connections: [f -> net.u1, x -> net.u2, net -> x, x -> a.u1, c -> a.u2, x -> b.u1, c -> b.u2]
+)";
+
+TEST(ScopeStream, StreamedFileEqualsTheInMemoryOneByteForByte) {
+  TempDir dir;
+  const auto d = testing::load_text(dir, kTwoScopes);
+  const Both b = run_both(d, dir);
+  ASSERT_TRUE(b.memory.ok) << b.memory.message;
+  ASSERT_TRUE(b.streamed.ok) << b.streamed.message;
+  expect_same_files(b);
+  EXPECT_EQ(b.streamed_files.at(0).rows, 40001u);
+  EXPECT_GT(read(b.streamed_files.at(0).path).size(), 4 * CsvStream::kBuffer);
+  EXPECT_EQ(b.streamed_files.at(1).path, dir.file("stream") + "/sub/b.csv");
+  EXPECT_FALSE(std::filesystem::exists(dir.file("stream") + "/sub/b.csv.partial"));
+}
+
+TEST(ScopeStream, EveryExampleDiagramStreamsTheSameBytes) {
+  for (const char* name : {"mass_spring_damper", "van_der_pol", "multirate_pi"}) {
+    TempDir dir;
+    const auto d = Diagram::load(std::string(BLOCKSIM_SOURCE_DIR "/diagrams/examples/") + name + ".yaml");
+    const Both b = run_both(d, dir);
+    ASSERT_TRUE(b.streamed.ok) << name << ": " << b.streamed.message;
+    expect_same_files(b);
+  }
+}
+
+// y' = y^2 with y(0) = 1 blows up at t = 1; at dt = 1e-5 that is 10^5 rows, many buffers' worth.
+const char* kBlowUp = R"(name: blow
+solver: {method: rk4, t_end: 2.0, dt: 1.0e-5}
+blocks:
+  - {name: y, type: integrator, params: {x0: 1}}
+  - {name: sq, type: function, params: {expr: "u0^2"}}
+  - {name: scope, type: scope, params: {file: y.csv, labels: [y]}}
+connections: [y -> sq, sq -> y, y -> scope]
+)";
+
+TEST(ScopeStream, FailedRunLeavesAValidPartialUpToItsLastCompleteRow) {
+  TempDir dir;
+  const auto d = testing::load_text(dir, kBlowUp);
+  std::filesystem::create_directories(dir.file("stream"));
+  std::ofstream(dir.file("stream/y.csv")) << "t,y\n0,1\n";  // a complete file from an earlier run
+  const Both b = run_both(d, dir);
+  ASSERT_FALSE(b.streamed.ok);
+  EXPECT_EQ(b.streamed.message, b.memory.message);
+  ASSERT_EQ(b.streamed_files.size(), 1u);
+  EXPECT_EQ(b.streamed_files[0].path, dir.file("stream") + "/y.csv.partial");
+  EXPECT_EQ(read(dir.file("stream/y.csv")), "t,y\n0,1\n");  // the old file is kept
+  expect_same_files(b);
+  const std::string text = read(b.streamed_files[0].path);
+  ASSERT_EQ(text.back(), '\n');
+  std::istringstream partial(text);
+  std::string line;
+  std::getline(partial, line);
+  EXPECT_EQ(line, "t,y");
+  size_t rows = 0;
+  while (std::getline(partial, line)) {
+    ++rows;
+    ASSERT_EQ(std::count(line.begin(), line.end(), ','), 1) << line;
+  }
+  EXPECT_EQ(rows, b.streamed_files[0].rows);
+  EXPECT_GT(rows, 90000u);
+}
+
+TEST(ScopeStream, UnrecordedScopesAndLaterInMemoryRunsAreUnaffected) {
+  TempDir dir;
+  const auto d = testing::load_text(dir, kTwoScopes);
+  Context ctx(d);
+  RunOptions opt;
+  opt.stream_dir = dir.file("out");
+  opt.scopes = {1};  // only b streams; a keeps its (empty) in-memory log
+  ASSERT_TRUE(simulate(ctx, d->solver(), opt).ok);
+  const auto written = write_scopes(ctx, dir.file("out"), true);
+  EXPECT_EQ(read(written.at(0).path), "t,x.y[0],x.y[1],c.y\n");
+  EXPECT_EQ(written.at(1).rows, 40001u);
+  // The same Context run again without streaming records in memory.
+  ASSERT_TRUE(simulate(ctx, d->solver()).ok);
+  EXPECT_EQ(ctx.logs().at(0).rows(), 40001u);
+  EXPECT_EQ(ctx.logs().at(1).stream, nullptr);
+}
+
+}  // namespace
+}  // namespace blocksim
