@@ -106,7 +106,7 @@ TEST(Demo, ShortBudgetPipelineProducesEveryOutput) {
   EXPECT_EQ(real_rows, 9);
   const std::string real_report = read_file(real("report.md"));
   for (const char* part : {"## Link 1", "MSE / lower bound", "MSE / best open loop", "## Tuned parameters",
-                           "open loop (yardstick)", "## Robustness", "## Cartesian"}) {
+                           "open loop (yardstick)", "## Robustness", "## Tool position (Cartesian)"}) {
     EXPECT_NE(real_report.find(part), std::string::npos) << part;
   }
   for (const char* c : {"pid", "smc", "ismc"}) {

@@ -7,6 +7,8 @@
 #include <sstream>
 
 #include "analysis/reversals.hpp"
+#include "tests/support/run_blocksim.hpp"
+#include "tests/support/temp_dir.hpp"
 #include "tests/tuning/tune_helpers.hpp"
 #include "tuning/evaluator.hpp"
 #include "tuning/study_report.hpp"
@@ -306,7 +308,7 @@ TEST(Study, QuickStudyWritesEveryOutputAndAgreesWithBlocksimMetrics) {
   // The quick budget: 3 particles x 2 iterations.
   EXPECT_EQ(oc.results.controllers.at(0).tune.evaluations, 6u);
 
-  const std::string metrics = testing::read_text((o / "metrics.csv").string());
+  const std::string metrics = testing::read_file((o / "metrics.csv").string());
   std::stringstream ms(metrics);
   std::string header, row;
   std::getline(ms, header), std::getline(ms, row);
@@ -346,7 +348,7 @@ TEST(Study, QuickStudyWritesEveryOutputAndAgreesWithBlocksimMetrics) {
       EXPECT_EQ(ours[7], tv.at(k));
     }
 
-  const std::string report = testing::read_text((o / "report.md").string());
+  const std::string report = testing::read_file((o / "report.md").string());
   for (const char* part :
        {"# A small study", "The set-up.", "| criterion | PD reference | PD ours |", "## Tuned parameters",
         "| `kp` |", "## Robustness", "| m |", "The end note.", "[pd.dot](pd.dot)"})
