@@ -5,9 +5,10 @@
 # computation delay and the plant are exactly those of real_arm/ismc.yaml (same block names: a tuned best.yaml
 # of real_arm/ismc_tune.yaml applies with --params). Forward kinematics of the TRUE joint angles gives the tool
 # point that tool.csv records beside its target.
-# One default differs from real_arm/ismc.yaml: K = 50 (not 10) on every joint. With K = 10 joint 1 sticks and
-# slips against the drive's Coulomb friction and the tool is still 7 mm off after 10 s; with K = 50 it is within
-# 0.5 mm from t = 1 s on (tests/examples/cartesian_test.cpp). A tuned best.yaml sets K anyway.
+# One default differs from real_arm/ismc.yaml: K = 50 (not 10) on every joint. With K = 10 joint 1 creeps
+# against the drive's Coulomb friction (which the controller does not compensate): the tool is 10 mm off at
+# t = 1 s and still 1.3 mm off at 8 s; with K = 50 it is within 0.3 mm from t = 1 s on
+# (tests/examples/cartesian_test.cpp). A tuned best.yaml sets K anyway.
 name: cartesian_ismc_real
 solver: {method: rk4, t_end: 10.0, dt: 0.001}
 parameters: {payload: 0.0, friction_scale: 1.0, dist: 0.0}
