@@ -188,9 +188,17 @@ std::string study_report(const StudyResults& r) {
       const LinkResult& l0 = r.controllers.front().links[static_cast<std::size_t>(link - 1)];
       if (r.has_lower_bound && l0.mse_lower_bound) {
         s += "Lower bound on the MSE of link " + std::to_string(link) + ": " + fmt4(*l0.mse_lower_bound);
-        if (static_cast<std::size_t>(link) <= r.lower_bounds.size())
-          s += " (the relaxation's best trajectory: " +
-               fmt4(r.lower_bounds[static_cast<std::size_t>(link - 1)].primal) + ")";
+        if (static_cast<std::size_t>(link) <= r.lower_bounds.size()) {
+          const LinkBound& b = r.lower_bounds[static_cast<std::size_t>(link - 1)];
+          s += " (the relaxation's best trajectory: " + fmt4(b.primal) +
+               "; a double integrator at a_max = " + fmt4(b.a_max) +
+               " rad/s², the most the drives give over q in [" + fmt4(b.box_q_lo) + ", " + fmt4(b.box_q_hi) +
+               "] rad, |q'| <= " + fmt4(b.box_qd_max) + " rad/s). ";
+          s += b.runs_inside() ? "Every run here stays inside that box"
+                               : "⚠ A run here leaves that box, so the bound does not cover it";
+          s += " (q in [" + fmt4(b.run_q_min) + ", " + fmt4(b.run_q_max) + "] rad, |q'| up to " +
+               fmt4(b.run_rate_max) + " rad/s)";
+        }
         s += r.has_open_loop ? ". " : ".\n\n";
       }
       if (r.has_open_loop && l0.mse_open_loop_best)

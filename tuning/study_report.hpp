@@ -58,6 +58,15 @@ struct EntryResult {
 
 struct LinkBound {
   double lower = 0, primal = 0;
+  double a_max = 0;  // the relaxation's acceleration (rad/s^2)
+  double box_q_lo = 0, box_q_hi = 0, box_qd_max = 0;
+  // What the study's runs (every controller's and yardstick's) did on this joint: the bound covers them only
+  // if they stay inside the box. The rate is the largest |q_{k+1} - q_k| / (t_{k+1} - t_k) of the logged
+  // angles.
+  double run_q_min = 0, run_q_max = 0, run_rate_max = 0;
+  bool runs_inside() const {
+    return run_q_min >= box_q_lo && run_q_max <= box_q_hi && run_rate_max <= box_qd_max;
+  }
 };
 
 struct StudyResults {

@@ -386,14 +386,35 @@ StudyOutcome run_study(const StudyArgs& a, std::ostream& out, std::ostream& err)
       for (int j = 0; j < model.n; ++j) {
         tau_max(j) = model.links[static_cast<std::size_t>(j)].tau_max;
         if (!std::isfinite(tau_max(j)))
-          throw InputError(b.loc, "lower_bound: robot file '" + b.model + "' gives joint " + std::to_string(j + 1) +
+          throw InputError(b.loc, "lower_bound: robot file '" + b.model + "' gives joint " +
+                                      std::to_string(j + 1) +
                                       " no tau_max: an unlimited drive has no least MSE");
       }
       if (!a.quiet) err << "== lower bound on the MSE (" << b.model << ")\n";
       for (int i = 1; i <= spec.links; ++i) {
         const double amax = max_joint_acceleration(model, i - 1, box, tau_max);
         const DoubleIntegratorBound db = double_integrator_mse_bound(b.step, amax, b.t_end, b.dt);
-        res.lower_bounds.push_back({db.lower, db.primal});
+        LinkBound lb;
+        lb.lower = db.lower, lb.primal = db.primal, lb.a_max = amax;
+        const auto k = static_cast<Eigen::Index>(i - 1);
+        lb.box_q_lo = box.q_lo(k), lb.box_q_hi = box.q_hi(k), lb.box_qd_max = box.qd_max(k);
+        // Where the runs went on this joint: the true angles every controller's and yardstick's run logged.
+        lb.run_q_min = 1e300, lb.run_q_max = -1e300;
+        for (const auto* group : {&controllers, &yardsticks}) {
+          for (const auto* e : *group) {
+            const auto& t = tables.get(run_file(*e, expand(spec.position.file, i)));
+            const auto col = t.column(column_of(t, expand(spec.position.column, i), spec.position.loc));
+            const auto time = t.column(0);
+            for (std::size_t r = 0; r < col.size(); ++r) {
+              lb.run_q_min = std::min(lb.run_q_min, col[r]);
+              lb.run_q_max = std::max(lb.run_q_max, col[r]);
+              if (r > 0 && time[r] > time[r - 1])
+                lb.run_rate_max =
+                    std::max(lb.run_rate_max, std::abs(col[r] - col[r - 1]) / (time[r] - time[r - 1]));
+            }
+          }
+        }
+        res.lower_bounds.push_back(lb);
       }
     } catch (const InputError&) {
       throw;
