@@ -17,15 +17,15 @@ setup: |
     sample later (computation delay).
   - **Sensors.** The controller reads the motor encoders (an assumed 1000-line quadrature encoder per motor:
     2π/(4000·G) rad at the joint, 2.5e-5 rad on joint 1), never the true angle; the rate is a filtered
-    difference of the encoder angles (2 ms time constant), never the true q̇.
+    difference of the encoder angles through a first-order filter whose time constant PSO tunes, never the true q̇.
   - **Uncertainty.** The controller's model is the nominal arm. The tuning scenarios are what it does not know:
-    payloads of 0 / 2.5 / 5 kg at the tool, drive friction −30 % / +30 %, a 10 N m torque step on every joint at
-    t = 2 s. Tuning runs are 4 s long (the response is over within a second; the disturbance comes at 2 s); the
-    tables are from 10 s runs of the tuned diagrams on the nominal arm.
+    the nominal arm; 5 kg at the tool with drive friction +30 % and a 10 N m torque step on every joint at
+    t = 5 s; 2.5 kg with friction −30 %. The tables are from the tuned diagrams on the nominal arm; the
+    robustness table runs every combination of 0 / 2.5 / 5 kg, friction ×0.7 / 1 / 1.3 and the disturbance.
   - **Anti-windup.** PID and ISMC hold their integral per joint while the output is saturated and integrating
     would push further (clamping).
-  - **The objective** (`real_arm/*_tune.yaml`): the mean over the scenarios of the paper's MSE plus 1e-5 ×
-    torque reversals per second (chattering) plus 1e-5 × RMS torque (effort), both the mean over the joints.
+  - **The objective** (`real_arm/*_tune.yaml`): the mean over the scenarios of the paper's MSE plus 1e-4 ×
+    torque reversals per second (chattering) plus 1e-5 × RMS torque (effort) plus the final error |e(10 s)| plus 5e-4 × the overshoot in %, each the mean over the joints. The rate filter's time constant is tuned with the gains.
     SMC keeps the paper's sign switching (φ = 0): its chattering is what ISMC is compared against.
 links: 3
 controllers:

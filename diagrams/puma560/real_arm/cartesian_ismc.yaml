@@ -19,7 +19,7 @@ blocks:
   - {name: ctrl,   type: ismc, params: {model: puma560, joints: 3, lambda: [15, 15, 15], k: [50, 50, 50], phi: 0.05, tau_max: [97.6, 186.4, 89.4], friction_comp: 0, start_on_surface: true}, sample_time: 0.001}
   - {name: compute, type: unit_delay, params: {x0: 0}, sample_time: 0.001}
   - {name: plant,  type: subsystem, params: {file: plant.yaml, parameters: {joints: 3, payload: $payload, friction_scale: $friction_scale}}}
-  - {name: bump,   type: step,     params: {time: 2.0, initial: [0, 0, 0], final: [1, 1, 1]}}
+  - {name: bump,   type: step,     params: {time: 5.0, initial: [0, 0, 0], final: [1, 1, 1]}}
   - {name: dist,   type: gain,     params: {k: $dist}}
   - {name: fk,     type: robot_fk, params: {model: puma560, joints: 3}}
   - {name: fk_rot, type: terminator}

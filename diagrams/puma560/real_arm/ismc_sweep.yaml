@@ -1,6 +1,6 @@
 # The tuned ismc gains on the real arm over every combination of what the controller does not know: payloads of
 # 0 / 2.5 / 5 kg, drive friction -30 % / nominal / +30 %, and no disturbance or a 10 N m step on every joint at
-# t = 2 s. 10 s runs; each value is the mean over the three joints.
+# t = 5 s. 10 s runs; each value is the mean over the three joints.
 diagram: ismc.yaml
 objective:
   terms:

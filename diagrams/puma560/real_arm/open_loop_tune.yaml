@@ -4,13 +4,13 @@
 diagram: open_loop.yaml
 tunables:
   - {name: a1, lower: 0.02, upper: 0.5, scale: log}
-  - {name: r1, lower: 0.1, upper: 2.0}
+  - {name: r1, lower: 0.02, upper: 2.0}
   - {name: h1, lower: -20, upper: 20}
   - {name: a2, lower: 0.02, upper: 0.5, scale: log}
-  - {name: r2, lower: 0.1, upper: 2.0}
+  - {name: r2, lower: 0.02, upper: 2.0}
   - {name: h2, lower: -100, upper: 100}
   - {name: a3, lower: 0.02, upper: 0.5, scale: log}
-  - {name: r3, lower: 0.1, upper: 2.0}
+  - {name: r3, lower: 0.02, upper: 2.0}
   - {name: h3, lower: -50, upper: 50}
 objective:
   terms:

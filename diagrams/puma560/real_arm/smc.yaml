@@ -14,7 +14,7 @@ blocks:
   - {name: ctrl,   type: smc,  params: {model: puma560, joints: 3, lambda: [20, 20, 20], k: [20, 20, 20], phi: 0, tau_max: [97.6, 186.4, 89.4], friction_comp: 0}, sample_time: 0.001}
   - {name: compute, type: unit_delay, params: {x0: 0}, sample_time: 0.001}
   - {name: plant,  type: subsystem, params: {file: plant.yaml, parameters: {joints: 3, payload: $payload, friction_scale: $friction_scale}}}
-  - {name: bump,   type: step,      params: {time: 2.0, initial: [0, 0, 0], final: [1, 1, 1]}}
+  - {name: bump,   type: step,      params: {time: 5.0, initial: [0, 0, 0], final: [1, 1, 1]}}
   - {name: dist,   type: gain,      params: {k: $dist}}
   - {name: err,    type: sum,       params: {signs: "+-"}}
   - {name: joints, type: scope, params: {file: joints.csv, labels: [q1, q2, q3, q1_ref, q2_ref, q3_ref]}}
