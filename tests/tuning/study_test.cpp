@@ -213,7 +213,8 @@ TEST(StudyReport, RatioColumnsAndRows) {
   StudyResults r = one_controller();
   r.has_tau_limit = r.has_lower_bound = r.has_open_loop = true;
   r.open_loop_name = "open loop";
-  r.lower_bounds = {{0.01, 0.012}};
+  r.lower_bounds = {LinkBound{}};
+  r.lower_bounds[0].lower = 0.01, r.lower_bounds[0].primal = 0.012;
   auto& l = r.controllers[0].links[0];
   l.tau_limit_nm = 100, l.mse_lower_bound = 0.01, l.mse_open_loop_best = 0.04;
   EXPECT_EQ(
@@ -226,9 +227,29 @@ TEST(StudyReport, RatioColumnsAndRows) {
   EXPECT_NE(md.find("| MSE / best open loop | 0.5 |"), std::string::npos) << md;
   EXPECT_NE(md.find("| Peak torque (N m; the drive's limit 100) | 200 (2× limit) |"), std::string::npos)
       << md;
-  EXPECT_NE(md.find("Lower bound on the MSE of link 1: 0.01 (the relaxation's best trajectory: 0.012)"),
+  EXPECT_NE(md.find("Lower bound on the MSE of link 1: 0.01 (the relaxation's best trajectory: 0.012;"),
             std::string::npos)
       << md;
+}
+
+TEST(StudyReport, TheBoundCoversOnlyRunsInsideItsBox) {
+  StudyResults r = one_controller();
+  r.has_lower_bound = true;
+  LinkBound b;
+  b.lower = 0.01, b.primal = 0.012, b.a_max = 80;
+  b.box_q_lo = -0.3, b.box_q_hi = 1.5, b.box_qd_max = 12;
+  b.run_q_min = 0, b.run_q_max = 1.2, b.run_rate_max = 6;
+  r.lower_bounds = {b};
+  r.controllers[0].links[0].mse_lower_bound = 0.01;
+  EXPECT_NE(study_report(r).find(
+                "a_max = 80 rad/s², the most the drives give over q in [-0.3, 1.5] rad, |q'| <= 12 "
+                "rad/s). Every run here stays inside that box (q in [0, 1.2] rad, |q'| up to 6 rad/s)"),
+            std::string::npos);
+  // A rate above the box's, or an angle outside it, is flagged: the relaxation says nothing about that run.
+  r.lower_bounds[0].run_rate_max = 12.5;
+  EXPECT_NE(study_report(r).find("⚠ A run here leaves that box"), std::string::npos);
+  r.lower_bounds[0].run_rate_max = 6, r.lower_bounds[0].run_q_min = -0.31;
+  EXPECT_NE(study_report(r).find("⚠ A run here leaves that box"), std::string::npos);
 }
 
 TEST(StudyReport, ReferenceColumnsAndCheckMarks) {
