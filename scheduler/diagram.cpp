@@ -163,7 +163,8 @@ std::vector<ScopeValues> Diagram::evaluate_scopes(const ParameterSet& set) const
   return values;
 }
 
-std::vector<std::unique_ptr<Block>> Diagram::build_blocks(const ParameterSet& set) const {
+std::vector<std::unique_ptr<Block>> Diagram::build_blocks(const ParameterSet& set,
+                                                          std::vector<Params>& params) const {
   const std::vector<ScopeValues> scopes = evaluate_scopes(set);
   std::vector<std::vector<const Assignment*>> per_block(blocks_.size());
   for (const auto& a : set.items()) {
@@ -175,6 +176,8 @@ std::vector<std::unique_ptr<Block>> Diagram::build_blocks(const ParameterSet& se
   }
   std::vector<std::unique_ptr<Block>> out;
   out.reserve(blocks_.size());
+  params.clear();
+  params.reserve(blocks_.size());
   for (size_t b = 0; b < blocks_.size(); ++b) {
     const FlatBlock& fb = blocks_[b].def;
     const ScopeValues& scope = scopes[static_cast<size_t>(fb.scope)];
@@ -207,8 +210,8 @@ std::vector<std::unique_ptr<Block>> Diagram::build_blocks(const ParameterSet& se
       current.numbers.data()[t.index] = element.numbers(0, 0);
       given[t.name] = {number_list(current.numbers, current.is_matrix, a->loc), a->loc};
     }
-    Params params = build_params(*fb.info, given, scope, fb.name, fb.loc, fb.dir, &cache_);
-    out.push_back(fb.info->make(params));
+    params.push_back(build_params(*fb.info, given, scope, fb.name, fb.loc, fb.dir, &cache_));
+    out.push_back(fb.info->make(params.back()));
   }
   return out;
 }
@@ -217,7 +220,8 @@ std::vector<std::unique_ptr<Block>> Diagram::instantiate(const ParameterSet& ext
   ParameterSet set = base_;
   set.append(extra);
   check_targets(extra);
-  auto blocks = build_blocks(set);
+  std::vector<Params> params;
+  auto blocks = build_blocks(set, params);
   // The compiled parameters give the compiled widths; only other values can reshape a block.
   const bool may_reshape = !extra.items().empty();
   for (size_t b = 0; b < blocks.size(); ++b) {
@@ -232,13 +236,13 @@ std::vector<std::unique_ptr<Block>> Diagram::instantiate(const ParameterSet& ext
       for (size_t o = 0; o < out.size(); ++o) {
         if (out[o] != 0 && out[o] != cb.out_w[o]) {
           throw InputError(cb.def.loc,
-                           "block '" + cb.def.name + "': these parameters change the width of output '" +
+                           block_prefix(cb.def.name) + "these parameters change the width of output '" +
                                cb.out_names[o] + "' from " + std::to_string(cb.out_w[o]) + " to " +
                                std::to_string(out[o]) + "; widths are fixed when the diagram is compiled");
         }
       }
     }
-    blocks[b]->finalize(in, cb.out_w);
+    blocks[b]->finalize(in, cb.out_w, params[b]);
   }
   return blocks;
 }
@@ -278,6 +282,7 @@ class DiagramCompiler {
   size_t n_ = 0;
   std::vector<FlatEdge> edges_;
   std::vector<std::unique_ptr<Block>> blocks_;  // instances of the compiled parameters
+  std::vector<Params> params_;                  // what each was built from, for its finalize()
   std::vector<std::vector<SourceLoc>> wired_at_;
   std::vector<char> early_;  // per block: has an early node for its state outputs
   std::vector<int> indeg_;   // per ordering node, after order_blocks: > 0 where a block was not placed
@@ -313,7 +318,7 @@ std::shared_ptr<const Diagram> DiagramCompiler::compile(const std::string& path,
   if (c.n_ == 0) throw InputError({path, 1, 1}, "the diagram has no blocks");
   c.count_wired_inputs();
   c.d_->check_targets(base);
-  c.blocks_ = c.d_->build_blocks(base);
+  c.blocks_ = c.d_->build_blocks(base, c.params_);
   c.resolve_ports();
   c.infer_widths();
   c.finalize_widths();
@@ -514,7 +519,7 @@ void DiagramCompiler::finalize_widths() {
                                               std::to_string(decl[i].width));
       }
     }
-    blocks_[b]->finalize(in, cb.out_w);
+    blocks_[b]->finalize(in, cb.out_w, params_[b]);
     for (int& w : in) {
       if (w <= 0) w = 1;
     }

@@ -107,7 +107,10 @@ class Diagram {
  private:
   friend class DiagramCompiler;
   std::vector<ScopeValues> evaluate_scopes(const ParameterSet& set) const;
-  std::vector<std::unique_ptr<Block>> build_blocks(const ParameterSet& set) const;
+  // The block instances of these parameter values, and (in `params`) the Params each was built from, for
+  // its finalize().
+  std::vector<std::unique_ptr<Block>> build_blocks(const ParameterSet& set,
+                                                   std::vector<Params>& params) const;
 
   std::string name_, file_;
   SolverSpec solver_;

@@ -164,7 +164,7 @@ void Engine::fail_nonfinite(double t) {
   for (size_t b = 0; b < c_.num_blocks(); ++b) {
     if (const char* why = c_.slot(b).fault) {
       const std::string& name = d_.block(b).name;
-      return fail("block '" + name + "': " + why + " at t=" + format_number(t), name);
+      return fail(block_prefix(name) + why + " at t=" + format_number(t), name);
     }
   }
   for (size_t b = 0; b < c_.num_blocks(); ++b) {
@@ -242,7 +242,7 @@ void check_solver(const Diagram& diagram, const SolverSpec& solver) {
       const double r = v / solver.dt;
       if (std::abs(r - std::round(r)) > 1e-6) {
         throw InputError(st->loc,
-                         "block '" + diagram.block(b).name + "': sample time " + format_number(v) +
+                         block_prefix(diagram.block(b).name) + "sample time " + format_number(v) +
                              " is not a multiple of the solver step dt=" + format_number(solver.dt),
                          {"fixed-step solvers need discrete periods and offsets that are multiples of dt; "
                           "change dt or use dopri5, which lands on every sample hit"});

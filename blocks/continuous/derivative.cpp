@@ -11,15 +11,15 @@ namespace {
 
 class Derivative final : public Block {
  public:
-  explicit Derivative(const Params& p) : params_(p), tau_(p.real("tau")) {
+  explicit Derivative(const Params& p) : tau_(p.real("tau")) {
     if (!(tau_ > 0)) p.fail("tau", "must be > 0");
     const int n = common_width(p, {"x0"});
     add_input("u", n > 1 ? n : kInherit);
     add_output("y", n > 1 ? n : kInherit);
   }
 
-  void finalize(std::span<int> in, std::span<const int> /*out*/) override {
-    x0_ = broadcast(params_, "x0", in[0], "the input width");
+  void finalize(std::span<int> in, std::span<const int> /*out*/, const Params& p) override {
+    x0_ = broadcast(p, "x0", in[0], "the input width");
     set_states(in[0], 0);
   }
 
@@ -34,7 +34,6 @@ class Derivative final : public Block {
   void derivatives(const BlockIo& io) const override { io.vxdot() = (io.vin(0) - io.vx()) / tau_; }
 
  private:
-  Params params_;  // x0 is expanded to the input width in finalize()
   double tau_;
   Eigen::VectorXd x0_;
 };

@@ -10,16 +10,16 @@ namespace {
 
 class Integrator final : public Block {
  public:
-  explicit Integrator(const Params& p) : params_(p), limited_(p.has("lower") || p.has("upper")) {
+  explicit Integrator(const Params& p) : limited_(p.has("lower") || p.has("upper")) {
     // A list in x0 or the limits fixes the width; that also settles widths around feedback loops.
     const int n = common_width(p, {"x0", "lower", "upper"});
     add_input("u", n > 1 ? n : kInherit, /*feedthrough=*/false);
     add_output("y", n > 1 ? n : kInherit);
   }
 
-  void finalize(std::span<int> in, std::span<const int> out) override {
+  void finalize(std::span<int> in, std::span<const int> out, const Params& p) override {
     const int n = out[0];
-    s_ = integrator_state(params_, in[0], n);
+    s_ = integrator_state(p, in[0], n);
     set_states(n, 0);
   }
 
@@ -62,7 +62,6 @@ class Integrator final : public Block {
   }
 
  private:
-  Params params_;  // x0 and the limits are expanded to the signal width in finalize()
   bool limited_;
   IntegratorState s_;
 };

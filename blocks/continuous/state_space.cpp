@@ -16,7 +16,7 @@ std::string shape(const Eigen::MatrixXd& m) {
 class StateSpace final : public Block {
  public:
   explicit StateSpace(const Params& p)
-      : params_(p), a_(p.matrix("A")), b_(p.matrix("B")), c_(p.matrix("C")), d_(p.matrix("D")) {
+      : a_(p.matrix("A")), b_(p.matrix("B")), c_(p.matrix("C")), d_(p.matrix("D")) {
     const Eigen::Index n = a_.rows();
     if (n == 0 || a_.cols() != n) p.fail("A", "must be square, got " + shape(a_));
     if (b_.rows() != n) {
@@ -39,10 +39,10 @@ class StateSpace final : public Block {
     set_states(static_cast<int>(n), 0);
   }
 
-  void finalize(std::span<int> in, std::span<const int> /*out*/) override {
+  void finalize(std::span<int> in, std::span<const int> /*out*/, const Params& p) override {
     if (in[0] != b_.cols()) {
-      params_.fail_block("block '" + params_.block_name() + "': B is " + shape(b_) +
-                         " but input u has width " + std::to_string(in[0]));
+      p.fail_block(p.block_prefix() + "B is " + shape(b_) + " but input u has width " +
+                   std::to_string(in[0]));
     }
   }
 
@@ -64,7 +64,6 @@ class StateSpace final : public Block {
   }
 
  private:
-  Params params_;  // for errors found in finalize()
   Eigen::MatrixXd a_, b_, c_, d_;
   Eigen::VectorXd x0_;
   bool feedthrough_ = false;

@@ -43,16 +43,15 @@ Realisation realise(const Params& p) {
 
 class TransferFcn final : public Block {
  public:
-  explicit TransferFcn(const Params& p) : params_(p), r_(realise(p)) {
+  explicit TransferFcn(const Params& p) : r_(realise(p)) {
     add_input("u", 1, /*feedthrough=*/r_.d != 0);
     add_output("y", 1);
     set_states(static_cast<int>(r_.a.size()), 0);
   }
 
-  void finalize(std::span<int> in, std::span<const int> /*out*/) override {
+  void finalize(std::span<int> in, std::span<const int> /*out*/, const Params& p) override {
     if (in[0] != 1) {
-      params_.fail_block("block '" + params_.block_name() + "': transfer_fcn is SISO but input u has width " +
-                         std::to_string(in[0]));
+      p.fail_block(p.block_prefix() + "transfer_fcn is SISO but input u has width " + std::to_string(in[0]));
     }
   }
 
@@ -73,7 +72,6 @@ class TransferFcn final : public Block {
   }
 
  private:
-  Params params_;  // for errors found in finalize()
   Realisation r_;
 };
 

@@ -12,9 +12,9 @@ class ComputedTorque final : public ModelBasedController {
  public:
   explicit ComputedTorque(const Params& p) : ModelBasedController(p, JointPortSet{}) {}
 
-  void setup(std::span<const int> /*in*/) override {
-    kp_ = per_joint("kp"), kd_ = per_joint("kd");
-    load_model();
+  void setup(const Params& p, std::span<const int> /*in*/) override {
+    kp_ = per_joint(p, "kp"), kd_ = per_joint(p, "kd");
+    load_model(p);
   }
 
   void outputs(const BlockIo& io) const override {

@@ -4,8 +4,7 @@
 
 namespace blocksim {
 
-JointController::JointController(const Params& p, const JointPortSet& ports, int fixed_n)
-    : params_(p), fixed_n_(fixed_n) {
+JointController::JointController(const JointPortSet& ports, int fixed_n) : fixed_n_(fixed_n) {
   const int w = fixed_n > 0 ? fixed_n : kInherit;
   in_ref = add_input("ref", w);
   if (ports.ref_d) in_ref_d = add_input("ref_d", w, true, /*optional=*/true);
@@ -16,7 +15,7 @@ JointController::JointController(const Params& p, const JointPortSet& ports, int
   for (const auto& name : ports.extra_outputs) add_output(name, w);
 }
 
-void JointController::finalize(std::span<int> in, std::span<const int> out) {
+void JointController::finalize(std::span<int> in, std::span<const int> out, const Params& p) {
   n_ = out[0];
   connected_.assign(in.size(), 0);
   for (size_t i = 0; i < in.size(); ++i) {
@@ -26,26 +25,27 @@ void JointController::finalize(std::span<int> in, std::span<const int> out) {
     }
     connected_[i] = 1;
     if (in[i] != n_) {
-      params_.fail_block("block '" + params_.block_name() + "': input '" + inputs()[i].name + "' has width " +
-                         std::to_string(in[i]) + " but the controller drives " + std::to_string(n_) +
-                         " joint(s) (every input must be " + std::to_string(n_) + " wide" +
-                         (fixed_n_ > 0 ? ", from 'joints')" : ", the widest wired input)"));
+      p.fail_block(p.block_prefix() + "input '" + inputs()[i].name + "' has width " + std::to_string(in[i]) +
+                   " but the controller drives " + std::to_string(n_) + " joint(s) (every input must be " +
+                   std::to_string(n_) + " wide" +
+                   (fixed_n_ > 0 ? ", from 'joints')" : ", the widest wired input)"));
     }
   }
-  limited_ = params_.has("tau_max");
-  tau_max_ = per_joint_or("tau_max", std::numeric_limits<double>::infinity());
+  limited_ = p.has("tau_max");
+  tau_max_ = per_joint_or(p, "tau_max", std::numeric_limits<double>::infinity());
   for (int i = 0; i < n_; ++i) {
-    if (!(tau_max_[i] > 0)) params_.fail("tau_max", "must be > 0");
+    if (!(tau_max_[i] > 0)) p.fail("tau_max", "must be > 0");
   }
-  setup(in);
+  setup(p, in);
 }
 
-Eigen::VectorXd JointController::per_joint(const std::string& name) const {
-  return broadcast(params_, name, n_, "the number of joints");
+Eigen::VectorXd JointController::per_joint(const Params& p, const std::string& name) const {
+  return broadcast(p, name, n_, "the number of joints");
 }
 
-Eigen::VectorXd JointController::per_joint_or(const std::string& name, double fallback) const {
-  return broadcast_or(params_, name, n_, fallback, "the number of joints");
+Eigen::VectorXd JointController::per_joint_or(const Params& p, const std::string& name,
+                                              double fallback) const {
+  return broadcast_or(p, name, n_, fallback, "the number of joints");
 }
 
 ParamSpec tau_max_param() {

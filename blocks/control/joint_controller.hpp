@@ -30,20 +30,20 @@ class JointController : public Block {
 
   // Widths: every input and output is n wide. n is fixed by `fixed_n` (> 0, from a parameter) or inferred
   // from the widest wired input; finalize() names any input whose width differs.
-  void finalize(std::span<int> in, std::span<const int> out) final;
+  void finalize(std::span<int> in, std::span<const int> out, const Params& p) final;
 
  protected:
-  JointController(const Params& p, const JointPortSet& ports, int fixed_n);
+  JointController(const JointPortSet& ports, int fixed_n);
 
-  // Called by finalize() once n is known, with the widths of the inputs (0: optional and unconnected). Check
-  // parameters against n, load models, size members and set_states() here.
-  virtual void setup(std::span<const int> in) = 0;
+  // Called by finalize() once n is known, with the block's parameters and the widths of the inputs (0:
+  // optional and unconnected). Check parameters against n, load models, size members and set_states() here.
+  virtual void setup(const Params& p, std::span<const int> in) = 0;
 
   // A gain or limit as n values: a single number applies to every joint, else it needs n numbers (InputError
-  // at the parameter otherwise).
-  Eigen::VectorXd per_joint(const std::string& name) const;
+  // at the parameter otherwise). Once n is known: in setup().
+  Eigen::VectorXd per_joint(const Params& p, const std::string& name) const;
   // Same for a parameter that may be absent (then n copies of `fallback`).
-  Eigen::VectorXd per_joint_or(const std::string& name, double fallback) const;
+  Eigen::VectorXd per_joint_or(const Params& p, const std::string& name, double fallback) const;
 
   // tau_max: |tau_i| <= tau_max_i (infinity when the parameter is absent).
   void saturate(std::span<double> tau) const {
@@ -57,7 +57,6 @@ class JointController : public Block {
 
   bool connected_at_finalize(int port) const { return port >= 0 && connected_[static_cast<size_t>(port)]; }
 
-  Params params_;
   int n_ = 0;
 
  private:

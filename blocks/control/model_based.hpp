@@ -15,9 +15,9 @@ namespace blocksim {
 class ModelBasedController : public JointController {
  protected:
   ModelBasedController(const Params& p, const JointPortSet& ports)
-      : JointController(p, ports, robot_model_joints(p)) {}
+      : JointController(ports, robot_model_joints(p)) {}
 
-  void load_model() { model_ = load_robot_model(params_, "model", n_); }
+  void load_model(const Params& p) { model_ = load_robot_model(p, "model", n_); }
 
   // Inverse dynamics of the controller's model at the measured state (q, qd) for acceleration v.
   robot::VectorJ inverse_dynamics(const BlockIo& io, const robot::VectorJ& v) const {

@@ -20,7 +20,7 @@ JointPortSet pid_ports() {
 class Pid final : public JointController {
  public:
   explicit Pid(const Params& p)
-      : JointController(p, pid_ports(), robot_model_joints(p)),
+      : JointController(pid_ports(), robot_model_joints(p)),
         measured_(p.string("derivative") == "measured"),
         anti_windup_(p.boolean("anti_windup")) {
     const std::string& d = p.string("derivative");
@@ -28,15 +28,16 @@ class Pid final : public JointController {
       p.fail("derivative", "must be 'filtered' or 'measured', not '" + d + "'");
   }
 
-  void setup(std::span<const int> /*in*/) override {
-    kp_ = per_joint("kp"), ki_ = per_joint("ki"), kd_ = per_joint("kd"), nf_ = per_joint("n_filter");
+  void setup(const Params& p, std::span<const int> /*in*/) override {
+    kp_ = per_joint(p, "kp"), ki_ = per_joint(p, "ki"), kd_ = per_joint(p, "kd");
+    nf_ = per_joint(p, "n_filter");
     for (int i = 0; i < n_; ++i) {
-      if (!(nf_[i] > 0)) params_.fail("n_filter", "must be > 0");
+      if (!(nf_[i] > 0)) p.fail("n_filter", "must be > 0");
     }
     if (measured_ && !connected_at_finalize(in_qd)) {
-      params_.fail("derivative", "is 'measured' but input 'qd' is not connected");
+      p.fail("derivative", "is 'measured' but input 'qd' is not connected");
     }
-    if (params_.has("gravity_model")) model_ = load_robot_model(params_, "gravity_model", n_);
+    if (p.has("gravity_model")) model_ = load_robot_model(p, "gravity_model", n_);
     set_states(measured_ ? n_ : 2 * n_, 0);
   }
 

@@ -37,12 +37,12 @@ class SlidingMode final : public ModelBasedController {
         on_surface_(surface == Surface::Integral && p.boolean("start_on_surface")),
         anti_windup_(surface == Surface::Integral && p.boolean("anti_windup")) {}
 
-  void setup(std::span<const int> /*in*/) override {
-    lambda_ = per_joint("lambda"), k_ = per_joint("k"), phi_ = per_joint("phi");
+  void setup(const Params& p, std::span<const int> /*in*/) override {
+    lambda_ = per_joint(p, "lambda"), k_ = per_joint(p, "k"), phi_ = per_joint(p, "phi");
     for (int i = 0; i < n_; ++i) {
-      if (!(lambda_[i] > 0)) params_.fail("lambda", "must be > 0 (the surface's slope)");
+      if (!(lambda_[i] > 0)) p.fail("lambda", "must be > 0 (the surface's slope)");
     }
-    load_model();
+    load_model(p);
     set_states(surface_ == Surface::Integral ? n_ : 0, 0);  // ismc: x = int e dt, from 0
   }
 

@@ -19,7 +19,7 @@ constexpr double kMaxStored = 1e7;
 // it never exceeds N - 1 < 2^53.
 class Delay final : public Block {
  public:
-  explicit Delay(const Params& p) : params_(p), samples_(p.integer("samples")) {
+  explicit Delay(const Params& p) : samples_(p.integer("samples")) {
     if (samples_ < 1) p.fail("samples", "must be at least 1");
     const int n = common_width(p, {"x0"});
     add_input("u", n > 1 ? n : kInherit, /*feedthrough=*/false);
@@ -28,13 +28,13 @@ class Delay final : public Block {
 
   bool needs_sample_time() const override { return true; }
 
-  void finalize(std::span<int> in, std::span<const int> out) override {
-    require_input_width(params_, in[0], out[0], "x0 has " + std::to_string(out[0]) + " components");
+  void finalize(std::span<int> in, std::span<const int> out, const Params& p) override {
+    require_input_width(p, in[0], out[0], "x0 has " + std::to_string(out[0]) + " components");
     width_ = out[0];
     if (static_cast<double>(samples_) * width_ > kMaxStored) {
-      params_.fail("samples", "times the signal width is more than 1e7 stored values");
+      p.fail("samples", "times the signal width is more than 1e7 stored values");
     }
-    x0_ = broadcast(params_, "x0", width_, "the signal width");
+    x0_ = broadcast(p, "x0", width_, "the signal width");
     set_states(0, samples_ * width_ + 1);
   }
 
@@ -60,7 +60,6 @@ class Delay final : public Block {
   }
 
  private:
-  Params params_;  // x0 is expanded to the signal width in finalize()
   int samples_;
   int width_ = 0;
   Eigen::VectorXd x0_;

@@ -14,7 +14,7 @@ namespace {
 // The flag is state, not a member, so a reset Context starts again without a difference kick.
 class DiscreteDerivative final : public Block {
  public:
-  explicit DiscreteDerivative(const Params& p) : params_(p) {
+  explicit DiscreteDerivative(const Params& p) {
     const int n = common_width(p, {"tau"});
     add_input("u", n > 1 ? n : kInherit);  // direct feedthrough: y[k] reads u[k]
     add_output("y", n > 1 ? n : kInherit);
@@ -22,10 +22,10 @@ class DiscreteDerivative final : public Block {
 
   bool needs_sample_time() const override { return true; }
 
-  void finalize(std::span<int> in, std::span<const int> out) override {
+  void finalize(std::span<int> in, std::span<const int> out, const Params& p) override {
     n_ = out[0];
-    require_input_width(params_, in[0], n_, "tau has " + std::to_string(n_) + " components");
-    tau_ = broadcast(params_, "tau", n_, "the signal width");
+    require_input_width(p, in[0], n_, "tau has " + std::to_string(n_) + " components");
+    tau_ = broadcast(p, "tau", n_, "the signal width");
     set_states(0, 2 * n_ + 1);
   }
 
@@ -59,7 +59,6 @@ class DiscreteDerivative final : public Block {
     }
   }
 
-  Params params_;  // tau is expanded to the signal width in finalize()
   int n_ = 0;
   Eigen::VectorXd tau_;
 };

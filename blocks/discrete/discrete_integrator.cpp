@@ -11,7 +11,7 @@ namespace {
 
 class DiscreteIntegrator final : public Block {
  public:
-  explicit DiscreteIntegrator(const Params& p) : params_(p) {
+  explicit DiscreteIntegrator(const Params& p) {
     const int n = common_width(p, {"x0", "lower", "upper"});
     add_input("u", n > 1 ? n : kInherit, /*feedthrough=*/false);  // forward Euler: y[k] does not read u[k]
     add_output("y", n > 1 ? n : kInherit);
@@ -19,9 +19,9 @@ class DiscreteIntegrator final : public Block {
 
   bool needs_sample_time() const override { return true; }
 
-  void finalize(std::span<int> in, std::span<const int> out) override {
+  void finalize(std::span<int> in, std::span<const int> out, const Params& p) override {
     const int n = out[0];
-    s_ = integrator_state(params_, in[0], n);
+    s_ = integrator_state(p, in[0], n);
     set_states(0, n);
   }
 
@@ -42,7 +42,6 @@ class DiscreteIntegrator final : public Block {
   }
 
  private:
-  Params params_;  // x0 and the limits are expanded to the signal width in finalize()
   IntegratorState s_;
 };
 

@@ -14,7 +14,7 @@ namespace {
 // output is the discrete state, the time since it is the block's own sample period T.
 class RateLimiter final : public Block {
  public:
-  explicit RateLimiter(const Params& p) : params_(p) {
+  explicit RateLimiter(const Params& p) {
     const int n = common_width(p, {"rising", "falling", "y0"});
     add_input("u", n > 1 ? n : kInherit);  // direct feedthrough: y[k] reads u[k]
     add_output("y", n > 1 ? n : kInherit);
@@ -22,13 +22,13 @@ class RateLimiter final : public Block {
 
   bool needs_sample_time() const override { return true; }
 
-  void finalize(std::span<int> in, std::span<const int> out) override {
+  void finalize(std::span<int> in, std::span<const int> out, const Params& p) override {
     const int n = out[0];
-    require_input_width(params_, in[0], n,
+    require_input_width(p, in[0], n,
                         "the output has width " + std::to_string(n) + " (from rising, falling or y0)");
-    rising_ = broadcast(params_, "rising", n, "the signal width");
-    falling_ = broadcast(params_, "falling", n, "the signal width");
-    y0_ = broadcast(params_, "y0", n, "the signal width");
+    rising_ = broadcast(p, "rising", n, "the signal width");
+    falling_ = broadcast(p, "falling", n, "the signal width");
+    y0_ = broadcast(p, "y0", n, "the signal width");
     set_states(0, n);
   }
 
@@ -49,7 +49,6 @@ class RateLimiter final : public Block {
     }
   }
 
-  Params params_;  // the rates and y0 are expanded to the signal width in finalize()
   Eigen::VectorXd rising_, falling_, y0_;
 };
 

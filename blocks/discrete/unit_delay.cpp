@@ -11,7 +11,7 @@ namespace {
 
 class UnitDelay final : public Block {
  public:
-  explicit UnitDelay(const Params& p) : params_(p) {
+  explicit UnitDelay(const Params& p) {
     const int n = common_width(p, {"x0"});
     add_input("u", n > 1 ? n : kInherit, /*feedthrough=*/false);
     add_output("y", n > 1 ? n : kInherit);
@@ -19,9 +19,9 @@ class UnitDelay final : public Block {
 
   bool needs_sample_time() const override { return true; }
 
-  void finalize(std::span<int> in, std::span<const int> out) override {
-    require_input_width(params_, in[0], out[0], "x0 has " + std::to_string(out[0]) + " components");
-    x0_ = broadcast(params_, "x0", out[0], "the signal width");
+  void finalize(std::span<int> in, std::span<const int> out, const Params& p) override {
+    require_input_width(p, in[0], out[0], "x0 has " + std::to_string(out[0]) + " components");
+    x0_ = broadcast(p, "x0", out[0], "the signal width");
     set_states(0, out[0]);
   }
 
@@ -38,7 +38,6 @@ class UnitDelay final : public Block {
   }
 
  private:
-  Params params_;  // x0 is expanded to the signal width in finalize()
   Eigen::VectorXd x0_;
 };
 

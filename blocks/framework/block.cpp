@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "blocks/framework/params.hpp"
+
 namespace blocksim {
 
 void Block::infer_widths(std::span<const int> in, std::span<int> out) const {
@@ -12,7 +14,7 @@ void Block::infer_widths(std::span<const int> in, std::span<int> out) const {
   }
 }
 
-void Block::finalize(std::span<int> /*in*/, std::span<const int> /*out*/) {}
+void Block::finalize(std::span<int> /*in*/, std::span<const int> /*out*/, const Params& /*p*/) {}
 
 void Block::initialize(const BlockIo& io) const {
   for (double& v : io.x_mut()) v = 0;

@@ -13,6 +13,8 @@
 
 namespace blocksim {
 
+class Params;
+
 inline constexpr int kInherit = 0;  // width decided at compile time from what is wired
 
 struct InputPort {
@@ -92,10 +94,12 @@ class Block {
   // widest known input.
   virtual void infer_widths(std::span<const int> in, std::span<int> out) const;
 
-  // Compile time, once all widths are known: check them (throw InputError via Params::fail or fail()),
-  // set the width of unconnected optional inputs in `in`, and size states with set_states().
+  // Compile time, once all widths are known: check them (throw InputError via p.fail or p.fail_block), set
+  // the width of unconnected optional inputs in `in`, and size states with set_states(). `p` holds the
+  // parameters the block was built from (the same values), for errors at their locations and for parameters
+  // that are expanded to a width known only now; a block need not keep a copy of them.
   // Default: accepts any widths, no states.
-  virtual void finalize(std::span<int> in, std::span<const int> out);
+  virtual void finalize(std::span<int> in, std::span<const int> out, const Params& p);
 
   // Initial states (and initial held outputs of discrete blocks). Default: zeros.
   virtual void initialize(const BlockIo& io) const;

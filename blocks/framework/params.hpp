@@ -13,6 +13,11 @@
 
 namespace blocksim {
 
+// "block 'NAME': ", the prefix of a block's own error messages.
+inline std::string block_prefix(const std::string& block_name) {
+  return "block '" + block_name + "': ";
+}
+
 enum class ParamType {
   Real,        // one number
   Integer,     // one whole number
@@ -80,6 +85,7 @@ class Params {
   [[noreturn]] void fail_block(const std::string& message) const;                      // at the block
 
   const std::string& block_name() const { return block_name_; }
+  std::string block_prefix() const { return blocksim::block_prefix(block_name_); }  // "block 'NAME': "
   const SourceLoc& block_loc() const { return block_loc_; }
   const SourceLoc& loc(const std::string& name) const;
   const std::string& base_dir() const { return base_dir_; }

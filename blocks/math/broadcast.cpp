@@ -41,8 +41,7 @@ Eigen::VectorXd broadcast_or(const Params& p, const std::string& name, int n, do
 
 void require_input_width(const Params& p, int input_width, int n, const std::string& but) {
   if (input_width != n) {
-    p.fail_block("block '" + p.block_name() + "': input u has width " + std::to_string(input_width) +
-                 " but " + but);
+    p.fail_block(p.block_prefix() + "input u has width " + std::to_string(input_width) + " but " + but);
   }
 }
 

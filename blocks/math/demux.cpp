@@ -11,7 +11,7 @@ namespace {
 
 class Demux final : public Block {
  public:
-  explicit Demux(const Params& p) : params_(p), widths_(port_widths(p, "outputs")) {
+  explicit Demux(const Params& p) : widths_(port_widths(p, "outputs")) {
     // A count splits equally; in a list at most one width may be inherited (it takes what is left).
     count_mode_ = std::all_of(widths_.begin(), widths_.end(), [](int w) { return w == kInherit; });
     if (!count_mode_ && std::count(widths_.begin(), widths_.end(), kInherit) > 1) {
@@ -38,13 +38,12 @@ class Demux final : public Block {
     }
   }
 
-  void finalize(std::span<int> in, std::span<const int> /*out*/) override {
+  void finalize(std::span<int> in, std::span<const int> /*out*/, const Params& p) override {
     const int n = static_cast<int>(widths_.size());
-    const std::string head =
-        "block '" + params_.block_name() + "': input u has width " + std::to_string(in[0]);
+    const std::string head = p.block_prefix() + "input u has width " + std::to_string(in[0]);
     if (count_mode_) {
       if (in[0] % n != 0) {
-        params_.fail_block(head + ", which cannot be split into " + std::to_string(n) + " equal outputs");
+        p.fail_block(head + ", which cannot be split into " + std::to_string(n) + " equal outputs");
       }
       return;
     }
@@ -52,11 +51,11 @@ class Demux final : public Block {
     for (int w : widths_) fixed += w;  // kInherit is 0
     const bool has_rest = std::count(widths_.begin(), widths_.end(), kInherit) == 1;
     if (has_rest && in[0] <= fixed) {
-      params_.fail_block(head + " but the listed widths already need " + std::to_string(fixed) +
-                         ", leaving nothing for the -1 output");
+      p.fail_block(head + " but the listed widths already need " + std::to_string(fixed) +
+                   ", leaving nothing for the -1 output");
     }
     if (!has_rest && in[0] != fixed) {
-      params_.fail_block(head + " but the listed output widths add up to " + std::to_string(fixed));
+      p.fail_block(head + " but the listed output widths add up to " + std::to_string(fixed));
     }
   }
 
@@ -70,7 +69,6 @@ class Demux final : public Block {
   }
 
  private:
-  Params params_;  // for errors found in finalize()
   std::vector<int> widths_;
   bool count_mode_ = true;
 };

@@ -5,8 +5,7 @@
 namespace blocksim {
 
 ElementwiseBlock::ElementwiseBlock(const Params& p, const std::string& param, const char (&ops)[3],
-                                   const std::string& what)
-    : params_(p) {
+                                   const std::string& what) {
   const std::string a(1, ops[0]), b(1, ops[1]);
   for (char c : p.string(param)) {
     if (c == ops[0] || c == ops[1]) {
@@ -25,13 +24,13 @@ ElementwiseBlock::ElementwiseBlock(const Params& p, const std::string& param, co
   }
 }
 
-void ElementwiseBlock::finalize(std::span<int> in, std::span<const int> out) {
+void ElementwiseBlock::finalize(std::span<int> in, std::span<const int> out, const Params& p) {
   if (reduces()) return;
   for (size_t i = 0; i < in.size(); ++i) {
     if (in[i] != 1 && in[i] != out[0]) {
-      params_.fail_block("block '" + params_.block_name() + "': input u" + std::to_string(i + 1) +
-                         " has width " + std::to_string(in[i]) + " but the widest input has width " +
-                         std::to_string(out[0]) + " (inputs must have that width or 1)");
+      p.fail_block(p.block_prefix() + "input u" + std::to_string(i + 1) + " has width " +
+                   std::to_string(in[i]) + " but the widest input has width " + std::to_string(out[0]) +
+                   " (inputs must have that width or 1)");
     }
   }
 }

@@ -17,14 +17,13 @@ class ElementwiseBlock : public Block {
   ElementwiseBlock(const Params& p, const std::string& param, const char (&ops)[3], const std::string& what);
 
   // Every input of width 1 or the output's (with more than one input).
-  void finalize(std::span<int> in, std::span<const int> out) override;
+  void finalize(std::span<int> in, std::span<const int> out, const Params& p) override;
 
   // The operator characters, one per input.
   const std::string& ops() const { return ops_; }
   bool reduces() const { return ops_.size() == 1; }
 
  private:
-  Params params_;  // for errors found in finalize()
   std::string ops_;
 };
 

@@ -15,7 +15,7 @@ namespace {
 
 class Function final : public Block {
  public:
-  explicit Function(const Params& p) : params_(p), expr_(p.string("expr")) {
+  explicit Function(const Params& p) : expr_(p.string("expr")) {
     if (expr_.find_first_not_of(" \t") == std::string::npos) p.fail("expr", "is empty");
     add_input("u");
     add_output("y", 1);
@@ -24,7 +24,7 @@ class Function final : public Block {
   // The parser is set up here, once the input width (the number of variables u0…u{n-1}) is known, and the
   // expression is compiled by evaluating it once, so syntax errors and unknown names are input errors and
   // outputs() never allocates.
-  void finalize(std::span<int> in, std::span<const int> /*out*/) override {
+  void finalize(std::span<int> in, std::span<const int> /*out*/, const Params& p) override {
     const int n = in[0];
     u_.assign(static_cast<size_t>(n), 0.0);  // never resized again: the parser holds pointers into it
     try {
@@ -33,7 +33,7 @@ class Function final : public Block {
       parser_.DefineNameChars("0123456789_abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ$");
       parser_.DefineConst("pi", M_PI);
       parser_.DefineConst("e", M_E);
-      for (const auto& [name, value] : params_.diagram_parameters()) parser_.DefineConst("$" + name, value);
+      for (const auto& [name, value] : p.diagram_parameters()) parser_.DefineConst("$" + name, value);
       for (int i = 0; i < n; ++i)
         parser_.DefineVar(numbered("u", static_cast<size_t>(i)), &u_[static_cast<size_t>(i)]);
       if (n == 1) parser_.DefineVar("u", &u_[0]);  // a scalar input may also be called u
@@ -41,8 +41,8 @@ class Function final : public Block {
       parser_.Eval();
     } catch (const mu::Parser::exception_type& e) {
       const std::string vars = n == 1 ? "u0 (or u)" : "u0…u" + std::to_string(n - 1);
-      params_.fail("expr", "cannot evaluate '" + expr_ + "': " + e.GetMsg() + " (the input has width " +
-                               std::to_string(n) + ": its components are " + vars + ")");
+      p.fail("expr", "cannot evaluate '" + expr_ + "': " + e.GetMsg() + " (the input has width " +
+                         std::to_string(n) + ": its components are " + vars + ")");
     }
   }
 
@@ -53,7 +53,6 @@ class Function final : public Block {
   }
 
  private:
-  Params params_;  // diagram parameters and error locations, for finalize()
   std::string expr_;
   mu::Parser parser_;
   // The variables u0…u{n-1} the parser reads: outputs() copies the input here before Eval(). It is a

@@ -10,7 +10,7 @@ class Gain final : public Block {
  public:
   enum class Mode { Scalar, Elementwise, Matrix };
 
-  explicit Gain(const Params& p) : params_(p) {
+  explicit Gain(const Params& p) {
     const Value& v = p.value("k");
     if (v.kind != Value::Kind::Numbers) p.fail("k", "expected numbers");
     k_ = v.numbers;
@@ -22,16 +22,16 @@ class Gain final : public Block {
     add_output("y", out_width);
   }
 
-  void finalize(std::span<int> in, std::span<const int> /*out*/) override {
+  void finalize(std::span<int> in, std::span<const int> /*out*/, const Params& p) override {
     const int n = in[0];
     if (mode_ == Mode::Matrix && n != k_.cols()) {
-      params_.fail_block("block '" + params_.block_name() + "': gain k is " + std::to_string(k_.rows()) +
-                         "x" + std::to_string(k_.cols()) + " but input u has width " + std::to_string(n));
+      p.fail_block(p.block_prefix() + "gain k is " + std::to_string(k_.rows()) + "x" +
+                   std::to_string(k_.cols()) + " but input u has width " + std::to_string(n));
     }
     if (mode_ == Mode::Elementwise && n != 1 && n != k_.rows()) {
-      params_.fail_block("block '" + params_.block_name() + "': gain k has " + std::to_string(k_.rows()) +
-                         " components but input u has width " + std::to_string(n) + " (give 1 or " +
-                         std::to_string(k_.rows()) + ")");
+      p.fail_block(p.block_prefix() + "gain k has " + std::to_string(k_.rows()) +
+                   " components but input u has width " + std::to_string(n) + " (give 1 or " +
+                   std::to_string(k_.rows()) + ")");
     }
   }
 
@@ -56,7 +56,6 @@ class Gain final : public Block {
   }
 
  private:
-  Params params_;  // for errors found in finalize()
   Eigen::MatrixXd k_;
   Mode mode_ = Mode::Scalar;
 };

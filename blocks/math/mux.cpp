@@ -11,7 +11,7 @@ namespace {
 
 class Mux final : public Block {
  public:
-  explicit Mux(const Params& p) : params_(p), widths_(port_widths(p, "inputs")) {
+  explicit Mux(const Params& p) : widths_(port_widths(p, "inputs")) {
     for (size_t i = 0; i < widths_.size(); ++i) add_input(numbered("u", i + 1), widths_[i]);
     add_output("y");
   }
@@ -27,11 +27,11 @@ class Mux final : public Block {
     out[0] = total;
   }
 
-  void finalize(std::span<int> in, std::span<const int> /*out*/) override {
+  void finalize(std::span<int> in, std::span<const int> /*out*/, const Params& p) override {
     for (size_t i = 0; i < in.size(); ++i) {
       if (widths_[i] != kInherit && in[i] != widths_[i]) {
-        params_.fail("inputs", "input u" + std::to_string(i + 1) + " is declared with width " +
-                                   std::to_string(widths_[i]) + " but has width " + std::to_string(in[i]));
+        p.fail("inputs", "input u" + std::to_string(i + 1) + " is declared with width " +
+                             std::to_string(widths_[i]) + " but has width " + std::to_string(in[i]));
       }
     }
   }
@@ -45,7 +45,6 @@ class Mux final : public Block {
   }
 
  private:
-  Params params_;  // for errors found in finalize()
   std::vector<int> widths_;
 };
 

@@ -10,7 +10,7 @@ namespace {
 
 class Quantizer final : public Block {
  public:
-  explicit Quantizer(const Params& p) : params_(p) {
+  explicit Quantizer(const Params& p) {
     // Checked here, not in finalize(), so a bad interval is reported even in a diagram that fails to wire.
     for (double q : p.vector("q")) {
       if (!(q > 0) || !std::isfinite(q)) p.fail("q", "must be > 0 and finite");
@@ -19,8 +19,8 @@ class Quantizer final : public Block {
     add_output("y");
   }
 
-  void finalize(std::span<int> in, std::span<const int> /*out*/) override {
-    q_ = broadcast(params_, "q", in[0], "the input width");
+  void finalize(std::span<int> in, std::span<const int> /*out*/, const Params& p) override {
+    q_ = broadcast(p, "q", in[0], "the input width");
   }
 
   // std::round rounds halves away from zero (Simulink's Quantizer does the same), so the quantizer is odd:
@@ -35,7 +35,6 @@ class Quantizer final : public Block {
   }
 
  private:
-  Params params_;  // q is expanded to the input width in finalize()
   Eigen::VectorXd q_;
 };
 

@@ -13,20 +13,19 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 
 class Saturation final : public Block {
  public:
-  explicit Saturation(const Params& p) : params_(p) {
-    if (!p.has("lower") && !p.has("upper"))
-      p.fail_block("block '" + p.block_name() + "': give lower, upper or both");
+  explicit Saturation(const Params& p) {
+    if (!p.has("lower") && !p.has("upper")) p.fail_block(p.block_prefix() + "give lower, upper or both");
     add_input("u");
     add_output("y");
   }
 
   // The limits are expanded to the input width here, once it is known.
-  void finalize(std::span<int> in, std::span<const int> /*out*/) override {
+  void finalize(std::span<int> in, std::span<const int> /*out*/, const Params& p) override {
     const int n = in[0];
-    lower_ = broadcast_or(params_, "lower", n, -kInf, "the input width");
-    upper_ = broadcast_or(params_, "upper", n, kInf, "the input width");
+    lower_ = broadcast_or(p, "lower", n, -kInf, "the input width");
+    upper_ = broadcast_or(p, "upper", n, kInf, "the input width");
     for (int i = 0; i < n; ++i) {
-      if (lower_(i) > upper_(i)) params_.fail("lower", "is above upper");
+      if (lower_(i) > upper_(i)) p.fail("lower", "is above upper");
     }
   }
 
@@ -40,7 +39,6 @@ class Saturation final : public Block {
   }
 
  private:
-  Params params_;  // the limits are expanded in finalize()
   Eigen::VectorXd lower_, upper_;
 };
 

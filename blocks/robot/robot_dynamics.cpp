@@ -48,7 +48,7 @@ class RobotDynamics final : public Block {
     set_states(2 * n, 0);
   }
 
-  void finalize(std::span<int> in, std::span<const int> /*out*/) override { in[1] = n_; }
+  void finalize(std::span<int> in, std::span<const int> /*out*/, const Params& /*p*/) override { in[1] = n_; }
 
   void initialize(const BlockIo& io) const override {
     auto x = io.x_mut();

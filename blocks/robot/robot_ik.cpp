@@ -28,8 +28,7 @@ int all_joints(const Params& p) {
 // (a singular wrist is not a failure: q4 = 0 and q6 take up the free rotation).
 class RobotIk final : public Block {
  public:
-  explicit RobotIk(const Params& p)
-      : params_(p), n_(all_joints(p)), model_(load_robot_model(p, "model", n_)) {
+  explicit RobotIk(const Params& p) : n_(all_joints(p)), model_(load_robot_model(p, "model", n_)) {
     if (!robot::parse_puma_config(p.string("config"), config_))
       p.fail("config", "uses letters other than l/r (arm), u/d (elbow), n/f (wrist)");
     const Eigen::VectorXd q0 = p.vector("q0");
@@ -43,12 +42,12 @@ class RobotIk final : public Block {
     add_output("q", n_);
   }
 
-  void finalize(std::span<int> in, std::span<const int> /*out*/) override {
+  void finalize(std::span<int> in, std::span<const int> /*out*/, const Params& p) override {
     if (in[0] != 3 && in[0] != 16)
-      params_.fail_block("block '" + params_.block_name() +
-                         "': input target must have width 3 (position) or 16 "
-                         "(4x4 pose, row-major), not " +
-                         std::to_string(in[0]));
+      p.fail_block(p.block_prefix() +
+                   "input target must have width 3 (position) or 16 "
+                   "(4x4 pose, row-major), not " +
+                   std::to_string(in[0]));
     position_only_ = in[0] == 3;
     closed_form_ = !position_only_ && robot::is_puma_like(*model_);
   }
@@ -76,7 +75,6 @@ class RobotIk final : public Block {
   }
 
  private:
-  Params params_;
   int n_;
   std::shared_ptr<const robot::RobotModel> model_;
   robot::PumaConfig config_;

@@ -82,8 +82,8 @@ class Piecewise final : public Block {
     }
     if (last_ == 0) return;  // one row repeated: a constant
     if (t_end / period_ * static_cast<double>(last_ + 1) > kMaxKnots) {
-      throw InputError(block_loc_, "block '" + block_name_ +
-                                       "': repeated with its period (the last time), the profile has more "
+      throw InputError(block_loc_, block_prefix(block_name_) +
+                                       "repeated with its period (the last time), the profile has more "
                                        "than 1e7 knots before t_end");
     }
     for (double k = 0; period_start(k) <= t_end; ++k) {

@@ -41,7 +41,7 @@ class Pulse final : public Block {
       return;
     }
     if ((t_end - delay_) / period_ * 2 > kMaxEdges) {
-      throw InputError(block_loc_, "block '" + block_name_ + "': pulse period " + format_number(period_) +
+      throw InputError(block_loc_, block_prefix(block_name_) + "pulse period " + format_number(period_) +
                                        " s gives more than 1e7 edges before t_end");
     }
     for (double k = 0;; ++k) {

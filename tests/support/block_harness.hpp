@@ -20,17 +20,25 @@ inline Params make_params(const std::string& block_name = "blk") {
   return Params(block_name, {"test.yaml", 1, 1}, "", nullptr);
 }
 
+// A block and the Params it was built from (its finalize() reads them): what make_block() returns.
+struct MadeBlock {
+  std::unique_ptr<Block> block;
+  Params params;
+  Block* operator->() const { return block.get(); }
+  Block& operator*() const { return *block; }
+};
+
 class BlockHarness {
  public:
   // input_widths: width of each wired input; 0 leaves an optional input unconnected.
-  BlockHarness(std::unique_ptr<Block> block, std::vector<int> input_widths, double period = 0)
-      : block_(std::move(block)), in_w_(std::move(input_widths)) {
+  BlockHarness(MadeBlock made, std::vector<int> input_widths, double period = 0)
+      : block_(std::move(made.block)), params_(std::move(made.params)), in_w_(std::move(input_widths)) {
     const size_t ni = block_->inputs().size(), no = block_->outputs_decl().size();
     if (in_w_.size() != ni) throw std::logic_error("BlockHarness: wrong number of input widths");
     out_w_.assign(no, 0);
     for (int round = 0; round < 4; ++round) block_->infer_widths(in_w_, out_w_);
     for (size_t i = 0; i < ni; ++i) connected_.push_back(in_w_[i] > 0 ? 1 : 0);
-    block_->finalize(in_w_, out_w_);
+    block_->finalize(in_w_, out_w_, params_);
     inputs_.resize(ni);
     for (size_t i = 0; i < ni; ++i) inputs_[i].assign(static_cast<size_t>(in_w_[i]), 0.0);
     outputs_.resize(no);
@@ -104,6 +112,7 @@ class BlockHarness {
     io_.t_major = t_major < 0 ? t : t_major;
   }
   std::unique_ptr<Block> block_;
+  Params params_;
   std::vector<int> in_w_, out_w_;
   std::vector<char> connected_;
   std::vector<std::vector<double>> inputs_, outputs_;
@@ -120,10 +129,10 @@ inline void expect_output_at(BlockHarness& h, std::initializer_list<std::pair<do
 }
 
 // Builds a block through the library registry, so tests also exercise the registered factory.
-inline std::unique_ptr<Block> make_block(const std::string& type, const Params& p) {
+inline MadeBlock make_block(const std::string& type, const Params& p) {
   const BlockInfo* info = builtin_registry().find(type);
   if (!info) throw std::logic_error("no block type " + type);
-  return info->make(p);
+  return {info->make(p), p};
 }
 
 }  // namespace blocksim::testing
@@ -133,9 +142,11 @@ inline std::unique_ptr<Block> make_block(const std::string& type, const Params& 
 namespace blocksim::testing {
 // The usual way in tests: parameters as the YAML a user would write, defaults and bounds applied by the
 // loader's own code. make_block("gain", "{k: [1, 2]}").
-inline std::unique_ptr<Block> make_block(const std::string& type, const std::string& params_yaml) {
+inline MadeBlock make_block(const std::string& type, const std::string& params_yaml) {
   const BlockInfo* info = builtin_registry().find(type);
   if (!info) throw std::logic_error("no block type " + type);
-  return info->make(params_from_yaml(*info, params_yaml, "blk"));
+  Params p = params_from_yaml(*info, params_yaml, "blk");
+  auto block = info->make(p);
+  return {std::move(block), std::move(p)};
 }
 }  // namespace blocksim::testing

@@ -45,7 +45,7 @@ inline const robot::RobotModel& puma3() {
 class ArmLoop {
  public:
   // Wires every input the controller has: ref, ref_d, ref_dd (zeros unless reference() sets them), q, qd.
-  ArmLoop(std::unique_ptr<Block> controller, const robot::RobotModel& plant) : plant_(plant), n_(plant.n) {
+  ArmLoop(MadeBlock controller, const robot::RobotModel& plant) : plant_(plant), n_(plant.n) {
     std::vector<int> widths;
     for (const auto& in : controller->inputs()) {
       widths.push_back(n_);

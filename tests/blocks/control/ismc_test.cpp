@@ -9,7 +9,7 @@
 namespace blocksim::testing {
 namespace {
 
-std::unique_ptr<Block> one_link(const TempDir& dir, const std::string& type, const std::string& gains) {
+testing::MadeBlock one_link(const TempDir& dir, const std::string& type, const std::string& gains) {
   const std::string file = dir.write("one_link.yaml", kOneLinkYaml);
   return make_block(type, "{model: '" + file + "', output_s: true, " + gains + "}");
 }

@@ -10,7 +10,7 @@
 namespace blocksim::testing {
 namespace {
 
-std::unique_ptr<Block> one_link_smc(const TempDir& dir, const std::string& gains) {
+testing::MadeBlock one_link_smc(const TempDir& dir, const std::string& gains) {
   return make_block("smc", "{model: '" + dir.file("one_link.yaml") + "', output_s: true, " + gains + "}");
 }
 // The plant: the same robot file (written first, then read by both).
