@@ -20,7 +20,7 @@ std::string range_of(const ParamSpec& p) {
 
 void print_one(const BlockInfo& info) {
   std::cout << info.type << " (" << info.kind << ")\n  " << info.doc << "\n";
-  std::cout << "  sample time: " << info.sample_time << "\n";
+  std::cout << "  sample time: " << to_string(info.sample_time) << "\n";
   std::cout << "  inputs:" << (info.inputs.empty() ? " none" : "") << "\n";
   for (const auto& p : info.inputs) std::cout << "    " << p.name << " [" << p.width << "]  " << p.doc << "\n";
   std::cout << "  outputs:" << (info.outputs.empty() ? " none" : "") << "\n";

@@ -421,7 +421,7 @@ void DiagramCompiler::resolve_ports() {
                                 "' of block '" + cb.def.name + "' is not connected to anything");
       }
     }
-    if (blocks_[b]->needs_sample_time() && !cb.def.sample_time) {
+    if (cb.def.info->sample_time == SampleTime::Discrete && !cb.def.sample_time) {
       throw InputError(cb.def.loc, "block '" + cb.def.name + "' of type '" + cb.def.info->type +
                                        "' needs a sample_time (its period in seconds)");
     }

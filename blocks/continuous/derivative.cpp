@@ -61,7 +61,7 @@ BlockInfo derivative_info() {
   };
   info.inputs = {{"u", "inherited", "signal to differentiate"}};
   info.outputs = {{"y", "width of u", "filtered du/dt"}};
-  info.sample_time = "continuous";
+  info.sample_time = SampleTime::Continuous;
   info.make = [](const Params& p) { return std::make_unique<Derivative>(p); };
   return info;
 }

@@ -84,7 +84,7 @@ BlockInfo integrator_info() {
   info.inputs = {
       {"u", "inherited (or the length of x0/limits)", "the rate of change (no direct feedthrough)"}};
   info.outputs = {{"y", "width of u", "the integral"}};
-  info.sample_time = "continuous";
+  info.sample_time = SampleTime::Continuous;
   info.make = [](const Params& p) { return std::make_unique<Integrator>(p); };
   return info;
 }

@@ -106,7 +106,7 @@ BlockInfo state_space_info() {
   };
   info.inputs = {{"u", "m (columns of B)", "input vector"}};
   info.outputs = {{"y", "q (rows of C)", "output vector"}};
-  info.sample_time = "continuous";
+  info.sample_time = SampleTime::Continuous;
   info.make = [](const Params& p) { return std::make_unique<StateSpace>(p); };
   return info;
 }

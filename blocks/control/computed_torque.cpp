@@ -58,7 +58,7 @@ BlockInfo computed_torque_info() {
   info.params.push_back(tau_max_param());
   info.inputs = joint_input_docs(JointPortSet{});
   info.outputs = {{"tau", "n", "joint torques (N m), clamped to tau_max"}};
-  info.sample_time = "continuous (or discrete with sample_time)";
+  info.sample_time = SampleTime::ContinuousOrDiscrete;
   info.make = [](const Params& p) { return std::make_unique<ComputedTorque>(p); };
   return info;
 }

@@ -41,7 +41,7 @@ BlockInfo ismc_info() {
               "integral always integrates e and may wind up"});
   info.inputs = sliding_mode_inputs();
   info.outputs = sliding_mode_outputs();
-  info.sample_time = "continuous (or discrete with sample_time)";
+  info.sample_time = SampleTime::ContinuousOrDiscrete;
   info.make = [](const Params& p) { return make_sliding_mode(p, Surface::Integral); };
   return info;
 }

@@ -161,7 +161,7 @@ BlockInfo pid_info() {
   info.inputs.back().doc = "measured joint velocities (optional; read only with derivative: measured)";
   info.inputs[1].doc = "desired joint velocities (optional, zeros; read only with derivative: measured)";
   info.outputs = {{"tau", "n", "joint torques (N m), clamped to tau_max"}};
-  info.sample_time = "continuous (or discrete with sample_time)";
+  info.sample_time = SampleTime::ContinuousOrDiscrete;
   info.make = [](const Params& p) { return std::make_unique<Pid>(p); };
   return info;
 }

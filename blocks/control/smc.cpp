@@ -25,7 +25,7 @@ BlockInfo smc_info() {
   info.params = sliding_mode_params();
   info.inputs = sliding_mode_inputs();
   info.outputs = sliding_mode_outputs();
-  info.sample_time = "continuous (or discrete with sample_time)";
+  info.sample_time = SampleTime::ContinuousOrDiscrete;
   info.make = [](const Params& p) { return make_sliding_mode(p, Surface::Proportional); };
   return info;
 }

@@ -26,8 +26,6 @@ class Delay final : public Block {
     add_output("y", n > 1 ? n : kInherit);
   }
 
-  bool needs_sample_time() const override { return true; }
-
   void finalize(std::span<int> in, std::span<const int> out, const Params& p) override {
     require_input_width(p, in[0], out[0], "x0 has " + std::to_string(out[0]) + " components");
     width_ = out[0];
@@ -86,7 +84,7 @@ BlockInfo delay_info() {
   };
   info.inputs = {{"u", "inherited (or the length of x0)", "signal to delay (no direct feedthrough)"}};
   info.outputs = {{"y", "width of u", "u N sample periods ago"}};
-  info.sample_time = "discrete (needs sample_time)";
+  info.sample_time = SampleTime::Discrete;
   info.make = [](const Params& p) { return std::make_unique<Delay>(p); };
   return info;
 }

@@ -20,8 +20,6 @@ class DiscreteDerivative final : public Block {
     add_output("y", n > 1 ? n : kInherit);
   }
 
-  bool needs_sample_time() const override { return true; }
-
   void finalize(std::span<int> in, std::span<const int> out, const Params& p) override {
     n_ = out[0];
     require_input_width(p, in[0], n_, "tau has " + std::to_string(n_) + " components");
@@ -85,7 +83,7 @@ BlockInfo discrete_derivative_info() {
   };
   info.inputs = {{"u", "inherited (or the length of tau)", "signal to differentiate (an angle, say)"}};
   info.outputs = {{"y", "width of u", "its rate of change per second, filtered if tau > 0"}};
-  info.sample_time = "discrete (needs sample_time)";
+  info.sample_time = SampleTime::Discrete;
   info.make = [](const Params& p) { return std::make_unique<DiscreteDerivative>(p); };
   return info;
 }

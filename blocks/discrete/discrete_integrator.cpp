@@ -17,8 +17,6 @@ class DiscreteIntegrator final : public Block {
     add_output("y", n > 1 ? n : kInherit);
   }
 
-  bool needs_sample_time() const override { return true; }
-
   void finalize(std::span<int> in, std::span<const int> out, const Params& p) override {
     const int n = out[0];
     s_ = integrator_state(p, in[0], n);
@@ -63,7 +61,7 @@ BlockInfo discrete_integrator_info() {
   info.inputs = {
       {"u", "inherited (or the length of x0/limits)", "rate to accumulate (no direct feedthrough)"}};
   info.outputs = {{"y", "width of u", "the accumulated state x[k]"}};
-  info.sample_time = "discrete (needs sample_time)";
+  info.sample_time = SampleTime::Discrete;
   info.make = [](const Params& p) { return std::make_unique<DiscreteIntegrator>(p); };
   return info;
 }

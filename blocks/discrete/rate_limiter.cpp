@@ -20,8 +20,6 @@ class RateLimiter final : public Block {
     add_output("y", n > 1 ? n : kInherit);
   }
 
-  bool needs_sample_time() const override { return true; }
-
   void finalize(std::span<int> in, std::span<const int> out, const Params& p) override {
     const int n = out[0];
     require_input_width(p, in[0], n,
@@ -82,7 +80,7 @@ BlockInfo rate_limiter_info() {
   };
   info.inputs = {{"u", "inherited (or the length of rising/falling/y0)", "signal to limit"}};
   info.outputs = {{"y", "width of u", "u with its rate of change limited"}};
-  info.sample_time = "discrete (needs sample_time)";
+  info.sample_time = SampleTime::Discrete;
   info.make = [](const Params& p) { return std::make_unique<RateLimiter>(p); };
   return info;
 }

@@ -17,8 +17,6 @@ class UnitDelay final : public Block {
     add_output("y", n > 1 ? n : kInherit);
   }
 
-  bool needs_sample_time() const override { return true; }
-
   void finalize(std::span<int> in, std::span<const int> out, const Params& p) override {
     require_input_width(p, in[0], out[0], "x0 has " + std::to_string(out[0]) + " components");
     x0_ = broadcast(p, "x0", out[0], "the signal width");
@@ -54,7 +52,7 @@ BlockInfo unit_delay_info() {
       {.name = "x0", .type = ParamType::Vector, .default_yaml = "0", .doc = "output at the first hit"}};
   info.inputs = {{"u", "inherited (or the length of x0)", "signal to delay (no direct feedthrough)"}};
   info.outputs = {{"y", "width of u", "u one sample period ago"}};
-  info.sample_time = "discrete (needs sample_time)";
+  info.sample_time = SampleTime::Discrete;
   info.make = [](const Params& p) { return std::make_unique<UnitDelay>(p); };
   return info;
 }

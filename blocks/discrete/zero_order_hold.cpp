@@ -14,7 +14,6 @@ class ZeroOrderHold final : public Block {
     add_input("u");
     add_output("y");
   }
-  bool needs_sample_time() const override { return true; }
   void outputs(const BlockIo& io) const override {
     const auto u = io.in(0);
     std::copy(u.begin(), u.end(), io.out(0).begin());
@@ -32,7 +31,7 @@ BlockInfo zero_order_hold_info() {
       "sample_time.";
   info.inputs = {{"u", "inherited", "signal to sample"}};
   info.outputs = {{"y", "width of u", "u at the latest hit"}};
-  info.sample_time = "discrete (needs sample_time)";
+  info.sample_time = SampleTime::Discrete;
   info.make = [](const Params& p) { return std::make_unique<ZeroOrderHold>(p); };
   return info;
 }

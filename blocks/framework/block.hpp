@@ -117,8 +117,6 @@ class Block {
   virtual void constrain(const BlockIo& /*io*/) const {}
   // Times in (0, t_end] where outputs jump (step edges, pulse edges): every solver lands on them.
   virtual void breakpoints(double /*t_end*/, std::vector<double>& /*times*/) const {}
-  // True for blocks that must be given a block-level sample_time (noise, unit_delay, zero_order_hold).
-  virtual bool needs_sample_time() const { return false; }
 
  protected:
   int add_input(std::string name, int width = kInherit, bool feedthrough = true, bool optional = false) {

@@ -2,6 +2,24 @@
 
 namespace blocksim {
 
+const char* to_string(SampleTime s) {
+  switch (s) {
+    case SampleTime::Inherited:
+      return "inherited";
+    case SampleTime::Continuous:
+      return "continuous";
+    case SampleTime::ContinuousOrDiscrete:
+      return "continuous (or discrete with sample_time)";
+    case SampleTime::Discrete:
+      return "discrete (needs sample_time)";
+    case SampleTime::Constant:
+      return "constant";
+    case SampleTime::LogTimes:
+      return "log times (solver log_dt)";
+  }
+  return "?";
+}
+
 void Registry::add(BlockInfo info) {
   const std::string type = info.type;
   infos_[type] = std::move(info);

@@ -18,6 +18,18 @@ struct PortDoc {
   std::string doc;
 };
 
+// The sample time of a block type, as `blocksim blocks` prints it (to_string). The compiler requires a
+// block-level sample_time of every block of a Discrete type.
+enum class SampleTime {
+  Inherited,             // "inherited": computed whenever it is evaluated, discrete if given a sample_time
+  Continuous,            // "continuous"
+  ContinuousOrDiscrete,  // "continuous (or discrete with sample_time)"
+  Discrete,              // "discrete (needs sample_time)"
+  Constant,              // "constant"
+  LogTimes,              // "log times (solver log_dt)": a scope
+};
+const char* to_string(SampleTime s);
+
 // What the engine does with a block besides running it, so that no part of it compares type names. Scopes
 // get a log (and a CSV file); the structural roles never become blocks: flattening inlines subsystems and
 // joins the wiring through their inports and outports. Their entries have no factory.
@@ -30,7 +42,7 @@ struct BlockInfo {
   std::vector<ParamSpec> params;
   std::vector<PortDoc> inputs;
   std::vector<PortDoc> outputs;
-  std::string sample_time;  // "continuous", "inherited", "discrete (needs sample_time)", "constant"
+  SampleTime sample_time = SampleTime::Inherited;
   std::function<std::unique_ptr<Block>(const Params&)> make;
   // Blocks with numbered inputs u1…un whose count is a parameter `inputs` (scope): when the user leaves
   // `inputs` out, the loader sets it from the highest uN that the diagram wires.

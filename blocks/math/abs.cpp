@@ -22,7 +22,7 @@ BlockInfo abs_info() {
   info.doc = "Absolute value of each component.";
   info.inputs = {{"u", "inherited", "input signal"}};
   info.outputs = {{"y", "width of u", "|u|"}};
-  info.sample_time = "inherited";
+  info.sample_time = SampleTime::Inherited;
   info.make = [](const Params& p) { return std::make_unique<Abs>(p); };
   return info;
 }

@@ -88,7 +88,7 @@ BlockInfo demux_info() {
                   .doc = "number of equal outputs, or a list of their widths (at most one -1: the rest)"}};
   info.inputs = {{"u", "inherited", "the vector to split"}};
   info.outputs = {{"y1…yn", "width(u)/n, or as listed in outputs", "the pieces, in order"}};
-  info.sample_time = "inherited";
+  info.sample_time = SampleTime::Inherited;
   info.make = [](const Params& p) { return std::make_unique<Demux>(p); };
   return info;
 }

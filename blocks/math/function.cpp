@@ -79,7 +79,7 @@ BlockInfo function_info() {
                   .doc = "the expression, e.g. \"u0*sin(u1) + $k\""}};
   info.inputs = {{"u", "inherited", "its components are u0, u1, …"}};
   info.outputs = {{"y", "1", "the value of expr"}};
-  info.sample_time = "inherited";
+  info.sample_time = SampleTime::Inherited;
   info.make = [](const Params& p) { return std::make_unique<Function>(p); };
   return info;
 }

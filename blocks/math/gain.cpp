@@ -76,7 +76,7 @@ BlockInfo gain_info() {
                   .doc = "the gain: number, list (elementwise) or list of lists (matrix)"}};
   info.inputs = {{"u", "inherited (cols(K) for a matrix)", "signal to scale"}};
   info.outputs = {{"y", "width of u, length of k, or rows(K)", "k*u"}};
-  info.sample_time = "inherited";
+  info.sample_time = SampleTime::Inherited;
   info.make = [](const Params& p) { return std::make_unique<Gain>(p); };
   return info;
 }

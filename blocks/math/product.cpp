@@ -54,7 +54,7 @@ BlockInfo product_info() {
                   .doc = "one '*' (multiply) or '/' (divide) per input u1…un"}};
   info.inputs = {{"u1…un", "inherited (all equal, or 1)", "one input per op; u when there is one op"}};
   info.outputs = {{"y", "widest input (1 for a single op)", "the product"}};
-  info.sample_time = "inherited";
+  info.sample_time = SampleTime::Inherited;
   info.make = [](const Params& p) { return std::make_unique<Product>(p); };
   return info;
 }

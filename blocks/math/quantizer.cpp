@@ -57,7 +57,7 @@ BlockInfo quantizer_info() {
   };
   info.inputs = {{"u", "inherited", "signal to quantize"}};
   info.outputs = {{"y", "width of u", "u rounded to the nearest multiple of q"}};
-  info.sample_time = "inherited";
+  info.sample_time = SampleTime::Inherited;
   info.make = [](const Params& p) { return std::make_unique<Quantizer>(p); };
   return info;
 }

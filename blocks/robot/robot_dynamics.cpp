@@ -178,7 +178,7 @@ BlockInfo robot_dynamics_info() {
       {"tau_applied", "n",
        "the torques the drives applied: clamp(tau, -tau_max, tau_max) (tau without limits or with "
        "ideal: true; tau_dist not included)"}};
-  info.sample_time = "continuous";
+  info.sample_time = SampleTime::Continuous;
   info.make = [](const Params& p) { return std::make_unique<RobotDynamics>(p); };
   return info;
 }

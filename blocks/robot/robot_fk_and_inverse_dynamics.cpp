@@ -70,7 +70,7 @@ BlockInfo robot_fk_info() {
   info.outputs = {{"p", "3", "tool position in the base frame (m)"},
                   {"rotvec", "3", "tool orientation as a rotation vector (axis times angle, rad)"},
                   {"T", "16", "the 4x4 pose, row-major"}};
-  info.sample_time = "inherited";
+  info.sample_time = SampleTime::Inherited;
   info.make = [](const Params& p) { return std::make_unique<RobotFk>(p); };
   return info;
 }
@@ -83,7 +83,7 @@ BlockInfo robot_inverse_dynamics_info() {
   info.params = robot_model_params("model", "the robot", true, true);
   info.inputs = {{"q", "n", "joint angles (rad)"}, {"qd", "n", "joint rates (rad/s)"}, {"qdd", "n", "joint accelerations"}};
   info.outputs = {{"tau", "n", "joint torques (N m)"}};
-  info.sample_time = "inherited";
+  info.sample_time = SampleTime::Inherited;
   info.make = [](const Params& p) { return std::make_unique<RobotInverseDynamics>(p); };
   return info;
 }

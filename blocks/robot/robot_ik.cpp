@@ -105,7 +105,7 @@ BlockInfo robot_ik_info() {
                          .doc = "starting guess of the numerical solver (rad; one number for all joints)"});
   info.inputs = {{"target", "3 or 16", "tool position (m), or 4x4 pose row-major"}};
   info.outputs = {{"q", "n", "joint angles (rad), in (-pi, pi]"}};
-  info.sample_time = "inherited";
+  info.sample_time = SampleTime::Inherited;
   info.make = [](const Params& p) { return std::make_unique<RobotIk>(p); };
   return info;
 }

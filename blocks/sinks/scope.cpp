@@ -27,7 +27,7 @@ BlockInfo scope_info() {
       {"inputs", ParamType::Integer, "1", false, 1, 1000, "number of inputs u1…un (default: as many as are wired)"},
   };
   info.inputs = {{"u1…un", "inherited", "signals to record"}};
-  info.sample_time = "log times (solver log_dt)";
+  info.sample_time = SampleTime::LogTimes;
   info.inputs_from_wiring = true;
   info.role = BlockRole::Scope;
   info.make = [](const Params& p) { return std::make_unique<Scope>(p); };

@@ -18,7 +18,7 @@ BlockInfo clock_info() {
   info.kind = "sources";
   info.doc = "Outputs the simulation time t (the solver stage time).";
   info.outputs = {{"y", "1", "t in s"}};
-  info.sample_time = "continuous";
+  info.sample_time = SampleTime::Continuous;
   info.make = [](const Params& p) { return std::make_unique<Clock>(p); };
   return info;
 }

@@ -28,7 +28,7 @@ BlockInfo constant_info() {
                   .default_yaml = "1",
                   .doc = "the output: a number or a list (its length is the output width)"}};
   info.outputs = {{"y", "length of value", "the constant"}};
-  info.sample_time = "constant";
+  info.sample_time = SampleTime::Constant;
   info.make = [](const Params& p) { return std::make_unique<Constant>(p); };
   return info;
 }

@@ -31,8 +31,6 @@ class Noise final : public Block {
     set_states(0, 1);  // z[0]: index of the current sample (exact as a double up to 2^53 samples)
   }
 
-  bool needs_sample_time() const override { return true; }
-
   // z = 0: the stream starts over whenever the Context is reset.
   void initialize(const BlockIo& io) const override { io.z()[0] = 0; }
 
@@ -88,7 +86,7 @@ BlockInfo noise_info() {
        .doc = "random seed: the same seed gives the same samples"},
   };
   info.outputs = {{"y", "length of variance", "the noise samples"}};
-  info.sample_time = "discrete (needs sample_time)";
+  info.sample_time = SampleTime::Discrete;
   info.make = [](const Params& p) { return std::make_unique<Noise>(p); };
   return info;
 }

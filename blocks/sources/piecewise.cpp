@@ -165,7 +165,7 @@ BlockInfo piecewise_info() {
        .doc = "repeat the profile with period = the last time"},
   };
   info.outputs = {{"y", "length of a row of values", "the profile at t"}};
-  info.sample_time = "continuous";
+  info.sample_time = SampleTime::Continuous;
   info.make = [](const Params& p) { return std::make_unique<Piecewise>(p); };
   return info;
 }

@@ -101,7 +101,7 @@ BlockInfo pulse_info() {
        .doc = "time of the first rising edge, in s"},
   };
   info.outputs = {{"y", "length of amplitude", "the pulse train"}};
-  info.sample_time = "continuous";
+  info.sample_time = SampleTime::Continuous;
   info.make = [](const Params& p) { return std::make_unique<Pulse>(p); };
   return info;
 }

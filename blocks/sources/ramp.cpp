@@ -54,7 +54,7 @@ BlockInfo ramp_info() {
       {.name = "initial", .type = ParamType::Vector, .default_yaml = "0", .doc = "output before the start"},
   };
   info.outputs = {{"y", "widest of slope, start, initial", "the ramp signal"}};
-  info.sample_time = "continuous";
+  info.sample_time = SampleTime::Continuous;
   info.make = [](const Params& p) { return std::make_unique<Ramp>(p); };
   return info;
 }

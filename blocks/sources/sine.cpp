@@ -53,7 +53,7 @@ BlockInfo sine_info() {
       {.name = "bias", .type = ParamType::Vector, .default_yaml = "0", .doc = "offset added to the wave"},
   };
   info.outputs = {{"y", "widest of the parameters", "the sine wave"}};
-  info.sample_time = "continuous";
+  info.sample_time = SampleTime::Continuous;
   info.make = [](const Params& p) { return std::make_unique<Sine>(p); };
   return info;
 }

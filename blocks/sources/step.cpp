@@ -54,7 +54,7 @@ BlockInfo step_info() {
        .doc = "output from the step time on"},
   };
   info.outputs = {{"y", "widest of time, initial, final", "the step signal"}};
-  info.sample_time = "continuous";
+  info.sample_time = SampleTime::Continuous;
   info.make = [](const Params& p) { return std::make_unique<Step>(p); };
   return info;
 }

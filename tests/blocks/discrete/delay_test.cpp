@@ -28,7 +28,7 @@ TEST(DelayBlock, OneSampleMatchesUnitDelay) {
 // u[k] = k, x0 = -1, N = 3: y = -1, -1, -1, 0, 1, 2, ... (y[k] = k - 3 from k = 3 on).
 TEST(DelayBlock, ThreeSamplesByHand) {
   BlockHarness h(make_block("delay", "{samples: 3, x0: -1}"), {1}, 0.5);
-  EXPECT_TRUE(h.block().needs_sample_time());
+  EXPECT_EQ(builtin_registry().find("delay")->sample_time, SampleTime::Discrete);
   EXPECT_FALSE(h.block().inputs()[0].feedthrough);
   for (int k = 0; k < 12; ++k) {
     h.set_input(0, {static_cast<double>(k)});

@@ -17,7 +17,7 @@ using testing::make_block;
 TEST(RateLimiterBlock, RisingStepGivesARampOfSlopeRising) {
   const double T = 0.1;
   BlockHarness h(make_block("rate_limiter", "{rising: 2, falling: -3}"), {1}, T);
-  EXPECT_TRUE(h.block().needs_sample_time());
+  EXPECT_EQ(builtin_registry().find("rate_limiter")->sample_time, SampleTime::Discrete);
   EXPECT_TRUE(h.block().inputs()[0].feedthrough);
   h.set_input(0, {1});
   for (int k = 0; k < 10; ++k) {

@@ -106,7 +106,7 @@ TEST(NoiseBlock, SeedsGiveDifferentStreams) {
 
 TEST(NoiseBlock, NeedsABlockSampleTime) {
   BlockHarness h(make_block("noise", "{}"), {}, 0.1);
-  EXPECT_TRUE(h.block().needs_sample_time());
+  EXPECT_EQ(builtin_registry().find("noise")->sample_time, SampleTime::Discrete);
 }
 
 TEST(NoiseBlock, BadParametersAreInputErrors) {
