@@ -18,7 +18,7 @@ std::string range_of(const ParamSpec& p) {
          (hi ? format_number(p.upper) : std::string("inf")) + "]";
 }
 
-void print_one(const BlockInfo& info) {
+void print_one(const BlockInfo& info, bool with_example) {
   std::cout << info.type << " (" << info.kind << ")\n  " << info.doc << "\n";
   std::cout << "  sample time: " << to_string(info.sample_time) << "\n";
   std::cout << "  inputs:" << (info.inputs.empty() ? " none" : "") << "\n";
@@ -33,6 +33,7 @@ void print_one(const BlockInfo& info) {
     else std::cout << " optional";
     std::cout << "  " << p.doc << "\n";
   }
+  if (with_example && !info.example.empty()) std::cout << "  example: " << info.example << "\n";
 }
 
 }  // namespace
@@ -52,7 +53,7 @@ void add_blocks_command(CLI::App& app, int& status) {
           if (!guess.empty()) err.add_note("did you mean '" + guess + "'?");
           throw err;
         }
-        print_one(*info);
+        print_one(*info, /*with_example=*/true);
         return 0;
       }
       std::map<std::string, std::vector<const BlockInfo*>> by_kind;
@@ -60,7 +61,7 @@ void add_blocks_command(CLI::App& app, int& status) {
       for (const auto& [kind, infos] : by_kind) {
         std::cout << "== " << kind << " ==\n";
         for (const BlockInfo* info : infos) {
-          print_one(*info);
+          print_one(*info, /*with_example=*/false);
           std::cout << "\n";
         }
       }

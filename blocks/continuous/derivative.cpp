@@ -62,6 +62,7 @@ BlockInfo derivative_info() {
   info.inputs = {{"u", "inherited", "signal to differentiate"}};
   info.outputs = {{"y", "width of u", "filtered du/dt"}};
   info.sample_time = SampleTime::Continuous;
+  info.example = "{tau: 0.01}";
   info.make = [](const Params& p) { return std::make_unique<Derivative>(p); };
   return info;
 }

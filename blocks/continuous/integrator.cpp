@@ -85,6 +85,7 @@ BlockInfo integrator_info() {
       {"u", "inherited (or the length of x0/limits)", "the rate of change (no direct feedthrough)"}};
   info.outputs = {{"y", "width of u", "the integral"}};
   info.sample_time = SampleTime::Continuous;
+  info.example = "{x0: 0, lower: -1, upper: 1}";
   info.make = [](const Params& p) { return std::make_unique<Integrator>(p); };
   return info;
 }

@@ -107,6 +107,7 @@ BlockInfo state_space_info() {
   info.inputs = {{"u", "m (columns of B)", "input vector"}};
   info.outputs = {{"y", "q (rows of C)", "output vector"}};
   info.sample_time = SampleTime::Continuous;
+  info.example = "{A: [[0, 1], [-2, -0.5]], B: [[0], [1]], C: [[1, 0]]}";
   info.make = [](const Params& p) { return std::make_unique<StateSpace>(p); };
   return info;
 }

@@ -98,6 +98,7 @@ BlockInfo transfer_fcn_info() {
   info.inputs = {{"u", "1", "input (feedthrough only if deg num = deg den)"}};
   info.outputs = {{"y", "1", "output"}};
   info.sample_time = SampleTime::Continuous;
+  info.example = "{num: 1, den: [1, 2, 1]}";
   info.make = [](const Params& p) { return std::make_unique<TransferFcn>(p); };
   return info;
 }

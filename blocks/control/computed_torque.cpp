@@ -59,6 +59,7 @@ BlockInfo computed_torque_info() {
   info.inputs = joint_input_docs(JointPortSet{});
   info.outputs = {{"tau", "n", "joint torques (N m), clamped to tau_max"}};
   info.sample_time = SampleTime::ContinuousOrDiscrete;
+  info.example = "{model: puma560, joints: 3, kp: 100, kd: 20}";
   info.make = [](const Params& p) { return std::make_unique<ComputedTorque>(p); };
   return info;
 }

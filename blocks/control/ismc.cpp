@@ -42,6 +42,8 @@ BlockInfo ismc_info() {
   info.inputs = sliding_mode_inputs();
   info.outputs = sliding_mode_outputs();
   info.sample_time = SampleTime::ContinuousOrDiscrete;
+  info.example =
+      "{model: puma560, joints: 3, lambda: 15, k: 10, phi: 0.05, start_on_surface: true, output_s: true}";
   info.make = [](const Params& p) { return make_sliding_mode(p, Surface::Integral); };
   return info;
 }

@@ -162,6 +162,7 @@ BlockInfo pid_info() {
   info.inputs[1].doc = "desired joint velocities (optional, zeros; read only with derivative: measured)";
   info.outputs = {{"tau", "n", "joint torques (N m), clamped to tau_max"}};
   info.sample_time = SampleTime::ContinuousOrDiscrete;
+  info.example = "{kp: 100, ki: 10, kd: 20, tau_max: 50}";
   info.make = [](const Params& p) { return std::make_unique<Pid>(p); };
   return info;
 }

@@ -26,6 +26,7 @@ BlockInfo smc_info() {
   info.inputs = sliding_mode_inputs();
   info.outputs = sliding_mode_outputs();
   info.sample_time = SampleTime::ContinuousOrDiscrete;
+  info.example = "{model: puma560, joints: 3, lambda: 5, k: 50, phi: 0.05, output_s: true}";
   info.make = [](const Params& p) { return make_sliding_mode(p, Surface::Proportional); };
   return info;
 }

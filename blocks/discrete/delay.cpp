@@ -85,6 +85,7 @@ BlockInfo delay_info() {
   info.inputs = {{"u", "inherited (or the length of x0)", "signal to delay (no direct feedthrough)"}};
   info.outputs = {{"y", "width of u", "u N sample periods ago"}};
   info.sample_time = SampleTime::Discrete;
+  info.example = "{samples: 3, x0: 0}";
   info.make = [](const Params& p) { return std::make_unique<Delay>(p); };
   return info;
 }

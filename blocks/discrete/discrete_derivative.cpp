@@ -84,6 +84,7 @@ BlockInfo discrete_derivative_info() {
   info.inputs = {{"u", "inherited (or the length of tau)", "signal to differentiate (an angle, say)"}};
   info.outputs = {{"y", "width of u", "its rate of change per second, filtered if tau > 0"}};
   info.sample_time = SampleTime::Discrete;
+  info.example = "{tau: 0.01}";
   info.make = [](const Params& p) { return std::make_unique<DiscreteDerivative>(p); };
   return info;
 }

@@ -62,6 +62,7 @@ BlockInfo discrete_integrator_info() {
       {"u", "inherited (or the length of x0/limits)", "rate to accumulate (no direct feedthrough)"}};
   info.outputs = {{"y", "width of u", "the accumulated state x[k]"}};
   info.sample_time = SampleTime::Discrete;
+  info.example = "{x0: 0, upper: 1}";
   info.make = [](const Params& p) { return std::make_unique<DiscreteIntegrator>(p); };
   return info;
 }

@@ -81,6 +81,7 @@ BlockInfo rate_limiter_info() {
   info.inputs = {{"u", "inherited (or the length of rising/falling/y0)", "signal to limit"}};
   info.outputs = {{"y", "width of u", "u with its rate of change limited"}};
   info.sample_time = SampleTime::Discrete;
+  info.example = "{rising: 2, falling: -2}";
   info.make = [](const Params& p) { return std::make_unique<RateLimiter>(p); };
   return info;
 }

@@ -53,6 +53,7 @@ BlockInfo unit_delay_info() {
   info.inputs = {{"u", "inherited (or the length of x0)", "signal to delay (no direct feedthrough)"}};
   info.outputs = {{"y", "width of u", "u one sample period ago"}};
   info.sample_time = SampleTime::Discrete;
+  info.example = "{x0: 0}";
   info.make = [](const Params& p) { return std::make_unique<UnitDelay>(p); };
   return info;
 }

@@ -32,6 +32,7 @@ BlockInfo zero_order_hold_info() {
   info.inputs = {{"u", "inherited", "signal to sample"}};
   info.outputs = {{"y", "width of u", "u at the latest hit"}};
   info.sample_time = SampleTime::Discrete;
+  info.example = "{}";
   info.make = [](const Params& p) { return std::make_unique<ZeroOrderHold>(p); };
   return info;
 }

@@ -12,6 +12,10 @@
 
 namespace blocksim {
 
+// A port as `blocksim blocks` describes it. The names must be the ones the block declares (add_input,
+// add_output), in order; numbered ports whose count is a parameter are one entry with the pattern "u1…un"
+// (stem, 1, "…", stem, n), which stands for u1, u2, … as many as the block declares (tests/blocks/
+// registry_test.cpp checks both against each type's example).
 struct PortDoc {
   std::string name;   // "u", "u1…un", "tau"
   std::string width;  // "inherited", "3", "n (joints)", …
@@ -43,6 +47,11 @@ struct BlockInfo {
   std::vector<PortDoc> inputs;
   std::vector<PortDoc> outputs;
   SampleTime sample_time = SampleTime::Inherited;
+  // Parameters a user might write, as a YAML map ("{signs: '+-+'}"): `blocksim blocks TYPE` prints it, and
+  // tests/blocks/registry_test.cpp builds every type from it to check its PortDocs against the ports the
+  // block declares. It should declare every documented port (output_s: true, say), and more than one of
+  // numbered ports documented as a pattern ("u1…un").
+  std::string example;
   std::function<std::unique_ptr<Block>(const Params&)> make;
   // Blocks with numbered inputs u1…un whose count is a parameter `inputs` (scope): when the user leaves
   // `inputs` out, the loader sets it from the highest uN that the diagram wires.

@@ -23,6 +23,7 @@ BlockInfo abs_info() {
   info.inputs = {{"u", "inherited", "input signal"}};
   info.outputs = {{"y", "width of u", "|u|"}};
   info.sample_time = SampleTime::Inherited;
+  info.example = "{}";
   info.make = [](const Params& p) { return std::make_unique<Abs>(p); };
   return info;
 }

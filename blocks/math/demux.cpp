@@ -89,6 +89,7 @@ BlockInfo demux_info() {
   info.inputs = {{"u", "inherited", "the vector to split"}};
   info.outputs = {{"y1…yn", "width(u)/n, or as listed in outputs", "the pieces, in order"}};
   info.sample_time = SampleTime::Inherited;
+  info.example = "{outputs: 3}";
   info.make = [](const Params& p) { return std::make_unique<Demux>(p); };
   return info;
 }

@@ -80,6 +80,7 @@ BlockInfo function_info() {
   info.inputs = {{"u", "inherited", "its components are u0, u1, …"}};
   info.outputs = {{"y", "1", "the value of expr"}};
   info.sample_time = SampleTime::Inherited;
+  info.example = "{expr: 'u0^2 + sin(u1)'}";
   info.make = [](const Params& p) { return std::make_unique<Function>(p); };
   return info;
 }

@@ -77,6 +77,7 @@ BlockInfo gain_info() {
   info.inputs = {{"u", "inherited (cols(K) for a matrix)", "signal to scale"}};
   info.outputs = {{"y", "width of u, length of k, or rows(K)", "k*u"}};
   info.sample_time = SampleTime::Inherited;
+  info.example = "{k: 2.5}";
   info.make = [](const Params& p) { return std::make_unique<Gain>(p); };
   return info;
 }

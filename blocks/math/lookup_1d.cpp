@@ -85,6 +85,7 @@ BlockInfo lookup_1d_info() {
   info.inputs = {{"u", "inherited", "points to look up"}};
   info.outputs = {{"y", "width of u", "the interpolated table value at each component of u"}};
   info.sample_time = SampleTime::Inherited;
+  info.example = "{x: [0, 1, 2], y: [0, 1, 4], extrapolate: clip}";
   info.make = [](const Params& p) { return std::make_unique<Lookup1d>(p); };
   return info;
 }

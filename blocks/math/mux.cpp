@@ -65,6 +65,7 @@ BlockInfo mux_info() {
   info.inputs = {{"u1…un", "inherited, or as listed in inputs", "the pieces"}};
   info.outputs = {{"y", "sum of the input widths", "[u1; u2; …; un]"}};
   info.sample_time = SampleTime::Inherited;
+  info.example = "{inputs: 3}";
   info.inputs_from_wiring = true;  // `inputs` left out: as many as the diagram wires
   info.make = [](const Params& p) { return std::make_unique<Mux>(p); };
   return info;

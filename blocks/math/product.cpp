@@ -55,6 +55,7 @@ BlockInfo product_info() {
   info.inputs = {{"u1…un", "inherited (all equal, or 1)", "one input per op; u when there is one op"}};
   info.outputs = {{"y", "widest input (1 for a single op)", "the product"}};
   info.sample_time = SampleTime::Inherited;
+  info.example = "{ops: '*/'}";
   info.make = [](const Params& p) { return std::make_unique<Product>(p); };
   return info;
 }

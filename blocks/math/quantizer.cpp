@@ -58,6 +58,7 @@ BlockInfo quantizer_info() {
   info.inputs = {{"u", "inherited", "signal to quantize"}};
   info.outputs = {{"y", "width of u", "u rounded to the nearest multiple of q"}};
   info.sample_time = SampleTime::Inherited;
+  info.example = "{q: 0.001}";
   info.make = [](const Params& p) { return std::make_unique<Quantizer>(p); };
   return info;
 }

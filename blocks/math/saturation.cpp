@@ -64,6 +64,7 @@ BlockInfo saturation_info() {
   info.inputs = {{"u", "inherited", "signal to limit"}};
   info.outputs = {{"y", "width of u", "the limited signal"}};
   info.sample_time = SampleTime::Inherited;
+  info.example = "{lower: -1, upper: 1}";
   info.make = [](const Params& p) { return std::make_unique<Saturation>(p); };
   return info;
 }

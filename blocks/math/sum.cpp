@@ -56,6 +56,7 @@ BlockInfo sum_info() {
   info.inputs = {{"u1…un", "inherited (all equal, or 1)", "one input per sign; u when there is one sign"}};
   info.outputs = {{"y", "widest input (1 for a single sign)", "the signed sum"}};
   info.sample_time = SampleTime::Inherited;
+  info.example = "{signs: '+-+'}";
   info.make = [](const Params& p) { return std::make_unique<Sum>(p); };
   return info;
 }

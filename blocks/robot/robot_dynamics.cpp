@@ -179,6 +179,7 @@ BlockInfo robot_dynamics_info() {
        "the torques the drives applied: clamp(tau, -tau_max, tau_max) (tau without limits or with "
        "ideal: true; tau_dist not included)"}};
   info.sample_time = SampleTime::Continuous;
+  info.example = "{model: puma560, joints: 3, payload: 1}";
   info.make = [](const Params& p) { return std::make_unique<RobotDynamics>(p); };
   return info;
 }

@@ -71,6 +71,7 @@ BlockInfo robot_fk_info() {
                   {"rotvec", "3", "tool orientation as a rotation vector (axis times angle, rad)"},
                   {"T", "16", "the 4x4 pose, row-major"}};
   info.sample_time = SampleTime::Inherited;
+  info.example = "{model: puma560}";
   info.make = [](const Params& p) { return std::make_unique<RobotFk>(p); };
   return info;
 }
@@ -84,6 +85,7 @@ BlockInfo robot_inverse_dynamics_info() {
   info.inputs = {{"q", "n", "joint angles (rad)"}, {"qd", "n", "joint rates (rad/s)"}, {"qdd", "n", "joint accelerations"}};
   info.outputs = {{"tau", "n", "joint torques (N m)"}};
   info.sample_time = SampleTime::Inherited;
+  info.example = "{model: puma560, joints: 3}";
   info.make = [](const Params& p) { return std::make_unique<RobotInverseDynamics>(p); };
   return info;
 }

@@ -106,6 +106,7 @@ BlockInfo robot_ik_info() {
   info.inputs = {{"target", "3 or 16", "tool position (m), or 4x4 pose row-major"}};
   info.outputs = {{"q", "n", "joint angles (rad), in (-pi, pi]"}};
   info.sample_time = SampleTime::Inherited;
+  info.example = "{model: puma560, joints: 3, q0: 0}";
   info.make = [](const Params& p) { return std::make_unique<RobotIk>(p); };
   return info;
 }

@@ -28,6 +28,7 @@ BlockInfo scope_info() {
   };
   info.inputs = {{"u1…un", "inherited", "signals to record"}};
   info.sample_time = SampleTime::LogTimes;
+  info.example = "{file: arm.csv, labels: [q1, q2], inputs: 2}";
   info.inputs_from_wiring = true;
   info.role = BlockRole::Scope;
   info.make = [](const Params& p) { return std::make_unique<Scope>(p); };

@@ -20,6 +20,7 @@ BlockInfo terminator_info() {
   info.doc = "Accepts a signal of any width and ignores it: marks an output as deliberately unused.";
   info.inputs = {{"u", "inherited", "any signal (not read)"}};
   info.sample_time = SampleTime::Inherited;
+  info.example = "{}";
   info.make = [](const Params& p) { return std::make_unique<Terminator>(p); };
   return info;
 }

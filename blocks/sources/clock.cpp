@@ -19,6 +19,7 @@ BlockInfo clock_info() {
   info.doc = "Outputs the simulation time t (the solver stage time).";
   info.outputs = {{"y", "1", "t in s"}};
   info.sample_time = SampleTime::Continuous;
+  info.example = "{}";
   info.make = [](const Params& p) { return std::make_unique<Clock>(p); };
   return info;
 }

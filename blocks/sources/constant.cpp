@@ -29,6 +29,7 @@ BlockInfo constant_info() {
                   .doc = "the output: a number or a list (its length is the output width)"}};
   info.outputs = {{"y", "length of value", "the constant"}};
   info.sample_time = SampleTime::Constant;
+  info.example = "{value: [1, 2]}";
   info.make = [](const Params& p) { return std::make_unique<Constant>(p); };
   return info;
 }

@@ -87,6 +87,7 @@ BlockInfo noise_info() {
   };
   info.outputs = {{"y", "length of variance", "the noise samples"}};
   info.sample_time = SampleTime::Discrete;
+  info.example = "{variance: 0.01, seed: 1}";
   info.make = [](const Params& p) { return std::make_unique<Noise>(p); };
   return info;
 }

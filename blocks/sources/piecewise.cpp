@@ -166,6 +166,7 @@ BlockInfo piecewise_info() {
   };
   info.outputs = {{"y", "length of a row of values", "the profile at t"}};
   info.sample_time = SampleTime::Continuous;
+  info.example = "{times: [0, 1, 3], values: [0, 1, 1]}";
   info.make = [](const Params& p) { return std::make_unique<Piecewise>(p); };
   return info;
 }

@@ -102,6 +102,7 @@ BlockInfo pulse_info() {
   };
   info.outputs = {{"y", "length of amplitude", "the pulse train"}};
   info.sample_time = SampleTime::Continuous;
+  info.example = "{amplitude: 1, period: 2, duty: 0.25}";
   info.make = [](const Params& p) { return std::make_unique<Pulse>(p); };
   return info;
 }

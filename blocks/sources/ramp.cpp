@@ -55,6 +55,7 @@ BlockInfo ramp_info() {
   };
   info.outputs = {{"y", "widest of slope, start, initial", "the ramp signal"}};
   info.sample_time = SampleTime::Continuous;
+  info.example = "{slope: 0.5, start: 1}";
   info.make = [](const Params& p) { return std::make_unique<Ramp>(p); };
   return info;
 }

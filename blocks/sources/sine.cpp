@@ -54,6 +54,7 @@ BlockInfo sine_info() {
   };
   info.outputs = {{"y", "widest of the parameters", "the sine wave"}};
   info.sample_time = SampleTime::Continuous;
+  info.example = "{amplitude: 1, frequency: 0.5}";
   info.make = [](const Params& p) { return std::make_unique<Sine>(p); };
   return info;
 }

@@ -55,6 +55,7 @@ BlockInfo step_info() {
   };
   info.outputs = {{"y", "widest of time, initial, final", "the step signal"}};
   info.sample_time = SampleTime::Continuous;
+  info.example = "{time: 1, final: 2}";
   info.make = [](const Params& p) { return std::make_unique<Step>(p); };
   return info;
 }
