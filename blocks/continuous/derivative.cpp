@@ -1,4 +1,5 @@
-#include "blocks/continuous/derivative.hpp"
+// Filtered derivative s/(tau s + 1): y = (u - x)/tau, x' = (u - x)/tau.
+#include "blocks/framework/registry.hpp"
 
 #include <algorithm>
 #include <string>

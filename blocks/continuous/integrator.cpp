@@ -1,4 +1,5 @@
-#include "blocks/continuous/integrator.hpp"
+// y = x, xdot = u, x(0) = x0; optionally limited to [lower, upper] (Simulink's limited integrator).
+#include "blocks/framework/registry.hpp"
 
 #include <algorithm>
 

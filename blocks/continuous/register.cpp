@@ -1,10 +1,12 @@
-#include "blocks/continuous/derivative.hpp"
-#include "blocks/continuous/integrator.hpp"
-#include "blocks/continuous/state_space.hpp"
-#include "blocks/continuous/transfer_fcn.hpp"
 #include "blocks/framework/registry.hpp"
 
 namespace blocksim {
+
+// Each defined in its block's .cpp.
+BlockInfo integrator_info();
+BlockInfo transfer_fcn_info();
+BlockInfo state_space_info();
+BlockInfo derivative_info();
 
 void register_continuous_blocks(Registry& r) {
   r.add(integrator_info());

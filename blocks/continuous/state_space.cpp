@@ -1,4 +1,5 @@
-#include "blocks/continuous/state_space.hpp"
+// x' = A x + B u, y = C x + D u, x(0) = x0.
+#include "blocks/framework/registry.hpp"
 
 #include <algorithm>
 #include <string>

@@ -1,4 +1,5 @@
-#include "blocks/continuous/transfer_fcn.hpp"
+// SISO transfer function num(s)/den(s), realised in controllable canonical form.
+#include "blocks/framework/registry.hpp"
 
 #include <string>
 

@@ -1,4 +1,5 @@
-#include "blocks/control/computed_torque.hpp"
+// Computed-torque control, the textbook model-based baseline: tau = M^(q_d'' - Kp e - Kd de) + C^ qd + g^.
+#include "blocks/framework/registry.hpp"
 
 #include "blocks/control/model_based.hpp"
 

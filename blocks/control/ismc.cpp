@@ -1,4 +1,6 @@
-#include "blocks/control/ismc.hpp"
+// Integral sliding-mode control (paper eq. 40, Figure 4): s = de + 2 Lambda e + Lambda^2 int e dt,
+// tau = M^(q_d'' - 2 Lambda de - Lambda^2 e) + C^ qd + g^ - K sw(s).
+#include "blocks/framework/registry.hpp"
 
 #include "blocks/control/sliding_mode.hpp"
 

@@ -1,10 +1,12 @@
-#include "blocks/control/computed_torque.hpp"
-#include "blocks/control/ismc.hpp"
-#include "blocks/control/pid.hpp"
-#include "blocks/control/smc.hpp"
 #include "blocks/framework/registry.hpp"
 
 namespace blocksim {
+
+// Each defined in its block's .cpp.
+BlockInfo pid_info();
+BlockInfo smc_info();
+BlockInfo ismc_info();
+BlockInfo computed_torque_info();
 
 void register_control_blocks(Registry& r) {
   r.add(pid_info());

@@ -1,4 +1,6 @@
-#include "blocks/control/smc.hpp"
+// Sliding-mode control (paper section 4.2): s = de + Lambda e, tau = M^(q_d'' - Lambda de) + C^ qd + g^ - K
+// sw(s).
+#include "blocks/framework/registry.hpp"
 
 #include "blocks/control/sliding_mode.hpp"
 

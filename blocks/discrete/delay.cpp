@@ -1,4 +1,5 @@
-#include "blocks/discrete/delay.hpp"
+// y[k] = u[k-N], y[k] = x0 for k < N: delays its input by N sample periods.
+#include "blocks/framework/registry.hpp"
 
 #include <algorithm>
 #include <cstddef>

@@ -1,4 +1,6 @@
-#include "blocks/discrete/discrete_derivative.hpp"
+// d[k] = (u[k] - u[k-1]) / T, d[0] = 0, optionally low-passed: y[k] = a y[k-1] + (1 - a) d[k], a =
+// exp(-T/tau).
+#include "blocks/framework/registry.hpp"
 
 #include <algorithm>
 #include <cmath>

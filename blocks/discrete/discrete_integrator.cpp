@@ -1,4 +1,5 @@
-#include "blocks/discrete/discrete_integrator.hpp"
+// Forward-Euler accumulator: y[k] = x[k], x[k+1] = x[k] + T u[k]; optionally limited to [lower, upper].
+#include "blocks/framework/registry.hpp"
 
 #include <algorithm>
 #include <string>

@@ -1,4 +1,5 @@
-#include "blocks/discrete/rate_limiter.hpp"
+// y[k] = y[k-1] + clamp(u[k] - y[k-1], falling T, rising T), y[-1] = y0: limits the slew rate of a signal.
+#include "blocks/framework/registry.hpp"
 
 #include <algorithm>
 #include <string>

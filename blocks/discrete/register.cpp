@@ -1,12 +1,14 @@
-#include "blocks/discrete/delay.hpp"
-#include "blocks/discrete/discrete_derivative.hpp"
-#include "blocks/discrete/discrete_integrator.hpp"
-#include "blocks/discrete/rate_limiter.hpp"
-#include "blocks/discrete/unit_delay.hpp"
-#include "blocks/discrete/zero_order_hold.hpp"
 #include "blocks/framework/registry.hpp"
 
 namespace blocksim {
+
+// Each defined in its block's .cpp.
+BlockInfo unit_delay_info();
+BlockInfo zero_order_hold_info();
+BlockInfo discrete_integrator_info();
+BlockInfo delay_info();
+BlockInfo rate_limiter_info();
+BlockInfo discrete_derivative_info();
 
 void register_discrete_blocks(Registry& r) {
   r.add(unit_delay_info());

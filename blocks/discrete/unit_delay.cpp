@@ -1,4 +1,5 @@
-#include "blocks/discrete/unit_delay.hpp"
+// y[k] = u[k-1], y[0] = x0: delays its input by one sample period.
+#include "blocks/framework/registry.hpp"
 
 #include <algorithm>
 #include <string>

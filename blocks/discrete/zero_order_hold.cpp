@@ -1,4 +1,5 @@
-#include "blocks/discrete/zero_order_hold.hpp"
+// Samples its input at each hit and holds it until the next.
+#include "blocks/framework/registry.hpp"
 
 #include <algorithm>
 

@@ -1,4 +1,5 @@
-#include "blocks/math/abs.hpp"
+// y = |u|, elementwise.
+#include "blocks/framework/registry.hpp"
 
 namespace blocksim {
 

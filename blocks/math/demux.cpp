@@ -1,4 +1,5 @@
-#include "blocks/math/demux.hpp"
+// Splits its input into consecutive pieces y1…yn.
+#include "blocks/framework/registry.hpp"
 
 #include <algorithm>
 #include <string>

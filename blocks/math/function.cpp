@@ -1,4 +1,5 @@
-#include "blocks/math/function.hpp"
+// y = expr(u0, u1, …, $params): one arithmetic expression (muparser) over the input's components.
+#include "blocks/framework/registry.hpp"
 
 #include <muParser.h>
 

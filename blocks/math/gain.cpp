@@ -1,4 +1,5 @@
-#include "blocks/math/gain.hpp"
+// y = k*u: k a number, a list (elementwise) or a matrix (y = K u, output width rows(K)).
+#include "blocks/framework/registry.hpp"
 
 #include <string>
 

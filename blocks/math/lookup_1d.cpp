@@ -1,4 +1,5 @@
-#include "blocks/math/lookup_1d.hpp"
+// y = piecewise-linear interpolation of the table (x, y) at u, elementwise; clipped or extrapolated ends.
+#include "blocks/framework/registry.hpp"
 
 #include <algorithm>
 #include <string>

@@ -1,4 +1,5 @@
-#include "blocks/math/mux.hpp"
+// Concatenates its inputs u1…un into one vector.
+#include "blocks/framework/registry.hpp"
 
 #include <algorithm>
 #include <string>

@@ -1,4 +1,5 @@
-#include "blocks/math/product.hpp"
+// Elementwise product and quotient of its inputs: ops "*/" gives y = u1 / u2.
+#include "blocks/framework/registry.hpp"
 
 #include <algorithm>
 #include <string>

@@ -1,4 +1,5 @@
-#include "blocks/math/quantizer.hpp"
+// y = q round(u / q), elementwise, halves rounded away from zero.
+#include "blocks/framework/registry.hpp"
 
 #include <cmath>
 

@@ -1,16 +1,18 @@
 #include "blocks/framework/registry.hpp"
-#include "blocks/math/abs.hpp"
-#include "blocks/math/demux.hpp"
-#include "blocks/math/function.hpp"
-#include "blocks/math/gain.hpp"
-#include "blocks/math/lookup_1d.hpp"
-#include "blocks/math/mux.hpp"
-#include "blocks/math/product.hpp"
-#include "blocks/math/quantizer.hpp"
-#include "blocks/math/saturation.hpp"
-#include "blocks/math/sum.hpp"
 
 namespace blocksim {
+
+// Each defined in its block's .cpp.
+BlockInfo gain_info();
+BlockInfo sum_info();
+BlockInfo product_info();
+BlockInfo mux_info();
+BlockInfo demux_info();
+BlockInfo saturation_info();
+BlockInfo abs_info();
+BlockInfo function_info();
+BlockInfo quantizer_info();
+BlockInfo lookup_1d_info();
 
 void register_math_blocks(Registry& r) {
   r.add(gain_info());

@@ -1,4 +1,5 @@
-#include "blocks/math/saturation.hpp"
+// y = min(max(u, lower), upper), elementwise.
+#include "blocks/framework/registry.hpp"
 
 #include <algorithm>
 #include <limits>

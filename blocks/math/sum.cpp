@@ -1,4 +1,5 @@
-#include "blocks/math/sum.hpp"
+// y = ±u1 ±u2 … with one sign per input, from the `signs` string.
+#include "blocks/framework/registry.hpp"
 
 #include <algorithm>
 #include <string>

@@ -1,9 +1,12 @@
 #include "blocks/framework/registry.hpp"
-#include "blocks/robot/robot_dynamics.hpp"
-#include "blocks/robot/robot_ik.hpp"
-#include "blocks/robot/robot_fk_and_inverse_dynamics.hpp"
 
 namespace blocksim {
+
+// Each defined in its block's .cpp.
+BlockInfo robot_dynamics_info();
+BlockInfo robot_fk_info();
+BlockInfo robot_ik_info();
+BlockInfo robot_inverse_dynamics_info();
 
 void register_robot_blocks(Registry& r) {
   r.add(robot_dynamics_info());

@@ -1,4 +1,5 @@
-#include "blocks/robot/robot_fk_and_inverse_dynamics.hpp"
+// robot_fk (q -> tool position, rotation vector, 4x4 pose) and robot_inverse_dynamics (q, q', q'' -> tau).
+#include "blocks/framework/registry.hpp"
 
 #include "blocks/robot/robot_model_param.hpp"
 #include "robot/robot.hpp"

@@ -1,4 +1,5 @@
-#include "blocks/robot/robot_ik.hpp"
+// Inverse kinematics: a target tool position (3) or pose (16, row-major 4x4) -> joint angles q.
+#include "blocks/framework/registry.hpp"
 
 #include <limits>
 

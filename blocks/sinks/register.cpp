@@ -1,8 +1,10 @@
 #include "blocks/framework/registry.hpp"
-#include "blocks/sinks/scope.hpp"
-#include "blocks/sinks/terminator.hpp"
 
 namespace blocksim {
+
+// Each defined in its block's .cpp.
+BlockInfo scope_info();
+BlockInfo terminator_info();
 
 void register_sink_blocks(Registry& r) {
   r.add(scope_info());

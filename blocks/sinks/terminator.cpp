@@ -1,4 +1,5 @@
-#include "blocks/sinks/terminator.hpp"
+// Accepts any input and does nothing with it (caps an output that is not needed).
+#include "blocks/framework/registry.hpp"
 
 namespace blocksim {
 

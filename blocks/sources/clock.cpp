@@ -1,4 +1,5 @@
-#include "blocks/sources/clock.hpp"
+// y = t, the simulation time.
+#include "blocks/framework/registry.hpp"
 
 namespace blocksim {
 

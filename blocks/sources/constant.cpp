@@ -1,4 +1,5 @@
-#include "blocks/sources/constant.hpp"
+// y = value (a number or a vector), at all times.
+#include "blocks/framework/registry.hpp"
 
 namespace blocksim {
 

@@ -1,4 +1,6 @@
-#include "blocks/sources/noise.hpp"
+// Band-limited white noise (Simulink's block of that name): a new Gaussian sample at each sample hit, with
+// variance `variance / sample_time`.
+#include "blocks/framework/registry.hpp"
 
 #include <cmath>
 #include <cstdint>

@@ -1,4 +1,6 @@
-#include "blocks/sources/piecewise.hpp"
+// A profile of time from a table (times, values): linear interpolation or zero-order hold, optionally
+// repeated with period = the last time.
+#include "blocks/framework/registry.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -1,4 +1,5 @@
-#include "blocks/sources/pulse.hpp"
+// Rectangular pulse train: amplitude for the first duty*period of each period after delay, 0 otherwise.
+#include "blocks/framework/registry.hpp"
 
 #include <cmath>
 

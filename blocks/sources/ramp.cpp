@@ -1,4 +1,5 @@
-#include "blocks/sources/ramp.hpp"
+// y = initial + slope * max(0, t - start).
+#include "blocks/framework/registry.hpp"
 
 #include "blocks/math/broadcast.hpp"
 

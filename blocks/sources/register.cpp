@@ -1,14 +1,16 @@
 #include "blocks/framework/registry.hpp"
-#include "blocks/sources/clock.hpp"
-#include "blocks/sources/constant.hpp"
-#include "blocks/sources/noise.hpp"
-#include "blocks/sources/piecewise.hpp"
-#include "blocks/sources/pulse.hpp"
-#include "blocks/sources/ramp.hpp"
-#include "blocks/sources/sine.hpp"
-#include "blocks/sources/step.hpp"
 
 namespace blocksim {
+
+// Each defined in its block's .cpp.
+BlockInfo constant_info();
+BlockInfo step_info();
+BlockInfo ramp_info();
+BlockInfo sine_info();
+BlockInfo pulse_info();
+BlockInfo clock_info();
+BlockInfo noise_info();
+BlockInfo piecewise_info();
 
 void register_source_blocks(Registry& r) {
   r.add(constant_info());

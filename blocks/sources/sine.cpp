@@ -1,4 +1,5 @@
-#include "blocks/sources/sine.hpp"
+// y = amplitude * sin(frequency * t + phase) + bias.
+#include "blocks/framework/registry.hpp"
 
 #include <cmath>
 

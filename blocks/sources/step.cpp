@@ -1,4 +1,5 @@
-#include "blocks/sources/step.hpp"
+// y = initial before `time`, final from `time` on; the edge is a solver breakpoint.
+#include "blocks/framework/registry.hpp"
 
 #include "blocks/math/broadcast.hpp"
 
