@@ -1,4 +1,5 @@
-#include "blocks/continuous/transfer_fcn.hpp"
+// SISO transfer function num(s)/den(s), realised in controllable canonical form.
+#include "blocks/framework/registry.hpp"
 
 #include <string>
 
@@ -43,16 +44,15 @@ Realisation realise(const Params& p) {
 
 class TransferFcn final : public Block {
  public:
-  explicit TransferFcn(const Params& p) : params_(p), r_(realise(p)) {
+  explicit TransferFcn(const Params& p) : r_(realise(p)) {
     add_input("u", 1, /*feedthrough=*/r_.d != 0);
     add_output("y", 1);
     set_states(static_cast<int>(r_.a.size()), 0);
   }
 
-  void finalize(std::span<int> in, std::span<const int> /*out*/) override {
+  void finalize(std::span<int> in, std::span<const int> /*out*/, const Params& p) override {
     if (in[0] != 1) {
-      params_.fail_block("block '" + params_.block_name() + "': transfer_fcn is SISO but input u has width " +
-                         std::to_string(in[0]));
+      p.fail_block(p.block_prefix() + "transfer_fcn is SISO but input u has width " + std::to_string(in[0]));
     }
   }
 
@@ -73,7 +73,6 @@ class TransferFcn final : public Block {
   }
 
  private:
-  Params params_;  // for errors found in finalize()
   Realisation r_;
 };
 
@@ -99,7 +98,8 @@ BlockInfo transfer_fcn_info() {
   };
   info.inputs = {{"u", "1", "input (feedthrough only if deg num = deg den)"}};
   info.outputs = {{"y", "1", "output"}};
-  info.sample_time = "continuous";
+  info.sample_time = SampleTime::Continuous;
+  info.example = "{num: 1, den: [1, 2, 1]}";
   info.make = [](const Params& p) { return std::make_unique<TransferFcn>(p); };
   return info;
 }

@@ -1,4 +1,5 @@
-#include "blocks/control/computed_torque.hpp"
+// Computed-torque control, the textbook model-based baseline: tau = M^(q_d'' - Kp e - Kd de) + C^ qd + g^.
+#include "blocks/framework/registry.hpp"
 
 #include "blocks/control/model_based.hpp"
 
@@ -12,9 +13,9 @@ class ComputedTorque final : public ModelBasedController {
  public:
   explicit ComputedTorque(const Params& p) : ModelBasedController(p, JointPortSet{}) {}
 
-  void setup(std::span<const int> /*in*/) override {
-    kp_ = per_joint("kp"), kd_ = per_joint("kd");
-    load_model();
+  void setup(const Params& p, std::span<const int> /*in*/) override {
+    kp_ = per_joint(p, "kp"), kd_ = per_joint(p, "kd");
+    load_model(p);
   }
 
   void outputs(const BlockIo& io) const override {
@@ -58,7 +59,8 @@ BlockInfo computed_torque_info() {
   info.params.push_back(tau_max_param());
   info.inputs = joint_input_docs(JointPortSet{});
   info.outputs = {{"tau", "n", "joint torques (N m), clamped to tau_max"}};
-  info.sample_time = "continuous (or discrete with sample_time)";
+  info.sample_time = SampleTime::ContinuousOrDiscrete;
+  info.example = "{model: puma560, joints: 3, kp: 100, kd: 20}";
   info.make = [](const Params& p) { return std::make_unique<ComputedTorque>(p); };
   return info;
 }

@@ -1,4 +1,6 @@
-#include "blocks/control/ismc.hpp"
+// Integral sliding-mode control (paper eq. 40, Figure 4): s = de + 2 Lambda e + Lambda^2 int e dt,
+// tau = M^(q_d'' - 2 Lambda de - Lambda^2 e) + C^ qd + g^ - K sw(s).
+#include "blocks/framework/registry.hpp"
 
 #include "blocks/control/sliding_mode.hpp"
 
@@ -41,7 +43,9 @@ BlockInfo ismc_info() {
               "integral always integrates e and may wind up"});
   info.inputs = sliding_mode_inputs();
   info.outputs = sliding_mode_outputs();
-  info.sample_time = "continuous (or discrete with sample_time)";
+  info.sample_time = SampleTime::ContinuousOrDiscrete;
+  info.example =
+      "{model: puma560, joints: 3, lambda: 15, k: 10, phi: 0.05, start_on_surface: true, output_s: true}";
   info.make = [](const Params& p) { return make_sliding_mode(p, Surface::Integral); };
   return info;
 }

@@ -1,4 +1,6 @@
-#include "blocks/control/smc.hpp"
+// Sliding-mode control (paper section 4.2): s = de + Lambda e, tau = M^(q_d'' - Lambda de) + C^ qd + g^ - K
+// sw(s).
+#include "blocks/framework/registry.hpp"
 
 #include "blocks/control/sliding_mode.hpp"
 
@@ -25,7 +27,8 @@ BlockInfo smc_info() {
   info.params = sliding_mode_params();
   info.inputs = sliding_mode_inputs();
   info.outputs = sliding_mode_outputs();
-  info.sample_time = "continuous (or discrete with sample_time)";
+  info.sample_time = SampleTime::ContinuousOrDiscrete;
+  info.example = "{model: puma560, joints: 3, lambda: 5, k: 50, phi: 0.05, output_s: true}";
   info.make = [](const Params& p) { return make_sliding_mode(p, Surface::Proportional); };
   return info;
 }

@@ -1,4 +1,5 @@
-#include "blocks/discrete/delay.hpp"
+// y[k] = u[k-N], y[k] = x0 for k < N: delays its input by N sample periods.
+#include "blocks/framework/registry.hpp"
 
 #include <algorithm>
 #include <cstddef>
@@ -19,22 +20,20 @@ constexpr double kMaxStored = 1e7;
 // it never exceeds N - 1 < 2^53.
 class Delay final : public Block {
  public:
-  explicit Delay(const Params& p) : params_(p), samples_(p.integer("samples")) {
+  explicit Delay(const Params& p) : samples_(p.integer("samples")) {
     if (samples_ < 1) p.fail("samples", "must be at least 1");
     const int n = common_width(p, {"x0"});
     add_input("u", n > 1 ? n : kInherit, /*feedthrough=*/false);
     add_output("y", n > 1 ? n : kInherit);
   }
 
-  bool needs_sample_time() const override { return true; }
-
-  void finalize(std::span<int> in, std::span<const int> out) override {
-    require_input_width(params_, in[0], out[0], "x0 has " + std::to_string(out[0]) + " components");
+  void finalize(std::span<int> in, std::span<const int> out, const Params& p) override {
+    require_input_width(p, in[0], out[0], "x0 has " + std::to_string(out[0]) + " components");
     width_ = out[0];
     if (static_cast<double>(samples_) * width_ > kMaxStored) {
-      params_.fail("samples", "times the signal width is more than 1e7 stored values");
+      p.fail("samples", "times the signal width is more than 1e7 stored values");
     }
-    x0_ = broadcast(params_, "x0", width_, "the signal width");
+    x0_ = broadcast(p, "x0", width_, "the signal width");
     set_states(0, samples_ * width_ + 1);
   }
 
@@ -60,7 +59,6 @@ class Delay final : public Block {
   }
 
  private:
-  Params params_;  // x0 is expanded to the signal width in finalize()
   int samples_;
   int width_ = 0;
   Eigen::VectorXd x0_;
@@ -87,7 +85,8 @@ BlockInfo delay_info() {
   };
   info.inputs = {{"u", "inherited (or the length of x0)", "signal to delay (no direct feedthrough)"}};
   info.outputs = {{"y", "width of u", "u N sample periods ago"}};
-  info.sample_time = "discrete (needs sample_time)";
+  info.sample_time = SampleTime::Discrete;
+  info.example = "{samples: 3, x0: 0}";
   info.make = [](const Params& p) { return std::make_unique<Delay>(p); };
   return info;
 }

@@ -1,4 +1,6 @@
-#include "blocks/discrete/discrete_derivative.hpp"
+// d[k] = (u[k] - u[k-1]) / T, d[0] = 0, optionally low-passed: y[k] = a y[k-1] + (1 - a) d[k], a =
+// exp(-T/tau).
+#include "blocks/framework/registry.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -14,18 +16,16 @@ namespace {
 // The flag is state, not a member, so a reset Context starts again without a difference kick.
 class DiscreteDerivative final : public Block {
  public:
-  explicit DiscreteDerivative(const Params& p) : params_(p) {
+  explicit DiscreteDerivative(const Params& p) {
     const int n = common_width(p, {"tau"});
     add_input("u", n > 1 ? n : kInherit);  // direct feedthrough: y[k] reads u[k]
     add_output("y", n > 1 ? n : kInherit);
   }
 
-  bool needs_sample_time() const override { return true; }
-
-  void finalize(std::span<int> in, std::span<const int> out) override {
+  void finalize(std::span<int> in, std::span<const int> out, const Params& p) override {
     n_ = out[0];
-    require_input_width(params_, in[0], n_, "tau has " + std::to_string(n_) + " components");
-    tau_ = broadcast(params_, "tau", n_, "the signal width");
+    require_input_width(p, in[0], n_, "tau has " + std::to_string(n_) + " components");
+    tau_ = broadcast(p, "tau", n_, "the signal width");
     set_states(0, 2 * n_ + 1);
   }
 
@@ -59,7 +59,6 @@ class DiscreteDerivative final : public Block {
     }
   }
 
-  Params params_;  // tau is expanded to the signal width in finalize()
   int n_ = 0;
   Eigen::VectorXd tau_;
 };
@@ -86,7 +85,8 @@ BlockInfo discrete_derivative_info() {
   };
   info.inputs = {{"u", "inherited (or the length of tau)", "signal to differentiate (an angle, say)"}};
   info.outputs = {{"y", "width of u", "its rate of change per second, filtered if tau > 0"}};
-  info.sample_time = "discrete (needs sample_time)";
+  info.sample_time = SampleTime::Discrete;
+  info.example = "{tau: 0.01}";
   info.make = [](const Params& p) { return std::make_unique<DiscreteDerivative>(p); };
   return info;
 }

@@ -1,4 +1,5 @@
-#include "blocks/discrete/discrete_integrator.hpp"
+// Forward-Euler accumulator: y[k] = x[k], x[k+1] = x[k] + T u[k]; optionally limited to [lower, upper].
+#include "blocks/framework/registry.hpp"
 
 #include <algorithm>
 #include <string>
@@ -11,17 +12,15 @@ namespace {
 
 class DiscreteIntegrator final : public Block {
  public:
-  explicit DiscreteIntegrator(const Params& p) : params_(p) {
+  explicit DiscreteIntegrator(const Params& p) {
     const int n = common_width(p, {"x0", "lower", "upper"});
     add_input("u", n > 1 ? n : kInherit, /*feedthrough=*/false);  // forward Euler: y[k] does not read u[k]
     add_output("y", n > 1 ? n : kInherit);
   }
 
-  bool needs_sample_time() const override { return true; }
-
-  void finalize(std::span<int> in, std::span<const int> out) override {
+  void finalize(std::span<int> in, std::span<const int> out, const Params& p) override {
     const int n = out[0];
-    s_ = integrator_state(params_, in[0], n);
+    s_ = integrator_state(p, in[0], n);
     set_states(0, n);
   }
 
@@ -42,7 +41,6 @@ class DiscreteIntegrator final : public Block {
   }
 
  private:
-  Params params_;  // x0 and the limits are expanded to the signal width in finalize()
   IntegratorState s_;
 };
 
@@ -64,7 +62,8 @@ BlockInfo discrete_integrator_info() {
   info.inputs = {
       {"u", "inherited (or the length of x0/limits)", "rate to accumulate (no direct feedthrough)"}};
   info.outputs = {{"y", "width of u", "the accumulated state x[k]"}};
-  info.sample_time = "discrete (needs sample_time)";
+  info.sample_time = SampleTime::Discrete;
+  info.example = "{x0: 0, upper: 1}";
   info.make = [](const Params& p) { return std::make_unique<DiscreteIntegrator>(p); };
   return info;
 }

@@ -1,4 +1,5 @@
-#include "blocks/discrete/unit_delay.hpp"
+// y[k] = u[k-1], y[0] = x0: delays its input by one sample period.
+#include "blocks/framework/registry.hpp"
 
 #include <algorithm>
 #include <string>
@@ -11,17 +12,15 @@ namespace {
 
 class UnitDelay final : public Block {
  public:
-  explicit UnitDelay(const Params& p) : params_(p) {
+  explicit UnitDelay(const Params& p) {
     const int n = common_width(p, {"x0"});
     add_input("u", n > 1 ? n : kInherit, /*feedthrough=*/false);
     add_output("y", n > 1 ? n : kInherit);
   }
 
-  bool needs_sample_time() const override { return true; }
-
-  void finalize(std::span<int> in, std::span<const int> out) override {
-    require_input_width(params_, in[0], out[0], "x0 has " + std::to_string(out[0]) + " components");
-    x0_ = broadcast(params_, "x0", out[0], "the signal width");
+  void finalize(std::span<int> in, std::span<const int> out, const Params& p) override {
+    require_input_width(p, in[0], out[0], "x0 has " + std::to_string(out[0]) + " components");
+    x0_ = broadcast(p, "x0", out[0], "the signal width");
     set_states(0, out[0]);
   }
 
@@ -38,7 +37,6 @@ class UnitDelay final : public Block {
   }
 
  private:
-  Params params_;  // x0 is expanded to the signal width in finalize()
   Eigen::VectorXd x0_;
 };
 
@@ -55,7 +53,8 @@ BlockInfo unit_delay_info() {
       {.name = "x0", .type = ParamType::Vector, .default_yaml = "0", .doc = "output at the first hit"}};
   info.inputs = {{"u", "inherited (or the length of x0)", "signal to delay (no direct feedthrough)"}};
   info.outputs = {{"y", "width of u", "u one sample period ago"}};
-  info.sample_time = "discrete (needs sample_time)";
+  info.sample_time = SampleTime::Discrete;
+  info.example = "{x0: 0}";
   info.make = [](const Params& p) { return std::make_unique<UnitDelay>(p); };
   return info;
 }

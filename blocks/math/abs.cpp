@@ -1,4 +1,5 @@
-#include "blocks/math/abs.hpp"
+// y = |u|, elementwise.
+#include "blocks/framework/registry.hpp"
 
 namespace blocksim {
 
@@ -22,7 +23,8 @@ BlockInfo abs_info() {
   info.doc = "Absolute value of each component.";
   info.inputs = {{"u", "inherited", "input signal"}};
   info.outputs = {{"y", "width of u", "|u|"}};
-  info.sample_time = "inherited";
+  info.sample_time = SampleTime::Inherited;
+  info.example = "{}";
   info.make = [](const Params& p) { return std::make_unique<Abs>(p); };
   return info;
 }

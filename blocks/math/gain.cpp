@@ -1,4 +1,5 @@
-#include "blocks/math/gain.hpp"
+// y = k*u: k a number, a list (elementwise) or a matrix (y = K u, output width rows(K)).
+#include "blocks/framework/registry.hpp"
 
 #include <string>
 
@@ -10,7 +11,7 @@ class Gain final : public Block {
  public:
   enum class Mode { Scalar, Elementwise, Matrix };
 
-  explicit Gain(const Params& p) : params_(p) {
+  explicit Gain(const Params& p) {
     const Value& v = p.value("k");
     if (v.kind != Value::Kind::Numbers) p.fail("k", "expected numbers");
     k_ = v.numbers;
@@ -22,16 +23,16 @@ class Gain final : public Block {
     add_output("y", out_width);
   }
 
-  void finalize(std::span<int> in, std::span<const int> /*out*/) override {
+  void finalize(std::span<int> in, std::span<const int> /*out*/, const Params& p) override {
     const int n = in[0];
     if (mode_ == Mode::Matrix && n != k_.cols()) {
-      params_.fail_block("block '" + params_.block_name() + "': gain k is " + std::to_string(k_.rows()) +
-                         "x" + std::to_string(k_.cols()) + " but input u has width " + std::to_string(n));
+      p.fail_block(p.block_prefix() + "gain k is " + std::to_string(k_.rows()) + "x" +
+                   std::to_string(k_.cols()) + " but input u has width " + std::to_string(n));
     }
     if (mode_ == Mode::Elementwise && n != 1 && n != k_.rows()) {
-      params_.fail_block("block '" + params_.block_name() + "': gain k has " + std::to_string(k_.rows()) +
-                         " components but input u has width " + std::to_string(n) + " (give 1 or " +
-                         std::to_string(k_.rows()) + ")");
+      p.fail_block(p.block_prefix() + "gain k has " + std::to_string(k_.rows()) +
+                   " components but input u has width " + std::to_string(n) + " (give 1 or " +
+                   std::to_string(k_.rows()) + ")");
     }
   }
 
@@ -56,7 +57,6 @@ class Gain final : public Block {
   }
 
  private:
-  Params params_;  // for errors found in finalize()
   Eigen::MatrixXd k_;
   Mode mode_ = Mode::Scalar;
 };
@@ -77,7 +77,8 @@ BlockInfo gain_info() {
                   .doc = "the gain: number, list (elementwise) or list of lists (matrix)"}};
   info.inputs = {{"u", "inherited (cols(K) for a matrix)", "signal to scale"}};
   info.outputs = {{"y", "width of u, length of k, or rows(K)", "k*u"}};
-  info.sample_time = "inherited";
+  info.sample_time = SampleTime::Inherited;
+  info.example = "{k: 2.5}";
   info.make = [](const Params& p) { return std::make_unique<Gain>(p); };
   return info;
 }

@@ -1,4 +1,5 @@
-#include "blocks/math/mux.hpp"
+// Concatenates its inputs u1…un into one vector.
+#include "blocks/framework/registry.hpp"
 
 #include <algorithm>
 #include <string>
@@ -11,7 +12,7 @@ namespace {
 
 class Mux final : public Block {
  public:
-  explicit Mux(const Params& p) : params_(p), widths_(port_widths(p, "inputs")) {
+  explicit Mux(const Params& p) : widths_(port_widths(p, "inputs")) {
     for (size_t i = 0; i < widths_.size(); ++i) add_input(numbered("u", i + 1), widths_[i]);
     add_output("y");
   }
@@ -27,11 +28,11 @@ class Mux final : public Block {
     out[0] = total;
   }
 
-  void finalize(std::span<int> in, std::span<const int> /*out*/) override {
+  void finalize(std::span<int> in, std::span<const int> /*out*/, const Params& p) override {
     for (size_t i = 0; i < in.size(); ++i) {
       if (widths_[i] != kInherit && in[i] != widths_[i]) {
-        params_.fail("inputs", "input u" + std::to_string(i + 1) + " is declared with width " +
-                                   std::to_string(widths_[i]) + " but has width " + std::to_string(in[i]));
+        p.fail("inputs", "input u" + std::to_string(i + 1) + " is declared with width " +
+                             std::to_string(widths_[i]) + " but has width " + std::to_string(in[i]));
       }
     }
   }
@@ -45,7 +46,6 @@ class Mux final : public Block {
   }
 
  private:
-  Params params_;  // for errors found in finalize()
   std::vector<int> widths_;
 };
 
@@ -65,7 +65,8 @@ BlockInfo mux_info() {
            "(-1: inherited)"}};
   info.inputs = {{"u1…un", "inherited, or as listed in inputs", "the pieces"}};
   info.outputs = {{"y", "sum of the input widths", "[u1; u2; …; un]"}};
-  info.sample_time = "inherited";
+  info.sample_time = SampleTime::Inherited;
+  info.example = "{inputs: 3}";
   info.inputs_from_wiring = true;  // `inputs` left out: as many as the diagram wires
   info.make = [](const Params& p) { return std::make_unique<Mux>(p); };
   return info;

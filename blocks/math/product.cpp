@@ -1,4 +1,5 @@
-#include "blocks/math/product.hpp"
+// Elementwise product and quotient of its inputs: ops "*/" gives y = u1 / u2.
+#include "blocks/framework/registry.hpp"
 
 #include <algorithm>
 #include <string>
@@ -54,7 +55,8 @@ BlockInfo product_info() {
                   .doc = "one '*' (multiply) or '/' (divide) per input u1…un"}};
   info.inputs = {{"u1…un", "inherited (all equal, or 1)", "one input per op; u when there is one op"}};
   info.outputs = {{"y", "widest input (1 for a single op)", "the product"}};
-  info.sample_time = "inherited";
+  info.sample_time = SampleTime::Inherited;
+  info.example = "{ops: '*/'}";
   info.make = [](const Params& p) { return std::make_unique<Product>(p); };
   return info;
 }

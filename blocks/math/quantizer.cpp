@@ -1,4 +1,5 @@
-#include "blocks/math/quantizer.hpp"
+// y = q round(u / q), elementwise, halves rounded away from zero.
+#include "blocks/framework/registry.hpp"
 
 #include <cmath>
 
@@ -10,7 +11,7 @@ namespace {
 
 class Quantizer final : public Block {
  public:
-  explicit Quantizer(const Params& p) : params_(p) {
+  explicit Quantizer(const Params& p) {
     // Checked here, not in finalize(), so a bad interval is reported even in a diagram that fails to wire.
     for (double q : p.vector("q")) {
       if (!(q > 0) || !std::isfinite(q)) p.fail("q", "must be > 0 and finite");
@@ -19,8 +20,8 @@ class Quantizer final : public Block {
     add_output("y");
   }
 
-  void finalize(std::span<int> in, std::span<const int> /*out*/) override {
-    q_ = broadcast(params_, "q", in[0], "the input width");
+  void finalize(std::span<int> in, std::span<const int> /*out*/, const Params& p) override {
+    q_ = broadcast(p, "q", in[0], "the input width");
   }
 
   // std::round rounds halves away from zero (Simulink's Quantizer does the same), so the quantizer is odd:
@@ -35,7 +36,6 @@ class Quantizer final : public Block {
   }
 
  private:
-  Params params_;  // q is expanded to the input width in finalize()
   Eigen::VectorXd q_;
 };
 
@@ -58,7 +58,8 @@ BlockInfo quantizer_info() {
   };
   info.inputs = {{"u", "inherited", "signal to quantize"}};
   info.outputs = {{"y", "width of u", "u rounded to the nearest multiple of q"}};
-  info.sample_time = "inherited";
+  info.sample_time = SampleTime::Inherited;
+  info.example = "{q: 0.001}";
   info.make = [](const Params& p) { return std::make_unique<Quantizer>(p); };
   return info;
 }

@@ -1,4 +1,5 @@
-#include "blocks/math/sum.hpp"
+// y = ±u1 ±u2 … with one sign per input, from the `signs` string.
+#include "blocks/framework/registry.hpp"
 
 #include <algorithm>
 #include <string>
@@ -55,7 +56,8 @@ BlockInfo sum_info() {
                   .doc = "one '+' or '-' per input u1…un"}};
   info.inputs = {{"u1…un", "inherited (all equal, or 1)", "one input per sign; u when there is one sign"}};
   info.outputs = {{"y", "widest input (1 for a single sign)", "the signed sum"}};
-  info.sample_time = "inherited";
+  info.sample_time = SampleTime::Inherited;
+  info.example = "{signs: '+-+'}";
   info.make = [](const Params& p) { return std::make_unique<Sum>(p); };
   return info;
 }

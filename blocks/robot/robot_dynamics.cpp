@@ -1,4 +1,7 @@
-#include "blocks/robot/robot_dynamics.hpp"
+// robot_dynamics: the plant. States q, q̇ of an n-joint chain; q̈ = M(q)⁻¹ (τ_applied + τ_dist − C(q,q̇)q̇ − g(q)
+// − F(q̇)), τ_applied = clamp(τ, −τ_max, τ_max) by the robot file's drive limits (none with ideal: true);
+// q_enc is q as the encoders report it.
+#include "blocks/framework/registry.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -48,7 +51,7 @@ class RobotDynamics final : public Block {
     set_states(2 * n, 0);
   }
 
-  void finalize(std::span<int> in, std::span<const int> /*out*/) override { in[1] = n_; }
+  void finalize(std::span<int> in, std::span<const int> /*out*/, const Params& /*p*/) override { in[1] = n_; }
 
   void initialize(const BlockIo& io) const override {
     auto x = io.x_mut();
@@ -178,7 +181,8 @@ BlockInfo robot_dynamics_info() {
       {"tau_applied", "n",
        "the torques the drives applied: clamp(tau, -tau_max, tau_max) (tau without limits or with "
        "ideal: true; tau_dist not included)"}};
-  info.sample_time = "continuous";
+  info.sample_time = SampleTime::Continuous;
+  info.example = "{model: puma560, joints: 3, payload: 1}";
   info.make = [](const Params& p) { return std::make_unique<RobotDynamics>(p); };
   return info;
 }

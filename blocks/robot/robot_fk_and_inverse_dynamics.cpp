@@ -1,4 +1,5 @@
-#include "blocks/robot/robot_fk_and_inverse_dynamics.hpp"
+// robot_fk (q -> tool position, rotation vector, 4x4 pose) and robot_inverse_dynamics (q, q', q'' -> tau).
+#include "blocks/framework/registry.hpp"
 
 #include "blocks/robot/robot_model_param.hpp"
 #include "robot/robot.hpp"
@@ -70,7 +71,8 @@ BlockInfo robot_fk_info() {
   info.outputs = {{"p", "3", "tool position in the base frame (m)"},
                   {"rotvec", "3", "tool orientation as a rotation vector (axis times angle, rad)"},
                   {"T", "16", "the 4x4 pose, row-major"}};
-  info.sample_time = "inherited";
+  info.sample_time = SampleTime::Inherited;
+  info.example = "{model: puma560}";
   info.make = [](const Params& p) { return std::make_unique<RobotFk>(p); };
   return info;
 }
@@ -83,7 +85,8 @@ BlockInfo robot_inverse_dynamics_info() {
   info.params = robot_model_params("model", "the robot", true, true);
   info.inputs = {{"q", "n", "joint angles (rad)"}, {"qd", "n", "joint rates (rad/s)"}, {"qdd", "n", "joint accelerations"}};
   info.outputs = {{"tau", "n", "joint torques (N m)"}};
-  info.sample_time = "inherited";
+  info.sample_time = SampleTime::Inherited;
+  info.example = "{model: puma560, joints: 3}";
   info.make = [](const Params& p) { return std::make_unique<RobotInverseDynamics>(p); };
   return info;
 }

@@ -1,4 +1,5 @@
-#include "blocks/robot/robot_ik.hpp"
+// Inverse kinematics: a target tool position (3) or pose (16, row-major 4x4) -> joint angles q.
+#include "blocks/framework/registry.hpp"
 
 #include <limits>
 
@@ -28,8 +29,7 @@ int all_joints(const Params& p) {
 // (a singular wrist is not a failure: q4 = 0 and q6 take up the free rotation).
 class RobotIk final : public Block {
  public:
-  explicit RobotIk(const Params& p)
-      : params_(p), n_(all_joints(p)), model_(load_robot_model(p, "model", n_)) {
+  explicit RobotIk(const Params& p) : n_(all_joints(p)), model_(load_robot_model(p, "model", n_)) {
     if (!robot::parse_puma_config(p.string("config"), config_))
       p.fail("config", "uses letters other than l/r (arm), u/d (elbow), n/f (wrist)");
     const Eigen::VectorXd q0 = p.vector("q0");
@@ -43,12 +43,12 @@ class RobotIk final : public Block {
     add_output("q", n_);
   }
 
-  void finalize(std::span<int> in, std::span<const int> /*out*/) override {
+  void finalize(std::span<int> in, std::span<const int> /*out*/, const Params& p) override {
     if (in[0] != 3 && in[0] != 16)
-      params_.fail_block("block '" + params_.block_name() +
-                         "': input target must have width 3 (position) or 16 "
-                         "(4x4 pose, row-major), not " +
-                         std::to_string(in[0]));
+      p.fail_block(p.block_prefix() +
+                   "input target must have width 3 (position) or 16 "
+                   "(4x4 pose, row-major), not " +
+                   std::to_string(in[0]));
     position_only_ = in[0] == 3;
     closed_form_ = !position_only_ && robot::is_puma_like(*model_);
   }
@@ -76,7 +76,6 @@ class RobotIk final : public Block {
   }
 
  private:
-  Params params_;
   int n_;
   std::shared_ptr<const robot::RobotModel> model_;
   robot::PumaConfig config_;
@@ -107,7 +106,8 @@ BlockInfo robot_ik_info() {
                          .doc = "starting guess of the numerical solver (rad; one number for all joints)"});
   info.inputs = {{"target", "3 or 16", "tool position (m), or 4x4 pose row-major"}};
   info.outputs = {{"q", "n", "joint angles (rad), in (-pi, pi]"}};
-  info.sample_time = "inherited";
+  info.sample_time = SampleTime::Inherited;
+  info.example = "{model: puma560, joints: 3, q0: 0}";
   info.make = [](const Params& p) { return std::make_unique<RobotIk>(p); };
   return info;
 }

@@ -1,4 +1,6 @@
-#include "blocks/sinks/scope.hpp"
+// scope: records its inputs u1…un at every log time; the run writes them as CSV (README, "Scopes").
+// The block itself computes nothing: the simulator copies its inputs into the Context's log.
+#include "blocks/framework/registry.hpp"
 
 namespace blocksim {
 
@@ -27,7 +29,8 @@ BlockInfo scope_info() {
       {"inputs", ParamType::Integer, "1", false, 1, 1000, "number of inputs u1…un (default: as many as are wired)"},
   };
   info.inputs = {{"u1…un", "inherited", "signals to record"}};
-  info.sample_time = "log times (solver log_dt)";
+  info.sample_time = SampleTime::LogTimes;
+  info.example = "{file: arm.csv, labels: [q1, q2], inputs: 2}";
   info.inputs_from_wiring = true;
   info.role = BlockRole::Scope;
   info.make = [](const Params& p) { return std::make_unique<Scope>(p); };

@@ -1,4 +1,5 @@
-#include "blocks/sinks/terminator.hpp"
+// Accepts any input and does nothing with it (caps an output that is not needed).
+#include "blocks/framework/registry.hpp"
 
 namespace blocksim {
 
@@ -19,7 +20,8 @@ BlockInfo terminator_info() {
   info.kind = "sinks";
   info.doc = "Accepts a signal of any width and ignores it: marks an output as deliberately unused.";
   info.inputs = {{"u", "inherited", "any signal (not read)"}};
-  info.sample_time = "inherited";
+  info.sample_time = SampleTime::Inherited;
+  info.example = "{}";
   info.make = [](const Params& p) { return std::make_unique<Terminator>(p); };
   return info;
 }

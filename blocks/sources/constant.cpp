@@ -1,4 +1,5 @@
-#include "blocks/sources/constant.hpp"
+// y = value (a number or a vector), at all times.
+#include "blocks/framework/registry.hpp"
 
 namespace blocksim {
 
@@ -28,7 +29,8 @@ BlockInfo constant_info() {
                   .default_yaml = "1",
                   .doc = "the output: a number or a list (its length is the output width)"}};
   info.outputs = {{"y", "length of value", "the constant"}};
-  info.sample_time = "constant";
+  info.sample_time = SampleTime::Constant;
+  info.example = "{value: [1, 2]}";
   info.make = [](const Params& p) { return std::make_unique<Constant>(p); };
   return info;
 }

@@ -1,4 +1,6 @@
-#include "blocks/sources/piecewise.hpp"
+// A profile of time from a table (times, values): linear interpolation or zero-order hold, optionally
+// repeated with period = the last time.
+#include "blocks/framework/registry.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -82,8 +84,8 @@ class Piecewise final : public Block {
     }
     if (last_ == 0) return;  // one row repeated: a constant
     if (t_end / period_ * static_cast<double>(last_ + 1) > kMaxKnots) {
-      throw InputError(block_loc_, "block '" + block_name_ +
-                                       "': repeated with its period (the last time), the profile has more "
+      throw InputError(block_loc_, block_prefix(block_name_) +
+                                       "repeated with its period (the last time), the profile has more "
                                        "than 1e7 knots before t_end");
     }
     for (double k = 0; period_start(k) <= t_end; ++k) {
@@ -165,7 +167,8 @@ BlockInfo piecewise_info() {
        .doc = "repeat the profile with period = the last time"},
   };
   info.outputs = {{"y", "length of a row of values", "the profile at t"}};
-  info.sample_time = "continuous";
+  info.sample_time = SampleTime::Continuous;
+  info.example = "{times: [0, 1, 3], values: [0, 1, 1]}";
   info.make = [](const Params& p) { return std::make_unique<Piecewise>(p); };
   return info;
 }

@@ -1,4 +1,5 @@
-#include "blocks/sources/pulse.hpp"
+// Rectangular pulse train: amplitude for the first duty*period of each period after delay, 0 otherwise.
+#include "blocks/framework/registry.hpp"
 
 #include <cmath>
 
@@ -41,7 +42,7 @@ class Pulse final : public Block {
       return;
     }
     if ((t_end - delay_) / period_ * 2 > kMaxEdges) {
-      throw InputError(block_loc_, "block '" + block_name_ + "': pulse period " + format_number(period_) +
+      throw InputError(block_loc_, block_prefix(block_name_) + "pulse period " + format_number(period_) +
                                        " s gives more than 1e7 edges before t_end");
     }
     for (double k = 0;; ++k) {
@@ -101,7 +102,8 @@ BlockInfo pulse_info() {
        .doc = "time of the first rising edge, in s"},
   };
   info.outputs = {{"y", "length of amplitude", "the pulse train"}};
-  info.sample_time = "continuous";
+  info.sample_time = SampleTime::Continuous;
+  info.example = "{amplitude: 1, period: 2, duty: 0.25}";
   info.make = [](const Params& p) { return std::make_unique<Pulse>(p); };
   return info;
 }

@@ -1,4 +1,5 @@
-#include "blocks/sources/ramp.hpp"
+// y = initial + slope * max(0, t - start).
+#include "blocks/framework/registry.hpp"
 
 #include "blocks/math/broadcast.hpp"
 
@@ -54,7 +55,8 @@ BlockInfo ramp_info() {
       {.name = "initial", .type = ParamType::Vector, .default_yaml = "0", .doc = "output before the start"},
   };
   info.outputs = {{"y", "widest of slope, start, initial", "the ramp signal"}};
-  info.sample_time = "continuous";
+  info.sample_time = SampleTime::Continuous;
+  info.example = "{slope: 0.5, start: 1}";
   info.make = [](const Params& p) { return std::make_unique<Ramp>(p); };
   return info;
 }

@@ -1,4 +1,5 @@
-#include "blocks/sources/sine.hpp"
+// y = amplitude * sin(frequency * t + phase) + bias.
+#include "blocks/framework/registry.hpp"
 
 #include <cmath>
 
@@ -53,7 +54,8 @@ BlockInfo sine_info() {
       {.name = "bias", .type = ParamType::Vector, .default_yaml = "0", .doc = "offset added to the wave"},
   };
   info.outputs = {{"y", "widest of the parameters", "the sine wave"}};
-  info.sample_time = "continuous";
+  info.sample_time = SampleTime::Continuous;
+  info.example = "{amplitude: 1, frequency: 0.5}";
   info.make = [](const Params& p) { return std::make_unique<Sine>(p); };
   return info;
 }

@@ -1,4 +1,5 @@
-#include "blocks/sources/step.hpp"
+// y = initial before `time`, final from `time` on; the edge is a solver breakpoint.
+#include "blocks/framework/registry.hpp"
 
 #include "blocks/math/broadcast.hpp"
 
@@ -54,7 +55,8 @@ BlockInfo step_info() {
        .doc = "output from the step time on"},
   };
   info.outputs = {{"y", "widest of time, initial, final", "the step signal"}};
-  info.sample_time = "continuous";
+  info.sample_time = SampleTime::Continuous;
+  info.example = "{time: 1, final: 2}";
   info.make = [](const Params& p) { return std::make_unique<Step>(p); };
   return info;
 }
