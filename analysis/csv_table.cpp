@@ -6,9 +6,9 @@
 #include <fstream>
 #include <sstream>
 
+#include "analysis/column_name.hpp"
 #include "util/input_error.hpp"
 #include "util/number_format.hpp"
-#include "analysis/column_name.hpp"
 
 namespace blocksim::metrics {
 

@@ -5,9 +5,9 @@
 #include <cmath>
 #include <cstdio>
 
+#include "analysis/column_name.hpp"
 #include "util/input_error.hpp"
 #include "util/number_format.hpp"
-#include "analysis/column_name.hpp"
 
 namespace blocksim::metrics {
 

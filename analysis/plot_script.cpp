@@ -6,9 +6,9 @@
 #include <filesystem>
 #include <set>
 
+#include "analysis/column_name.hpp"
 #include "util/input_error.hpp"
 #include "util/number_format.hpp"
-#include "analysis/column_name.hpp"
 
 namespace blocksim::metrics {
 

@@ -4,8 +4,8 @@
 
 #include "apps/cli_common.hpp"
 #include "apps/commands.hpp"
-#include "util/number_format.hpp"
 #include "blocks/framework/registry.hpp"
+#include "util/number_format.hpp"
 
 namespace blocksim::cli {
 
@@ -22,15 +22,20 @@ void print_one(const BlockInfo& info, bool with_example) {
   std::cout << info.type << " (" << info.kind << ")\n  " << info.doc << "\n";
   std::cout << "  sample time: " << to_string(info.sample_time) << "\n";
   std::cout << "  inputs:" << (info.inputs.empty() ? " none" : "") << "\n";
-  for (const auto& p : info.inputs) std::cout << "    " << p.name << " [" << p.width << "]  " << p.doc << "\n";
+  for (const auto& p : info.inputs)
+    std::cout << "    " << p.name << " [" << p.width << "]  " << p.doc << "\n";
   std::cout << "  outputs:" << (info.outputs.empty() ? " none" : "") << "\n";
-  for (const auto& p : info.outputs) std::cout << "    " << p.name << " [" << p.width << "]  " << p.doc << "\n";
+  for (const auto& p : info.outputs)
+    std::cout << "    " << p.name << " [" << p.width << "]  " << p.doc << "\n";
   std::cout << "  parameters:" << (info.params.empty() ? " none" : "") << "\n";
   for (const auto& p : info.params) {
     std::cout << "    " << p.name << " (" << to_string(p.type) << range_of(p) << ")";
-    if (p.required) std::cout << " required";
-    else if (!p.default_yaml.empty()) std::cout << " default " << p.default_yaml;
-    else std::cout << " optional";
+    if (p.required)
+      std::cout << " required";
+    else if (!p.default_yaml.empty())
+      std::cout << " default " << p.default_yaml;
+    else
+      std::cout << " optional";
     std::cout << "  " << p.doc << "\n";
   }
   if (with_example && !info.example.empty()) std::cout << "  example: " << info.example << "\n";
@@ -65,8 +70,10 @@ void add_blocks_command(CLI::App& app, int& status) {
           std::cout << "\n";
         }
       }
-      std::cout << "== structure ==\nsubsystem: params file (YAML diagram, relative to this file), parameters (map)\n"
-                << "inport / outport: the ports of a subsystem file; param index (order); named by the block name\n";
+      std::cout << "== structure ==\nsubsystem: params file (YAML diagram, relative to this file), "
+                   "parameters (map)\n"
+                << "inport / outport: the ports of a subsystem file; param index (order); named by the block "
+                   "name\n";
       return 0;
     });
   });

@@ -8,10 +8,10 @@
 #include <string>
 #include <vector>
 
-#include "apps/commands.hpp"
-#include "util/input_error.hpp"
 #include "analysis/csv_table.hpp"
 #include "analysis/metrics_report.hpp"
+#include "apps/commands.hpp"
+#include "util/input_error.hpp"
 
 namespace blocksim::cli {
 

@@ -7,11 +7,11 @@
 #include <string>
 #include <vector>
 
-#include "apps/commands.hpp"
-#include "util/input_error.hpp"
 #include "analysis/csv_table.hpp"
 #include "analysis/gnuplot.hpp"
 #include "analysis/plot_script.hpp"
+#include "apps/commands.hpp"
+#include "util/input_error.hpp"
 
 namespace blocksim::cli {
 

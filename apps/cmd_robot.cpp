@@ -13,8 +13,8 @@
 
 #include "apps/cli_common.hpp"
 #include "apps/commands.hpp"
-#include "util/number_format.hpp"
 #include "robot/robot.hpp"
+#include "util/number_format.hpp"
 
 namespace blocksim::cli {
 

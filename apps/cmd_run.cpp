@@ -3,10 +3,10 @@
 
 #include "apps/cli_common.hpp"
 #include "apps/commands.hpp"
-#include "util/number_format.hpp"
 #include "scheduler/context.hpp"
 #include "scheduler/scope_writer.hpp"
 #include "scheduler/simulator.hpp"
+#include "util/number_format.hpp"
 
 namespace blocksim::cli {
 
@@ -18,7 +18,8 @@ void add_run_command(CLI::App& app, int& status) {
   auto quiet = std::make_shared<bool>(false);
   cmd->add_option("diagram", args->path, "Diagram file (YAML)")->required();
   cmd->add_option("--set", args->sets, "Override a parameter: NAME=VALUE or BLOCK.PARAM=VALUE (repeatable)");
-  cmd->add_option("--params", args->params_file, "YAML file of NAME: VALUE overrides (e.g. a tuner's best.yaml)");
+  cmd->add_option("--params", args->params_file,
+                  "YAML file of NAME: VALUE overrides (e.g. a tuner's best.yaml)");
   cmd->add_option("--out", *out, "Output directory (default out/<diagram name>/)");
   cmd->add_option("--t-end", solver->t_end, "End time [s]");
   cmd->add_option("--solver", solver->method, "euler, rk4 or dopri5");
@@ -38,13 +39,15 @@ void add_run_command(CLI::App& app, int& status) {
       const auto written = write_scopes(ctx, dir, r.ok);
       if (!r.ok) {
         std::cerr << "error: " << r.message << "\n";
-        for (const auto& w : written) std::cerr << "note: kept " << w.path << " (" << w.rows << " complete rows)\n";
+        for (const auto& w : written)
+          std::cerr << "note: kept " << w.path << " (" << w.rows << " complete rows)\n";
         return 1;
       }
       if (!*quiet) {
         for (const auto& w : written) {
           std::cout << w.path << ": " << w.rows << " rows";
-          for (size_t i = 0; i < w.last.size(); ++i) std::cout << (i ? ", " : "; final ") << w.labels[i] << "=" << format_number(w.last[i]);
+          for (size_t i = 0; i < w.last.size(); ++i)
+            std::cout << (i ? ", " : "; final ") << w.labels[i] << "=" << format_number(w.last[i]);
           std::cout << "\n";
         }
         if (written.empty()) std::cout << "(the diagram has no scope; nothing written)\n";

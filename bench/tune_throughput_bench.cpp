@@ -16,8 +16,8 @@
 #include <string>
 #include <vector>
 
-#include "tuning/pso/rng.hpp"
 #include "tuning/evaluator.hpp"
+#include "tuning/pso/rng.hpp"
 #include "tuning/spec.hpp"
 
 namespace {

@@ -4,8 +4,8 @@
 #include <string>
 #include <vector>
 
-#include "util/input_error.hpp"
 #include "robot/model.hpp"
+#include "util/input_error.hpp"
 
 namespace blocksim::robot {
 

@@ -67,7 +67,8 @@ SourceLoc field_loc(const SolverSpec& s, const std::string& key) {
 
 void validate_solver(const SolverSpec& s) {
   if (!(s.dt > 0)) throw InputError(field_loc(s, "dt"), "solver dt must be > 0, got " + format_number(s.dt));
-  if (!(s.t_end >= 0)) throw InputError(field_loc(s, "t_end"), "solver t_end must be >= 0, got " + format_number(s.t_end));
+  if (!(s.t_end >= 0))
+    throw InputError(field_loc(s, "t_end"), "solver t_end must be >= 0, got " + format_number(s.t_end));
   if (s.log_dt < 0) throw InputError(field_loc(s, "log_dt"), "solver log_dt must be > 0");
   const double log_dt = s.log_dt > 0 ? s.log_dt : s.dt;
   if (s.method != "dopri5" && s.t_end / s.dt > 1e9) {
@@ -89,11 +90,13 @@ void validate_solver(const SolverSpec& s) {
   if (s.method != "dopri5") {
     const double ratio = log_dt / s.dt;
     if (std::abs(ratio - std::round(ratio)) > 1e-9 * ratio || std::round(ratio) < 1) {
-      throw InputError(field_loc(s, "log_dt"), "log_dt (" + format_number(log_dt) + ") must be a whole multiple of dt (" +
-                                                   format_number(s.dt) + ") for the fixed-step solver " + s.method);
+      throw InputError(field_loc(s, "log_dt"),
+                       "log_dt (" + format_number(log_dt) + ") must be a whole multiple of dt (" +
+                           format_number(s.dt) + ") for the fixed-step solver " + s.method);
     }
   } else {
-    if (!(s.rtol > 0) || !(s.atol > 0)) throw InputError(field_loc(s, s.rtol > 0 ? "atol" : "rtol"), "dopri5 needs rtol > 0 and atol > 0");
+    if (!(s.rtol > 0) || !(s.atol > 0))
+      throw InputError(field_loc(s, s.rtol > 0 ? "atol" : "rtol"), "dopri5 needs rtol > 0 and atol > 0");
     if (s.max_step < 0) throw InputError(field_loc(s, "max_step"), "max_step must be >= 0");
   }
 }
@@ -105,8 +108,10 @@ DiagramSpec load_diagram_spec(const std::string& path) {
   const std::string& file = d.file;
   YAML::Node root = load_yaml_file(path);
   require_map(root, file, "a diagram");
-  check_keys(root, file, {"name", "solver", "parameters", "blocks", "connections", "description"}, "a diagram");
-  d.name = root["name"] ? yaml_string(root["name"], file, "name") : std::filesystem::path(path).stem().string();
+  check_keys(root, file, {"name", "solver", "parameters", "blocks", "connections", "description"},
+             "a diagram");
+  d.name =
+      root["name"] ? yaml_string(root["name"], file, "name") : std::filesystem::path(path).stem().string();
   if (root["solver"]) parse_solver(root["solver"], file, d.solver);
   if (const YAML::Node params = root["parameters"]) {
     require_map(params, file, "parameters");
@@ -131,7 +136,9 @@ DiagramSpec load_diagram_spec(const std::string& path) {
     spec.type = yaml_string(b["type"], file, "block type");
     spec.type_loc = loc_of(b["type"], file);
     if (spec.name.empty() || spec.name.find_first_of("./ \t->") != std::string::npos) {
-      throw InputError(loc_of(b["name"], file), "block name '" + spec.name + "' may not be empty or contain '.', '/', '-', '>' or spaces");
+      throw InputError(
+          loc_of(b["name"], file),
+          "block name '" + spec.name + "' may not be empty or contain '.', '/', '-', '>' or spaces");
     }
     if (auto [it, fresh] = seen.emplace(spec.name, spec.loc); !fresh) {
       throw InputError(loc_of(b["name"], file), "duplicate block name '" + spec.name + "'",
@@ -146,7 +153,8 @@ DiagramSpec load_diagram_spec(const std::string& path) {
             if (kv.second.IsNull()) continue;
             require_map(kv.second, file, "subsystem parameters");
             for (const auto& sp : kv.second) {
-              spec.subsystem_parameters[sp.first.Scalar()] = {parse_param_expr(sp.second, file), loc_of(sp.first, file)};
+              spec.subsystem_parameters[sp.first.Scalar()] = {parse_param_expr(sp.second, file),
+                                                              loc_of(sp.first, file)};
             }
             continue;
           }
@@ -165,18 +173,21 @@ DiagramSpec load_diagram_spec(const std::string& path) {
         s.period = yaml_number(st, file, "sample_time");
       }
       if (!(s.period > 0)) throw InputError(s.loc, "sample_time period must be > 0");
-      if (s.offset < 0 || s.offset >= s.period) throw InputError(s.loc, "sample_time offset must be in [0, period)");
+      if (s.offset < 0 || s.offset >= s.period)
+        throw InputError(s.loc, "sample_time offset must be in [0, period)");
       spec.sample_time = s;
     }
     d.blocks.push_back(std::move(spec));
   }
   if (const YAML::Node conns = root["connections"]) {
-    if (!conns.IsSequence()) throw InputError(loc_of(conns, file), "'connections' must be a list of \"a -> b.u\"");
+    if (!conns.IsSequence())
+      throw InputError(loc_of(conns, file), "'connections' must be a list of \"a -> b.u\"");
     for (const auto& c : conns) {
       const SourceLoc loc = loc_of(c, file);
       const std::string text = yaml_string(c, file, "connection");
       const auto arrow = text.find("->");
-      if (arrow == std::string::npos) throw InputError(loc, "connection '" + text + "' must be \"source -> destination\"");
+      if (arrow == std::string::npos)
+        throw InputError(loc, "connection '" + text + "' must be \"source -> destination\"");
       ConnectionSpec cs;
       cs.loc = loc;
       cs.from = parse_port_ref(text.substr(0, arrow), loc);

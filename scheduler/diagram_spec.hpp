@@ -14,11 +14,11 @@ namespace blocksim {
 struct SolverSpec {
   std::string method = "rk4";  // euler | rk4 | dopri5
   double t_end = 10.0;
-  double dt = 1e-3;      // fixed step (euler, rk4); initial step hint for dopri5
-  double log_dt = 0.0;   // 0: same as dt
-  double rtol = 1e-6;    // dopri5
-  double atol = 1e-9;    // dopri5
-  double max_step = 0;   // dopri5, 0: no limit beyond log_dt
+  double dt = 1e-3;                       // fixed step (euler, rk4); initial step hint for dopri5
+  double log_dt = 0.0;                    // 0: same as dt
+  double rtol = 1e-6;                     // dopri5
+  double atol = 1e-9;                     // dopri5
+  double max_step = 0;                    // dopri5, 0: no limit beyond log_dt
   std::map<std::string, SourceLoc> locs;  // where each field was written (for errors)
   SourceLoc loc;
 };

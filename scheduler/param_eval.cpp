@@ -4,19 +4,21 @@
 
 namespace blocksim {
 
-Params build_params(const BlockInfo& info, const std::map<std::string, GivenParam>& given, const ScopeValues& scope,
-                    const std::string& block_name, const SourceLoc& block_loc, const std::string& base_dir,
-                    ResourceCache* cache) {
+Params build_params(const BlockInfo& info, const std::map<std::string, GivenParam>& given,
+                    const ScopeValues& scope, const std::string& block_name, const SourceLoc& block_loc,
+                    const std::string& base_dir, ResourceCache* cache) {
   std::vector<std::string> known;
   for (const auto& spec : info.params) known.push_back(spec.name);
   for (const auto& [name, g] : given) {
     bool ok = false;
     for (const auto& k : known) ok = ok || k == name;
     if (ok) continue;
-    InputError err(g.key_loc, "block '" + block_name + "' of type '" + info.type + "' has no parameter '" + name + "'");
+    InputError err(g.key_loc,
+                   "block '" + block_name + "' of type '" + info.type + "' has no parameter '" + name + "'");
     const std::string guess = closest_match(name, known);
     if (!guess.empty()) err.add_note("did you mean '" + guess + "'?");
-    if (known.empty()) err.add_note("type '" + info.type + "' takes no parameters");
+    if (known.empty())
+      err.add_note("type '" + info.type + "' takes no parameters");
     else {
       std::string all;
       for (const auto& k : known) all += (all.empty() ? "" : ", ") + k;

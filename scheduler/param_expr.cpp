@@ -61,7 +61,8 @@ double eval_scalar_text(const std::string& text, const SourceLoc& loc, const Sco
       if (name.empty()) throw InputError(loc, "'$' must be followed by a parameter name");
       if (it == scope.end()) unknown_name(name, loc, scope);
       if (!it->second.is_scalar()) {
-        throw InputError(loc, "parameter '$" + name + "' is not a single number and cannot be used in an expression");
+        throw InputError(
+            loc, "parameter '$" + name + "' is not a single number and cannot be used in an expression");
       }
       storage[i] = it->second.numbers(0, 0);
       parser.DefineVar("$" + name, &storage[i]);
@@ -112,7 +113,9 @@ Value eval_list(const ParamExpr& expr, const ScopeValues& scope) {
   return Value::matrix(m, expr.loc);
 }
 
-std::string text_of(const ParamExpr& e) { return e.text; }
+std::string text_of(const ParamExpr& e) {
+  return e.text;
+}
 
 }  // namespace
 
@@ -124,7 +127,8 @@ ParamExpr parse_param_expr(const YAML::Node& node, const std::string& file) {
     for (const auto& item : node) e.items.push_back(parse_param_expr(item, file));
     return e;
   }
-  if (node.IsMap()) throw InputError(e.loc, "a parameter value must be a number, a list or a string, not a map");
+  if (node.IsMap())
+    throw InputError(e.loc, "a parameter value must be a number, a list or a string, not a map");
   if (!node.IsScalar()) throw InputError(e.loc, "missing parameter value");
   e.text = node.Scalar();
   e.quoted = node.Tag() == "!";
@@ -226,7 +230,8 @@ void check_against_spec(const Value& v, const ParamSpec& spec, const std::string
   const std::string where = "block '" + block_name + "', parameter '" + spec.name + "'";
   const bool numeric = spec.type == ParamType::Real || spec.type == ParamType::Integer ||
                        spec.type == ParamType::Vector || spec.type == ParamType::Matrix;
-  if (numeric && v.kind != Value::Kind::Numbers) throw InputError(v.loc, where + ": expected a number, got text");
+  if (numeric && v.kind != Value::Kind::Numbers)
+    throw InputError(v.loc, where + ": expected a number, got text");
   if (v.kind != Value::Kind::Numbers) return;
   const auto& m = v.numbers;
   if ((spec.type == ParamType::Real || spec.type == ParamType::Integer) && m.size() != 1) {

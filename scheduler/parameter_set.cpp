@@ -14,7 +14,9 @@ ParsedTarget parse_target(const std::string& target, const SourceLoc& loc) {
     const auto open = rest.rfind('[');
     if (open == std::string::npos) throw InputError(loc, "'" + target + "': unbalanced ']'");
     const std::string idx = rest.substr(open + 1, rest.size() - open - 2);
-    if (idx.empty() || idx.size() > 6 || !std::all_of(idx.begin(), idx.end(), [](char c) { return std::isdigit(static_cast<unsigned char>(c)); })) {
+    if (idx.empty() || idx.size() > 6 || !std::all_of(idx.begin(), idx.end(), [](char c) {
+          return std::isdigit(static_cast<unsigned char>(c));
+        })) {
       throw InputError(loc, "'" + target + "': the index in [] must be a whole number (0-based)");
     }
     t.index = std::stoi(idx);
@@ -30,7 +32,8 @@ ParsedTarget parse_target(const std::string& target, const SourceLoc& loc) {
   if (t.name.empty() || (dot != std::string::npos && t.block.empty())) {
     throw InputError(loc, "'" + target + "' is not a parameter name, block.param or block.param[i]");
   }
-  if (t.block.empty() && t.index >= 0) throw InputError(loc, "'" + target + "': an index applies to block parameters only");
+  if (t.block.empty() && t.index >= 0)
+    throw InputError(loc, "'" + target + "': an index applies to block parameters only");
   return t;
 }
 

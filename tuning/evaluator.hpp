@@ -10,10 +10,10 @@
 #include <vector>
 
 #include "scheduler/context.hpp"
-#include "tuning/pso/evaluator.hpp"
-#include "tuning/pso/thread_pool.hpp"
 #include "scheduler/simulator.hpp"
 #include "tuning/objective.hpp"
+#include "tuning/pso/evaluator.hpp"
+#include "tuning/pso/thread_pool.hpp"
 #include "tuning/spec.hpp"
 
 namespace blocksim::tune {

@@ -10,8 +10,8 @@
 #include <string>
 #include <vector>
 
-#include "scheduler/context.hpp"
 #include "analysis/torque_metrics.hpp"
+#include "scheduler/context.hpp"
 #include "tuning/spec.hpp"
 
 namespace blocksim::tune {

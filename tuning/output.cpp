@@ -4,9 +4,9 @@
 #include <filesystem>
 #include <stdexcept>
 
-#include "util/number_format.hpp"
 #include "analysis/gnuplot.hpp"
 #include "analysis/plot_script.hpp"
+#include "util/number_format.hpp"
 
 namespace blocksim::tune {
 

@@ -21,10 +21,10 @@
 #include <utility>
 #include <vector>
 
-#include "util/input_error.hpp"
 #include "scheduler/diagram_spec.hpp"
 #include "scheduler/parameter_set.hpp"
 #include "tuning/pso/options.hpp"
+#include "util/input_error.hpp"
 
 namespace blocksim::tune {
 

@@ -7,11 +7,11 @@
 #include <limits>
 #include <ostream>
 
-#include "util/number_format.hpp"
-#include "tuning/pso/rng.hpp"
 #include "tuning/evaluator.hpp"
 #include "tuning/output.hpp"
 #include "tuning/progress.hpp"
+#include "tuning/pso/rng.hpp"
+#include "util/number_format.hpp"
 
 namespace blocksim::tune {
 

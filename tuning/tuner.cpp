@@ -6,13 +6,13 @@
 #include <ostream>
 #include <stdexcept>
 
-#include "util/number_format.hpp"
-#include "tuning/pso/checkpoint.hpp"
 #include "scheduler/scope_writer.hpp"
 #include "tuning/evaluator.hpp"
 #include "tuning/output.hpp"
 #include "tuning/progress.hpp"
+#include "tuning/pso/checkpoint.hpp"
 #include "tuning/spec.hpp"
+#include "util/number_format.hpp"
 
 namespace blocksim::tune {
 

@@ -43,7 +43,7 @@ BlockInfo computed_torque_info() {
       "follows e'' + Kd e' + Kp e = 0: Kp = w^2, Kd = 2 w is critically damped, e(t) = e0 (1 + w t) "
       "exp(-w t) after a step.";
   info.params = robot_model_params("model", "the controller's robot model", /*required=*/true,
-                                        /*with_rigid=*/true);
+                                   /*with_rigid=*/true);
   info.params.push_back({.name = "kp",
                          .type = ParamType::Vector,
                          .default_yaml = "",

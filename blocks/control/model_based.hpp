@@ -3,12 +3,12 @@
 // apply a desired joint acceleration v through the model's inverse dynamics,
 //   tau = M^(q) v + C^(q, qd) qd + g^(q) + F^(qd)
 // (one recursive Newton-Euler pass, no mass matrix needed). F^ is the drive friction of the controller's
-// model, zero with rigid: true or a robot file without friction; docs/CONTROLLERS.md's "M^ v + C^ qd + g^" is the rigid
-// case.
+// model, zero with rigid: true or a robot file without friction; docs/CONTROLLERS.md's "M^ v + C^ qd + g^" is
+// the rigid case.
 #include <memory>
 
-#include "blocks/robot/robot_model_param.hpp"
 #include "blocks/control/joint_controller.hpp"
+#include "blocks/robot/robot_model_param.hpp"
 
 namespace blocksim {
 

@@ -11,7 +11,8 @@ BlockInfo smc_info() {
   info.type = "smc";
   info.kind = "control";
   info.doc =
-      "Sliding-mode control (the paper's section 4.2, equations cleaned up as in docs/CONTROLLERS.md): with e = q - "
+      "Sliding-mode control (the paper's section 4.2, equations cleaned up as in docs/CONTROLLERS.md): with "
+      "e = q - "
       "q_d, "
       "de = qd - ref_d, the surface s = de + Lambda e (eq. 29) and tau = M^(q) (ref_dd - Lambda de) + C^(q, "
       "qd) "

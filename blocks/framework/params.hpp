@@ -46,7 +46,8 @@ struct ParamSpec {
 class ResourceCache {
  public:
   template <class T>
-  std::shared_ptr<const T> get_or_load(const std::string& key, const std::function<std::shared_ptr<const T>()>& load) {
+  std::shared_ptr<const T> get_or_load(const std::string& key,
+                                       const std::function<std::shared_ptr<const T>()>& load) {
     std::lock_guard<std::mutex> lock(mutex_);
     auto it = items_.find(key);
     if (it != items_.end()) return std::static_pointer_cast<const T>(it->second);
@@ -65,7 +66,9 @@ class ResourceCache {
 class Params {
  public:
   Params(std::string block_name, SourceLoc block_loc, std::string base_dir, ResourceCache* cache)
-      : block_name_(std::move(block_name)), block_loc_(std::move(block_loc)), base_dir_(std::move(base_dir)),
+      : block_name_(std::move(block_name)),
+        block_loc_(std::move(block_loc)),
+        base_dir_(std::move(base_dir)),
         cache_(cache) {}
 
   void set(const std::string& name, Value v) { values_[name] = std::move(v); }
@@ -82,7 +85,7 @@ class Params {
   std::string path(const std::string& name) const;  // resolved against the diagram file's folder
 
   [[noreturn]] void fail(const std::string& name, const std::string& message) const;  // at the parameter
-  [[noreturn]] void fail_block(const std::string& message) const;                      // at the block
+  [[noreturn]] void fail_block(const std::string& message) const;                     // at the block
 
   const std::string& block_name() const { return block_name_; }
   std::string block_prefix() const { return blocksim::block_prefix(block_name_); }  // "block 'NAME': "

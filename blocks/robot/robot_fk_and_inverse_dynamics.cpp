@@ -34,7 +34,8 @@ class RobotFk final : public Block {
     io.vout(1) = aa.angle() * aa.axis();
     auto t = io.out(2);
     for (int r = 0; r < 4; ++r)
-      for (int c = 0; c < 4; ++c) t[static_cast<size_t>(4 * r + c)] = T(r, c);  // row-major, as written on paper
+      for (int c = 0; c < 4; ++c)
+        t[static_cast<size_t>(4 * r + c)] = T(r, c);  // row-major, as written on paper
   }
 
  private:
@@ -44,13 +45,16 @@ class RobotFk final : public Block {
 
 class RobotInverseDynamics final : public Block {
  public:
-  explicit RobotInverseDynamics(const Params& p) : n_(joints_of(p)), model_(load_robot_model(p, "model", n_)) {
+  explicit RobotInverseDynamics(const Params& p)
+      : n_(joints_of(p)), model_(load_robot_model(p, "model", n_)) {
     add_input("q", n_);
     add_input("qd", n_);
     add_input("qdd", n_);
     add_output("tau", n_);
   }
-  void outputs(const BlockIo& io) const override { io.vout(0) = robot::rne(*model_, ws_, io.vin(0), io.vin(1), io.vin(2)); }
+  void outputs(const BlockIo& io) const override {
+    io.vout(0) = robot::rne(*model_, ws_, io.vin(0), io.vin(1), io.vin(2));
+  }
 
  private:
   int n_;
@@ -64,7 +68,8 @@ BlockInfo robot_fk_info() {
   BlockInfo info;
   info.type = "robot_fk";
   info.kind = "robot";
-  info.doc = "Forward kinematics: the tool frame of the robot at joint angles q (joints after the first n locked).";
+  info.doc =
+      "Forward kinematics: the tool frame of the robot at joint angles q (joints after the first n locked).";
   info.params = robot_model_params("model", "the robot", true, false);
   info.params.resize(5);  // model, joints, locked, payload, mass_scale (kinematics ignore the last two)
   info.inputs = {{"q", "n", "joint angles (rad)"}};
@@ -83,7 +88,9 @@ BlockInfo robot_inverse_dynamics_info() {
   info.kind = "robot";
   info.doc = "Inverse dynamics by recursive Newton-Euler: tau = M(q) q'' + C(q,q') q' + g(q) + F(q').";
   info.params = robot_model_params("model", "the robot", true, true);
-  info.inputs = {{"q", "n", "joint angles (rad)"}, {"qd", "n", "joint rates (rad/s)"}, {"qdd", "n", "joint accelerations"}};
+  info.inputs = {{"q", "n", "joint angles (rad)"},
+                 {"qd", "n", "joint rates (rad/s)"},
+                 {"qdd", "n", "joint accelerations"}};
   info.outputs = {{"tau", "n", "joint torques (N m)"}};
   info.sample_time = SampleTime::Inherited;
   info.example = "{model: puma560, joints: 3}";

@@ -46,12 +46,13 @@ std::vector<ParamSpec> robot_model_params(const std::string& model_param, const 
                    .type = ParamType::Bool,
                    .default_yaml = "false",
                    .doc = "leave motor inertia and friction out of the controller's model"});
-    out.push_back({.name = "friction_comp",
-                   .type = ParamType::Real,
-                   .default_yaml = "1",
-                   .lower = 0,
-                   .doc = "multiplies the drive friction the controller compensates (0: none). On a real arm the "
-                          "Coulomb term switches on the sign of an estimated rate that is encoder noise at rest"});
+    out.push_back(
+        {.name = "friction_comp",
+         .type = ParamType::Real,
+         .default_yaml = "1",
+         .lower = 0,
+         .doc = "multiplies the drive friction the controller compensates (0: none). On a real arm the "
+                "Coulomb term switches on the sign of an estimated rate that is encoder noise at rest"});
   }
   return out;
 }

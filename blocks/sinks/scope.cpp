@@ -21,12 +21,16 @@ BlockInfo scope_info() {
   BlockInfo info;
   info.type = "scope";
   info.kind = "sinks";
-  info.doc = "Records its inputs at every log time and writes them as CSV: header t,<label>,…, one row per log "
-             "time. Without labels a vector input of width n from block.port is named block.port[0..n-1].";
+  info.doc =
+      "Records its inputs at every log time and writes them as CSV: header t,<label>,…, one row per log "
+      "time. Without labels a vector input of width n from block.port is named block.port[0..n-1].";
   info.params = {
-      {"file", ParamType::String, "", false, -1e300, 1e300, "CSV file, relative to the run's output directory (default <block>.csv)"},
-      {"labels", ParamType::StringList, "", false, -1e300, 1e300, "column names, one per logged signal element"},
-      {"inputs", ParamType::Integer, "1", false, 1, 1000, "number of inputs u1…un (default: as many as are wired)"},
+      {"file", ParamType::String, "", false, -1e300, 1e300,
+       "CSV file, relative to the run's output directory (default <block>.csv)"},
+      {"labels", ParamType::StringList, "", false, -1e300, 1e300,
+       "column names, one per logged signal element"},
+      {"inputs", ParamType::Integer, "1", false, 1, 1000,
+       "number of inputs u1…un (default: as many as are wired)"},
   };
   info.inputs = {{"u1…un", "inherited", "signals to record"}};
   info.sample_time = SampleTime::LogTimes;

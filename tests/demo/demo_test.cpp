@@ -1,6 +1,6 @@
-// Acceptance test of the main job: `QUICK=1 scripts/demo.sh` (what `QUICK=1 make demo` runs: the paper study and
-// the real-arm study at their short budgets) produces well-formed metrics, reports and every figure. The real
-// budget runs in `make demo`.
+// Acceptance test of the main job: `QUICK=1 scripts/demo.sh` (what `QUICK=1 make demo` runs: the paper study
+// and the real-arm study at their short budgets) produces well-formed metrics, reports and every figure. The
+// real budget runs in `make demo`.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -88,9 +88,10 @@ TEST(Demo, ShortBudgetPipelineProducesEveryOutput) {
   const auto real = [&](const std::string& f) { return dir.file("real_arm/" + f); };
   std::istringstream real_metrics(read_file(real("metrics.csv")));
   std::getline(real_metrics, line);
-  EXPECT_EQ(line,
-            "controller,link,overshoot_pct,rise_time_s,settling_time_s,mse,final_error,peak_torque_nm,tau_limit_nm,"
-            "chattering,mse_lower_bound,mse_open_loop_best");
+  EXPECT_EQ(
+      line,
+      "controller,link,overshoot_pct,rise_time_s,settling_time_s,mse,final_error,peak_torque_nm,tau_limit_nm,"
+      "chattering,mse_lower_bound,mse_open_loop_best");
   int real_rows = 0;
   while (std::getline(real_metrics, line)) {
     ++real_rows;

@@ -14,10 +14,10 @@
 #include <fstream>
 #include <string>
 
-#include "util/input_error.hpp"
 #include "scheduler/context.hpp"
 #include "scheduler/diagram.hpp"
 #include "scheduler/simulator.hpp"
+#include "util/input_error.hpp"
 
 namespace {
 

@@ -1,11 +1,11 @@
-// Order of accuracy of the solvers on x' = -x (x(t) = e^-t) and on the harmonic oscillator, and dopri5 meeting
-// its tolerance. Halving dt must divide the error by 2^p.
+// Order of accuracy of the solvers on x' = -x (x(t) = e^-t) and on the harmonic oscillator, and dopri5
+// meeting its tolerance. Halving dt must divide the error by 2^p.
 #include <gtest/gtest.h>
 
 #include <cmath>
 
-#include "util/number_format.hpp"
 #include "tests/support/run_helpers.hpp"
+#include "util/number_format.hpp"
 
 namespace blocksim {
 namespace {
@@ -38,9 +38,13 @@ double observed_order(const std::string& method, double dt) {
   return std::log2(final_error(method, dt) / final_error(method, dt / 2));
 }
 
-TEST(SolverOrder, EulerIsFirstOrder) { EXPECT_NEAR(observed_order("euler", 0.01), 1.0, 0.05); }
+TEST(SolverOrder, EulerIsFirstOrder) {
+  EXPECT_NEAR(observed_order("euler", 0.01), 1.0, 0.05);
+}
 
-TEST(SolverOrder, Rk4IsFourthOrder) { EXPECT_NEAR(observed_order("rk4", 0.05), 4.0, 0.1); }
+TEST(SolverOrder, Rk4IsFourthOrder) {
+  EXPECT_NEAR(observed_order("rk4", 0.05), 4.0, 0.1);
+}
 
 TEST(SolverOrder, Dopri5MeetsItsTolerance) {
   const double err = final_error("dopri5", 0.1);

@@ -1,9 +1,9 @@
 // Every input error of a tune spec: FILE:LINE:COL, the message, and "did you mean" where a name is close.
 #include <gtest/gtest.h>
 
+#include "tests/tuning/tune_helpers.hpp"
 #include "tuning/evaluator.hpp"
 #include "tuning/spec.hpp"
-#include "tests/tuning/tune_helpers.hpp"
 
 namespace blocksim::tune {
 namespace {

@@ -13,8 +13,8 @@ namespace blocksim::pso {
 enum class Variant {
   inertia,       // v = w v + c1 r1 (p - x) + c2 r2 (l - x)          (Shi & Eberhart; the paper's)
   constriction,  // v = chi (v + c1 r1 (p - x) + c2 r2 (l - x))      (Clerc & Kennedy 2002, chi from c1 + c2)
-  random,        // x = a fresh uniform sample of the box every iteration: pure random search, the baseline that
-                 // tells whether the swarm's moves are worth anything at the same budget
+  random,  // x = a fresh uniform sample of the box every iteration: pure random search, the baseline that
+           // tells whether the swarm's moves are worth anything at the same budget
 };
 
 enum class Topology {

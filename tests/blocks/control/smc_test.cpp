@@ -4,8 +4,8 @@
 
 #include <cmath>
 
-#include "util/input_error.hpp"
 #include "tests/blocks/control/control_test_helpers.hpp"
+#include "util/input_error.hpp"
 
 namespace blocksim::testing {
 namespace {
