@@ -1,5 +1,6 @@
 #include "apps/cli_common.hpp"
 
+#include <filesystem>
 #include <iostream>
 
 #include "util/input_error.hpp"
@@ -37,6 +38,12 @@ SolverSpec solver_with(const Diagram& d, const SolverArgs& args) {
     s.method = args.method;
   }
   return s;
+}
+
+std::string exe_dir() {
+  std::error_code ec;
+  const auto p = std::filesystem::read_symlink("/proc/self/exe", ec);
+  return ec ? std::string() : p.parent_path().string();
 }
 
 std::string output_dir(const std::string& out, const std::string& diagram_name) {

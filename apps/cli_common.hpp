@@ -11,7 +11,8 @@
 
 namespace blocksim::cli {
 
-// Runs `body`; an InputError is printed as "FILE:LINE:COL: error: …" and gives 2, any other exception gives 1.
+// Runs `body`; an InputError is printed as "FILE:LINE:COL: error: …" and gives 2, any other exception
+// gives 1.
 int guarded(const std::function<int()>& body);
 
 struct DiagramArgs {
@@ -26,6 +27,10 @@ struct SolverArgs {
   std::string method;
 };
 SolverSpec solver_with(const Diagram& d, const SolverArgs& args);
+
+// The folder of the running program ("" if unknown): build/bin of the source tree, whose diagrams/robots
+// holds the robot files a bare name (puma560) falls back on.
+std::string exe_dir();
 
 // Output directory: the --out value, or out/<diagram name>/.
 std::string output_dir(const std::string& out, const std::string& diagram_name);

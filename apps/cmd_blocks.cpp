@@ -1,10 +1,14 @@
 // blocksim blocks [TYPE]: the block catalogue, printed from the registry (so it cannot drift from the code).
+// The ports are those of a block built from the type's example, with the docs its constructor gives them.
+#include <filesystem>
 #include <iostream>
 #include <map>
 
 #include "apps/cli_common.hpp"
 #include "apps/commands.hpp"
+#include "blocks/framework/port_lines.hpp"
 #include "blocks/framework/registry.hpp"
+#include "scheduler/param_eval.hpp"
 #include "util/number_format.hpp"
 
 namespace blocksim::cli {
@@ -18,15 +22,25 @@ std::string range_of(const ParamSpec& p) {
          (hi ? format_number(p.upper) : std::string("inf")) + "]";
 }
 
+void print_ports(const char* title, const std::vector<PortLine>& lines) {
+  std::cout << "  " << title << ":" << (lines.empty() ? " none" : "") << "\n";
+  for (const auto& p : lines) std::cout << "    " << p.name << " [" << p.width << "]  " << p.what << "\n";
+}
+
+// Robot names in examples (model: puma560) are looked up as from a diagram in the source tree of
+// build/bin/blocksim, so the catalogue does not depend on the current directory.
+std::string example_dir() {
+  const std::filesystem::path tree = std::filesystem::path(exe_dir()) / ".." / "..";
+  std::error_code ec;
+  return std::filesystem::is_directory(tree / "diagrams" / "robots", ec) ? tree.string() : ".";
+}
+
 void print_one(const BlockInfo& info, bool with_example) {
   std::cout << info.type << " (" << info.kind << ")\n  " << info.doc << "\n";
   std::cout << "  sample time: " << to_string(info.sample_time) << "\n";
-  std::cout << "  inputs:" << (info.inputs.empty() ? " none" : "") << "\n";
-  for (const auto& p : info.inputs)
-    std::cout << "    " << p.name << " [" << p.width << "]  " << p.doc << "\n";
-  std::cout << "  outputs:" << (info.outputs.empty() ? " none" : "") << "\n";
-  for (const auto& p : info.outputs)
-    std::cout << "    " << p.name << " [" << p.width << "]  " << p.doc << "\n";
+  const auto block = info.make(params_from_yaml(info, info.example, "example", example_dir()));
+  print_ports("inputs", port_lines(block->inputs()));
+  print_ports("outputs", port_lines(block->outputs_decl()));
   std::cout << "  parameters:" << (info.params.empty() ? " none" : "") << "\n";
   for (const auto& p : info.params) {
     std::cout << "    " << p.name << " (" << to_string(p.type) << range_of(p) << ")";

@@ -30,12 +30,6 @@ struct RobotArgs {
   bool rigid = false;
 };
 
-std::string exe_dir() {
-  std::error_code ec;
-  const auto p = std::filesystem::read_symlink("/proc/self/exe", ec);
-  return ec ? std::string() : p.parent_path().string();
-}
-
 RobotModel load_model(const std::string& name) {
   const auto dirs = robot_search_dirs(".", exe_dir());
   const std::string path = resolve_robot(name, dirs);

@@ -1,27 +1,56 @@
-// The block library: one registration function per kind, each in its folder's register.cpp.
+// The block library: every block type, by kind (the folder of blocks/ its .cpp is in). Adding a block is a
+// declaration of its <name>_info() here and its name in its kind's list.
+#include <vector>
+
 #include "blocks/framework/registry.hpp"
 
 namespace blocksim {
 
-void register_source_blocks(Registry& r);
-void register_math_blocks(Registry& r);
-void register_continuous_blocks(Registry& r);
-void register_discrete_blocks(Registry& r);
-void register_sink_blocks(Registry& r);
-void register_robot_blocks(Registry& r);
-void register_control_blocks(Registry& r);
+// Each defined in its block's .cpp, blocks/<kind>/<name>.cpp.
+BlockInfo constant_info(), step_info(), ramp_info(), sine_info(), pulse_info(), clock_info(), noise_info(),
+    piecewise_info();
+BlockInfo gain_info(), sum_info(), product_info(), mux_info(), demux_info(), saturation_info(), abs_info(),
+    function_info(), quantizer_info(), lookup_1d_info();
+BlockInfo integrator_info(), transfer_fcn_info(), state_space_info(), derivative_info();
+BlockInfo unit_delay_info(), zero_order_hold_info(), discrete_integrator_info(), delay_info(),
+    rate_limiter_info(), discrete_derivative_info();
+BlockInfo scope_info(), terminator_info();
+BlockInfo robot_dynamics_info(), robot_fk_info(), robot_ik_info(), robot_inverse_dynamics_info();
+BlockInfo pid_info(), smc_info(), ismc_info(), computed_torque_info();
+
+// blocks/structure/register.cpp: subsystem, inport, outport.
 void register_structure_blocks(Registry& r);
+
+namespace {
+
+struct Kind {
+  const char* name;
+  std::vector<BlockInfo (*)()> infos;
+};
+
+}  // namespace
 
 const Registry& builtin_registry() {
   static const Registry registry = [] {
+    const Kind kinds[] = {
+        {"sources",
+         {constant_info, step_info, ramp_info, sine_info, pulse_info, clock_info, noise_info,
+          piecewise_info}},
+        {"math",
+         {gain_info, sum_info, product_info, mux_info, demux_info, saturation_info, abs_info, function_info,
+          quantizer_info, lookup_1d_info}},
+        {"continuous", {integrator_info, transfer_fcn_info, state_space_info, derivative_info}},
+        {"discrete",
+         {unit_delay_info, zero_order_hold_info, discrete_integrator_info, delay_info, rate_limiter_info,
+          discrete_derivative_info}},
+        {"sinks", {scope_info, terminator_info}},
+        {"robot", {robot_dynamics_info, robot_fk_info, robot_ik_info, robot_inverse_dynamics_info}},
+        {"control", {pid_info, smc_info, ismc_info, computed_torque_info}},
+    };
     Registry r;
-    register_source_blocks(r);
-    register_math_blocks(r);
-    register_continuous_blocks(r);
-    register_discrete_blocks(r);
-    register_sink_blocks(r);
-    register_robot_blocks(r);
-    register_control_blocks(r);
+    for (const Kind& kind : kinds) {
+      for (auto* info : kind.infos) r.add(kind.name, info());
+    }
     register_structure_blocks(r);
     return r;
   }();

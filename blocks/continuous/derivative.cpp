@@ -15,8 +15,8 @@ class Derivative final : public Block {
   explicit Derivative(const Params& p) : tau_(p.real("tau")) {
     if (!(tau_ > 0)) p.fail("tau", "must be > 0");
     const int n = common_width(p, {"x0"});
-    add_input("u", n > 1 ? n : kInherit);
-    add_output("y", n > 1 ? n : kInherit);
+    add_input("u", n > 1 ? n : kInherit, {"signal to differentiate", "inherited"});
+    add_output("y", n > 1 ? n : kInherit, {"filtered du/dt", "width of u"});
   }
 
   void finalize(std::span<int> in, std::span<const int> /*out*/, const Params& p) override {
@@ -44,27 +44,17 @@ class Derivative final : public Block {
 BlockInfo derivative_info() {
   BlockInfo info;
   info.type = "derivative";
-  info.kind = "continuous";
   info.doc =
       "Filtered derivative, transfer function s/(tau s + 1) per component: y = (u - x)/tau, dx/dt = (u - "
       "x)/tau. It approaches du/dt for time scales much longer than tau. Start with x0 = u(0) to avoid an "
       "initial kick of u(0)/tau.";
   info.params = {
-      {.name = "tau",
-       .type = ParamType::Real,
-       .default_yaml = "",
-       .required = true,
-       .doc = "filter time constant in s (> 0)"},
-      {.name = "x0",
-       .type = ParamType::Vector,
-       .default_yaml = "0",
-       .doc = "initial filter state (the output starts at (u(0) - x0)/tau)"},
+      required_param("tau", ParamType::Real, "filter time constant in s (> 0)"),
+      param("x0", ParamType::Vector, "0", "initial filter state (the output starts at (u(0) - x0)/tau)"),
   };
-  info.inputs = {{"u", "inherited", "signal to differentiate"}};
-  info.outputs = {{"y", "width of u", "filtered du/dt"}};
   info.sample_time = SampleTime::Continuous;
   info.example = "{tau: 0.01}";
-  info.make = [](const Params& p) { return std::make_unique<Derivative>(p); };
+  info.make = factory<Derivative>;
   return info;
 }
 

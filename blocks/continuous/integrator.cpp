@@ -14,8 +14,10 @@ class Integrator final : public Block {
   explicit Integrator(const Params& p) : limited_(p.has("lower") || p.has("upper")) {
     // A list in x0 or the limits fixes the width; that also settles widths around feedback loops.
     const int n = common_width(p, {"x0", "lower", "upper"});
-    add_input("u", n > 1 ? n : kInherit, /*feedthrough=*/false);
-    add_output("y", n > 1 ? n : kInherit);
+    add_input("u", n > 1 ? n : kInherit,
+              {"the rate of change (no direct feedthrough)", "inherited (or the length of x0/limits)"},
+              /*feedthrough=*/false);
+    add_output("y", n > 1 ? n : kInherit, {"the integral", "width of u"});
   }
 
   void finalize(std::span<int> in, std::span<const int> out, const Params& p) override {
@@ -72,22 +74,18 @@ class Integrator final : public Block {
 BlockInfo integrator_info() {
   BlockInfo info;
   info.type = "integrator";
-  info.kind = "continuous";
   info.doc =
       "Integrator y = x, dx/dt = u, x(0) = x0. With lower and/or upper it is a limited integrator (Simulink "
       "semantics): the state stays inside [lower, upper], and while it sits on a limit an input pushing "
       "outward is ignored. Single numbers apply to every component; lists fix the width.";
   info.params = {
-      {.name = "x0", .type = ParamType::Vector, .default_yaml = "0", .doc = "initial state"},
-      {.name = "lower", .type = ParamType::Vector, .default_yaml = "", .doc = "lower limit of the state"},
-      {.name = "upper", .type = ParamType::Vector, .default_yaml = "", .doc = "upper limit of the state"},
+      param("x0", ParamType::Vector, "0", "initial state"),
+      param("lower", ParamType::Vector, "", "lower limit of the state"),
+      param("upper", ParamType::Vector, "", "upper limit of the state"),
   };
-  info.inputs = {
-      {"u", "inherited (or the length of x0/limits)", "the rate of change (no direct feedthrough)"}};
-  info.outputs = {{"y", "width of u", "the integral"}};
   info.sample_time = SampleTime::Continuous;
   info.example = "{x0: 0, lower: -1, upper: 1}";
-  info.make = [](const Params& p) { return std::make_unique<Integrator>(p); };
+  info.make = factory<Integrator>;
   return info;
 }
 

@@ -35,8 +35,8 @@ class StateSpace final : public Block {
     }
     x0_ = broadcast(p, "x0", static_cast<int>(n), "the number of states");
     feedthrough_ = (d_.array() != 0).any();
-    add_input("u", static_cast<int>(m), feedthrough_);
-    add_output("y", static_cast<int>(q));
+    add_input("u", static_cast<int>(m), {"input vector", "m (columns of B)"}, feedthrough_);
+    add_output("y", static_cast<int>(q), {"output vector", "q (rows of C)"});
     set_states(static_cast<int>(n), 0);
   }
 
@@ -75,41 +75,20 @@ class StateSpace final : public Block {
 BlockInfo state_space_info() {
   BlockInfo info;
   info.type = "state_space";
-  info.kind = "continuous";
   info.doc =
       "Linear state-space model dx/dt = A x + B u, y = C x + D u, x(0) = x0. With n states, m inputs and q "
       "outputs: A is n x n, B n x m, C q x n, D q x m (or 0). Matrices are lists of rows: a plain list is "
       "one row, so a column B is written [[0], [1]]. Direct feedthrough only when D has a nonzero entry.";
   info.params = {
-      {.name = "A",
-       .type = ParamType::Matrix,
-       .default_yaml = "",
-       .required = true,
-       .doc = "state matrix, n x n"},
-      {.name = "B",
-       .type = ParamType::Matrix,
-       .default_yaml = "",
-       .required = true,
-       .doc = "input matrix, n x m"},
-      {.name = "C",
-       .type = ParamType::Matrix,
-       .default_yaml = "",
-       .required = true,
-       .doc = "output matrix, q x n"},
-      {.name = "D",
-       .type = ParamType::Matrix,
-       .default_yaml = "0",
-       .doc = "feedthrough matrix, q x m (0: all zeros)"},
-      {.name = "x0",
-       .type = ParamType::Vector,
-       .default_yaml = "0",
-       .doc = "initial state (a number: every state)"},
+      required_param("A", ParamType::Matrix, "state matrix, n x n"),
+      required_param("B", ParamType::Matrix, "input matrix, n x m"),
+      required_param("C", ParamType::Matrix, "output matrix, q x n"),
+      param("D", ParamType::Matrix, "0", "feedthrough matrix, q x m (0: all zeros)"),
+      param("x0", ParamType::Vector, "0", "initial state (a number: every state)"),
   };
-  info.inputs = {{"u", "m (columns of B)", "input vector"}};
-  info.outputs = {{"y", "q (rows of C)", "output vector"}};
   info.sample_time = SampleTime::Continuous;
   info.example = "{A: [[0, 1], [-2, -0.5]], B: [[0], [1]], C: [[1, 0]]}";
-  info.make = [](const Params& p) { return std::make_unique<StateSpace>(p); };
+  info.make = factory<StateSpace>;
   return info;
 }
 

@@ -45,8 +45,8 @@ Realisation realise(const Params& p) {
 class TransferFcn final : public Block {
  public:
   explicit TransferFcn(const Params& p) : r_(realise(p)) {
-    add_input("u", 1, /*feedthrough=*/r_.d != 0);
-    add_output("y", 1);
+    add_input("u", 1, {"input (feedthrough only if deg num = deg den)"}, /*feedthrough=*/r_.d != 0);
+    add_output("y", 1, {"output"});
     set_states(static_cast<int>(r_.a.size()), 0);
   }
 
@@ -81,26 +81,18 @@ class TransferFcn final : public Block {
 BlockInfo transfer_fcn_info() {
   BlockInfo info;
   info.type = "transfer_fcn";
-  info.kind = "continuous";
   info.doc =
       "SISO transfer function Y(s)/U(s) = num(s)/den(s), coefficients in descending powers of s (num: [1], "
       "den: [1, 2] is 1/(s + 2)). Must be proper. Realised in controllable canonical form (as MATLAB's "
       "tf2ss), zero initial state; direct feedthrough only when num and den have the same degree.";
   info.params = {
-      {.name = "num",
-       .type = ParamType::Vector,
-       .default_yaml = "1",
-       .doc = "numerator coefficients, descending powers of s"},
-      {.name = "den",
-       .type = ParamType::Vector,
-       .default_yaml = "[1, 1]",
-       .doc = "denominator coefficients, descending powers of s (degree >= that of num)"},
+      param("num", ParamType::Vector, "1", "numerator coefficients, descending powers of s"),
+      param("den", ParamType::Vector, "[1, 1]",
+            "denominator coefficients, descending powers of s (degree >= that of num)"),
   };
-  info.inputs = {{"u", "1", "input (feedthrough only if deg num = deg den)"}};
-  info.outputs = {{"y", "1", "output"}};
   info.sample_time = SampleTime::Continuous;
   info.example = "{num: 1, den: [1, 2, 1]}";
-  info.make = [](const Params& p) { return std::make_unique<TransferFcn>(p); };
+  info.make = factory<TransferFcn>;
   return info;
 }
 

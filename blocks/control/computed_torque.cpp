@@ -35,7 +35,6 @@ class ComputedTorque final : public ModelBasedController {
 BlockInfo computed_torque_info() {
   BlockInfo info;
   info.type = "computed_torque";
-  info.kind = "control";
   info.doc =
       "Computed-torque control, the textbook model-based baseline: with e = q - q_d, de = qd - ref_d, "
       "tau = M^(q) (ref_dd - Kp e - Kd de) + C^(q, qd) qd + g^(q) + F^(qd), from the controller's own robot "
@@ -44,24 +43,14 @@ BlockInfo computed_torque_info() {
       "exp(-w t) after a step.";
   info.params = robot_model_params("model", "the controller's robot model", /*required=*/true,
                                    /*with_rigid=*/true);
-  info.params.push_back({.name = "kp",
-                         .type = ParamType::Vector,
-                         .default_yaml = "",
-                         .required = true,
-                         .lower = 0,
-                         .doc = "position gain Kp (1/s^2; one number or one per joint)"});
-  info.params.push_back({.name = "kd",
-                         .type = ParamType::Vector,
-                         .default_yaml = "",
-                         .required = true,
-                         .lower = 0,
-                         .doc = "velocity gain Kd (1/s)"});
+  info.params.push_back(
+      required_param("kp", ParamType::Vector, "position gain Kp (1/s^2; one number or one per joint)")
+          .at_least(0));
+  info.params.push_back(required_param("kd", ParamType::Vector, "velocity gain Kd (1/s)").at_least(0));
   info.params.push_back(tau_max_param());
-  info.inputs = joint_input_docs(JointPortSet{});
-  info.outputs = {{"tau", "n", "joint torques (N m), clamped to tau_max"}};
   info.sample_time = SampleTime::ContinuousOrDiscrete;
   info.example = "{model: puma560, joints: 3, kp: 100, kd: 20}";
-  info.make = [](const Params& p) { return std::make_unique<ComputedTorque>(p); };
+  info.make = factory<ComputedTorque>;
   return info;
 }
 

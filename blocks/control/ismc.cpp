@@ -9,7 +9,6 @@ namespace blocksim {
 BlockInfo ismc_info() {
   BlockInfo info;
   info.type = "ismc";
-  info.kind = "control";
   info.doc =
       "Integral sliding-mode control (the paper's eq. 40 and Figure 4, cleaned up as in "
       "docs/CONTROLLERS.md): with "
@@ -27,22 +26,15 @@ BlockInfo ismc_info() {
       "conditional integration, the rule of pid; docs/CONTROLLERS.md says why not back-calculation).";
   info.params = sliding_mode_params();
   info.params.push_back(
-      {.name = "start_on_surface",
-       .type = ParamType::Bool,
-       .default_yaml = "false",
-       .doc =
-           "start the integral at -(de + 2 Lambda e) / Lambda^2 at t = 0, so that s(0) = 0 (Utkin's integral "
-           "sliding mode: no reaching phase; with an exact model a step response does not overshoot). "
-           "false: the integral starts at 0, as eq. 40 reads"});
+      param("start_on_surface", ParamType::Bool, "false",
+            "start the integral at -(de + 2 Lambda e) / Lambda^2 at t = 0, so that s(0) = 0 (Utkin's "
+            "integral sliding mode: no reaching phase; with an exact model a step response does not "
+            "overshoot). false: the integral starts at 0, as eq. 40 reads"));
   info.params.push_back(
-      {.name = "anti_windup",
-       .type = ParamType::Bool,
-       .default_yaml = "true",
-       .doc = "with tau_max: hold the integral of a joint whose torque is saturated while its error e would "
-              "push it further into the limit (clamping anti-windup; no effect without tau_max). false: the "
-              "integral always integrates e and may wind up"});
-  info.inputs = sliding_mode_inputs();
-  info.outputs = sliding_mode_outputs();
+      param("anti_windup", ParamType::Bool, "true",
+            "with tau_max: hold the integral of a joint whose torque is saturated while its error e "
+            "would push it further into the limit (clamping anti-windup; no effect without tau_max). false: "
+            "the integral always integrates e and may wind up"));
   info.sample_time = SampleTime::ContinuousOrDiscrete;
   info.example =
       "{model: puma560, joints: 3, lambda: 15, k: 10, phi: 0.05, start_on_surface: true, output_s: true}";

@@ -6,13 +6,17 @@ namespace blocksim {
 
 JointController::JointController(const JointPortSet& ports, int fixed_n) : fixed_n_(fixed_n) {
   const int w = fixed_n > 0 ? fixed_n : kInherit;
-  in_ref = add_input("ref", w);
-  if (ports.ref_d) in_ref_d = add_input("ref_d", w, true, /*optional=*/true);
-  if (ports.ref_dd) in_ref_dd = add_input("ref_dd", w, true, /*optional=*/true);
-  in_q = add_input("q", w);
-  if (ports.qd) in_qd = add_input("qd", w, true, ports.qd_optional);
-  add_output("tau", w);
-  for (const auto& name : ports.extra_outputs) add_output(name, w);
+  in_ref = add_input("ref", w, {"desired joint positions q_d (rad)", "n (joints)"});
+  if (ports.ref_d) in_ref_d = add_input("ref_d", w, {ports.ref_d_doc, "n"}, true, /*optional=*/true);
+  if (ports.ref_dd) {
+    in_ref_dd =
+        add_input("ref_dd", w, {"desired joint accelerations (optional: zeros when unconnected)", "n"}, true,
+                  /*optional=*/true);
+  }
+  in_q = add_input("q", w, {"measured joint positions", "n"});
+  if (ports.qd) in_qd = add_input("qd", w, {ports.qd_doc, "n"}, true, ports.qd_optional);
+  add_output("tau", w, {"joint torques (N m), clamped to tau_max", "n"});
+  for (const auto& [name, doc] : ports.extra_outputs) add_output(name, w, {doc, "n"});
 }
 
 void JointController::finalize(std::span<int> in, std::span<const int> out, const Params& p) {
@@ -49,25 +53,9 @@ Eigen::VectorXd JointController::per_joint_or(const Params& p, const std::string
 }
 
 ParamSpec tau_max_param() {
-  return {.name = "tau_max",
-          .type = ParamType::Vector,
-          .default_yaml = "",
-          .lower = 0,
-          .doc = "torque limit |tau| <= tau_max (> 0, N m; one number or one per joint; default: none)"};
-}
-
-std::vector<PortDoc> joint_input_docs(const JointPortSet& ports) {
-  std::vector<PortDoc> out = {{"ref", "n (joints)", "desired joint positions q_d (rad)"}};
-  if (ports.ref_d)
-    out.push_back({"ref_d", "n", "desired joint velocities (optional: zeros when unconnected)"});
-  if (ports.ref_dd)
-    out.push_back({"ref_dd", "n", "desired joint accelerations (optional: zeros when unconnected)"});
-  out.push_back({"q", "n", "measured joint positions"});
-  if (ports.qd) {
-    out.push_back({"qd", "n",
-                   ports.qd_optional ? "measured joint velocities (optional)" : "measured joint velocities"});
-  }
-  return out;
+  return param("tau_max", ParamType::Vector, "",
+               "torque limit |tau| <= tau_max (> 0, N m; one number or one per joint; default: none)")
+      .at_least(0);
 }
 
 }  // namespace blocksim

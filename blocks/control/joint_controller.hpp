@@ -20,7 +20,10 @@ struct JointPortSet {
   bool ref_d = true, ref_dd = true;  // always optional
   bool qd = true;
   bool qd_optional = false;
-  std::vector<std::string> extra_outputs;  // after tau, each n wide ("s")
+  // The docs of ref_d and qd (pid reads them only with derivative: measured).
+  std::string ref_d_doc = "desired joint velocities (optional: zeros when unconnected)";
+  std::string qd_doc = "measured joint velocities";
+  std::vector<std::pair<std::string, std::string>> extra_outputs;  // after tau, each n wide: name, doc
 };
 
 class JointController : public Block {
@@ -66,9 +69,8 @@ class JointController : public Block {
   std::vector<char> connected_;
 };
 
-// Schema entry of tau_max and the common port docs, for the BlockInfo of each controller.
+// Schema entry of tau_max, for the BlockInfo of each controller.
 ParamSpec tau_max_param();
-std::vector<PortDoc> joint_input_docs(const JointPortSet& ports);
 
 // Sliding-mode switching function per eq. 38 of the paper (sign, with sign(0) = 0) or, with a boundary layer
 // phi > 0, its continuous approximation sat(s / phi) (Slotine & Li, Applied Nonlinear Control, 7.3).

@@ -16,6 +16,10 @@ JointPortSet pid_ports() {
   JointPortSet ports;
   ports.ref_dd = false;  // a PID has no use for the desired acceleration
   ports.qd_optional = true;
+  // Wiring qd (and ref_d) is allowed with the filtered derivative, so every controller of a diagram can be
+  // wired the same way; they are read only with derivative: measured.
+  ports.qd_doc = "measured joint velocities (optional; read only with derivative: measured)";
+  ports.ref_d_doc = "desired joint velocities (optional, zeros; read only with derivative: measured)";
   return ports;
 }
 
@@ -106,7 +110,6 @@ class Pid final : public JointController {
 BlockInfo pid_info() {
   BlockInfo info;
   info.type = "pid";
-  info.kind = "control";
   info.doc =
       "Independent-joint PID (the paper's eq. 19, Figure 3): tau = -(Kp e + Ki int e dt + Kd de/dt) with "
       "e = q - q_d, the same law as the paper's tau = Kp e' + ... with e' = q_d - q. By default de/dt is "
@@ -118,39 +121,20 @@ BlockInfo pid_info() {
       "anti_windup: false turns it off). "
       "Run discrete (sample_time T), the states advance by forward Euler: keep T N < 2.";
   info.params = {
-      {.name = "kp",
-       .type = ParamType::Vector,
-       .default_yaml = "",
-       .required = true,
-       .lower = 0,
-       .doc = "proportional gain (N m/rad; one number or one per joint)"},
-      {.name = "ki",
-       .type = ParamType::Vector,
-       .default_yaml = "0",
-       .lower = 0,
-       .doc = "integral gain (N m/(rad s))"},
-      {.name = "kd",
-       .type = ParamType::Vector,
-       .default_yaml = "0",
-       .lower = 0,
-       .doc = "derivative gain (N m s/rad)"},
-      {.name = "n_filter",
-       .type = ParamType::Vector,
-       .default_yaml = "100",
-       .lower = 0,
-       .doc = "derivative filter coefficient N (rad/s, > 0): Kd N s/(s + N)"},
-      {.name = "derivative",
-       .type = ParamType::String,
-       .default_yaml = "filtered",
-       .doc = "'filtered' (N s/(s + N) of e; qd and ref_d are not read) or 'measured' (qd - ref_d)"},
+      required_param("kp", ParamType::Vector, "proportional gain (N m/rad; one number or one per joint)")
+          .at_least(0),
+      param("ki", ParamType::Vector, "0", "integral gain (N m/(rad s))").at_least(0),
+      param("kd", ParamType::Vector, "0", "derivative gain (N m s/rad)").at_least(0),
+      param("n_filter", ParamType::Vector, "100",
+            "derivative filter coefficient N (rad/s, > 0): Kd N s/(s + N)")
+          .at_least(0),
+      param("derivative", ParamType::String, "filtered",
+            "'filtered' (N s/(s + N) of e; qd and ref_d are not read) or 'measured' (qd - ref_d)"),
       tau_max_param(),
-      {.name = "anti_windup",
-       .type = ParamType::Bool,
-       .default_yaml = "true",
-       .doc =
-           "with tau_max: hold the integral of a joint whose torque is saturated while its error would push "
-           "it further into the limit (clamping anti-windup; no effect without tau_max). false: the "
-           "integral always integrates e and may wind up"},
+      param("anti_windup", ParamType::Bool, "true",
+            "with tau_max: hold the integral of a joint whose torque is saturated while its error would "
+            "push it further into the limit (clamping anti-windup; no effect without tau_max). false: "
+            "the integral always integrates e and may wind up"),
   };
   for (auto& spec : robot_model_params("gravity_model",
                                        "robot file for the gravity feed-forward g(q) "
@@ -158,15 +142,9 @@ BlockInfo pid_info() {
                                        /*required=*/false, /*with_rigid=*/false)) {
     info.params.push_back(spec);
   }
-  info.inputs = joint_input_docs(pid_ports());
-  // Wiring qd (and ref_d) is allowed with the filtered derivative, so every controller of a diagram can be
-  // wired the same way; they are read only with derivative: measured.
-  info.inputs.back().doc = "measured joint velocities (optional; read only with derivative: measured)";
-  info.inputs[1].doc = "desired joint velocities (optional, zeros; read only with derivative: measured)";
-  info.outputs = {{"tau", "n", "joint torques (N m), clamped to tau_max"}};
   info.sample_time = SampleTime::ContinuousOrDiscrete;
   info.example = "{kp: 100, ki: 10, kd: 20, tau_max: 50}";
-  info.make = [](const Params& p) { return std::make_unique<Pid>(p); };
+  info.make = factory<Pid>;
   return info;
 }
 

@@ -11,7 +11,7 @@ namespace {
 // `ctrl -> plant.tau`, and diagrams that do not scope s get no "not connected" warning.
 JointPortSet sliding_ports(bool output_s) {
   JointPortSet ports;
-  if (output_s) ports.extra_outputs = {"s"};
+  if (output_s) ports.extra_outputs = {{"s", "the sliding variable (rad/s; only with output_s: true)"}};
   return ports;
 }
 
@@ -124,38 +124,21 @@ std::vector<ParamSpec> sliding_mode_params() {
   std::vector<ParamSpec> out = robot_model_params("model", "the controller's robot model", /*required=*/true,
                                                   /*with_rigid=*/true);
   out.push_back(
-      {.name = "lambda",
-       .type = ParamType::Vector,
-       .default_yaml = "",
-       .required = true,
-       .lower = 0,
-       .doc = "surface slope Lambda (1/s, > 0; the paper's mu): on the surface e decays as exp(-Lambda t)"});
-  out.push_back({.name = "k",
-                 .type = ParamType::Vector,
-                 .default_yaml = "",
-                 .required = true,
-                 .lower = 0,
-                 .doc = "switching gain K (N m, >= 0): must exceed the model error to reach the surface"});
-  out.push_back({.name = "phi",
-                 .type = ParamType::Vector,
-                 .default_yaml = "0",
-                 .lower = 0,
-                 .doc = "boundary layer (>= 0): 0 switches with sign(s) (chatters), > 0 uses sat(s/phi)"});
+      required_param(
+          "lambda", ParamType::Vector,
+          "surface slope Lambda (1/s, > 0; the paper's mu): on the surface e decays as exp(-Lambda t)")
+          .at_least(0));
+  out.push_back(
+      required_param("k", ParamType::Vector,
+                     "switching gain K (N m, >= 0): must exceed the model error to reach the surface")
+          .at_least(0));
+  out.push_back(param("phi", ParamType::Vector, "0",
+                      "boundary layer (>= 0): 0 switches with sign(s) (chatters), > 0 uses sat(s/phi)")
+                    .at_least(0));
   out.push_back(tau_max_param());
-  out.push_back({.name = "output_s",
-                 .type = ParamType::Bool,
-                 .default_yaml = "false",
-                 .doc = "add the output s (the sliding variable, for scopes and tests)"});
+  out.push_back(param("output_s", ParamType::Bool, "false",
+                      "add the output s (the sliding variable, for scopes and tests)"));
   return out;
-}
-
-std::vector<PortDoc> sliding_mode_inputs() {
-  return joint_input_docs(sliding_ports(false));
-}
-
-std::vector<PortDoc> sliding_mode_outputs() {
-  return {{"tau", "n", "joint torques (N m), clamped to tau_max"},
-          {"s", "n", "the sliding variable (rad/s; only with output_s: true)"}};
 }
 
 }  // namespace blocksim

@@ -17,7 +17,5 @@ enum class Surface {
 
 std::unique_ptr<Block> make_sliding_mode(const Params& p, Surface surface);
 std::vector<ParamSpec> sliding_mode_params();
-std::vector<PortDoc> sliding_mode_inputs();
-std::vector<PortDoc> sliding_mode_outputs();
 
 }  // namespace blocksim

@@ -9,7 +9,6 @@ namespace blocksim {
 BlockInfo smc_info() {
   BlockInfo info;
   info.type = "smc";
-  info.kind = "control";
   info.doc =
       "Sliding-mode control (the paper's section 4.2, equations cleaned up as in docs/CONTROLLERS.md): with "
       "e = q - "
@@ -26,8 +25,6 @@ BlockInfo smc_info() {
       "i.e. "
       "a steady error phi d/(K Lambda) (ismc removes it).";
   info.params = sliding_mode_params();
-  info.inputs = sliding_mode_inputs();
-  info.outputs = sliding_mode_outputs();
   info.sample_time = SampleTime::ContinuousOrDiscrete;
   info.example = "{model: puma560, joints: 3, lambda: 5, k: 50, phi: 0.05, output_s: true}";
   info.make = [](const Params& p) { return make_sliding_mode(p, Surface::Proportional); };

@@ -23,8 +23,10 @@ class Delay final : public Block {
   explicit Delay(const Params& p) : samples_(p.integer("samples")) {
     if (samples_ < 1) p.fail("samples", "must be at least 1");
     const int n = common_width(p, {"x0"});
-    add_input("u", n > 1 ? n : kInherit, /*feedthrough=*/false);
-    add_output("y", n > 1 ? n : kInherit);
+    add_input("u", n > 1 ? n : kInherit,
+              {"signal to delay (no direct feedthrough)", "inherited (or the length of x0)"},
+              /*feedthrough=*/false);
+    add_output("y", n > 1 ? n : kInherit, {"u N sample periods ago", "width of u"});
   }
 
   void finalize(std::span<int> in, std::span<const int> out, const Params& p) override {
@@ -69,25 +71,18 @@ class Delay final : public Block {
 BlockInfo delay_info() {
   BlockInfo info;
   info.type = "delay";
-  info.kind = "discrete";
   info.doc =
       "N-sample delay z^-N: at each sample hit k outputs the input of hit k-N (x0 at the first N hits), as "
       "Simulink's Delay block with a fixed length. samples: 1 is unit_delay. Needs a block-level "
       "sample_time; no direct feedthrough, so it breaks algebraic loops. The N past inputs are a ring buffer "
       "in the discrete state (N times the signal width values).";
   info.params = {
-      {.name = "samples",
-       .type = ParamType::Integer,
-       .default_yaml = "1",
-       .lower = 1,
-       .doc = "delay length N in sample periods (>= 1)"},
-      {.name = "x0", .type = ParamType::Vector, .default_yaml = "0", .doc = "output at the first N hits"},
+      param("samples", ParamType::Integer, "1", "delay length N in sample periods (>= 1)").at_least(1),
+      param("x0", ParamType::Vector, "0", "output at the first N hits"),
   };
-  info.inputs = {{"u", "inherited (or the length of x0)", "signal to delay (no direct feedthrough)"}};
-  info.outputs = {{"y", "width of u", "u N sample periods ago"}};
   info.sample_time = SampleTime::Discrete;
   info.example = "{samples: 3, x0: 0}";
-  info.make = [](const Params& p) { return std::make_unique<Delay>(p); };
+  info.make = factory<Delay>;
   return info;
 }
 

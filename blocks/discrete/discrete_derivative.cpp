@@ -18,8 +18,11 @@ class DiscreteDerivative final : public Block {
  public:
   explicit DiscreteDerivative(const Params& p) {
     const int n = common_width(p, {"tau"});
-    add_input("u", n > 1 ? n : kInherit);  // direct feedthrough: y[k] reads u[k]
-    add_output("y", n > 1 ? n : kInherit);
+    add_input("u", n > 1 ? n : kInherit,
+              {"signal to differentiate (an angle, say)",
+               "inherited (or the length of tau)"});  // direct feedthrough: y[k] reads u[k]
+    add_output("y", n > 1 ? n : kInherit,
+               {"its rate of change per second, filtered if tau > 0", "width of u"});
   }
 
   void finalize(std::span<int> in, std::span<const int> out, const Params& p) override {
@@ -68,7 +71,6 @@ class DiscreteDerivative final : public Block {
 BlockInfo discrete_derivative_info() {
   BlockInfo info;
   info.type = "discrete_derivative";
-  info.kind = "discrete";
   info.doc =
       "Discrete derivative, the velocity estimate of a sampled controller (encoder angle -> rate): at each "
       "sample hit k the backward difference d[k] = (u[k] - u[k-1]) / T with T the block's sample_time, "
@@ -77,17 +79,13 @@ BlockInfo discrete_derivative_info() {
       "1/(tau s + 1), stable and with unit DC gain for every T/tau. tau = 0: y = d. Needs a block-level "
       "sample_time; direct feedthrough.";
   info.params = {
-      {.name = "tau",
-       .type = ParamType::Vector,
-       .default_yaml = "0",
-       .lower = 0,
-       .doc = "time constant of the low-pass in s (0 = no filter; a number, or one per component)"},
+      param("tau", ParamType::Vector, "0",
+            "time constant of the low-pass in s (0 = no filter; a number, or one per component)")
+          .at_least(0),
   };
-  info.inputs = {{"u", "inherited (or the length of tau)", "signal to differentiate (an angle, say)"}};
-  info.outputs = {{"y", "width of u", "its rate of change per second, filtered if tau > 0"}};
   info.sample_time = SampleTime::Discrete;
   info.example = "{tau: 0.01}";
-  info.make = [](const Params& p) { return std::make_unique<DiscreteDerivative>(p); };
+  info.make = factory<DiscreteDerivative>;
   return info;
 }
 

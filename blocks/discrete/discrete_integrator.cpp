@@ -14,8 +14,10 @@ class DiscreteIntegrator final : public Block {
  public:
   explicit DiscreteIntegrator(const Params& p) {
     const int n = common_width(p, {"x0", "lower", "upper"});
-    add_input("u", n > 1 ? n : kInherit, /*feedthrough=*/false);  // forward Euler: y[k] does not read u[k]
-    add_output("y", n > 1 ? n : kInherit);
+    add_input("u", n > 1 ? n : kInherit,
+              {"rate to accumulate (no direct feedthrough)", "inherited (or the length of x0/limits)"},
+              /*feedthrough=*/false);  // forward Euler: y[k] does not read u[k]
+    add_output("y", n > 1 ? n : kInherit, {"the accumulated state x[k]", "width of u"});
   }
 
   void finalize(std::span<int> in, std::span<const int> out, const Params& p) override {
@@ -49,22 +51,18 @@ class DiscreteIntegrator final : public Block {
 BlockInfo discrete_integrator_info() {
   BlockInfo info;
   info.type = "discrete_integrator";
-  info.kind = "discrete";
   info.doc =
       "Discrete-time integrator, forward Euler: y[k] = x[k], x[k+1] = x[k] + T u[k] with T the block's "
       "sample_time, x[0] = x0. With lower and/or upper the state is clamped to [lower, upper] after each "
       "step. Needs a block-level sample_time; no direct feedthrough.";
   info.params = {
-      {.name = "x0", .type = ParamType::Vector, .default_yaml = "0", .doc = "initial state"},
-      {.name = "lower", .type = ParamType::Vector, .default_yaml = "", .doc = "lower limit of the state"},
-      {.name = "upper", .type = ParamType::Vector, .default_yaml = "", .doc = "upper limit of the state"},
+      param("x0", ParamType::Vector, "0", "initial state"),
+      param("lower", ParamType::Vector, "", "lower limit of the state"),
+      param("upper", ParamType::Vector, "", "upper limit of the state"),
   };
-  info.inputs = {
-      {"u", "inherited (or the length of x0/limits)", "rate to accumulate (no direct feedthrough)"}};
-  info.outputs = {{"y", "width of u", "the accumulated state x[k]"}};
   info.sample_time = SampleTime::Discrete;
   info.example = "{x0: 0, upper: 1}";
-  info.make = [](const Params& p) { return std::make_unique<DiscreteIntegrator>(p); };
+  info.make = factory<DiscreteIntegrator>;
   return info;
 }
 

@@ -17,8 +17,10 @@ class RateLimiter final : public Block {
  public:
   explicit RateLimiter(const Params& p) {
     const int n = common_width(p, {"rising", "falling", "y0"});
-    add_input("u", n > 1 ? n : kInherit);  // direct feedthrough: y[k] reads u[k]
-    add_output("y", n > 1 ? n : kInherit);
+    add_input("u", n > 1 ? n : kInherit,
+              {"signal to limit",
+               "inherited (or the length of rising/falling/y0)"});  // direct feedthrough: y[k] reads u[k]
+    add_output("y", n > 1 ? n : kInherit, {"u with its rate of change limited", "width of u"});
   }
 
   void finalize(std::span<int> in, std::span<const int> out, const Params& p) override {
@@ -56,7 +58,6 @@ class RateLimiter final : public Block {
 BlockInfo rate_limiter_info() {
   BlockInfo info;
   info.type = "rate_limiter";
-  info.kind = "discrete";
   info.doc =
       "Rate limiter, discrete form of Simulink's Rate Limiter: at each sample hit k, y[k] = y[k-1] + "
       "clamp(u[k] - y[k-1], falling T, rising T) with T the block's sample_time, so the output moves at most "
@@ -64,26 +65,18 @@ BlockInfo rate_limiter_info() {
       "y0: the first hit is already limited relative to y0. Needs a block-level sample_time; direct "
       "feedthrough.";
   info.params = {
-      {.name = "rising",
-       .type = ParamType::Vector,
-       .default_yaml = "1",
-       .lower = 0,
-       .doc = "largest rate of increase, units/s (>= 0; a number, or one per component)"},
-      {.name = "falling",
-       .type = ParamType::Vector,
-       .default_yaml = "-1",
-       .upper = 0,
-       .doc = "largest rate of decrease, units/s, as a negative rate (<= 0; a number, or one per component)"},
-      {.name = "y0",
-       .type = ParamType::Vector,
-       .default_yaml = "0",
-       .doc = "output before the first hit, the one the first hit is limited from"},
+      param("rising", ParamType::Vector, "1",
+            "largest rate of increase, units/s (>= 0; a number, or one per component)")
+          .at_least(0),
+      param("falling", ParamType::Vector, "-1",
+            "largest rate of decrease, units/s, as a negative rate (<= 0; a number, or one per component)")
+          .at_most(0),
+      param("y0", ParamType::Vector, "0",
+            "output before the first hit, the one the first hit is limited from"),
   };
-  info.inputs = {{"u", "inherited (or the length of rising/falling/y0)", "signal to limit"}};
-  info.outputs = {{"y", "width of u", "u with its rate of change limited"}};
   info.sample_time = SampleTime::Discrete;
   info.example = "{rising: 2, falling: -2}";
-  info.make = [](const Params& p) { return std::make_unique<RateLimiter>(p); };
+  info.make = factory<RateLimiter>;
   return info;
 }
 

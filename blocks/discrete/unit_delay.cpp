@@ -14,8 +14,10 @@ class UnitDelay final : public Block {
  public:
   explicit UnitDelay(const Params& p) {
     const int n = common_width(p, {"x0"});
-    add_input("u", n > 1 ? n : kInherit, /*feedthrough=*/false);
-    add_output("y", n > 1 ? n : kInherit);
+    add_input("u", n > 1 ? n : kInherit,
+              {"signal to delay (no direct feedthrough)", "inherited (or the length of x0)"},
+              /*feedthrough=*/false);
+    add_output("y", n > 1 ? n : kInherit, {"u one sample period ago", "width of u"});
   }
 
   void finalize(std::span<int> in, std::span<const int> out, const Params& p) override {
@@ -45,17 +47,13 @@ class UnitDelay final : public Block {
 BlockInfo unit_delay_info() {
   BlockInfo info;
   info.type = "unit_delay";
-  info.kind = "discrete";
   info.doc =
       "Unit delay z^-1: at each sample hit k outputs the input of hit k-1 (x0 at the first hit). Needs a "
       "block-level sample_time; no direct feedthrough, so it breaks algebraic loops.";
-  info.params = {
-      {.name = "x0", .type = ParamType::Vector, .default_yaml = "0", .doc = "output at the first hit"}};
-  info.inputs = {{"u", "inherited (or the length of x0)", "signal to delay (no direct feedthrough)"}};
-  info.outputs = {{"y", "width of u", "u one sample period ago"}};
+  info.params = {param("x0", ParamType::Vector, "0", "output at the first hit")};
   info.sample_time = SampleTime::Discrete;
   info.example = "{x0: 0}";
-  info.make = [](const Params& p) { return std::make_unique<UnitDelay>(p); };
+  info.make = factory<UnitDelay>;
   return info;
 }
 

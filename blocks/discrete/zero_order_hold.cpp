@@ -12,8 +12,8 @@ namespace {
 class ZeroOrderHold final : public Block {
  public:
   explicit ZeroOrderHold(const Params& /*p*/) {
-    add_input("u");
-    add_output("y");
+    add_input("u", kInherit, {"signal to sample"});
+    add_output("y", kInherit, {"u at the latest hit", "width of u"});
   }
   void outputs(const BlockIo& io) const override {
     const auto u = io.in(0);
@@ -26,15 +26,12 @@ class ZeroOrderHold final : public Block {
 BlockInfo zero_order_hold_info() {
   BlockInfo info;
   info.type = "zero_order_hold";
-  info.kind = "discrete";
   info.doc =
       "Zero-order hold: samples u at each sample hit and holds it until the next. Needs a block-level "
       "sample_time.";
-  info.inputs = {{"u", "inherited", "signal to sample"}};
-  info.outputs = {{"y", "width of u", "u at the latest hit"}};
   info.sample_time = SampleTime::Discrete;
   info.example = "{}";
-  info.make = [](const Params& p) { return std::make_unique<ZeroOrderHold>(p); };
+  info.make = factory<ZeroOrderHold>;
   return info;
 }
 

@@ -17,9 +17,19 @@ class Params;
 
 inline constexpr int kInherit = 0;  // width decided at compile time from what is wired
 
+// What the catalogue (`blocksim blocks`) says of a port. It is given where the port is declared, so the
+// catalogue lists exactly the ports a block declares: it prints those of a block built from its type's
+// BlockInfo::example.
+struct PortDoc {
+  PortDoc(std::string what_, std::string width_ = "") : what(std::move(what_)), width(std::move(width_)) {}
+  std::string what;   // the signal: "measured joint positions"
+  std::string width;  // how its width is decided ("width of u", "n"); empty: "inherited" or the fixed width
+};
+
 struct InputPort {
   std::string name;
   int width = kInherit;
+  PortDoc doc;
   bool feedthrough = true;  // does outputs() read this input? (false breaks algebraic loops: integrators)
   bool optional = false;    // may be left unconnected: then it reads zeros of the width finalize() leaves
 };
@@ -27,6 +37,7 @@ struct InputPort {
 struct OutputPort {
   std::string name;
   int width = kInherit;
+  PortDoc doc;
   // Does this output read the block's feedthrough inputs? false for an output computed from states alone (a
   // plant's q), so that a loop through it is no algebraic loop even when another output of the same block
   // passes an input through (the torque a plant's drives applied). Such a block is computed twice per
@@ -119,12 +130,14 @@ class Block {
   virtual void breakpoints(double /*t_end*/, std::vector<double>& /*times*/) const {}
 
  protected:
-  int add_input(std::string name, int width = kInherit, bool feedthrough = true, bool optional = false) {
-    inputs_.push_back({std::move(name), width, feedthrough, optional});
+  // Each returns the new port's index. Numbered ports (u1, u2, … whose count is a parameter) get the same
+  // doc, so that the catalogue shows them as one line "u1…un".
+  int add_input(std::string name, int width, PortDoc doc, bool feedthrough = true, bool optional = false) {
+    inputs_.push_back({std::move(name), width, std::move(doc), feedthrough, optional});
     return static_cast<int>(inputs_.size()) - 1;
   }
-  int add_output(std::string name, int width = kInherit, bool feedthrough = true) {
-    outputs_.push_back({std::move(name), width, feedthrough});
+  int add_output(std::string name, int width, PortDoc doc, bool feedthrough = true) {
+    outputs_.push_back({std::move(name), width, std::move(doc), feedthrough});
     return static_cast<int>(outputs_.size()) - 1;
   }
   void set_states(int continuous, int discrete) { nx_ = continuous, nz_ = discrete; }

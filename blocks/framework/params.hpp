@@ -39,7 +39,27 @@ struct ParamSpec {
   double lower = -std::numeric_limits<double>::infinity();  // checked on every number of the value
   double upper = std::numeric_limits<double>::infinity();
   std::string doc;
+
+  // Bounds on a schema entry made by param() or required_param(): param(…).at_least(0).
+  ParamSpec at_least(double lo) const { return within(lo, upper); }
+  ParamSpec at_most(double hi) const { return within(lower, hi); }
+  ParamSpec within(double lo, double hi) const {
+    ParamSpec out = *this;
+    out.lower = lo, out.upper = hi;
+    return out;
+  }
 };
+
+// A schema entry with a default (YAML text; "" = absent unless given): param("x0", ParamType::Vector, "0",
+// "initial state").
+inline ParamSpec param(std::string name, ParamType type, std::string default_yaml, std::string doc) {
+  return {
+      .name = std::move(name), .type = type, .default_yaml = std::move(default_yaml), .doc = std::move(doc)};
+}
+// A schema entry the user must give.
+inline ParamSpec required_param(std::string name, ParamType type, std::string doc) {
+  return {.name = std::move(name), .type = type, .default_yaml = "", .required = true, .doc = std::move(doc)};
+}
 
 // Files a block loads (robot models, ...) are parsed once per Diagram and shared read-only between runs
 // and threads. Keys are canonical paths plus whatever variant the loader folds in.

@@ -20,7 +20,8 @@ const char* to_string(SampleTime s) {
   return "?";
 }
 
-void Registry::add(BlockInfo info) {
+void Registry::add(const std::string& kind, BlockInfo info) {
+  info.kind = kind;
   const std::string type = info.type;
   infos_[type] = std::move(info);
 }

@@ -12,16 +12,6 @@
 
 namespace blocksim {
 
-// A port as `blocksim blocks` describes it. The names must be the ones the block declares (add_input,
-// add_output), in order; numbered ports whose count is a parameter are one entry with the pattern "u1…un"
-// (stem, 1, "…", stem, n), which stands for u1, u2, … as many as the block declares (tests/blocks/
-// registry_test.cpp checks both against each type's example).
-struct PortDoc {
-  std::string name;   // "u", "u1…un", "tau"
-  std::string width;  // "inherited", "3", "n (joints)", …
-  std::string doc;
-};
-
 // The sample time of a block type, as `blocksim blocks` prints it (to_string). The compiler requires a
 // block-level sample_time of every block of a Discrete type.
 enum class SampleTime {
@@ -41,27 +31,30 @@ enum class BlockRole { Plain, Scope, Subsystem, Inport, Outport };
 
 struct BlockInfo {
   std::string type;  // YAML type name
-  std::string kind;  // sources, math, continuous, discrete, sinks, robot, control, structure
+  std::string kind;  // sources, math, …: the folder it is registered from (Registry::add sets it)
   std::string doc;   // one paragraph
   std::vector<ParamSpec> params;
-  std::vector<PortDoc> inputs;
-  std::vector<PortDoc> outputs;
   SampleTime sample_time = SampleTime::Inherited;
-  // Parameters a user might write, as a YAML map ("{signs: '+-+'}"): `blocksim blocks TYPE` prints it, and
-  // tests/blocks/registry_test.cpp builds every type from it to check its PortDocs against the ports the
-  // block declares. It should declare every documented port (output_s: true, say), and more than one of
-  // numbered ports documented as a pattern ("u1…un").
+  // Parameters a user might write, as a YAML map ("{signs: '+-+'}"). `blocksim blocks` lists the ports
+  // (and their PortDocs) of a block built from it, so it should declare every port the type can have
+  // (output_s: true, say) and more than one of numbered ports, which the catalogue shows as "u1…un".
   std::string example;
-  std::function<std::unique_ptr<Block>(const Params&)> make;
+  std::function<std::unique_ptr<Block>(const Params&)> make;  // factory<B> for a block built from Params
   // Blocks with numbered inputs u1…un whose count is a parameter `inputs` (scope): when the user leaves
   // `inputs` out, the loader sets it from the highest uN that the diagram wires.
   bool inputs_from_wiring = false;
   BlockRole role = BlockRole::Plain;
 };
 
+// The usual BlockInfo::make: `.make = factory<Gain>`.
+template <class B>
+std::unique_ptr<Block> factory(const Params& p) {
+  return std::make_unique<B>(p);
+}
+
 class Registry {
  public:
-  void add(BlockInfo info);
+  void add(const std::string& kind, BlockInfo info);
   const BlockInfo* find(const std::string& type) const;
   std::vector<std::string> types() const;
   const std::map<std::string, BlockInfo>& all() const { return infos_; }

@@ -8,8 +8,8 @@ namespace {
 class Abs final : public Block {
  public:
   explicit Abs(const Params& /*p*/) {
-    add_input("u");
-    add_output("y");
+    add_input("u", kInherit, {"input signal"});
+    add_output("y", kInherit, {"|u|", "width of u"});
   }
   void outputs(const BlockIo& io) const override { io.vout(0) = io.vin(0).cwiseAbs(); }
 };
@@ -19,13 +19,10 @@ class Abs final : public Block {
 BlockInfo abs_info() {
   BlockInfo info;
   info.type = "abs";
-  info.kind = "math";
   info.doc = "Absolute value of each component.";
-  info.inputs = {{"u", "inherited", "input signal"}};
-  info.outputs = {{"y", "width of u", "|u|"}};
   info.sample_time = SampleTime::Inherited;
   info.example = "{}";
-  info.make = [](const Params& p) { return std::make_unique<Abs>(p); };
+  info.make = factory<Abs>;
   return info;
 }
 

@@ -18,8 +18,10 @@ class Demux final : public Block {
     if (!count_mode_ && std::count(widths_.begin(), widths_.end(), kInherit) > 1) {
       p.fail("outputs", "at most one width in the list may be -1 (inherited)");
     }
-    add_input("u");
-    for (size_t i = 0; i < widths_.size(); ++i) add_output(numbered("y", i + 1), widths_[i]);
+    add_input("u", kInherit, {"the vector to split"});
+    for (size_t i = 0; i < widths_.size(); ++i)
+      add_output(numbered("y", i + 1), widths_[i],
+                 {"the pieces, in order", "width(u)/n, or as listed in outputs"});
   }
 
   void infer_widths(std::span<const int> in, std::span<int> out) const override {
@@ -79,19 +81,14 @@ class Demux final : public Block {
 BlockInfo demux_info() {
   BlockInfo info;
   info.type = "demux";
-  info.kind = "math";
   info.doc =
       "Splits its input u into consecutive pieces y1…yn: a count splits it into equal parts; a list gives "
       "each output's width (one may be -1: whatever is left).";
-  info.params = {{.name = "outputs",
-                  .type = ParamType::Vector,
-                  .default_yaml = "2",
-                  .doc = "number of equal outputs, or a list of their widths (at most one -1: the rest)"}};
-  info.inputs = {{"u", "inherited", "the vector to split"}};
-  info.outputs = {{"y1…yn", "width(u)/n, or as listed in outputs", "the pieces, in order"}};
+  info.params = {param("outputs", ParamType::Vector, "2",
+                       "number of equal outputs, or a list of their widths (at most one -1: the rest)")};
   info.sample_time = SampleTime::Inherited;
   info.example = "{outputs: 3}";
-  info.make = [](const Params& p) { return std::make_unique<Demux>(p); };
+  info.make = factory<Demux>;
   return info;
 }
 

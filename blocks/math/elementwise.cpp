@@ -5,7 +5,7 @@
 namespace blocksim {
 
 ElementwiseBlock::ElementwiseBlock(const Params& p, const std::string& param, const char (&ops)[3],
-                                   const std::string& what) {
+                                   const std::string& what, const std::string& result) {
   const std::string a(1, ops[0]), b(1, ops[1]);
   for (char c : p.string(param)) {
     if (c == ops[0] || c == ops[1]) {
@@ -16,11 +16,14 @@ ElementwiseBlock::ElementwiseBlock(const Params& p, const std::string& param, co
   }
   if (ops_.empty()) p.fail(param, "needs at least one '" + a + "' or '" + b + "'");
   if (reduces()) {
-    add_input("u");
-    add_output("y", 1);  // one input: reduced over its components, as in Simulink
+    add_input("u", kInherit, {"the one input, reduced over its components"});
+    add_output("y", 1, {result});  // as in Simulink
   } else {
-    for (size_t i = 0; i < ops_.size(); ++i) add_input(numbered("u", i + 1));
-    add_output("y");  // widest input; scalars are broadcast
+    const PortDoc each = {"one input per " + what + "; u when there is one " + what,
+                          "inherited (all equal, or 1)"};
+    for (size_t i = 0; i < ops_.size(); ++i) add_input(numbered("u", i + 1), kInherit, each);
+    add_output("y", kInherit,
+               {result, "widest input (1 for a single " + what + ")"});  // scalars are broadcast
   }
 }
 

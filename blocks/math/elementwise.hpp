@@ -12,9 +12,11 @@ namespace blocksim {
 
 class ElementwiseBlock : public Block {
  protected:
-  // `ops` holds the two operator characters allowed (say "+-"), `what` names one in errors ("sign"). Spaces
-  // and '|' (a spacer, as in Simulink) are skipped.
-  ElementwiseBlock(const Params& p, const std::string& param, const char (&ops)[3], const std::string& what);
+  // `ops` holds the two operator characters allowed (say "+-"), `what` names one in errors and port docs
+  // ("sign"), `result` is the doc of the output ("the signed sum"). Spaces and '|' (a spacer, as in
+  // Simulink) are skipped.
+  ElementwiseBlock(const Params& p, const std::string& param, const char (&ops)[3], const std::string& what,
+                   const std::string& result);
 
   // Every input of width 1 or the output's (with more than one input).
   void finalize(std::span<int> in, std::span<const int> out, const Params& p) override;

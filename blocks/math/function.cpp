@@ -18,8 +18,8 @@ class Function final : public Block {
  public:
   explicit Function(const Params& p) : expr_(p.string("expr")) {
     if (expr_.find_first_not_of(" \t") == std::string::npos) p.fail("expr", "is empty");
-    add_input("u");
-    add_output("y", 1);
+    add_input("u", kInherit, {"its components are u0, u1, …"});
+    add_output("y", 1, {"the value of expr"});
   }
 
   // The parser is set up here, once the input width (the number of variables u0…u{n-1}) is known, and the
@@ -68,21 +68,14 @@ class Function final : public Block {
 BlockInfo function_info() {
   BlockInfo info;
   info.type = "function";
-  info.kind = "math";
   info.doc =
       "y = expr, an arithmetic expression (muparser syntax: + - * / ^, sin, cos, tan, exp, log, sqrt, abs, "
       "min, max, sign, rint, a ? b : c, …) over the components u0, u1, … of the input u (a scalar input may "
       "also be called u), the diagram parameters as $name, and pi, e. Output width 1.";
-  info.params = {{.name = "expr",
-                  .type = ParamType::String,
-                  .default_yaml = "",
-                  .required = true,
-                  .doc = "the expression, e.g. \"u0*sin(u1) + $k\""}};
-  info.inputs = {{"u", "inherited", "its components are u0, u1, …"}};
-  info.outputs = {{"y", "1", "the value of expr"}};
+  info.params = {required_param("expr", ParamType::String, "the expression, e.g. \"u0*sin(u1) + $k\"")};
   info.sample_time = SampleTime::Inherited;
   info.example = "{expr: 'u0^2 + sin(u1)'}";
-  info.make = [](const Params& p) { return std::make_unique<Function>(p); };
+  info.make = factory<Function>;
   return info;
 }
 

@@ -19,8 +19,8 @@ class Gain final : public Block {
     // A list of lists is a matrix even when it is 1x1 or one row: the user asked for y = K u.
     mode_ = v.is_matrix ? Mode::Matrix : (k_.size() == 1 ? Mode::Scalar : Mode::Elementwise);
     const int out_width = mode_ == Mode::Scalar ? kInherit : static_cast<int>(k_.rows());
-    add_input("u");
-    add_output("y", out_width);
+    add_input("u", kInherit, {"signal to scale", "inherited (cols(K) for a matrix)"});
+    add_output("y", out_width, {"k*u", "width of u, length of k, or rows(K)"});
   }
 
   void finalize(std::span<int> in, std::span<const int> /*out*/, const Params& p) override {
@@ -66,20 +66,15 @@ class Gain final : public Block {
 BlockInfo gain_info() {
   BlockInfo info;
   info.type = "gain";
-  info.kind = "math";
   info.doc =
       "Gain y = k*u. A number scales every component; a list multiplies elementwise (a scalar input is "
       "spread over its components); a list of lists is a matrix K and gives y = K u with output width "
       "rows(K).";
-  info.params = {{.name = "k",
-                  .type = ParamType::Matrix,
-                  .default_yaml = "1",
-                  .doc = "the gain: number, list (elementwise) or list of lists (matrix)"}};
-  info.inputs = {{"u", "inherited (cols(K) for a matrix)", "signal to scale"}};
-  info.outputs = {{"y", "width of u, length of k, or rows(K)", "k*u"}};
+  info.params = {
+      param("k", ParamType::Matrix, "1", "the gain: number, list (elementwise) or list of lists (matrix)")};
   info.sample_time = SampleTime::Inherited;
   info.example = "{k: 2.5}";
-  info.make = [](const Params& p) { return std::make_unique<Gain>(p); };
+  info.make = factory<Gain>;
   return info;
 }
 

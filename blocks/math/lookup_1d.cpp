@@ -27,8 +27,8 @@ class Lookup1d final : public Block {
     const std::string& e = p.string("extrapolate");
     if (e != "clip" && e != "linear") p.fail("extrapolate", "must be 'clip' or 'linear', not '" + e + "'");
     linear_ = e == "linear";
-    add_input("u");
-    add_output("y");
+    add_input("u", kInherit, {"points to look up"});
+    add_output("y", kInherit, {"the interpolated table value at each component of u", "width of u"});
   }
 
   void outputs(const BlockIo& io) const override {
@@ -61,33 +61,20 @@ class Lookup1d final : public Block {
 BlockInfo lookup_1d_info() {
   BlockInfo info;
   info.type = "lookup_1d";
-  info.kind = "math";
   info.doc =
       "1-D lookup table: y = the piecewise-linear interpolation of the points (x_i, y_i) at u, for each "
       "component of u with the same table. Outside [x_1, x_n] the end values hold (extrapolate: clip, "
       "Simulink's 'Clip') or the first/last segment is extended (extrapolate: linear). No state: its sample "
       "time is that of its input.";
   info.params = {
-      {.name = "x",
-       .type = ParamType::Vector,
-       .default_yaml = "",
-       .required = true,
-       .doc = "breakpoints, strictly increasing (at least two)"},
-      {.name = "y",
-       .type = ParamType::Vector,
-       .default_yaml = "",
-       .required = true,
-       .doc = "table values, one per breakpoint"},
-      {.name = "extrapolate",
-       .type = ParamType::String,
-       .default_yaml = "clip",
-       .doc = "'clip' (hold the end values) or 'linear' (extend the end segments)"},
+      required_param("x", ParamType::Vector, "breakpoints, strictly increasing (at least two)"),
+      required_param("y", ParamType::Vector, "table values, one per breakpoint"),
+      param("extrapolate", ParamType::String, "clip",
+            "'clip' (hold the end values) or 'linear' (extend the end segments)"),
   };
-  info.inputs = {{"u", "inherited", "points to look up"}};
-  info.outputs = {{"y", "width of u", "the interpolated table value at each component of u"}};
   info.sample_time = SampleTime::Inherited;
   info.example = "{x: [0, 1, 2], y: [0, 1, 4], extrapolate: clip}";
-  info.make = [](const Params& p) { return std::make_unique<Lookup1d>(p); };
+  info.make = factory<Lookup1d>;
   return info;
 }
 

@@ -13,8 +13,9 @@ namespace {
 class Mux final : public Block {
  public:
   explicit Mux(const Params& p) : widths_(port_widths(p, "inputs")) {
-    for (size_t i = 0; i < widths_.size(); ++i) add_input(numbered("u", i + 1), widths_[i]);
-    add_output("y");
+    for (size_t i = 0; i < widths_.size(); ++i)
+      add_input(numbered("u", i + 1), widths_[i], {"the pieces", "inherited, or as listed in inputs"});
+    add_output("y", kInherit, {"[u1; u2; …; un]", "sum of the input widths"});
   }
 
   // The output is as wide as all inputs together, known once every input width is.
@@ -54,21 +55,14 @@ class Mux final : public Block {
 BlockInfo mux_info() {
   BlockInfo info;
   info.type = "mux";
-  info.kind = "math";
   info.doc = "Concatenates its inputs u1…un, in order, into one vector y.";
-  info.params = {
-      {.name = "inputs",
-       .type = ParamType::Vector,
-       .default_yaml = "2",
-       .doc =
-           "number of inputs (widths inherited; left out: the highest uN wired), or a list of their widths "
-           "(-1: inherited)"}};
-  info.inputs = {{"u1…un", "inherited, or as listed in inputs", "the pieces"}};
-  info.outputs = {{"y", "sum of the input widths", "[u1; u2; …; un]"}};
+  info.params = {param("inputs", ParamType::Vector, "2",
+                       "number of inputs (widths inherited; left out: the highest uN wired), or a list of "
+                       "their widths (-1: inherited)")};
   info.sample_time = SampleTime::Inherited;
   info.example = "{inputs: 3}";
   info.inputs_from_wiring = true;  // `inputs` left out: as many as the diagram wires
-  info.make = [](const Params& p) { return std::make_unique<Mux>(p); };
+  info.make = factory<Mux>;
   return info;
 }
 

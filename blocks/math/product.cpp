@@ -12,7 +12,7 @@ namespace {
 
 class Product final : public ElementwiseBlock {
  public:
-  explicit Product(const Params& p) : ElementwiseBlock(p, "ops", "*/", "operation") {
+  explicit Product(const Params& p) : ElementwiseBlock(p, "ops", "*/", "operation", "the product") {
     for (char c : ops()) divide_.push_back(c == '/');
   }
 
@@ -44,20 +44,15 @@ class Product final : public ElementwiseBlock {
 BlockInfo product_info() {
   BlockInfo info;
   info.type = "product";
-  info.kind = "math";
   info.doc =
       "Elementwise product: ops \"**\" gives y = u1 .* u2, \"*/\" gives y = u1 ./ u2; inputs of width 1 are "
       "broadcast to the widest input. With a single op the block has one input u and outputs the product of "
       "its components ('*') or its reciprocal ('/'), width 1, as Simulink does.";
-  info.params = {{.name = "ops",
-                  .type = ParamType::String,
-                  .default_yaml = "'**'",
-                  .doc = "one '*' (multiply) or '/' (divide) per input u1…un"}};
-  info.inputs = {{"u1…un", "inherited (all equal, or 1)", "one input per op; u when there is one op"}};
-  info.outputs = {{"y", "widest input (1 for a single op)", "the product"}};
+  info.params = {
+      param("ops", ParamType::String, "'**'", "one '*' (multiply) or '/' (divide) per input u1…un")};
   info.sample_time = SampleTime::Inherited;
   info.example = "{ops: '*/'}";
-  info.make = [](const Params& p) { return std::make_unique<Product>(p); };
+  info.make = factory<Product>;
   return info;
 }
 

@@ -16,8 +16,8 @@ class Quantizer final : public Block {
     for (double q : p.vector("q")) {
       if (!(q > 0) || !std::isfinite(q)) p.fail("q", "must be > 0 and finite");
     }
-    add_input("u");
-    add_output("y");
+    add_input("u", kInherit, {"signal to quantize"});
+    add_output("y", kInherit, {"u rounded to the nearest multiple of q", "width of u"});
   }
 
   void finalize(std::span<int> in, std::span<const int> /*out*/, const Params& p) override {
@@ -44,23 +44,16 @@ class Quantizer final : public Block {
 BlockInfo quantizer_info() {
   BlockInfo info;
   info.type = "quantizer";
-  info.kind = "math";
   info.doc =
       "Quantizer: y = q round(u/q) for each component, so the output is a whole multiple of the interval q "
       "(an encoder's or an ADC's resolution). Halves round away from zero (0.5 q -> q, -0.5 q -> -q), as "
       "Simulink's Quantizer block. No state: its sample time is that of its input.";
   info.params = {
-      {.name = "q",
-       .type = ParamType::Vector,
-       .default_yaml = "",
-       .required = true,
-       .doc = "quantization interval, > 0 (a number, or one per component)"},
+      required_param("q", ParamType::Vector, "quantization interval, > 0 (a number, or one per component)"),
   };
-  info.inputs = {{"u", "inherited", "signal to quantize"}};
-  info.outputs = {{"y", "width of u", "u rounded to the nearest multiple of q"}};
   info.sample_time = SampleTime::Inherited;
   info.example = "{q: 0.001}";
-  info.make = [](const Params& p) { return std::make_unique<Quantizer>(p); };
+  info.make = factory<Quantizer>;
   return info;
 }
 

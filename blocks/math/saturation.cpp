@@ -16,8 +16,8 @@ class Saturation final : public Block {
  public:
   explicit Saturation(const Params& p) {
     if (!p.has("lower") && !p.has("upper")) p.fail_block(p.block_prefix() + "give lower, upper or both");
-    add_input("u");
-    add_output("y");
+    add_input("u", kInherit, {"signal to limit"});
+    add_output("y", kInherit, {"the limited signal", "width of u"});
   }
 
   // The limits are expanded to the input width here, once it is known.
@@ -48,25 +48,16 @@ class Saturation final : public Block {
 BlockInfo saturation_info() {
   BlockInfo info;
   info.type = "saturation";
-  info.kind = "math";
   info.doc =
       "Limits each component of u to [lower, upper]. A limit that is left out is no limit on that side; a "
       "single number applies to every component.";
   info.params = {
-      {.name = "lower",
-       .type = ParamType::Vector,
-       .default_yaml = "",
-       .doc = "lower limit (a number, or one per component)"},
-      {.name = "upper",
-       .type = ParamType::Vector,
-       .default_yaml = "",
-       .doc = "upper limit (a number, or one per component)"},
+      param("lower", ParamType::Vector, "", "lower limit (a number, or one per component)"),
+      param("upper", ParamType::Vector, "", "upper limit (a number, or one per component)"),
   };
-  info.inputs = {{"u", "inherited", "signal to limit"}};
-  info.outputs = {{"y", "width of u", "the limited signal"}};
   info.sample_time = SampleTime::Inherited;
   info.example = "{lower: -1, upper: 1}";
-  info.make = [](const Params& p) { return std::make_unique<Saturation>(p); };
+  info.make = factory<Saturation>;
   return info;
 }
 

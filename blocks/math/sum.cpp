@@ -12,7 +12,7 @@ namespace {
 
 class Sum final : public ElementwiseBlock {
  public:
-  explicit Sum(const Params& p) : ElementwiseBlock(p, "signs", "+-", "sign") {
+  explicit Sum(const Params& p) : ElementwiseBlock(p, "signs", "+-", "sign", "the signed sum") {
     for (char c : ops()) sign_.push_back(c == '+' ? 1.0 : -1.0);
   }
 
@@ -45,20 +45,14 @@ class Sum final : public ElementwiseBlock {
 BlockInfo sum_info() {
   BlockInfo info;
   info.type = "sum";
-  info.kind = "math";
   info.doc =
       "Sum of its inputs with signs: signs \"+-+\" gives y = u1 - u2 + u3. Inputs of width 1 are broadcast "
       "to the widest input. With a single sign the block has one input u and outputs the signed sum of its "
       "components (width 1), as Simulink does. '|' in signs is ignored (a spacer, as in Simulink).";
-  info.params = {{.name = "signs",
-                  .type = ParamType::String,
-                  .default_yaml = "'++'",
-                  .doc = "one '+' or '-' per input u1…un"}};
-  info.inputs = {{"u1…un", "inherited (all equal, or 1)", "one input per sign; u when there is one sign"}};
-  info.outputs = {{"y", "widest input (1 for a single sign)", "the signed sum"}};
+  info.params = {param("signs", ParamType::String, "'++'", "one '+' or '-' per input u1…un")};
   info.sample_time = SampleTime::Inherited;
   info.example = "{signs: '+-+'}";
-  info.make = [](const Params& p) { return std::make_unique<Sum>(p); };
+  info.make = factory<Sum>;
   return info;
 }
 

@@ -42,12 +42,23 @@ class RobotDynamics final : public Block {
     }
     // outputs() reads tau (for tau_applied) but q, qd and q_enc come from the states alone: a controller ->
     // plant -> controller loop is no algebraic loop.
-    add_input("tau", n, /*feedthrough=*/true);
-    add_input("tau_dist", n, /*feedthrough=*/false, /*optional=*/true);
-    add_output("q", n, /*feedthrough=*/false);
-    add_output("qd", n, /*feedthrough=*/false);
-    add_output("q_enc", n, /*feedthrough=*/false);
-    add_output("tau_applied", n, /*feedthrough=*/true);
+    add_input("tau", n, {"commanded joint torques (N m), clamped by the drives to the file's tau_max", "n"},
+              /*feedthrough=*/true);
+    add_input("tau_dist", n,
+              {"disturbance torques, added to the applied torque, not limited (optional)", "n"},
+              /*feedthrough=*/false, /*optional=*/true);
+    add_output("q", n, {"joint angles (rad)", "n"}, /*feedthrough=*/false);
+    add_output("qd", n, {"joint rates (rad/s)", "n"}, /*feedthrough=*/false);
+    add_output("q_enc", n,
+               {"joint angles as the encoders report them: q rounded to the nearest multiple of 2 pi / "
+                "(encoder_counts |G|) (q without encoders or with ideal: true)",
+                "n"},
+               /*feedthrough=*/false);
+    add_output("tau_applied", n,
+               {"the torques the drives applied: clamp(tau, -tau_max, tau_max) (tau without limits or with "
+                "ideal: true; tau_dist not included)",
+                "n"},
+               /*feedthrough=*/true);
     set_states(2 * n, 0);
   }
 
@@ -130,7 +141,6 @@ class RobotDynamics final : public Block {
 BlockInfo robot_dynamics_info() {
   BlockInfo info;
   info.type = "robot_dynamics";
-  info.kind = "robot";
   info.doc =
       "Rigid-body dynamics of a serial robot (the plant): M(q) q'' + C(q,q') q' + g(q) + F(q') = tau_applied "
       "+ "
@@ -152,38 +162,20 @@ BlockInfo robot_dynamics_info() {
   info.params[1].doc = "driven joints n: the robot's first n, the others locked (default: all)";
   info.params[3].doc = "point mass (kg) carried at the tool frame";
   info.params[4].doc = "multiplies the link masses and inertias";
+  info.params.push_back(param("q0", ParamType::Vector, "0", "initial joint angles (rad)"));
+  info.params.push_back(param("qd0", ParamType::Vector, "0", "initial joint rates (rad/s)"));
+  info.params.push_back(param("friction", ParamType::Bool, "true", "include drive friction"));
+  info.params.push_back(param("friction_scale", ParamType::Real, "1",
+                              "multiplies the drives' viscous and Coulomb friction (>= 0): a plant "
+                              "whose friction differs from the data the controller knows")
+                            .at_least(0));
   info.params.push_back(
-      {.name = "q0", .type = ParamType::Vector, .default_yaml = "0", .doc = "initial joint angles (rad)"});
-  info.params.push_back(
-      {.name = "qd0", .type = ParamType::Vector, .default_yaml = "0", .doc = "initial joint rates (rad/s)"});
-  info.params.push_back(
-      {.name = "friction", .type = ParamType::Bool, .default_yaml = "true", .doc = "include drive friction"});
-  info.params.push_back({.name = "friction_scale",
-                         .type = ParamType::Real,
-                         .default_yaml = "1",
-                         .lower = 0,
-                         .doc = "multiplies the drives' viscous and Coulomb friction (>= 0): a plant whose "
-                                "friction differs from the data the controller knows"});
-  info.params.push_back({.name = "ideal",
-                         .type = ParamType::Bool,
-                         .default_yaml = "false",
-                         .doc = "true: ignore the robot file's drive limits tau_max and encoders "
-                                "encoder_counts (tau_applied = tau, q_enc = q): the paper's idealised arm"});
-  info.inputs = {
-      {"tau", "n", "commanded joint torques (N m), clamped by the drives to the file's tau_max"},
-      {"tau_dist", "n", "disturbance torques, added to the applied torque, not limited (optional)"}};
-  info.outputs = {
-      {"q", "n", "joint angles (rad)"},
-      {"qd", "n", "joint rates (rad/s)"},
-      {"q_enc", "n",
-       "joint angles as the encoders report them: q rounded to the nearest multiple of 2 pi / "
-       "(encoder_counts |G|) (q without encoders or with ideal: true)"},
-      {"tau_applied", "n",
-       "the torques the drives applied: clamp(tau, -tau_max, tau_max) (tau without limits or with "
-       "ideal: true; tau_dist not included)"}};
+      param("ideal", ParamType::Bool, "false",
+            "true: ignore the robot file's drive limits tau_max and encoders encoder_counts "
+            "(tau_applied = tau, q_enc = q): the paper's idealised arm"));
   info.sample_time = SampleTime::Continuous;
   info.example = "{model: puma560, joints: 3, payload: 1}";
-  info.make = [](const Params& p) { return std::make_unique<RobotDynamics>(p); };
+  info.make = factory<RobotDynamics>;
   return info;
 }
 

@@ -22,10 +22,10 @@ int joints_of(const Params& p) {
 class RobotFk final : public Block {
  public:
   explicit RobotFk(const Params& p) : n_(joints_of(p)), model_(load_robot_model(p, "model", n_)) {
-    add_input("q", n_);
-    add_output("p", 3);
-    add_output("rotvec", 3);
-    add_output("T", 16);
+    add_input("q", n_, {"joint angles (rad)", "n"});
+    add_output("p", 3, {"tool position in the base frame (m)"});
+    add_output("rotvec", 3, {"tool orientation as a rotation vector (axis times angle, rad)"});
+    add_output("T", 16, {"the 4x4 pose, row-major"});
   }
   void outputs(const BlockIo& io) const override {
     const robot::Pose T = robot::fkine(*model_, io.vin(0));
@@ -47,10 +47,10 @@ class RobotInverseDynamics final : public Block {
  public:
   explicit RobotInverseDynamics(const Params& p)
       : n_(joints_of(p)), model_(load_robot_model(p, "model", n_)) {
-    add_input("q", n_);
-    add_input("qd", n_);
-    add_input("qdd", n_);
-    add_output("tau", n_);
+    add_input("q", n_, {"joint angles (rad)", "n"});
+    add_input("qd", n_, {"joint rates (rad/s)", "n"});
+    add_input("qdd", n_, {"joint accelerations", "n"});
+    add_output("tau", n_, {"joint torques (N m)", "n"});
   }
   void outputs(const BlockIo& io) const override {
     io.vout(0) = robot::rne(*model_, ws_, io.vin(0), io.vin(1), io.vin(2));
@@ -67,34 +67,24 @@ class RobotInverseDynamics final : public Block {
 BlockInfo robot_fk_info() {
   BlockInfo info;
   info.type = "robot_fk";
-  info.kind = "robot";
   info.doc =
       "Forward kinematics: the tool frame of the robot at joint angles q (joints after the first n locked).";
   info.params = robot_model_params("model", "the robot", true, false);
   info.params.resize(5);  // model, joints, locked, payload, mass_scale (kinematics ignore the last two)
-  info.inputs = {{"q", "n", "joint angles (rad)"}};
-  info.outputs = {{"p", "3", "tool position in the base frame (m)"},
-                  {"rotvec", "3", "tool orientation as a rotation vector (axis times angle, rad)"},
-                  {"T", "16", "the 4x4 pose, row-major"}};
   info.sample_time = SampleTime::Inherited;
   info.example = "{model: puma560}";
-  info.make = [](const Params& p) { return std::make_unique<RobotFk>(p); };
+  info.make = factory<RobotFk>;
   return info;
 }
 
 BlockInfo robot_inverse_dynamics_info() {
   BlockInfo info;
   info.type = "robot_inverse_dynamics";
-  info.kind = "robot";
   info.doc = "Inverse dynamics by recursive Newton-Euler: tau = M(q) q'' + C(q,q') q' + g(q) + F(q').";
   info.params = robot_model_params("model", "the robot", true, true);
-  info.inputs = {{"q", "n", "joint angles (rad)"},
-                 {"qd", "n", "joint rates (rad/s)"},
-                 {"qdd", "n", "joint accelerations"}};
-  info.outputs = {{"tau", "n", "joint torques (N m)"}};
   info.sample_time = SampleTime::Inherited;
   info.example = "{model: puma560, joints: 3}";
-  info.make = [](const Params& p) { return std::make_unique<RobotInverseDynamics>(p); };
+  info.make = factory<RobotInverseDynamics>;
   return info;
 }
 

@@ -39,8 +39,8 @@ class RobotIk final : public Block {
       q0_ = q0;
     else
       p.fail("q0", "has " + std::to_string(q0.size()) + " values for " + std::to_string(n_) + " joints");
-    add_input("target", kInherit);
-    add_output("q", n_);
+    add_input("target", kInherit, {"tool position (m), or 4x4 pose row-major", "3 or 16"});
+    add_output("q", n_, {"joint angles (rad), in (-pi, pi]", "n"});
   }
 
   void finalize(std::span<int> in, std::span<const int> /*out*/, const Params& p) override {
@@ -88,7 +88,6 @@ class RobotIk final : public Block {
 BlockInfo robot_ik_info() {
   BlockInfo info;
   info.type = "robot_ik";
-  info.kind = "robot";
   info.doc =
       "Inverse kinematics: target tool position (width 3) or pose (width 16, 4x4 row-major) -> joint angles. "
       "PUMA-like arms with a pose target use the closed form (branch chosen by config, as the Robotics "
@@ -96,19 +95,13 @@ BlockInfo robot_ik_info() {
       "(NaN on q, naming this block).";
   info.params = robot_model_params("model", "the robot", true, false);
   info.params.resize(5);  // model, joints, locked, payload, mass_scale (kinematics ignore the last two)
-  info.params.push_back({.name = "config",
-                         .type = ParamType::String,
-                         .default_yaml = "'lun'",
-                         .doc = "branch: l/r arm, u/d elbow, n/f wrist (closed form only)"});
-  info.params.push_back({.name = "q0",
-                         .type = ParamType::Vector,
-                         .default_yaml = "0",
-                         .doc = "starting guess of the numerical solver (rad; one number for all joints)"});
-  info.inputs = {{"target", "3 or 16", "tool position (m), or 4x4 pose row-major"}};
-  info.outputs = {{"q", "n", "joint angles (rad), in (-pi, pi]"}};
+  info.params.push_back(param("config", ParamType::String, "'lun'",
+                              "branch: l/r arm, u/d elbow, n/f wrist (closed form only)"));
+  info.params.push_back(param("q0", ParamType::Vector, "0",
+                              "starting guess of the numerical solver (rad; one number for all joints)"));
   info.sample_time = SampleTime::Inherited;
   info.example = "{model: puma560, joints: 3, q0: 0}";
-  info.make = [](const Params& p) { return std::make_unique<RobotIk>(p); };
+  info.make = factory<RobotIk>;
   return info;
 }
 

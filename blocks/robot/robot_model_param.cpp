@@ -12,47 +12,33 @@ namespace fs = std::filesystem;
 
 std::vector<ParamSpec> robot_model_params(const std::string& model_param, const std::string& what,
                                           bool required, bool with_rigid) {
+  ParamSpec model = param(model_param, ParamType::String, "",
+                          what +
+                              ": a path relative to the diagram, or a name (puma560) found next to it or in "
+                              "robots/ or diagrams/robots/ of its folder or one above");
+  model.required = required;
   std::vector<ParamSpec> out = {
-      {.name = model_param,
-       .type = ParamType::String,
-       .default_yaml = "",
-       .required = required,
-       .doc = what + ": a path relative to the diagram, or a name (puma560) found next to it or in robots/ "
-                     "or diagrams/robots/ of its folder or one above"},
-      {.name = "joints",
-       .type = ParamType::Integer,
-       .default_yaml = "",
-       .lower = 1,
-       .upper = robot::kMaxJoints,
-       .doc = "controlled joints n: the model's first n (default: the width of the wired inputs)"},
-      {.name = "locked",
-       .type = ParamType::Vector,
-       .default_yaml = "0",
-       .doc = "angles (rad) of the joints after the first n, locked in the controller's model (one number "
-              "for all, or one per locked joint)"},
-      {.name = "payload",
-       .type = ParamType::Real,
-       .default_yaml = "0",
-       .lower = 0,
-       .doc = "point mass (kg) at the tool frame that the controller assumes"},
-      {.name = "mass_scale",
-       .type = ParamType::Real,
-       .default_yaml = "1",
-       .lower = 0,
-       .doc = "multiplies the link masses and inertias of the controller's model (model mismatch studies)"},
+      model,
+      param("joints", ParamType::Integer, "",
+            "controlled joints n: the model's first n (default: the width of the wired inputs)")
+          .within(1, robot::kMaxJoints),
+      param("locked", ParamType::Vector, "0",
+            "angles (rad) of the joints after the first n, locked in the controller's model (one number for "
+            "all, or one per locked joint)"),
+      param("payload", ParamType::Real, "0", "point mass (kg) at the tool frame that the controller assumes")
+          .at_least(0),
+      param("mass_scale", ParamType::Real, "1",
+            "multiplies the link masses and inertias of the controller's model (model mismatch studies)")
+          .at_least(0),
   };
   if (with_rigid) {
-    out.push_back({.name = "rigid",
-                   .type = ParamType::Bool,
-                   .default_yaml = "false",
-                   .doc = "leave motor inertia and friction out of the controller's model"});
+    out.push_back(param("rigid", ParamType::Bool, "false",
+                        "leave motor inertia and friction out of the controller's model"));
     out.push_back(
-        {.name = "friction_comp",
-         .type = ParamType::Real,
-         .default_yaml = "1",
-         .lower = 0,
-         .doc = "multiplies the drive friction the controller compensates (0: none). On a real arm the "
-                "Coulomb term switches on the sign of an estimated rate that is encoder noise at rest"});
+        param("friction_comp", ParamType::Real, "1",
+              "multiplies the drive friction the controller compensates (0: none). On a real arm the Coulomb "
+              "term switches on the sign of an estimated rate that is encoder noise at rest")
+            .at_least(0));
   }
   return out;
 }

@@ -8,7 +8,9 @@ namespace {
 class Terminator final : public Block {
  public:
   // Not feedthrough: it never reads its input, so it can close no algebraic loop.
-  explicit Terminator(const Params& /*p*/) { add_input("u", kInherit, /*feedthrough=*/false); }
+  explicit Terminator(const Params& /*p*/) {
+    add_input("u", kInherit, {"any signal (not read)"}, /*feedthrough=*/false);
+  }
   void outputs(const BlockIo& /*io*/) const override {}
 };
 
@@ -17,12 +19,10 @@ class Terminator final : public Block {
 BlockInfo terminator_info() {
   BlockInfo info;
   info.type = "terminator";
-  info.kind = "sinks";
   info.doc = "Accepts a signal of any width and ignores it: marks an output as deliberately unused.";
-  info.inputs = {{"u", "inherited", "any signal (not read)"}};
   info.sample_time = SampleTime::Inherited;
   info.example = "{}";
-  info.make = [](const Params& p) { return std::make_unique<Terminator>(p); };
+  info.make = factory<Terminator>;
   return info;
 }
 

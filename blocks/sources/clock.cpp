@@ -7,7 +7,7 @@ namespace {
 
 class Clock final : public Block {
  public:
-  explicit Clock(const Params& /*p*/) { add_output("y", 1); }
+  explicit Clock(const Params& /*p*/) { add_output("y", 1, {"t in s"}); }
   void outputs(const BlockIo& io) const override { io.out(0)[0] = io.t; }
 };
 
@@ -16,12 +16,10 @@ class Clock final : public Block {
 BlockInfo clock_info() {
   BlockInfo info;
   info.type = "clock";
-  info.kind = "sources";
   info.doc = "Outputs the simulation time t (the solver stage time).";
-  info.outputs = {{"y", "1", "t in s"}};
   info.sample_time = SampleTime::Continuous;
   info.example = "{}";
-  info.make = [](const Params& p) { return std::make_unique<Clock>(p); };
+  info.make = factory<Clock>;
   return info;
 }
 

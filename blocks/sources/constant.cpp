@@ -9,7 +9,7 @@ class Constant final : public Block {
  public:
   explicit Constant(const Params& p) : value_(p.vector("value")) {
     if (value_.size() == 0) p.fail("value", "needs at least one number");
-    add_output("y", static_cast<int>(value_.size()));
+    add_output("y", static_cast<int>(value_.size()), {"the constant", "length of value"});
   }
   void outputs(const BlockIo& io) const override { io.vout(0) = value_; }
 
@@ -22,16 +22,12 @@ class Constant final : public Block {
 BlockInfo constant_info() {
   BlockInfo info;
   info.type = "constant";
-  info.kind = "sources";
   info.doc = "Outputs a constant number or vector.";
-  info.params = {{.name = "value",
-                  .type = ParamType::Vector,
-                  .default_yaml = "1",
-                  .doc = "the output: a number or a list (its length is the output width)"}};
-  info.outputs = {{"y", "length of value", "the constant"}};
+  info.params = {param("value", ParamType::Vector, "1",
+                       "the output: a number or a list (its length is the output width)")};
   info.sample_time = SampleTime::Constant;
   info.example = "{value: [1, 2]}";
-  info.make = [](const Params& p) { return std::make_unique<Constant>(p); };
+  info.make = factory<Constant>;
   return info;
 }
 

@@ -29,7 +29,7 @@ class Noise final : public Block {
   explicit Noise(const Params& p)
       : variance_(p.vector("variance")), key_(mix64(static_cast<uint64_t>(p.integer("seed")) * kGolden + 1)) {
     if (variance_.size() == 0) p.fail("variance", "needs at least one number");
-    add_output("y", static_cast<int>(variance_.size()));
+    add_output("y", static_cast<int>(variance_.size()), {"the noise samples", "length of variance"});
     set_states(0, 1);  // z[0]: index of the current sample (exact as a double up to 2^53 samples)
   }
 
@@ -67,7 +67,6 @@ class Noise final : public Block {
 BlockInfo noise_info() {
   BlockInfo info;
   info.type = "noise";
-  info.kind = "sources";
   info.doc =
       "Band-limited white noise, as Simulink's block of that name: at each sample hit a new Gaussian sample "
       "with mean 0 and variance variance/sample_time, held until the next hit. So `variance` is the noise "
@@ -75,22 +74,16 @@ BlockInfo noise_info() {
       "variance*T whatever the sample time. Reproducible: the stream depends only on seed and the sample "
       "index, and restarts when the run is reset.";
   info.params = {
-      {.name = "variance",
-       .type = ParamType::Vector,
-       .default_yaml = "0.1",
-       .lower = 0,
-       .doc = "noise power (PSD height); samples have variance variance/sample_time. A list gives one "
-              "independent noise per component"},
-      {.name = "seed",
-       .type = ParamType::Integer,
-       .default_yaml = "23341",
-       .lower = 0,
-       .doc = "random seed: the same seed gives the same samples"},
+      param("variance", ParamType::Vector, "0.1",
+            "noise power (PSD height); samples have variance variance/sample_time. A list gives "
+            "one independent noise per component")
+          .at_least(0),
+      param("seed", ParamType::Integer, "23341", "random seed: the same seed gives the same samples")
+          .at_least(0),
   };
-  info.outputs = {{"y", "length of variance", "the noise samples"}};
   info.sample_time = SampleTime::Discrete;
   info.example = "{variance: 0.01, seed: 1}";
-  info.make = [](const Params& p) { return std::make_unique<Noise>(p); };
+  info.make = factory<Noise>;
   return info;
 }
 

@@ -47,7 +47,7 @@ class Piecewise final : public Block {
                            " (one row per time; write a vector row as a list in a list: [[1, 2]])");
     }
     if (values_.cols() == 0) p.fail("values", "needs at least one number per row");
-    add_output("y", static_cast<int>(values_.cols()));
+    add_output("y", static_cast<int>(values_.cols()), {"the profile at t", "length of a row of values"});
   }
 
   // The row and the knots around t are chosen at t_major, and every knot is a breakpoint: so a solver step
@@ -136,7 +136,6 @@ class Piecewise final : public Block {
 BlockInfo piecewise_info() {
   BlockInfo info;
   info.type = "piecewise";
-  info.kind = "sources";
   info.doc =
       "Piecewise profile of time from a table, as Simulink's Signal Builder / Repeating Sequence: row i of "
       "values is the output at times_i; in between, linear interpolation (interpolation: linear) or the row "
@@ -146,30 +145,18 @@ BlockInfo piecewise_info() {
       "may be a vector, so one block drives several joints. Every time is a solver breakpoint, so edges and "
       "kinks are exact.";
   info.params = {
-      {.name = "times",
-       .type = ParamType::Vector,
-       .default_yaml = "",
-       .required = true,
-       .lower = 0,
-       .doc = "knot times in s, strictly increasing, the first >= 0"},
-      {.name = "values",
-       .type = ParamType::Matrix,
-       .default_yaml = "",
-       .required = true,
-       .doc = "one row per time: a list of numbers (scalar output) or a list of lists (vector output)"},
-      {.name = "interpolation",
-       .type = ParamType::String,
-       .default_yaml = "linear",
-       .doc = "'linear' (ramps between the knots) or 'hold' (steps at the knots)"},
-      {.name = "repeat",
-       .type = ParamType::Bool,
-       .default_yaml = "false",
-       .doc = "repeat the profile with period = the last time"},
+      required_param("times", ParamType::Vector, "knot times in s, strictly increasing, the first >= 0")
+          .at_least(0),
+      required_param(
+          "values", ParamType::Matrix,
+          "one row per time: a list of numbers (scalar output) or a list of lists (vector output)"),
+      param("interpolation", ParamType::String, "linear",
+            "'linear' (ramps between the knots) or 'hold' (steps at the knots)"),
+      param("repeat", ParamType::Bool, "false", "repeat the profile with period = the last time"),
   };
-  info.outputs = {{"y", "length of a row of values", "the profile at t"}};
   info.sample_time = SampleTime::Continuous;
   info.example = "{times: [0, 1, 3], values: [0, 1, 1]}";
-  info.make = [](const Params& p) { return std::make_unique<Piecewise>(p); };
+  info.make = factory<Piecewise>;
   return info;
 }
 

@@ -24,7 +24,7 @@ class Pulse final : public Block {
         block_name_(p.block_name()) {
     if (amplitude_.size() == 0) p.fail("amplitude", "needs at least one number");
     if (!(period_ > 0)) p.fail("period", "must be > 0");
-    add_output("y", static_cast<int>(amplitude_.size()));
+    add_output("y", static_cast<int>(amplitude_.size()), {"the pulse train", "length of amplitude"});
   }
 
   // t_major: the output is piecewise constant and every edge is a breakpoint, so evaluating at the start of
@@ -79,32 +79,18 @@ class Pulse final : public Block {
 BlockInfo pulse_info() {
   BlockInfo info;
   info.type = "pulse";
-  info.kind = "sources";
   info.doc =
       "Pulse train: y = amplitude during [delay + k*period, delay + k*period + duty*period) for k = 0, 1, "
       "..., else 0. Every edge is a solver breakpoint, so edges are exact.";
   info.params = {
-      {.name = "amplitude",
-       .type = ParamType::Vector,
-       .default_yaml = "1",
-       .doc = "level while high (a list gives one component each)"},
-      {.name = "period", .type = ParamType::Real, .default_yaml = "1", .doc = "period in s (> 0)"},
-      {.name = "duty",
-       .type = ParamType::Real,
-       .default_yaml = "0.5",
-       .lower = 0,
-       .upper = 1,
-       .doc = "fraction of each period spent high"},
-      {.name = "delay",
-       .type = ParamType::Real,
-       .default_yaml = "0",
-       .lower = 0,
-       .doc = "time of the first rising edge, in s"},
+      param("amplitude", ParamType::Vector, "1", "level while high (a list gives one component each)"),
+      param("period", ParamType::Real, "1", "period in s (> 0)"),
+      param("duty", ParamType::Real, "0.5", "fraction of each period spent high").within(0, 1),
+      param("delay", ParamType::Real, "0", "time of the first rising edge, in s").at_least(0),
   };
-  info.outputs = {{"y", "length of amplitude", "the pulse train"}};
   info.sample_time = SampleTime::Continuous;
   info.example = "{amplitude: 1, period: 2, duty: 0.25}";
-  info.make = [](const Params& p) { return std::make_unique<Pulse>(p); };
+  info.make = factory<Pulse>;
   return info;
 }
 

@@ -14,7 +14,7 @@ class Ramp final : public Block {
     slope_ = broadcast(p, "slope", n, "the output width");
     start_ = broadcast(p, "start", n, "the output width");
     initial_ = broadcast(p, "initial", n, "the output width");
-    add_output("y", n);
+    add_output("y", n, {"the ramp signal", "widest of slope, start, initial"});
   }
 
   // The output is continuous, so it reads the stage time t; the kink at `start` is a breakpoint, which keeps
@@ -42,22 +42,17 @@ class Ramp final : public Block {
 BlockInfo ramp_info() {
   BlockInfo info;
   info.type = "ramp";
-  info.kind = "sources";
   info.doc =
       "Ramp: y = initial for t < start, initial + slope*(t - start) after. Parameters may be lists (one ramp "
       "per output component). The start time is a solver breakpoint.";
   info.params = {
-      {.name = "slope",
-       .type = ParamType::Vector,
-       .default_yaml = "1",
-       .doc = "rate of change after start, per s"},
-      {.name = "start", .type = ParamType::Vector, .default_yaml = "0", .doc = "time the ramp starts, in s"},
-      {.name = "initial", .type = ParamType::Vector, .default_yaml = "0", .doc = "output before the start"},
+      param("slope", ParamType::Vector, "1", "rate of change after start, per s"),
+      param("start", ParamType::Vector, "0", "time the ramp starts, in s"),
+      param("initial", ParamType::Vector, "0", "output before the start"),
   };
-  info.outputs = {{"y", "widest of slope, start, initial", "the ramp signal"}};
   info.sample_time = SampleTime::Continuous;
   info.example = "{slope: 0.5, start: 1}";
-  info.make = [](const Params& p) { return std::make_unique<Ramp>(p); };
+  info.make = factory<Ramp>;
   return info;
 }
 

@@ -17,7 +17,7 @@ class Sine final : public Block {
     frequency_ = broadcast(p, "frequency", n, "the output width");
     phase_ = broadcast(p, "phase", n, "the output width");
     bias_ = broadcast(p, "bias", n, "the output width");
-    add_output("y", n);
+    add_output("y", n, {"the sine wave", "widest of the parameters"});
   }
 
   void outputs(const BlockIo& io) const override {
@@ -37,26 +37,18 @@ class Sine final : public Block {
 BlockInfo sine_info() {
   BlockInfo info;
   info.type = "sine";
-  info.kind = "sources";
   info.doc =
       "Sine wave: y = amplitude*sin(frequency*t + phase) + bias. Parameters may be lists (one wave per "
       "output component).";
   info.params = {
-      {.name = "amplitude",
-       .type = ParamType::Vector,
-       .default_yaml = "1",
-       .doc = "peak deviation from bias"},
-      {.name = "frequency",
-       .type = ParamType::Vector,
-       .default_yaml = "1",
-       .doc = "angular frequency in rad/s"},
-      {.name = "phase", .type = ParamType::Vector, .default_yaml = "0", .doc = "phase at t = 0, in rad"},
-      {.name = "bias", .type = ParamType::Vector, .default_yaml = "0", .doc = "offset added to the wave"},
+      param("amplitude", ParamType::Vector, "1", "peak deviation from bias"),
+      param("frequency", ParamType::Vector, "1", "angular frequency in rad/s"),
+      param("phase", ParamType::Vector, "0", "phase at t = 0, in rad"),
+      param("bias", ParamType::Vector, "0", "offset added to the wave"),
   };
-  info.outputs = {{"y", "widest of the parameters", "the sine wave"}};
   info.sample_time = SampleTime::Continuous;
   info.example = "{amplitude: 1, frequency: 0.5}";
-  info.make = [](const Params& p) { return std::make_unique<Sine>(p); };
+  info.make = factory<Sine>;
   return info;
 }
 

@@ -14,7 +14,7 @@ class Step final : public Block {
     time_ = broadcast(p, "time", n, "the output width");
     initial_ = broadcast(p, "initial", n, "the output width");
     final_ = broadcast(p, "final", n, "the output width");
-    add_output("y", n);
+    add_output("y", n, {"the step signal", "widest of time, initial, final"});
   }
 
   // t_major, not t: a solver stage inside the step that ends on the edge must still see `initial`, and
@@ -42,22 +42,17 @@ class Step final : public Block {
 BlockInfo step_info() {
   BlockInfo info;
   info.type = "step";
-  info.kind = "sources";
   info.doc =
       "Step: y = initial for t < time, final for t >= time. Any parameter may be a list (one step per output "
       "component; single numbers are repeated). Each step time is a solver breakpoint, so the edge is exact.";
   info.params = {
-      {.name = "time", .type = ParamType::Vector, .default_yaml = "1", .doc = "step time in s"},
-      {.name = "initial", .type = ParamType::Vector, .default_yaml = "0", .doc = "output before the step"},
-      {.name = "final",
-       .type = ParamType::Vector,
-       .default_yaml = "1",
-       .doc = "output from the step time on"},
+      param("time", ParamType::Vector, "1", "step time in s"),
+      param("initial", ParamType::Vector, "0", "output before the step"),
+      param("final", ParamType::Vector, "1", "output from the step time on"),
   };
-  info.outputs = {{"y", "widest of time, initial, final", "the step signal"}};
   info.sample_time = SampleTime::Continuous;
   info.example = "{time: 1, final: 2}";
-  info.make = [](const Params& p) { return std::make_unique<Step>(p); };
+  info.make = factory<Step>;
   return info;
 }
 

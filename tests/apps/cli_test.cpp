@@ -106,6 +106,23 @@ TEST(Cli, ValidateGraphAndBlocks) {
   }
 }
 
+// The ports are those of a block built from the type's example, whose robot (puma560) is found next to the
+// program wherever it is run from; numbered ports are one line.
+TEST(Cli, BlocksListsTheDeclaredPortsFromAnyFolder) {
+  testing::TempDir elsewhere;
+  ProcessResult r = run({"blocks", "smc"}, elsewhere.path());
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.out.find("  inputs:\n    ref [n (joints)]  desired joint positions q_d (rad)\n"),
+            std::string::npos)
+      << r.out;
+  EXPECT_NE(r.out.find("    s [n]  the sliding variable"), std::string::npos) << r.out;
+  r = run({"blocks", "sum"}, elsewhere.path());
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.out.find("    u1…un [inherited (all equal, or 1)]  one input per sign"), std::string::npos)
+      << r.out;
+  EXPECT_EQ(r.out.find("    u2 "), std::string::npos) << r.out;
+}
+
 TEST(Cli, GraphRendersSvgThroughDot) {
   if (!testing::have_command("dot")) GTEST_SKIP() << "graphviz not installed";
   testing::TempDir dir;

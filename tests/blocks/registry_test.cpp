@@ -1,11 +1,12 @@
-// Every registered block type, built from its BlockInfo::example: the ports its BlockInfo documents are the
-// ports the block declares (names and order; a documented fixed width is the declared one). The list of
+// Every registered block type builds from its BlockInfo::example, and the ports it declares there are the
+// ones the catalogue lists (port_lines): each with a doc, numbered ports shown as their pattern. The list of
 // types is the registry's own, so a new block is covered the moment it is registered.
 #include <gtest/gtest.h>
 
 #include <string>
 #include <vector>
 
+#include "blocks/framework/port_lines.hpp"
 #include "blocks/framework/registry.hpp"
 #include "scheduler/param_eval.hpp"
 #include "util/input_error.hpp"
@@ -13,70 +14,29 @@
 namespace blocksim {
 namespace {
 
-// "u1…un" -> "u" (a pattern of numbered ports), "" for a plain name.
-std::string pattern_stem(const std::string& doc_name) {
-  const std::string ellipsis = "…";
-  const auto dots = doc_name.find(ellipsis);
-  if (dots == std::string::npos || dots < 2 || doc_name[dots - 1] != '1') return "";
-  const std::string stem = doc_name.substr(0, dots - 1);
-  return doc_name.substr(dots + ellipsis.size()) == stem + "n" ? stem : "";
-}
-
-bool is_whole_number(const std::string& s) {
-  return !s.empty() && s.find_first_not_of("0123456789") == std::string::npos;
-}
-
-// "" when the declared ports are the documented ones, else what differs. `declared` holds name and width.
-std::string compare_ports(const std::string& dir, const std::vector<PortDoc>& docs,
-                          const std::vector<std::pair<std::string, int>>& declared) {
-  size_t k = 0;  // next declared port
-  for (const PortDoc& d : docs) {
-    const std::string stem = pattern_stem(d.name);
-    if (!stem.empty()) {
-      const size_t first = k;
-      while (k < declared.size() && declared[k].first == stem + std::to_string(k - first + 1)) ++k;
-      if (k == first) {
-        return dir + " '" + d.name + "' is documented but the block declares " +
-               (first < declared.size() ? "'" + declared[first].first + "'" : std::string("nothing")) +
-               " there";
-      }
-      continue;
-    }
-    if (d.name.find("…") != std::string::npos) return dir + " '" + d.name + "' is not a pattern stem1…stemn";
-    if (k >= declared.size()) return dir + " '" + d.name + "' is documented but not declared";
-    if (declared[k].first != d.name) {
-      return dir + " '" + d.name + "' is documented where the block declares '" + declared[k].first + "'";
-    }
-    if (is_whole_number(d.width) && declared[k].second != kInherit &&
-        std::stoi(d.width) != declared[k].second) {
-      return dir + " '" + d.name + "' is documented " + d.width + " wide but declared " +
-             std::to_string(declared[k].second) + " wide";
-    }
-    ++k;
+// "" when every port has a doc and no numbered port stands alone (the example should show the pattern
+// u1…un, so it declares at least two), else what is wrong.
+template <class Port>
+std::string check_ports(const std::string& dir, const std::vector<Port>& ports) {
+  for (const Port& p : ports) {
+    if (p.doc.what.empty()) return dir + " '" + p.name + "' has no doc";
   }
-  if (k < declared.size()) return dir + " '" + declared[k].first + "' is declared but not documented";
+  for (const PortLine& line : port_lines(ports)) {
+    if (line.name.size() > 1 && line.name.back() == '1') {
+      return dir + " '" + line.name + "' is a numbered port alone: give the example two";
+    }
+  }
   return "";
 }
 
-std::vector<std::pair<std::string, int>> input_names(const Block& b) {
-  std::vector<std::pair<std::string, int>> out;
-  for (const auto& p : b.inputs()) out.emplace_back(p.name, p.width);
-  return out;
-}
-
-std::vector<std::pair<std::string, int>> output_names(const Block& b) {
-  std::vector<std::pair<std::string, int>> out;
-  for (const auto& p : b.outputs_decl()) out.emplace_back(p.name, p.width);
-  return out;
-}
-
-TEST(Registry, EveryTypeDeclaresThePortsItDocuments) {
+TEST(Registry, EveryTypeBuildsFromItsExampleWithDocumentedPorts) {
   const Registry& r = builtin_registry();
   ASSERT_GT(r.all().size(), 30u);
   // Robot names (model: puma560) are looked up from a diagram under diagrams/, as a user's would be.
   const std::string dir = std::string(BLOCKSIM_SOURCE_DIR) + "/diagrams";
   for (const auto& [type, info] : r.all()) {
     SCOPED_TRACE("block type " + type + ", example " + info.example);
+    ASSERT_FALSE(info.kind.empty());
     ASSERT_FALSE(info.example.empty()) << "give BlockInfo::example";
     ASSERT_TRUE(info.make) << "no factory";
     std::unique_ptr<Block> block;
@@ -85,8 +45,8 @@ TEST(Registry, EveryTypeDeclaresThePortsItDocuments) {
     } catch (const InputError& e) {
       FAIL() << "the example does not build: " << e.formatted();
     }
-    EXPECT_EQ(compare_ports("input", info.inputs, input_names(*block)), "");
-    EXPECT_EQ(compare_ports("output", info.outputs, output_names(*block)), "");
+    EXPECT_EQ(check_ports("input", block->inputs()), "");
+    EXPECT_EQ(check_ports("output", block->outputs_decl()), "");
   }
 }
 
@@ -97,25 +57,37 @@ TEST(Registry, StructureTypesAreNoBlocks) {
   }
 }
 
-// The check itself: it sees a missing, an extra, a renamed and a reordered port, and reads patterns.
-TEST(Registry, PortComparisonFindsEveryMismatch) {
-  using Ports = std::vector<std::pair<std::string, int>>;
-  const std::vector<PortDoc> u = {{"u", "inherited", ""}};
-  EXPECT_EQ(compare_ports("input", u, Ports{{"u", 0}}), "");
-  EXPECT_NE(compare_ports("input", u, Ports{}), "");
-  EXPECT_NE(compare_ports("input", u, Ports{{"u", 0}, {"v", 0}}), "");
-  EXPECT_NE(compare_ports("input", u, Ports{{"x", 0}}), "");
-  const std::vector<PortDoc> q_qd = {{"q", "n", ""}, {"qd", "n", ""}};
-  EXPECT_NE(compare_ports("input", q_qd, Ports{{"qd", 3}, {"q", 3}}), "");
-  const std::vector<PortDoc> numbered = {{"u1…un", "inherited", ""}};
-  EXPECT_EQ(compare_ports("input", numbered, Ports{{"u1", 0}, {"u2", 0}, {"u3", 0}}), "");
-  EXPECT_EQ(compare_ports("input", numbered, Ports{{"u1", 0}}), "");
-  EXPECT_NE(compare_ports("input", numbered, Ports{{"u", 0}}), "");
-  EXPECT_NE(compare_ports("input", numbered, Ports{{"u1", 0}, {"u3", 0}}), "");
-  EXPECT_NE(compare_ports("input", {{"u1…uk", "", ""}}, Ports{{"u1", 0}}), "");
-  const std::vector<PortDoc> fixed = {{"p", "3", ""}};
-  EXPECT_EQ(compare_ports("output", fixed, Ports{{"p", 3}}), "");
-  EXPECT_NE(compare_ports("output", fixed, Ports{{"p", 4}}), "");
+std::vector<std::string> names(const std::vector<PortLine>& lines) {
+  std::vector<std::string> out;
+  for (const auto& l : lines) out.push_back(l.name);
+  return out;
+}
+
+InputPort port(const std::string& name, int width = kInherit, const std::string& what = "signal") {
+  return {name, width, {what, ""}};
+}
+
+TEST(PortLines, NumberedPortsWithOneDocAreOnePattern) {
+  using Names = std::vector<std::string>;
+  EXPECT_EQ(names(port_lines(std::vector{port("u1"), port("u2"), port("u3")})), Names{"u1…un"});
+  EXPECT_EQ(names(port_lines(std::vector{port("x"), port("u1"), port("u2"), port("y")})),
+            (Names{"x", "u1…un", "y"}));
+  // Not a run u1, u2, …: one port, a gap, a name whose stem differs, or ports documented apart.
+  EXPECT_EQ(names(port_lines(std::vector{port("u1")})), Names{"u1"});
+  EXPECT_EQ(names(port_lines(std::vector{port("u1"), port("u3")})), (Names{"u1", "u3"}));
+  EXPECT_EQ(names(port_lines(std::vector{port("u1"), port("v2")})), (Names{"u1", "v2"}));
+  EXPECT_EQ(names(port_lines(std::vector{port("u1"), port("u2", kInherit, "other")})), (Names{"u1", "u2"}));
+  EXPECT_EQ(names(port_lines(std::vector{port("u1", 2), port("u2", 3)})), (Names{"u1", "u2"}));
+}
+
+TEST(PortLines, WidthIsTheDocOrTheDeclaredOne) {
+  const std::vector<InputPort> ports = {port("u"), port("p", 3), {"q", 3, {"angles", "n"}}};
+  const auto lines = port_lines(ports);
+  ASSERT_EQ(lines.size(), 3u);
+  EXPECT_EQ(lines[0].width, "inherited");
+  EXPECT_EQ(lines[1].width, "3");
+  EXPECT_EQ(lines[2].width, "n");
+  EXPECT_EQ(lines[2].what, "angles");
 }
 
 }  // namespace
