@@ -14,9 +14,9 @@ class Derivative final : public Block {
  public:
   explicit Derivative(const Params& p) : tau_(p.real("tau")) {
     if (!(tau_ > 0)) p.fail("tau", "must be > 0");
-    const int n = common_width(p, {"x0"});
-    add_input("u", n > 1 ? n : kInherit, {"signal to differentiate", "inherited"});
-    add_output("y", n > 1 ? n : kInherit, {"filtered du/dt", "width of u"});
+    const int n = width_fixed_by(p, {"x0"});
+    add_input("u", n, {"signal to differentiate", "inherited"});
+    add_output("y", n, {"filtered du/dt", "width of u"});
   }
 
   void finalize(std::span<int> in, std::span<const int> /*out*/, const Params& p) override {

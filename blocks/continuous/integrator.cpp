@@ -13,11 +13,11 @@ class Integrator final : public Block {
  public:
   explicit Integrator(const Params& p) : limited_(p.has("lower") || p.has("upper")) {
     // A list in x0 or the limits fixes the width; that also settles widths around feedback loops.
-    const int n = common_width(p, {"x0", "lower", "upper"});
-    add_input("u", n > 1 ? n : kInherit,
+    const int n = width_fixed_by(p, {"x0", "lower", "upper"});
+    add_input("u", n,
               {"the rate of change (no direct feedthrough)", "inherited (or the length of x0/limits)"},
               /*feedthrough=*/false);
-    add_output("y", n > 1 ? n : kInherit, {"the integral", "width of u"});
+    add_output("y", n, {"the integral", "width of u"});
   }
 
   void finalize(std::span<int> in, std::span<const int> out, const Params& p) override {
@@ -78,11 +78,7 @@ BlockInfo integrator_info() {
       "Integrator y = x, dx/dt = u, x(0) = x0. With lower and/or upper it is a limited integrator (Simulink "
       "semantics): the state stays inside [lower, upper], and while it sits on a limit an input pushing "
       "outward is ignored. Single numbers apply to every component; lists fix the width.";
-  info.params = {
-      param("x0", ParamType::Vector, "0", "initial state"),
-      param("lower", ParamType::Vector, "", "lower limit of the state"),
-      param("upper", ParamType::Vector, "", "upper limit of the state"),
-  };
+  info.params = integrator_params();
   info.sample_time = SampleTime::Continuous;
   info.example = "{x0: 0, lower: -1, upper: 1}";
   info.make = factory<Integrator>;

@@ -22,11 +22,10 @@ class Delay final : public Block {
  public:
   explicit Delay(const Params& p) : samples_(p.integer("samples")) {
     if (samples_ < 1) p.fail("samples", "must be at least 1");
-    const int n = common_width(p, {"x0"});
-    add_input("u", n > 1 ? n : kInherit,
-              {"signal to delay (no direct feedthrough)", "inherited (or the length of x0)"},
+    const int n = width_fixed_by(p, {"x0"});
+    add_input("u", n, {"signal to delay (no direct feedthrough)", "inherited (or the length of x0)"},
               /*feedthrough=*/false);
-    add_output("y", n > 1 ? n : kInherit, {"u N sample periods ago", "width of u"});
+    add_output("y", n, {"u N sample periods ago", "width of u"});
   }
 
   void finalize(std::span<int> in, std::span<const int> out, const Params& p) override {

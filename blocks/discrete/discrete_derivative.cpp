@@ -17,12 +17,11 @@ namespace {
 class DiscreteDerivative final : public Block {
  public:
   explicit DiscreteDerivative(const Params& p) {
-    const int n = common_width(p, {"tau"});
-    add_input("u", n > 1 ? n : kInherit,
+    const int n = width_fixed_by(p, {"tau"});
+    add_input("u", n,
               {"signal to differentiate (an angle, say)",
                "inherited (or the length of tau)"});  // direct feedthrough: y[k] reads u[k]
-    add_output("y", n > 1 ? n : kInherit,
-               {"its rate of change per second, filtered if tau > 0", "width of u"});
+    add_output("y", n, {"its rate of change per second, filtered if tau > 0", "width of u"});
   }
 
   void finalize(std::span<int> in, std::span<const int> out, const Params& p) override {

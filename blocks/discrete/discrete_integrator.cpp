@@ -13,11 +13,11 @@ namespace {
 class DiscreteIntegrator final : public Block {
  public:
   explicit DiscreteIntegrator(const Params& p) {
-    const int n = common_width(p, {"x0", "lower", "upper"});
-    add_input("u", n > 1 ? n : kInherit,
+    const int n = width_fixed_by(p, {"x0", "lower", "upper"});
+    add_input("u", n,
               {"rate to accumulate (no direct feedthrough)", "inherited (or the length of x0/limits)"},
               /*feedthrough=*/false);  // forward Euler: y[k] does not read u[k]
-    add_output("y", n > 1 ? n : kInherit, {"the accumulated state x[k]", "width of u"});
+    add_output("y", n, {"the accumulated state x[k]", "width of u"});
   }
 
   void finalize(std::span<int> in, std::span<const int> out, const Params& p) override {
@@ -55,11 +55,7 @@ BlockInfo discrete_integrator_info() {
       "Discrete-time integrator, forward Euler: y[k] = x[k], x[k+1] = x[k] + T u[k] with T the block's "
       "sample_time, x[0] = x0. With lower and/or upper the state is clamped to [lower, upper] after each "
       "step. Needs a block-level sample_time; no direct feedthrough.";
-  info.params = {
-      param("x0", ParamType::Vector, "0", "initial state"),
-      param("lower", ParamType::Vector, "", "lower limit of the state"),
-      param("upper", ParamType::Vector, "", "upper limit of the state"),
-  };
+  info.params = integrator_params();
   info.sample_time = SampleTime::Discrete;
   info.example = "{x0: 0, upper: 1}";
   info.make = factory<DiscreteIntegrator>;

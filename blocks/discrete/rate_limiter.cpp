@@ -16,11 +16,11 @@ namespace {
 class RateLimiter final : public Block {
  public:
   explicit RateLimiter(const Params& p) {
-    const int n = common_width(p, {"rising", "falling", "y0"});
-    add_input("u", n > 1 ? n : kInherit,
+    const int n = width_fixed_by(p, {"rising", "falling", "y0"});
+    add_input("u", n,
               {"signal to limit",
                "inherited (or the length of rising/falling/y0)"});  // direct feedthrough: y[k] reads u[k]
-    add_output("y", n > 1 ? n : kInherit, {"u with its rate of change limited", "width of u"});
+    add_output("y", n, {"u with its rate of change limited", "width of u"});
   }
 
   void finalize(std::span<int> in, std::span<const int> out, const Params& p) override {

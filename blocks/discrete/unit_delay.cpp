@@ -13,11 +13,10 @@ namespace {
 class UnitDelay final : public Block {
  public:
   explicit UnitDelay(const Params& p) {
-    const int n = common_width(p, {"x0"});
-    add_input("u", n > 1 ? n : kInherit,
-              {"signal to delay (no direct feedthrough)", "inherited (or the length of x0)"},
+    const int n = width_fixed_by(p, {"x0"});
+    add_input("u", n, {"signal to delay (no direct feedthrough)", "inherited (or the length of x0)"},
               /*feedthrough=*/false);
-    add_output("y", n > 1 ? n : kInherit, {"u one sample period ago", "width of u"});
+    add_output("y", n, {"u one sample period ago", "width of u"});
   }
 
   void finalize(std::span<int> in, std::span<const int> out, const Params& p) override {

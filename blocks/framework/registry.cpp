@@ -20,21 +20,27 @@ const char* to_string(SampleTime s) {
   return "?";
 }
 
+namespace {
+
+using InfoMap = std::map<std::string, BlockInfo>;
+
+const BlockInfo* find_in(const InfoMap& infos, const std::string& type) {
+  auto it = infos.find(type);
+  return it == infos.end() ? nullptr : &it->second;
+}
+
+std::vector<std::string> types_in(const InfoMap& infos) {
+  std::vector<std::string> out;
+  for (const auto& [type, info] : infos) out.push_back(type);
+  return out;
+}
+
+}  // namespace
+
 void Registry::add(const std::string& kind, BlockInfo info) {
   info.kind = kind;
   const std::string type = info.type;
   infos_[type] = std::move(info);
-}
-
-const BlockInfo* Registry::find(const std::string& type) const {
-  auto it = infos_.find(type);
-  return it == infos_.end() ? nullptr : &it->second;
-}
-
-std::vector<std::string> Registry::types() const {
-  std::vector<std::string> out;
-  for (const auto& [type, info] : infos_) out.push_back(type);
-  return out;
 }
 
 void Registry::add_structure(BlockInfo info) {
@@ -42,15 +48,17 @@ void Registry::add_structure(BlockInfo info) {
   structure_[type] = std::move(info);
 }
 
-const BlockInfo* Registry::find_structure(const std::string& type) const {
-  auto it = structure_.find(type);
-  return it == structure_.end() ? nullptr : &it->second;
+const BlockInfo* Registry::find(const std::string& type) const {
+  return find_in(infos_, type);
 }
-
+std::vector<std::string> Registry::types() const {
+  return types_in(infos_);
+}
+const BlockInfo* Registry::find_structure(const std::string& type) const {
+  return find_in(structure_, type);
+}
 std::vector<std::string> Registry::structure_types() const {
-  std::vector<std::string> out;
-  for (const auto& [type, info] : structure_) out.push_back(type);
-  return out;
+  return types_in(structure_);
 }
 
 }  // namespace blocksim

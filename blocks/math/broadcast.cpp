@@ -1,7 +1,10 @@
 #include "blocks/math/broadcast.hpp"
 
 #include <limits>
+
 #include <string>
+
+#include "blocks/framework/block.hpp"
 
 namespace blocksim {
 
@@ -21,6 +24,11 @@ int common_width(const Params& p, std::initializer_list<const char*> names) {
     }
   }
   return n;
+}
+
+int width_fixed_by(const Params& p, std::initializer_list<const char*> names) {
+  const int n = common_width(p, names);
+  return n > 1 ? n : kInherit;
 }
 
 Eigen::VectorXd broadcast(const Params& p, const std::string& name, int n, const std::string& what) {
@@ -58,6 +66,20 @@ IntegratorState integrator_state(const Params& p, int input_width, int n) {
     if (s.x0(i) < s.lower(i) || s.x0(i) > s.upper(i)) p.fail("x0", "is outside [lower, upper]");
   }
   return s;
+}
+
+std::vector<ParamSpec> integrator_params() {
+  return {
+      param("x0", ParamType::Vector, "0", "initial state"),
+      param("lower", ParamType::Vector, "", "lower limit of the state"),
+      param("upper", ParamType::Vector, "", "upper limit of the state"),
+  };
+}
+
+void add_breakpoints(const Eigen::VectorXd& edges, double t_end, std::vector<double>& times) {
+  for (double t : edges) {
+    if (t > 0 && t <= t_end) times.push_back(t);
+  }
 }
 
 }  // namespace blocksim

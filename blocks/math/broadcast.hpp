@@ -4,6 +4,7 @@
 #include <Eigen/Dense>
 #include <initializer_list>
 #include <string>
+#include <vector>
 
 #include "blocks/framework/params.hpp"
 
@@ -12,6 +13,11 @@ namespace blocksim {
 // The common width of the named vector parameters that are present: each has 1 component or the same n
 // components. Throws at the first parameter whose size disagrees. Absent parameters are skipped; 1 if none.
 int common_width(const Params& p, std::initializer_list<const char*> names);
+
+// The width of the input u and output y of a block whose per-component parameters are `names`: their
+// common width when a list makes it more than 1, else kInherit (a single number fixes nothing: it is
+// repeated over whatever is wired). A fixed width also settles widths around feedback loops.
+int width_fixed_by(const Params& p, std::initializer_list<const char*> names);
 
 // The parameter as n components: a single number is repeated. Throws at the parameter if it has neither
 // 1 nor n components. `what` names n in the message ("the input width", "the output width").
@@ -34,5 +40,10 @@ struct IntegratorState {
 // it fails at the block; x0, lower and upper are expanded to n, and it fails at lower above upper or at x0
 // outside [lower, upper].
 IntegratorState integrator_state(const Params& p, int input_width, int n);
+// Their schema entries: x0, lower, upper.
+std::vector<ParamSpec> integrator_params();
+
+// breakpoints() of a source: the times of `edges` in (0, t_end], where the output jumps or kinks.
+void add_breakpoints(const Eigen::VectorXd& edges, double t_end, std::vector<double>& times);
 
 }  // namespace blocksim

@@ -28,9 +28,7 @@ class Ramp final : public Block {
   }
 
   void breakpoints(double t_end, std::vector<double>& times) const override {
-    for (double t : start_) {
-      if (t > 0 && t <= t_end) times.push_back(t);
-    }
+    add_breakpoints(start_, t_end, times);
   }
 
  private:

@@ -28,9 +28,7 @@ class Step final : public Block {
   }
 
   void breakpoints(double t_end, std::vector<double>& times) const override {
-    for (double t : time_) {
-      if (t > 0 && t <= t_end) times.push_back(t);
-    }
+    add_breakpoints(time_, t_end, times);
   }
 
  private:
