@@ -20,10 +20,12 @@ inline Params make_params(const std::string& block_name = "blk") {
   return Params(block_name, {"test.yaml", 1, 1}, "", nullptr);
 }
 
-// A block and the Params it was built from (its finalize() reads them): what make_block() returns.
+// A block, the Params it was built from (its finalize() reads them) and its type's BlockInfo (nullptr for
+// a block built by hand): what make_block() returns.
 struct MadeBlock {
   std::unique_ptr<Block> block;
   Params params;
+  const BlockInfo* info = nullptr;
   Block* operator->() const { return block.get(); }
   Block& operator*() const { return *block; }
 };
@@ -32,7 +34,10 @@ class BlockHarness {
  public:
   // input_widths: width of each wired input; 0 leaves an optional input unconnected.
   BlockHarness(MadeBlock made, std::vector<int> input_widths, double period = 0)
-      : block_(std::move(made.block)), params_(std::move(made.params)), in_w_(std::move(input_widths)) {
+      : block_(std::move(made.block)),
+        params_(std::move(made.params)),
+        info_(made.info),
+        in_w_(std::move(input_widths)) {
     const size_t ni = block_->inputs().size(), no = block_->outputs_decl().size();
     if (in_w_.size() != ni) throw std::logic_error("BlockHarness: wrong number of input widths");
     out_w_.assign(no, 0);
@@ -63,6 +68,11 @@ class BlockHarness {
   }
 
   Block& block() { return *block_; }
+  // The registry's entry of the block's type (its sample-time kind, say).
+  const BlockInfo& info() const {
+    if (!info_) throw std::logic_error("BlockHarness: a block built by hand has no BlockInfo");
+    return *info_;
+  }
   int output_width(int i) const { return out_w_[static_cast<size_t>(i)]; }
   void set_input(int i, std::vector<double> v) {
     auto& dst = inputs_.at(static_cast<size_t>(i));
@@ -113,6 +123,7 @@ class BlockHarness {
   }
   std::unique_ptr<Block> block_;
   Params params_;
+  const BlockInfo* info_;
   std::vector<int> in_w_, out_w_;
   std::vector<char> connected_;
   std::vector<std::vector<double>> inputs_, outputs_;
@@ -132,12 +143,13 @@ inline void expect_output_at(BlockHarness& h, std::initializer_list<std::pair<do
 inline MadeBlock make_block(const std::string& type, const Params& p) {
   const BlockInfo* info = builtin_registry().find(type);
   if (!info) throw std::logic_error("no block type " + type);
-  return {info->make(p), p};
+  return {info->make(p), p, info};
 }
 
 }  // namespace blocksim::testing
 
 #include "scheduler/param_eval.hpp"
+#include "util/input_error.hpp"
 
 namespace blocksim::testing {
 // The usual way in tests: parameters as the YAML a user would write, defaults and bounds applied by the
@@ -147,6 +159,12 @@ inline MadeBlock make_block(const std::string& type, const std::string& params_y
   if (!info) throw std::logic_error("no block type " + type);
   Params p = params_from_yaml(*info, params_yaml, "blk");
   auto block = info->make(p);
-  return {std::move(block), std::move(p)};
+  return {std::move(block), std::move(p), info};
+}
+
+// Each of the parameter sets is refused with an InputError when a block of `type` is built from it.
+inline void expect_input_errors(const std::string& type, std::initializer_list<const char*> params_yaml) {
+  for (const char* yaml : params_yaml)
+    EXPECT_THROW(make_block(type, yaml), InputError) << type << " " << yaml;
 }
 }  // namespace blocksim::testing

@@ -8,6 +8,7 @@ namespace blocksim {
 namespace {
 
 using testing::BlockHarness;
+using testing::expect_input_errors;
 using testing::make_block;
 
 TEST(DerivativeBlock, OutputAndStateRateAreTheFilterEquations) {
@@ -49,9 +50,7 @@ TEST(DerivativeBlock, VectorInputAndX0) {
 }
 
 TEST(DerivativeBlock, TauMustBePositiveAndIsRequired) {
-  EXPECT_THROW(make_block("derivative", "{tau: 0}"), InputError);
-  EXPECT_THROW(make_block("derivative", "{tau: -0.1}"), InputError);
-  EXPECT_THROW(make_block("derivative", "{}"), InputError);
+  expect_input_errors("derivative", {"{tau: 0}", "{tau: -0.1}", "{}"});
 }
 
 }  // namespace

@@ -9,6 +9,7 @@ namespace blocksim {
 namespace {
 
 using testing::BlockHarness;
+using testing::expect_input_errors;
 using testing::make_block;
 using cd = std::complex<double>;
 
@@ -99,8 +100,7 @@ TEST(TransferFcnBlock, RealisationMatchesTheTransferFunction) {
 }
 
 TEST(TransferFcnBlock, ImproperOrZeroDenominatorIsAnInputError) {
-  EXPECT_THROW(make_block("transfer_fcn", "{num: [1, 0, 0], den: [1, 1]}"), InputError);
-  EXPECT_THROW(make_block("transfer_fcn", "{num: 1, den: [0, 0]}"), InputError);
+  expect_input_errors("transfer_fcn", {"{num: [1, 0, 0], den: [1, 1]}", "{num: 1, den: [0, 0]}"});
 }
 
 TEST(TransferFcnBlock, VectorInputIsAnInputError) {

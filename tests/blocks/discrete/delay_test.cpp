@@ -8,6 +8,7 @@ namespace blocksim {
 namespace {
 
 using testing::BlockHarness;
+using testing::expect_input_errors;
 using testing::make_block;
 
 // Driven as the simulator does at each hit: outputs, then update.
@@ -28,7 +29,7 @@ TEST(DelayBlock, OneSampleMatchesUnitDelay) {
 // u[k] = k, x0 = -1, N = 3: y = -1, -1, -1, 0, 1, 2, ... (y[k] = k - 3 from k = 3 on).
 TEST(DelayBlock, ThreeSamplesByHand) {
   BlockHarness h(make_block("delay", "{samples: 3, x0: -1}"), {1}, 0.5);
-  EXPECT_EQ(builtin_registry().find("delay")->sample_time, SampleTime::Discrete);
+  EXPECT_EQ(h.info().sample_time, SampleTime::Discrete);
   EXPECT_FALSE(h.block().inputs()[0].feedthrough);
   for (int k = 0; k < 12; ++k) {
     h.set_input(0, {static_cast<double>(k)});
@@ -55,8 +56,7 @@ TEST(DelayBlock, StateIsARingOfNSlotsAndAHead) {
 }
 
 TEST(DelayBlock, BadParametersAreInputErrors) {
-  EXPECT_THROW(make_block("delay", "{samples: 0}"), InputError);
-  EXPECT_THROW(make_block("delay", "{samples: 1.5}"), InputError);
+  expect_input_errors("delay", {"{samples: 0}", "{samples: 1.5}"});
   EXPECT_THROW(BlockHarness(make_block("delay", "{samples: 2, x0: [1, 2]}"), {3}, 0.1), InputError);
   EXPECT_THROW(BlockHarness(make_block("delay", "{samples: 100000000}"), {1}, 0.1), InputError);
 }

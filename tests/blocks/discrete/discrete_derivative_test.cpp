@@ -17,7 +17,7 @@ using testing::make_block;
 TEST(DiscreteDerivativeBlock, RampGivesExactlyItsSlopeAfterTheFirstSample) {
   const double T = 0.25;
   BlockHarness h(make_block("discrete_derivative", "{}"), {1}, T);
-  EXPECT_EQ(builtin_registry().find("discrete_derivative")->sample_time, SampleTime::Discrete);
+  EXPECT_EQ(h.info().sample_time, SampleTime::Discrete);
   EXPECT_TRUE(h.block().inputs()[0].feedthrough);
   for (int k = 0; k < 10; ++k) {
     const double t = k * T;

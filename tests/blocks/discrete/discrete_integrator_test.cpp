@@ -12,7 +12,7 @@ using testing::make_block;
 TEST(DiscreteIntegratorBlock, ForwardEulerWithTheSamplePeriod) {
   const double T = 0.5;
   BlockHarness h(make_block("discrete_integrator", "{x0: 1}"), {1}, T);
-  EXPECT_EQ(builtin_registry().find("discrete_integrator")->sample_time, SampleTime::Discrete);
+  EXPECT_EQ(h.info().sample_time, SampleTime::Discrete);
   EXPECT_FALSE(h.block().inputs()[0].feedthrough);
   for (int k = 0; k < 8; ++k) {
     h.set_input(0, {static_cast<double>(k)});  // u[k] = k: sum of u[0..k-1] = k(k-1)/2

@@ -8,6 +8,7 @@ namespace blocksim {
 namespace {
 
 using testing::BlockHarness;
+using testing::expect_input_errors;
 using testing::make_block;
 
 // Driven as the simulator does at each hit: outputs, then update.
@@ -17,7 +18,7 @@ using testing::make_block;
 TEST(RateLimiterBlock, RisingStepGivesARampOfSlopeRising) {
   const double T = 0.1;
   BlockHarness h(make_block("rate_limiter", "{rising: 2, falling: -3}"), {1}, T);
-  EXPECT_EQ(builtin_registry().find("rate_limiter")->sample_time, SampleTime::Discrete);
+  EXPECT_EQ(h.info().sample_time, SampleTime::Discrete);
   EXPECT_TRUE(h.block().inputs()[0].feedthrough);
   h.set_input(0, {1});
   for (int k = 0; k < 10; ++k) {
@@ -57,9 +58,8 @@ TEST(RateLimiterBlock, PerComponentRates) {
 }
 
 TEST(RateLimiterBlock, BadParametersAreInputErrors) {
-  EXPECT_THROW(make_block("rate_limiter", "{rising: -1}"), InputError);
-  EXPECT_THROW(make_block("rate_limiter", "{falling: 1}"), InputError);
-  EXPECT_THROW(make_block("rate_limiter", "{rising: [1, 2], falling: [-1, -2, -3]}"), InputError);
+  expect_input_errors("rate_limiter",
+                      {"{rising: -1}", "{falling: 1}", "{rising: [1, 2], falling: [-1, -2, -3]}"});
   EXPECT_THROW(BlockHarness(make_block("rate_limiter", "{y0: [0, 0]}"), {3}, 0.1), InputError);
 }
 

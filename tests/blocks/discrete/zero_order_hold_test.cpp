@@ -11,7 +11,7 @@ using testing::make_block;
 // The hold between hits is the simulator's (it calls outputs() at hits only); at a hit the block samples.
 TEST(ZeroOrderHoldBlock, SamplesItsInputAtAHit) {
   BlockHarness h(make_block("zero_order_hold", "{}"), {2}, 0.01);
-  EXPECT_EQ(builtin_registry().find("zero_order_hold")->sample_time, SampleTime::Discrete);
+  EXPECT_EQ(h.info().sample_time, SampleTime::Discrete);
   EXPECT_TRUE(h.block().inputs()[0].feedthrough);
   EXPECT_EQ(h.x().size() + h.z().size(), 0u);
   h.set_input(0, {1.5, -2});

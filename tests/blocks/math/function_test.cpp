@@ -8,6 +8,7 @@ namespace blocksim {
 namespace {
 
 using testing::BlockHarness;
+using testing::expect_input_errors;
 using testing::make_block;
 using testing::make_params;
 
@@ -56,8 +57,7 @@ TEST(FunctionBlock, ComponentBeyondTheInputWidthIsAnInputError) {
 TEST(FunctionBlock, SyntaxErrorsAndMissingExpressionAreInputErrors) {
   EXPECT_THROW(BlockHarness(make_block("function", "{expr: 'u0 +'}"), {1}), InputError);
   EXPECT_THROW(BlockHarness(make_block("function", "{expr: '$nope*u0'}"), {1}), InputError);
-  EXPECT_THROW(make_block("function", "{}"), InputError);
-  EXPECT_THROW(make_block("function", "{expr: ' '}"), InputError);
+  expect_input_errors("function", {"{}", "{expr: ' '}"});
 }
 
 }  // namespace

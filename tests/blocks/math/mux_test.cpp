@@ -6,6 +6,7 @@ namespace blocksim {
 namespace {
 
 using testing::BlockHarness;
+using testing::expect_input_errors;
 using testing::make_block;
 
 TEST(MuxBlock, CountConcatenatesInputsOfAnyWidth) {
@@ -47,9 +48,7 @@ TEST(MuxBlock, WiredWidthDifferentFromTheListIsAnInputError) {
 }
 
 TEST(MuxBlock, BadCountsAreInputErrors) {
-  EXPECT_THROW(make_block("mux", "{inputs: 0}"), InputError);
-  EXPECT_THROW(make_block("mux", "{inputs: 1.5}"), InputError);
-  EXPECT_THROW(make_block("mux", "{inputs: [2, 0]}"), InputError);
+  expect_input_errors("mux", {"{inputs: 0}", "{inputs: 1.5}", "{inputs: [2, 0]}"});
 }
 
 }  // namespace

@@ -6,6 +6,7 @@ namespace blocksim {
 namespace {
 
 using testing::BlockHarness;
+using testing::expect_input_errors;
 using testing::make_block;
 
 // q = 0.5 by hand: u/q = 0.4 -> 0, 0.5 -> 1 (half away from zero), 1.48 -> 1, 1.5 -> 2, -0.5 -> -1,
@@ -34,9 +35,7 @@ TEST(QuantizerBlock, PerComponentIntervals) {
 }
 
 TEST(QuantizerBlock, BadIntervalsAreInputErrors) {
-  EXPECT_THROW(make_block("quantizer", "{}"), InputError);
-  EXPECT_THROW(make_block("quantizer", "{q: 0}"), InputError);
-  EXPECT_THROW(make_block("quantizer", "{q: [1, -1]}"), InputError);
+  expect_input_errors("quantizer", {"{}", "{q: 0}", "{q: [1, -1]}"});
   EXPECT_THROW(BlockHarness(make_block("quantizer", "{q: [1, 2, 3]}"), {2}), InputError);
 }
 

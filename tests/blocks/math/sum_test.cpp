@@ -6,6 +6,7 @@ namespace blocksim {
 namespace {
 
 using testing::BlockHarness;
+using testing::expect_input_errors;
 using testing::make_block;
 
 TEST(SumBlock, OneSignPerInput) {
@@ -65,8 +66,7 @@ TEST(SumBlock, MismatchedVectorWidthsAreAnInputError) {
 }
 
 TEST(SumBlock, BadSignsAreAnInputError) {
-  EXPECT_THROW(make_block("sum", "{signs: '+*'}"), InputError);
-  EXPECT_THROW(make_block("sum", "{signs: ''}"), InputError);
+  expect_input_errors("sum", {"{signs: '+*'}", "{signs: ''}"});
 }
 
 }  // namespace

@@ -9,6 +9,7 @@ namespace blocksim {
 namespace {
 
 using testing::BlockHarness;
+using testing::expect_input_errors;
 using testing::make_block;
 
 // One value per sample hit, as the simulator drives a discrete block: outputs() then update().
@@ -106,12 +107,11 @@ TEST(NoiseBlock, SeedsGiveDifferentStreams) {
 
 TEST(NoiseBlock, NeedsABlockSampleTime) {
   BlockHarness h(make_block("noise", "{}"), {}, 0.1);
-  EXPECT_EQ(builtin_registry().find("noise")->sample_time, SampleTime::Discrete);
+  EXPECT_EQ(h.info().sample_time, SampleTime::Discrete);
 }
 
 TEST(NoiseBlock, BadParametersAreInputErrors) {
-  EXPECT_THROW(make_block("noise", "{variance: -1}"), InputError);
-  EXPECT_THROW(make_block("noise", "{seed: 1.5}"), InputError);
+  expect_input_errors("noise", {"{variance: -1}", "{seed: 1.5}"});
 }
 
 }  // namespace

@@ -9,6 +9,7 @@ namespace blocksim {
 namespace {
 
 using testing::BlockHarness;
+using testing::expect_input_errors;
 using testing::expect_output_at;
 using testing::make_block;
 
@@ -65,10 +66,7 @@ TEST(PulseBlock, VectorAmplitude) {
 }
 
 TEST(PulseBlock, BadParametersAreInputErrors) {
-  EXPECT_THROW(make_block("pulse", "{period: 0}"), InputError);
-  EXPECT_THROW(make_block("pulse", "{period: -1}"), InputError);
-  EXPECT_THROW(make_block("pulse", "{duty: 1.5}"), InputError);
-  EXPECT_THROW(make_block("pulse", "{delay: -1}"), InputError);
+  expect_input_errors("pulse", {"{period: 0}", "{period: -1}", "{duty: 1.5}", "{delay: -1}"});
 }
 
 TEST(PulseBlock, AbsurdlyManyEdgesAreAnInputError) {
