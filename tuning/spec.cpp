@@ -1,6 +1,5 @@
 #include "tuning/spec.hpp"
 
-#include <charconv>
 #include <cmath>
 #include <filesystem>
 #include <set>
@@ -34,22 +33,6 @@ constexpr MetricName kMetrics[] = {
     {Metric::reversals, "reversals"},
     {Metric::rms, "rms"},
 };
-
-// A whole number in [lo, hi] (counts and seeds are written as plain integers).
-std::uint64_t yaml_whole(const YAML::Node& node, const std::string& file, const std::string& what,
-                         std::uint64_t lo, std::uint64_t hi) {
-  const SourceLoc loc = loc_of(node, file);
-  if (!node.IsScalar()) throw InputError(loc, what + " must be a whole number");
-  const std::string& s = node.Scalar();
-  std::uint64_t v = 0;
-  const auto r = std::from_chars(s.data(), s.data() + s.size(), v);
-  if (r.ec != std::errc() || r.ptr != s.data() + s.size())
-    throw InputError(loc, what + " must be a whole number, got '" + s + "'");
-  if (v < lo || v > hi)
-    throw InputError(
-        loc, what + " must be between " + std::to_string(lo) + " and " + std::to_string(hi) + ", got " + s);
-  return v;
-}
 
 // Parameter values as canonical text, for the checkpoint identity.
 std::string expr_text(const ParamExpr& e) {

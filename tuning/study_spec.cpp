@@ -1,6 +1,5 @@
 #include "tuning/study_spec.hpp"
 
-#include <charconv>
 #include <cmath>
 #include <filesystem>
 #include <set>
@@ -117,17 +116,7 @@ class Parser {
   std::string str(const YAML::Node& n, const std::string& what) const { return yaml_string(n, file_, what); }
 
   std::uint64_t whole(const YAML::Node& node, const std::string& what, std::uint64_t lo, std::uint64_t hi) {
-    const SourceLoc l = loc(node);
-    if (!node.IsScalar()) throw InputError(l, what + " must be a whole number");
-    const std::string& s = node.Scalar();
-    std::uint64_t v = 0;
-    const auto r = std::from_chars(s.data(), s.data() + s.size(), v);
-    if (r.ec != std::errc() || r.ptr != s.data() + s.size())
-      throw InputError(l, what + " must be a whole number, got '" + s + "'");
-    if (v < lo || v > hi)
-      throw InputError(
-          l, what + " must be between " + std::to_string(lo) + " and " + std::to_string(hi) + ", got " + s);
-    return v;
+    return yaml_whole(node, file_, what, lo, hi);
   }
 
   std::vector<double> numbers(const YAML::Node& n, const std::string& what) {

@@ -3,6 +3,7 @@
 #include <yaml-cpp/depthguard.h>
 
 #include <cerrno>
+#include <charconv>
 #include <cmath>
 #include <cstdlib>
 #include <cstring>
@@ -287,4 +288,18 @@ std::string yaml_string(const YAML::Node& node, const std::string& file, const s
   return node.Scalar();
 }
 
+std::uint64_t yaml_whole(const YAML::Node& node, const std::string& file, const std::string& what,
+                         std::uint64_t lo, std::uint64_t hi) {
+  const SourceLoc loc = loc_of(node, file);
+  if (!node.IsScalar()) throw InputError(loc, what + " must be a whole number");
+  const std::string& s = node.Scalar();
+  std::uint64_t v = 0;
+  const auto r = std::from_chars(s.data(), s.data() + s.size(), v);
+  if (r.ec != std::errc() || r.ptr != s.data() + s.size())
+    throw InputError(loc, what + " must be a whole number, got '" + s + "'");
+  if (v < lo || v > hi)
+    throw InputError(
+        loc, what + " must be between " + std::to_string(lo) + " and " + std::to_string(hi) + ", got " + s);
+  return v;
+}
 }  // namespace blocksim

@@ -2,6 +2,7 @@
 // Reading YAML files with errors that point at the file, line and column.
 #include <yaml-cpp/yaml.h>
 
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -30,6 +31,9 @@ void check_keys(const YAML::Node& map, const std::string& file, const std::vecto
 // Typed field access with located errors.
 double yaml_number(const YAML::Node& node, const std::string& file, const std::string& what);
 std::string yaml_string(const YAML::Node& node, const std::string& file, const std::string& what);
+// A whole number in [lo, hi] (counts and seeds are written as plain integers, not as 1e3).
+std::uint64_t yaml_whole(const YAML::Node& node, const std::string& file, const std::string& what,
+                         std::uint64_t lo, std::uint64_t hi);
 void require_map(const YAML::Node& node, const std::string& file, const std::string& what);
 
 }  // namespace blocksim

@@ -17,6 +17,10 @@ class Params;
 
 inline constexpr int kInherit = 0;  // width decided at compile time from what is wired
 
+// More breakpoints than this from one block in one run is almost surely a unit mistake (a period in ms
+// written as s) and would make the breakpoint list itself a memory problem: breakpoints() refuses them.
+inline constexpr double kMaxBreakpoints = 1e7;
+
 // What the catalogue (`blocksim blocks`) says of a port. It is given where the port is declared, so the
 // catalogue lists exactly the ports a block declares: it prints those of a block built from its type's
 // BlockInfo::example.

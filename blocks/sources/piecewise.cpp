@@ -10,10 +10,6 @@ namespace blocksim {
 
 namespace {
 
-// More knots than this in one run is almost surely a unit mistake (times in ms written as s) and would make
-// the breakpoint list itself a memory problem.
-constexpr double kMaxKnots = 1e7;
-
 class Piecewise final : public Block {
  public:
   explicit Piecewise(const Params& p)
@@ -83,7 +79,7 @@ class Piecewise final : public Block {
       return;
     }
     if (last_ == 0) return;  // one row repeated: a constant
-    if (t_end / period_ * static_cast<double>(last_ + 1) > kMaxKnots) {
+    if (t_end / period_ * static_cast<double>(last_ + 1) > kMaxBreakpoints) {
       throw InputError(block_loc_, block_prefix(block_name_) +
                                        "repeated with its period (the last time), the profile has more "
                                        "than 1e7 knots before t_end");

@@ -9,10 +9,6 @@ namespace blocksim {
 
 namespace {
 
-// More edges than this in one run is almost surely a unit mistake (period in ms written as s) and would
-// make the breakpoint list itself a memory problem.
-constexpr double kMaxEdges = 1e7;
-
 class Pulse final : public Block {
  public:
   explicit Pulse(const Params& p)
@@ -41,7 +37,7 @@ class Pulse final : public Block {
       if (delay_ > 0) times.push_back(delay_);
       return;
     }
-    if ((t_end - delay_) / period_ * 2 > kMaxEdges) {
+    if ((t_end - delay_) / period_ * 2 > kMaxBreakpoints) {
       throw InputError(block_loc_, block_prefix(block_name_) + "pulse period " + format_number(period_) +
                                        " s gives more than 1e7 edges before t_end");
     }

@@ -58,22 +58,15 @@ TEST(RunFaults, FailedRunLeavesValidPartialAndKeepsTheOldFile) {
   ASSERT_EQ(written.size(), 1u);
   EXPECT_EQ(written[0].path, out + "/y.csv.partial");
   EXPECT_EQ(read(out + "/y.csv"), "t,y\n0,1\n");
-  std::istringstream partial(read(out + "/y.csv.partial"));
-  std::string line;
-  std::getline(partial, line);
-  EXPECT_EQ(line, "t,y");
-  size_t rows = 0;
-  while (std::getline(partial, line)) {
-    ++rows;
-    EXPECT_EQ(std::count(line.begin(), line.end(), ','), 1) << line;
-  }
+  const size_t rows = testing::csv_rows(read(out + "/y.csv.partial"), "t,y");
   EXPECT_EQ(rows, written[0].rows);
   EXPECT_GT(rows, 50u);
 }
 
 TEST(RunFaults, SuccessfulRunReplacesTheFileAtomically) {
   TempDir dir;
-  auto d = testing::load_text(dir, std::string(kBlowUp).replace(std::string(kBlowUp).find("t_end: 2.0"), 10, "t_end: 0.5"));
+  auto d = testing::load_text(
+      dir, std::string(kBlowUp).replace(std::string(kBlowUp).find("t_end: 2.0"), 10, "t_end: 0.5"));
   const std::string out = dir.file("out");
   Context ctx(d);
   const RunResult r = simulate(ctx, d->solver());

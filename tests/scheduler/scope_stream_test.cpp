@@ -116,15 +116,7 @@ TEST(ScopeStream, FailedRunLeavesAValidPartialUpToItsLastCompleteRow) {
   expect_same_files(b);
   const std::string text = read(b.streamed_files[0].path);
   ASSERT_EQ(text.back(), '\n');
-  std::istringstream partial(text);
-  std::string line;
-  std::getline(partial, line);
-  EXPECT_EQ(line, "t,y");
-  size_t rows = 0;
-  while (std::getline(partial, line)) {
-    ++rows;
-    ASSERT_EQ(std::count(line.begin(), line.end(), ','), 1) << line;
-  }
+  const size_t rows = testing::csv_rows(text, "t,y");
   EXPECT_EQ(rows, b.streamed_files[0].rows);
   EXPECT_GT(rows, 90000u);
 }

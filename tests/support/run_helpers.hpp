@@ -1,6 +1,10 @@
 #pragma once
 // Running a diagram given as text, for scheduler and example tests.
+#include <gtest/gtest.h>
+
+#include <algorithm>
 #include <memory>
+#include <sstream>
 #include <string>
 
 #include "scheduler/context.hpp"
@@ -10,7 +14,8 @@
 namespace blocksim::testing {
 
 inline std::shared_ptr<const Diagram> load_text(const TempDir& dir, const std::string& text,
-                                                const ParameterSet& set = {}, const std::string& name = "d.yaml") {
+                                                const ParameterSet& set = {},
+                                                const std::string& name = "d.yaml") {
   return Diagram::load(dir.write(name, text), set);
 }
 
@@ -23,6 +28,25 @@ inline std::vector<double> column(const Context& ctx, const std::string& scope, 
   std::vector<double> out;
   for (size_t r = 0; r < log->rows(); ++r) out.push_back(log->at(r, c));
   return out;
+}
+
+// The data rows of a scope CSV given as text, after checking that its first line is `header` and that
+// every row has as many fields as the header (a failure names the first row that has not).
+inline size_t csv_rows(const std::string& text, const std::string& header) {
+  std::istringstream in(text);
+  std::string line;
+  std::getline(in, line);
+  EXPECT_EQ(line, header);
+  const auto commas = std::count(header.begin(), header.end(), ',');
+  size_t rows = 0;
+  while (std::getline(in, line)) {
+    ++rows;
+    if (std::count(line.begin(), line.end(), ',') != commas) {
+      ADD_FAILURE() << "row " << rows << " has not the fields of " << header << ": " << line;
+      break;
+    }
+  }
+  return rows;
 }
 
 }  // namespace blocksim::testing

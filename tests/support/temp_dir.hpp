@@ -38,6 +38,15 @@ class TempDir {
     std::ofstream(p, std::ios::binary) << text;
     return p.string();
   }
+  // `text` (an error message, say) with this folder's path and its '/' taken out of every file name in it,
+  // so that it can be compared with a fixed expectation.
+  std::string relative(std::string text) const {
+    const std::string prefix = path() + "/";
+    for (auto pos = text.find(prefix); pos != std::string::npos; pos = text.find(prefix)) {
+      text.erase(pos, prefix.size());
+    }
+    return text;
+  }
 
  private:
   std::filesystem::path path_;

@@ -22,11 +22,7 @@ std::string error_of(const std::string& spec) {
     require_tunables(s);
     Evaluator ev(Diagram::load(s.diagram), s, 1);
   } catch (const InputError& e) {
-    std::string out = e.formatted();
-    const std::string prefix = dir.path() + "/";
-    for (auto pos = out.find(prefix); pos != std::string::npos; pos = out.find(prefix))
-      out.erase(pos, prefix.size());
-    return out;
+    return dir.relative(e.formatted());
   }
   return "";
 }

@@ -83,11 +83,7 @@ std::string error_of(const std::string& study) {
   try {
     load_study(path);
   } catch (const InputError& e) {
-    std::string out = e.formatted();
-    const std::string prefix = dir.path() + "/";
-    for (auto pos = out.find(prefix); pos != std::string::npos; pos = out.find(prefix))
-      out.erase(pos, prefix.size());
-    return out;
+    return dir.relative(e.formatted());
   }
   return "";
 }
