@@ -15,22 +15,9 @@ namespace {
 
 using testing::TempDir;
 
-// y' = y^2 with y(0) = 1 blows up at t = 1 (y = 1/(1 - t)).
-const char* kBlowUp = R"(name: blow
-solver: {method: rk4, t_end: 2.0, dt: 0.01}
-blocks:
-  - {name: y, type: integrator, params: {x0: 1}}
-  - {name: sq, type: function, params: {expr: "u0^2"}}
-  - {name: scope, type: scope, params: {file: y.csv, labels: [y]}}
-connections: [y -> sq, sq -> y, y -> scope]
-)";
+const std::string kBlowUp = testing::blow_up_diagram("0.01");
 
-std::string read(const std::string& path) {
-  std::ifstream f(path);
-  std::stringstream ss;
-  ss << f.rdbuf();
-  return ss.str();
-}
+using testing::read_file;
 
 TEST(RunFaults, NanStopsTheRunNamingBlockAndTime) {
   TempDir dir;
@@ -57,8 +44,8 @@ TEST(RunFaults, FailedRunLeavesValidPartialAndKeepsTheOldFile) {
   const auto written = write_scopes(ctx, out, r.ok);
   ASSERT_EQ(written.size(), 1u);
   EXPECT_EQ(written[0].path, out + "/y.csv.partial");
-  EXPECT_EQ(read(out + "/y.csv"), "t,y\n0,1\n");
-  const size_t rows = testing::csv_rows(read(out + "/y.csv.partial"), "t,y");
+  EXPECT_EQ(read_file(out + "/y.csv"), "t,y\n0,1\n");
+  const size_t rows = testing::csv_rows(read_file(out + "/y.csv.partial"), "t,y");
   EXPECT_EQ(rows, written[0].rows);
   EXPECT_GT(rows, 50u);
 }
@@ -74,7 +61,7 @@ TEST(RunFaults, SuccessfulRunReplacesTheFileAtomically) {
   write_scopes(ctx, out, r.ok);
   EXPECT_TRUE(std::filesystem::exists(out + "/y.csv"));
   EXPECT_FALSE(std::filesystem::exists(out + "/y.csv.partial"));
-  const std::string text = read(out + "/y.csv");
+  const std::string text = read_file(out + "/y.csv");
   EXPECT_EQ(text.substr(0, 8), "t,y\n0,1\n");
   const std::string last = text.substr(text.rfind("\n", text.size() - 2) + 1);
   EXPECT_EQ(last.substr(0, 4), "0.5,");

@@ -15,12 +15,7 @@ namespace {
 
 using testing::TempDir;
 
-std::string read(const std::string& path) {
-  std::ifstream f(path, std::ios::binary);
-  std::stringstream ss;
-  ss << f.rdbuf();
-  return ss.str();
-}
+using testing::read_file;
 
 // Runs `d` once in memory (written to DIR/mem) and once streamed (to DIR/stream); returns both results.
 struct Both {
@@ -49,7 +44,7 @@ void expect_same_files(const Both& b) {
     EXPECT_EQ(m.rows, s.rows);
     EXPECT_EQ(m.labels, s.labels);
     EXPECT_EQ(m.last, s.last);
-    const std::string mem_text = read(m.path), str_text = read(s.path);
+    const std::string mem_text = read_file(m.path), str_text = read_file(s.path);
     EXPECT_GT(mem_text.size(), 0u);
     EXPECT_TRUE(mem_text == str_text) << m.path << " and " << s.path << " differ";
   }
@@ -77,7 +72,7 @@ TEST(ScopeStream, StreamedFileEqualsTheInMemoryOneByteForByte) {
   ASSERT_TRUE(b.streamed.ok) << b.streamed.message;
   expect_same_files(b);
   EXPECT_EQ(b.streamed_files.at(0).rows, 40001u);
-  EXPECT_GT(read(b.streamed_files.at(0).path).size(), 4 * CsvStream::kBuffer);
+  EXPECT_GT(read_file(b.streamed_files.at(0).path).size(), 4 * CsvStream::kBuffer);
   EXPECT_EQ(b.streamed_files.at(1).path, dir.file("stream") + "/sub/b.csv");
   EXPECT_FALSE(std::filesystem::exists(dir.file("stream") + "/sub/b.csv.partial"));
 }
@@ -92,15 +87,8 @@ TEST(ScopeStream, EveryExampleDiagramStreamsTheSameBytes) {
   }
 }
 
-// y' = y^2 with y(0) = 1 blows up at t = 1; at dt = 1e-5 that is 10^5 rows, many buffers' worth.
-const char* kBlowUp = R"(name: blow
-solver: {method: rk4, t_end: 2.0, dt: 1.0e-5}
-blocks:
-  - {name: y, type: integrator, params: {x0: 1}}
-  - {name: sq, type: function, params: {expr: "u0^2"}}
-  - {name: scope, type: scope, params: {file: y.csv, labels: [y]}}
-connections: [y -> sq, sq -> y, y -> scope]
-)";
+// At dt = 1e-5 the blow-up at t = 1 comes after 10^5 rows, many buffers' worth.
+const std::string kBlowUp = testing::blow_up_diagram("1.0e-5");
 
 TEST(ScopeStream, FailedRunLeavesAValidPartialUpToItsLastCompleteRow) {
   TempDir dir;
@@ -112,9 +100,9 @@ TEST(ScopeStream, FailedRunLeavesAValidPartialUpToItsLastCompleteRow) {
   EXPECT_EQ(b.streamed.message, b.memory.message);
   ASSERT_EQ(b.streamed_files.size(), 1u);
   EXPECT_EQ(b.streamed_files[0].path, dir.file("stream") + "/y.csv.partial");
-  EXPECT_EQ(read(dir.file("stream/y.csv")), "t,y\n0,1\n");  // the old file is kept
+  EXPECT_EQ(read_file(dir.file("stream/y.csv")), "t,y\n0,1\n");  // the old file is kept
   expect_same_files(b);
-  const std::string text = read(b.streamed_files[0].path);
+  const std::string text = read_file(b.streamed_files[0].path);
   ASSERT_EQ(text.back(), '\n');
   const size_t rows = testing::csv_rows(text, "t,y");
   EXPECT_EQ(rows, b.streamed_files[0].rows);
@@ -130,7 +118,7 @@ TEST(ScopeStream, UnrecordedScopesAndLaterInMemoryRunsAreUnaffected) {
   opt.scopes = {1};  // only b streams; a keeps its (empty) in-memory log
   ASSERT_TRUE(simulate(ctx, d->solver(), opt).ok);
   const auto written = write_scopes(ctx, dir.file("out"), true);
-  EXPECT_EQ(read(written.at(0).path), "t,x.y[0],x.y[1],c.y\n");
+  EXPECT_EQ(read_file(written.at(0).path), "t,x.y[0],x.y[1],c.y\n");
   EXPECT_EQ(written.at(1).rows, 40001u);
   // The same Context run again without streaming records in memory.
   ASSERT_TRUE(simulate(ctx, d->solver()).ok);

@@ -30,6 +30,18 @@ inline std::vector<double> column(const Context& ctx, const std::string& scope, 
   return out;
 }
 
+// y' = y^2 with y(0) = 1, which blows up at t = 1 (y = 1/(1 - t)): a run that fails part way, rk4 at step
+// `dt` (YAML text) to t_end = 2, scope y.csv (column y).
+inline std::string blow_up_diagram(const std::string& dt) {
+  return "name: blow\nsolver: {method: rk4, t_end: 2.0, dt: " + dt + R"(}
+blocks:
+  - {name: y, type: integrator, params: {x0: 1}}
+  - {name: sq, type: function, params: {expr: "u0^2"}}
+  - {name: scope, type: scope, params: {file: y.csv, labels: [y]}}
+connections: [y -> sq, sq -> y, y -> scope]
+)";
+}
+
 // The data rows of a scope CSV given as text, after checking that its first line is `header` and that
 // every row has as many fields as the header (a failure names the first row that has not).
 inline size_t csv_rows(const std::string& text, const std::string& header) {
