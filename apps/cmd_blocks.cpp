@@ -38,9 +38,15 @@ std::string example_dir() {
 void print_one(const BlockInfo& info, bool with_example) {
   std::cout << info.type << " (" << info.kind << ")\n  " << info.doc << "\n";
   std::cout << "  sample time: " << to_string(info.sample_time) << "\n";
-  const auto block = info.make(params_from_yaml(info, info.example, "example", example_dir()));
-  print_ports("inputs", port_lines(block->inputs()));
-  print_ports("outputs", port_lines(block->outputs_decl()));
+  try {
+    const auto block = info.make(params_from_yaml(info, info.example, "example", example_dir()));
+    print_ports("inputs", port_lines(block->inputs()));
+    print_ports("outputs", port_lines(block->outputs_decl()));
+  } catch (const InputError& e) {
+    // A program moved out of its source tree, run elsewhere, finds no robot file for the example: the
+    // catalogue still lists everything else and says why the ports are missing.
+    std::cout << "  ports: not listed, the example does not build here (" << e.what() << ")\n";
+  }
   std::cout << "  parameters:" << (info.params.empty() ? " none" : "") << "\n";
   for (const auto& p : info.params) {
     std::cout << "    " << p.name << " (" << to_string(p.type) << range_of(p) << ")";

@@ -123,6 +123,25 @@ TEST(Cli, BlocksListsTheDeclaredPortsFromAnyFolder) {
   EXPECT_EQ(r.out.find("    u2 "), std::string::npos) << r.out;
 }
 
+// A program moved out of its source tree finds no robot file for the robot blocks' examples: the catalogue
+// still lists every type, and says so where the ports would be.
+TEST(Cli, BlocksOutsideTheSourceTreeStillListsEveryType) {
+  testing::TempDir elsewhere;
+  const std::string copy = elsewhere.file("blocksim");
+  std::filesystem::copy_file(BLOCKSIM_BINARY, copy);
+  std::filesystem::permissions(copy, std::filesystem::perms::owner_exec, std::filesystem::perm_options::add);
+  const ProcessResult r =
+      testing::run_program(copy, {"blocks"}, testing::ProcessOptions().in(elsewhere.path()));
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.out.find("robot_fk (robot)\n"), std::string::npos);
+  EXPECT_NE(
+      r.out.find("  ports: not listed, the example does not build here (block 'example', parameter 'model': "
+                 "no robot file 'puma560')"),
+      std::string::npos)
+      << r.out;
+  EXPECT_NE(r.out.find("    u1…un [inherited (all equal, or 1)]  one input per sign"), std::string::npos);
+}
+
 TEST(Cli, GraphRendersSvgThroughDot) {
   if (!testing::have_command("dot")) GTEST_SKIP() << "graphviz not installed";
   testing::TempDir dir;
