@@ -42,7 +42,7 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(MUPARSER REQUIRED IMPORTED_TARGET muparser)
 
 # One library per top-level folder, linked in one direction (docs/ARCHITECTURE.md):
-#   util <- robot <- blocks <- scheduler <- tuning -> analysis -> util; apps link them all.
+#   util <- robot <- codegen <- blocks <- scheduler <- tuning -> analysis -> util; apps link them all.
 # Sources are globbed per folder, so that adding a block is adding a file (plus its register.cpp line).
 function(blocksim_library name dir)
   file(GLOB_RECURSE srcs CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/${dir}/*.cpp)
@@ -53,7 +53,22 @@ endfunction()
 
 blocksim_library(blocksim_util util yaml-cpp)                      # input errors, YAML checks, numbers
 blocksim_library(blocksim_robot robot blocksim_util Eigen3::Eigen)  # robot models: kinematics, dynamics, files
-blocksim_library(blocksim_blocks blocks blocksim_robot PkgConfig::MUPARSER)  # the block library
+# Dynamics compiled from the shipped robot files (codegen/): the build runs its generator over
+# diagrams/robots/*.yaml and compiles the straight-line C++ it writes; models of other robots use the generic
+# kernels of robot/.
+file(GLOB codegen_srcs CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/codegen/generator/*.cpp)
+add_executable(blocksim_codegen ${codegen_srcs})
+target_link_libraries(blocksim_codegen PRIVATE blocksim_robot)
+file(GLOB shipped_robots CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/diagrams/robots/*.yaml)
+set(generated_dynamics ${CMAKE_BINARY_DIR}/generated/robot_dynamics_generated.cpp)
+add_custom_command(OUTPUT ${generated_dynamics}
+                   COMMAND blocksim_codegen ${generated_dynamics} ${shipped_robots}
+                   DEPENDS blocksim_codegen ${shipped_robots}
+                   COMMENT "Generating the dynamics of the shipped robots")
+add_library(blocksim_codegen_models STATIC ${generated_dynamics} ${CMAKE_SOURCE_DIR}/codegen/use_generated_dynamics.cpp)
+target_include_directories(blocksim_codegen_models PUBLIC ${CMAKE_SOURCE_DIR})
+target_link_libraries(blocksim_codegen_models PUBLIC blocksim_robot)
+blocksim_library(blocksim_blocks blocks blocksim_codegen_models PkgConfig::MUPARSER)  # the block library
 blocksim_library(blocksim_scheduler scheduler blocksim_blocks yaml-cpp PkgConfig::MUPARSER)  # the engine
 blocksim_library(blocksim_analysis analysis blocksim_util)           # CSV tables, metrics, plots
 blocksim_library(blocksim_tuning tuning blocksim_scheduler blocksim_analysis Threads::Threads)  # PSO, tune, sweep

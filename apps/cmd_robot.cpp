@@ -1,6 +1,7 @@
 // blocksim robot MODEL QUERY [--q ...] [--qd ...] [--qdd ...] [--tau ...] [--T 16 numbers] [--config lun]
-// [--rigid]: one-line queries of a robot model, Robotics Toolbox style. Output: one matrix row per line,
-// comma-separated, shortest round-trip numbers, nothing else on stdout. Bad input: message on stderr, exit 2.
+// [--rigid] [--generic]: one-line queries of a robot model, Robotics Toolbox style. Output: one matrix row
+// per line, comma-separated, shortest round-trip numbers, nothing else on stdout. Bad input: message on
+// stderr, exit 2.
 //
 // MODEL is a robot file path, or a name looked up (robot_search_dirs) in ./robots, ./diagrams/robots and the
 // same folders above the current directory, then next to the executable in ../../diagrams/robots (the source
@@ -13,6 +14,7 @@
 
 #include "apps/cli_common.hpp"
 #include "apps/commands.hpp"
+#include "codegen/generated_models.hpp"
 #include "robot/robot.hpp"
 #include "util/number_format.hpp"
 
@@ -28,6 +30,7 @@ struct RobotArgs {
   std::string model, query, q, qd, qdd, tau, config = "lun";
   std::vector<std::string> T;
   bool rigid = false;
+  bool generic = false;
 };
 
 std::string exe_dir() {
@@ -143,6 +146,7 @@ void print_row(const VectorJ& v) {
 int run(const RobotArgs& a) {
   RobotModel m = load_model(a.model);
   if (a.rigid) m = rigid_only(m);
+  if (!a.generic) codegen::use_generated_dynamics(m);
   Workspace ws;
   const std::string& q = a.query;
   if (q == "fkine") {
@@ -212,6 +216,8 @@ void add_robot_command(CLI::App& app, int& status) {
       ->expected(1, 16);
   cmd->add_option("--config", a->config, "ikine branch: l/r arm, u/d elbow, n/f wrist (default lun)");
   cmd->add_flag("--rigid", a->rigid, "Leave motor inertia and friction out");
+  cmd->add_flag("--generic", a->generic,
+                "Compute with the generic kernels even where the build compiled this robot's dynamics");
   cmd->callback([a, &status] { status = guarded([&] { return run(*a); }); });
 }
 

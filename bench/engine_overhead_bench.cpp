@@ -2,8 +2,11 @@
 // engine, against the same equations written by hand as one plain C++ loop (same robot library calls, same
 // rk4 at 1 ms over 10 s). The hand loop is the fastest code we could write for this problem with this robot
 // library, so engine / hand is what the block-diagram machinery costs. Also the real-time factor (simulated
-// seconds per wall second) of the 6-joint diagram and of the 3-link study-case diagrams (pid, smc, ismc).
-// Run: build/bench/engine_overhead_bench (or make bench). Targets: engine/hand <= 1.3, 6-joint >= 1000x RT.
+// seconds per wall second) of the 6-joint diagrams (continuous, and with the controller sampled at 1 kHz) and
+// of the 3-link study-case diagrams (pid, smc, ismc). Each twice: robot blocks on the generic kernels
+// (generated:0) and on the dynamics the build compiled from the robot file (generated:1).
+// Run: build/bin/engine_overhead_bench (or make bench). Targets with generated dynamics: engine/hand <= 1.1,
+// sampled 6-joint ISMC >= 1000x RT, continuous >= 500x, 3-link >= 2000x.
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
@@ -14,6 +17,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "codegen/generated_models.hpp"
 #include "robot/robot.hpp"
 #include "scheduler/context.hpp"
 #include "scheduler/diagram.hpp"
@@ -38,8 +42,15 @@ std::string diagram_path(const std::string& name) {
 struct EngineRun {
   std::shared_ptr<const Diagram> diagram;
   std::unique_ptr<Context> ctx;
-  explicit EngineRun(const std::string& name)
-      : diagram(Diagram::load(diagram_path(name))), ctx(std::make_unique<Context>(diagram)) {}
+  // generated: the robot blocks use the dynamics compiled from the robot file (else the generic kernels).
+  EngineRun(const std::string& name, bool generated)
+      : diagram(load(name, generated)), ctx(std::make_unique<Context>(diagram)) {}
+  static std::shared_ptr<const Diagram> load(const std::string& name, bool generated) {
+    blocksim::codegen::enable_generated_dynamics(generated);
+    auto d = Diagram::load(diagram_path(name));
+    blocksim::codegen::enable_generated_dynamics(true);
+    return d;
+  }
   double run() {  // returns simulated seconds
     const RunResult r = simulate(*ctx, diagram->solver(), no_logs());
     if (!r.ok) throw std::runtime_error(r.message);
@@ -61,8 +72,13 @@ class HandLoop {
   static constexpr double kLambda = 5.0;
   using State = std::array<double, kStates>;
 
-  HandLoop()
-      : plant_(robot::load_robot(BLOCKSIM_SOURCE_DIR "/diagrams/robots/puma560.yaml")), ctrl_(plant_) {}
+  explicit HandLoop(bool generated)
+      : plant_(robot::load_robot(BLOCKSIM_SOURCE_DIR "/diagrams/robots/puma560.yaml")), ctrl_(plant_) {
+    if (generated) {
+      blocksim::codegen::use_generated_dynamics(plant_);
+      blocksim::codegen::use_generated_dynamics(ctrl_);
+    }
+  }
 
   double run(double t_end = 10.0, double h = 1e-3) {
     State x{};  // q0 = 0, qd0 = 0 (robot_dynamics defaults); xi on the surface
@@ -109,15 +125,16 @@ void report_rtf(benchmark::State& state, double simulated_total) {
   state.counters["rtf"] = benchmark::Counter(simulated_total, benchmark::Counter::kIsRate);
 }
 
+// state.range(0): 1 = generated dynamics, 0 = generic kernels.
 void BM_engine(benchmark::State& state, const std::string& name) {
-  EngineRun e(name);
+  EngineRun e(name, state.range(0) != 0);
   double simulated = 0;
   for (auto _ : state) simulated += e.run();
   report_rtf(state, simulated);
 }
 
 void BM_hand_ismc_6dof(benchmark::State& state) {
-  HandLoop h;
+  HandLoop h(state.range(0) != 0);
   double simulated = 0;
   for (auto _ : state) simulated += h.run();
   report_rtf(state, simulated);
@@ -127,8 +144,9 @@ void BM_hand_ismc_6dof(benchmark::State& state) {
 // The ratio in one benchmark, so that both sides run back to back under the same machine load (the machine
 // is shared): alternate engine and hand runs, keep the fastest of each (the least disturbed).
 void BM_engine_over_hand(benchmark::State& state) {
-  EngineRun e("ismc_6dof.yaml");
-  HandLoop h;
+  const bool generated = state.range(0) != 0;
+  EngineRun e("ismc_6dof.yaml", generated);
+  HandLoop h(generated);
   // Thread CPU time, not wall time: the machine is shared and wall time mostly measures the waiting.
   const auto cpu_now = [] {
     timespec ts{};
@@ -157,13 +175,18 @@ void BM_engine_over_hand(benchmark::State& state) {
     state.counters["q1_diff"] = std::abs(joints->at(joints->rows() - 1, 1) - h.q1_final());
 }
 
-}  // namespace
+void generic_and_generated(benchmark::internal::Benchmark* b) {
+  b->ArgName("generated")->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+}
+BENCHMARK_CAPTURE(BM_engine, ismc_6dof, std::string("ismc_6dof.yaml"))->Apply(generic_and_generated);
+BENCHMARK_CAPTURE(BM_engine, ismc_6dof_sampled, std::string("ismc_6dof_sampled.yaml"))
+    ->Apply(generic_and_generated);
+BENCHMARK(BM_hand_ismc_6dof)->Apply(generic_and_generated);
+BENCHMARK(BM_engine_over_hand)->Apply(generic_and_generated)->Iterations(1);
+BENCHMARK_CAPTURE(BM_engine, pid_3link, std::string("pid.yaml"))->Apply(generic_and_generated);
+BENCHMARK_CAPTURE(BM_engine, smc_3link, std::string("smc.yaml"))->Apply(generic_and_generated);
+BENCHMARK_CAPTURE(BM_engine, ismc_3link, std::string("ismc.yaml"))->Apply(generic_and_generated);
 
-BENCHMARK_CAPTURE(BM_engine, ismc_6dof, std::string("ismc_6dof.yaml"))->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_hand_ismc_6dof)->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_engine_over_hand)->Iterations(1)->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(BM_engine, pid_3link, std::string("pid.yaml"))->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(BM_engine, smc_3link, std::string("smc.yaml"))->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(BM_engine, ismc_3link, std::string("ismc.yaml"))->Unit(benchmark::kMillisecond);
+}  // namespace
 
 BENCHMARK_MAIN();

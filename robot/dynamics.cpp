@@ -210,15 +210,23 @@ void cholesky_solve(const MatrixJ& L, double* x, int n) {
 }  // namespace
 
 VectorJ rne(const RobotModel& model, Workspace& ws, JointIn q, JointIn qd, JointIn qdd) {
-  prepare(model, ws, q);
   VectorJ tau(model.n);
+  if (model.generated != nullptr) {
+    model.generated->rne(model, q.data(), qd.data(), qdd.data(), tau.data());
+    return tau;
+  }
+  prepare(model, ws, q);
   rne_prepared<true, true>(model, ws, qd.data(), qdd.data(), tau.data());
   return tau;
 }
 
 VectorJ gravload(const RobotModel& model, Workspace& ws, JointIn q) {
-  prepare(model, ws, q);
   VectorJ tau(model.n);
+  if (model.generated != nullptr) {
+    model.generated->gravload(model, q.data(), tau.data());
+    return tau;
+  }
+  prepare(model, ws, q);
   rne_prepared<true, false>(model, ws, nullptr, nullptr, tau.data());
   return tau;
 }
@@ -231,8 +239,12 @@ VectorJ coriolis(const RobotModel& model, Workspace& ws, JointIn q, JointIn qd) 
 }
 
 VectorJ nonlinear(const RobotModel& model, Workspace& ws, JointIn q, JointIn qd) {
-  prepare(model, ws, q);
   VectorJ tau(model.n);
+  if (model.generated != nullptr) {
+    model.generated->nonlinear(model, q.data(), qd.data(), tau.data());
+    return tau;
+  }
+  prepare(model, ws, q);
   rne_prepared<true, false>(model, ws, qd.data(), nullptr, tau.data());
   return tau;
 }
@@ -248,6 +260,11 @@ VectorJ friction(const RobotModel& model, JointIn qd) {
 }
 
 MatrixJ inertia(const RobotModel& model, Workspace& ws, JointIn q) {
+  if (model.generated != nullptr) {
+    ws.M.resize(model.n, model.n);
+    model.generated->inertia(model, q.data(), ws.M.data());
+    return ws.M;
+  }
   prepare(model, ws, q);
   crba_prepared(model, ws);
   return ws.M;
@@ -255,8 +272,10 @@ MatrixJ inertia(const RobotModel& model, Workspace& ws, JointIn q) {
 
 bool fdyn(const RobotModel& model, Workspace& ws, JointIn q, JointIn qd, JointIn tau, VectorJ& qdd) {
   const int n = model.n;
-  prepare(model, ws, q);
   qdd.resize(n);
+  if (model.generated != nullptr)
+    return model.generated->fdyn(model, q.data(), qd.data(), tau.data(), qdd.data());
+  prepare(model, ws, q);
   rne_prepared<true, true>(model, ws, qd.data(), nullptr, qdd.data());  // C qd + g + F
   for (int i = 0; i < n; ++i) qdd[i] = tau[i] - qdd[i];
   crba_prepared(model, ws);

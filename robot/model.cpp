@@ -131,6 +131,7 @@ void finalize(RobotModel& model) {
     last(0, 3) = l.a;
   }
   model.last_to_tool = last * model.tool;
+  model.generated = nullptr;
 }
 
 RobotModel with_payload(const RobotModel& model, double mass_kg, const Eigen::Vector3d& offset) {

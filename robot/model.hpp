@@ -8,6 +8,7 @@
 #include <utility>
 #include <vector>
 
+#include "robot/generated_dynamics.hpp"
 #include "robot/types.hpp"
 
 namespace blocksim::robot {
@@ -76,6 +77,9 @@ struct RobotModel {
   // Filled by finalize(); kernels read only these.
   std::array<JointFrame, kMaxJoints> jf{};
   Pose last_to_tool = Pose::Identity();  // last joint frame <- tool frame
+  // Compiled dynamics for exactly this model (codegen::use_generated_dynamics), or nullptr: the generic
+  // kernels. finalize() clears it, so a model edited and finalized again never keeps code for another one.
+  const GeneratedDynamics* generated = nullptr;
 
   const VectorJ* config(const std::string& config_name) const;  // nullptr when absent
   std::vector<std::string> config_names() const;

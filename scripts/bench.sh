@@ -39,30 +39,49 @@ jget() {
 }
 # fmt VALUE DIGITS: a number with that many decimals, "n/a" when missing.
 fmt() { if [ -n "$1" ]; then awk -v v="$1" -v d="$2" 'BEGIN { printf("%.*f", d, v) }'; else echo n/a; fi; }
-row() { printf '%-64s %10s   %s\n' "$1" "$2" "$3"; }
+row() { printf '%-56s %10s %10s   %s\n' "$1" "$2" "$3" "$4"; }
+ratio() { [ -n "$1" ] && [ -n "$2" ] && awk -v a="$1" -v b="$2" 'BEGIN { print b / a }'; }
 
 eo=$out/engine_overhead_bench.json
+rd=$out/robot_dynamics_bench.json
 tt=$out/tune_throughput_bench.json
 echo
 echo "Benchmarks ($(uname -n), $(nproc) cores, load $(cut -d' ' -f1-3 /proc/loadavg); times are CPU time)"
-row "figure" "value" "target"
-row "------" "-----" "------"
-row "engine / hand-written, ISMC 6-joint rk4 1 ms 10 s" "$(fmt "$(jget "$eo" BM_engine_over_hand/iterations:1 ratio)" 3)" "<= 1.3"
-row "  hand-written loop, real-time factor (x)" "$(fmt "$(jget "$eo" BM_hand_ismc_6dof rtf)" 0)" "(reference)"
-row "real-time factor ismc_6dof.yaml (x)" "$(fmt "$(jget "$eo" BM_engine/ismc_6dof rtf)" 0)" ">= 1000"
-row "real-time factor pid.yaml, 3-link (x)" "$(fmt "$(jget "$eo" BM_engine/pid_3link rtf)" 0)" "> 6-joint"
-row "real-time factor smc.yaml, 3-link (x)" "$(fmt "$(jget "$eo" BM_engine/smc_3link rtf)" 0)" "> 6-joint"
-row "real-time factor ismc.yaml, 3-link (x)" "$(fmt "$(jget "$eo" BM_engine/ismc_3link rtf)" 0)" "> 6-joint"
+echo "generic: the robot library's kernels; generated: the dynamics the build compiled from the robot file"
+row "figure" "generic" "generated" "target (generated)"
+row "------" "-------" "---------" "------------------"
+for f in rne inertia fdyn controller_terms; do
+  for n in 3 6; do
+    a=$(jget "$rd" "BM_$f/joints:$n/generated:0" cpu_time)
+    b=$(jget "$rd" "BM_$f/joints:$n/generated:1" cpu_time)
+    target=""
+    [ "$f/$n" = fdyn/6 ] && target="<= 0.3 x generic"
+    [ "$f/$n" = controller_terms/6 ] && target="<= 0.4 x generic"
+    row "$f, $n joints (ns)" "$(fmt "$a" 0)" "$(fmt "$b" 0)" "${target:+$target, now $(fmt "$(ratio "$a" "$b")" 2) x}"
+  done
+done
+rtf() { jget "$eo" "BM_engine/$1/generated:$2" rtf; }
+row "engine / hand-written, ISMC 6-joint rk4 1 ms 10 s" \
+  "$(fmt "$(jget "$eo" BM_engine_over_hand/generated:0/iterations:1 ratio)" 3)" \
+  "$(fmt "$(jget "$eo" BM_engine_over_hand/generated:1/iterations:1 ratio)" 3)" "<= 1.1"
+row "  hand-written loop, real-time factor (x)" "$(fmt "$(jget "$eo" BM_hand_ismc_6dof/generated:0 rtf)" 0)" \
+  "$(fmt "$(jget "$eo" BM_hand_ismc_6dof/generated:1 rtf)" 0)" "(reference)"
+row "real-time factor ismc_6dof_sampled.yaml, 1 kHz (x)" "$(fmt "$(rtf ismc_6dof_sampled 0)" 0)" \
+  "$(fmt "$(rtf ismc_6dof_sampled 1)" 0)" ">= 1000"
+row "real-time factor ismc_6dof.yaml (x)" "$(fmt "$(rtf ismc_6dof 0)" 0)" "$(fmt "$(rtf ismc_6dof 1)" 0)" ">= 500"
+for d in pid smc ismc; do
+  row "real-time factor $d.yaml, 3-link (x)" "$(fmt "$(rtf ${d}_3link 0)" 0)" "$(fmt "$(rtf ${d}_3link 1)" 0)" ">= 2000"
+done
 e1=$(jget "$tt" evaluations/puma_ismc/1/real_time items_per_second)
 e2=$(jget "$tt" evaluations/puma_ismc/2/real_time items_per_second)
-row "tuning evaluations/s, 1 thread (ismc_tune.yaml)" "$(fmt "$e1" 1)" ""
-row "tuning evaluations/s, 2 threads (ismc_tune.yaml)" "$(fmt "$e2" 1)" ""
+row "tuning evaluations/s, 1 thread (ismc_tune.yaml)" "" "$(fmt "$e1" 1)" ""
+row "tuning evaluations/s, 2 threads (ismc_tune.yaml)" "" "$(fmt "$e2" 1)" ""
 scale=""
 [ -n "$e1" ] && [ -n "$e2" ] && scale=$(awk -v a="$e1" -v b="$e2" 'BEGIN { print b / a }')
-row "tuning scaling 2 threads / 1 thread" "$(fmt "$scale" 2)" ">= 1.8"
+row "tuning scaling 2 threads / 1 thread" "" "$(fmt "$scale" 2)" ">= 1.8"
 # "[ alloc    ] FILE: N extra allocations over M extra steps": N is what the steps after the first run allocate.
 while read -r _ _ _ file extra _ _ _ steps _; do
-  row "heap allocations in $steps steps after the first, ${file%:}" "$extra" "0"
+  row "heap allocations in $steps steps after the first, ${file%:}" "" "$extra" "0"
 done < <(grep '^\[ alloc' "$alloc_log")
 echo "raw JSON: $out/*.json"
 exit $status

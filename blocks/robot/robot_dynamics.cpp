@@ -2,6 +2,7 @@
 // − F(q̇)), τ_applied = clamp(τ, −τ_max, τ_max) by the robot file's drive limits (none with ideal: true);
 // q_enc is q as the encoders report it.
 #include "blocks/framework/registry.hpp"
+#include "codegen/generated_models.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -23,6 +24,7 @@ class RobotDynamics final : public Block {
     model_ = load_robot_model(p, "model", n, friction_scale);
     if (!p.boolean("friction")) {
       own_ = robot::without_friction(*model_);
+      codegen::use_generated_dynamics(own_);
       model_ptr_ = &own_;
     } else {
       model_ptr_ = model_.get();

@@ -2,6 +2,7 @@
 
 #include <filesystem>
 
+#include "codegen/generated_models.hpp"
 #include "robot/robot_file.hpp"
 #include "robot/variant.hpp"
 #include "util/input_error.hpp"
@@ -89,7 +90,9 @@ std::shared_ptr<const robot::RobotModel> load_full_robot_model(const Params& p,
   const std::string file = find_robot_file(p, model_param, p.string(model_param));
   // The full model, once per diagram, under its own key: several blocks of one diagram share it.
   return p.cache().get_or_load<robot::RobotModel>("robot:" + canonical_key(file), [&] {
-    return std::make_shared<const robot::RobotModel>(robot::load_robot(file));
+    robot::RobotModel model = robot::load_robot(file);
+    codegen::use_generated_dynamics(model);  // compiled dynamics when the build generated them for it
+    return std::make_shared<const robot::RobotModel>(std::move(model));
   });
 }
 
@@ -119,7 +122,9 @@ std::shared_ptr<const robot::RobotModel> load_robot_model(const Params& p, const
   v.rigid = p.has("rigid") && p.boolean("rigid");
   v.friction_scale = friction_scale * (p.has("friction_comp") ? p.real("friction_comp") : 1.0);
   return p.cache().get_or_load<robot::RobotModel>("variant:" + canonical_key(file) + "|" + v.key(), [&] {
-    return std::make_shared<const robot::RobotModel>(robot::make_variant(*full, v));
+    robot::RobotModel model = robot::make_variant(*full, v);
+    codegen::use_generated_dynamics(model);
+    return std::make_shared<const robot::RobotModel>(std::move(model));
   });
 }
 

@@ -1,0 +1,84 @@
+#pragma once
+// The generic kernels of robot/dynamics.cpp run once over symbols instead of numbers, for one robot model.
+// What is fixed by the robot's geometry is folded into the code: the twists (cos/sin of alpha, snapped to
+// 0 and +-1 where they are that to 1e-12), link lengths and offsets, the joint types, gravity. What a
+// variant of the same robot may change (masses, centres, inertias, drives: payload, mass_scale, locked
+// wrist, friction) stays a read of the model at run time, except the inertial terms that are zero in the
+// model the code is generated from: those are assumed zero, and `assumptions()` lists them, so that the
+// code is used only for models where they are (codegen/generated_models.hpp, use_generated_dynamics).
+//
+// The arithmetic is the generic kernels', operation for operation and in the same order, so generated and
+// generic results agree to rounding (tests/codegen/generated_dynamics_test.cpp).
+#include <string>
+#include <vector>
+
+#include "codegen/generator/expr_graph.hpp"
+#include "robot/model.hpp"
+
+namespace blocksim::codegen {
+
+// |x| at or below this is zero, and |x -+ 1| at or below it is +-1 (cos(pi/2) is 6e-17 in doubles).
+inline constexpr double kSnap = 1e-12;
+
+class SymbolicDynamics {
+ public:
+  explicit SymbolicDynamics(const robot::RobotModel& model);
+
+  ExprGraph& graph() { return g_; }
+  int joints() const { return n_; }
+  // Symbols name[0] .. name[n-1] (function arguments).
+  std::vector<Sym> arguments(const std::string& name);
+
+  // tau = rne(q, qd, qdd): gravity and drive as the generic kernel's template flags; empty qd / qdd are zero.
+  std::vector<Sym> rne(const std::vector<Sym>& q, const std::vector<Sym>& qd, const std::vector<Sym>& qdd,
+                       bool gravity, bool drive);
+  // M(q), column-major n x n.
+  std::vector<Sym> inertia(const std::vector<Sym>& q);
+  // qdd = M^-1 (tau - rne(q, qd, 0)); `pivots` receives the Cholesky pivots before their square roots
+  // (each must be > 0 and finite, else the model has no forward dynamics at q).
+  std::vector<Sym> fdyn(const std::vector<Sym>& q, const std::vector<Sym>& qd, const std::vector<Sym>& tau,
+                        std::vector<Sym>& pivots);
+
+  // The model fields the generated code assumes zero ("m.jf[1].h[2]", ...).
+  const std::vector<std::string>& assumptions() const { return zero_; }
+
+ private:
+  struct V3 {
+    Sym x, y, z;
+  };
+  struct Frame {  // one joint frame: constants folded, inertial data as reads of the model
+    bool revolute = true;
+    Sym ca, sa, a, fixed, cf, sf, offset;
+    Sym m;
+    V3 h;
+    Sym Io[3][3];
+    Sym jm, b, tc_pos, tc_neg;
+  };
+
+  Sym c(double v) { return {&g_, g_.constant(v)}; }
+  Sym snapped(double v) {
+    return c(std::abs(v) <= kSnap ? 0.0 : std::abs(std::abs(v) - 1) <= kSnap ? (v > 0 ? 1.0 : -1.0) : v);
+  }
+  Sym field(const std::string& name, double value, bool may_be_zeroed);
+  V3 add(const V3& u, const V3& v) { return {u.x + v.x, u.y + v.y, u.z + v.z}; }
+  V3 scale(Sym s, const V3& v) { return {s * v.x, s * v.y, s * v.z}; }
+  V3 cross(const V3& u, const V3& v) {
+    return {u.y * v.z - u.z * v.y, u.z * v.x - u.x * v.z, u.x * v.y - u.y * v.x};
+  }
+  Sym dot(const V3& u, const V3& v) { return u.x * v.x + u.y * v.y + u.z * v.z; }
+  V3 rot(const Frame& j, Sym ct, Sym st, const V3& v);
+  V3 rot_t(const Frame& j, Sym ct, Sym st, const V3& v);
+  void prepare(const std::vector<Sym>& q);
+  std::vector<Sym> crba();
+
+  ExprGraph g_;
+  int n_ = 0;
+  V3 gravity0_;
+  std::vector<Frame> jf_;
+  std::vector<std::string> zero_;
+  // prepare(): cos/sin of each joint angle and each joint frame's origin in the previous one.
+  std::vector<Sym> ct_, st_;
+  std::vector<V3> p_;
+};
+
+}  // namespace blocksim::codegen

@@ -1,0 +1,22 @@
+#pragma once
+// Dynamics compiled for one robot: straight-line C++ that the code generator (codegen/) writes from a robot
+// file at build time, for the functions the simulation loop calls. A RobotModel whose `generated` points
+// at one of these is computed by it (robot/dynamics.cpp); any other model by the generic kernels, which
+// stay the reference. Signatures as the generic functions', over raw arrays of the model's n joints; the
+// inertia matrix is written column-major, n x n.
+namespace blocksim::robot {
+
+struct RobotModel;
+
+struct GeneratedDynamics {
+  const char* name;  // "puma560, 6 joints": what the code was generated from
+  int n;
+  bool (*matches)(const RobotModel& m);  // may this code compute m? (geometry and zero terms as generated)
+  void (*rne)(const RobotModel& m, const double* q, const double* qd, const double* qdd, double* tau);
+  void (*gravload)(const RobotModel& m, const double* q, double* tau);
+  void (*nonlinear)(const RobotModel& m, const double* q, const double* qd, double* h);
+  void (*inertia)(const RobotModel& m, const double* q, double* M);
+  bool (*fdyn)(const RobotModel& m, const double* q, const double* qd, const double* tau, double* qdd);
+};
+
+}  // namespace blocksim::robot
