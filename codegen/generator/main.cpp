@@ -2,6 +2,7 @@
 // joint count 1..n (the first n joints driven, the rest locked), as C++ into OUT.cpp. The build runs it on
 // the shipped robot files (CMakeLists.txt); the file is written only when its text changes, so an unchanged
 // robot file rebuilds nothing.
+#include <cctype>
 #include <filesystem>
 #include <fstream>
 #include <iostream>

@@ -8,4 +8,10 @@ tunables:
 objective:
   terms:
     - {metric: mse, scope: joints, columns: [q1, q2, q3], ref: [q1_ref, q2_ref, q3_ref], weight: 1}
+    # A tie-breaker, not a design term. On this arm the controller's model is the plant, so s stays at rounding
+    # level and K does not enter the response: the MSE is flat in K to 1e-5 of itself, and which K wins would be
+    # decided by rounding. Above K ~ 100 the boundary-layer loop (rate K / (phi M)) is faster than rk4 at 1 ms
+    # can follow, and the torque shakes between +-K (numerical, not physical). 1e-8 per torque reversal per
+    # second (mean over the joints) makes that lose to any smooth K, while changing no MSE ranking above 1e-6.
+    - {metric: reversals, scope: torque, columns: [tau1, tau2, tau3], weight: 1.0e-8}
 pso: {particles: 20, iterations: 100, w: [0.9, 0.4], c1: 2.0, c2: 2.0, vmax: 0.2, seed: 1}
