@@ -219,8 +219,11 @@ std::vector<Sym> SymbolicDynamics::fdyn(const std::vector<Sym>& q, const std::ve
   for (size_t i = 0; i < n; ++i) x[i] = tau[i] - x[i];
   std::vector<Sym> A = crba();
   const auto L = [&](size_t r, size_t col) -> Sym& { return A[col * n + r]; };
-  // Cholesky of the lower triangle, then the two triangular solves, as robot/dynamics.cpp.
+  // Cholesky of the lower triangle, then the two triangular solves, as robot/dynamics.cpp, except that the
+  // solves multiply by the reciprocal pivots the factorization computed instead of dividing again: a division
+  // costs as much as a dozen multiplications and these sit on the critical path (a rounding of difference).
   pivots.clear();
+  std::vector<Sym> inverse(n);
   for (size_t j = 0; j < n; ++j) {
     Sym d = L(j, j);
     for (size_t k = 0; k < j; ++k) d -= L(j, k) * L(j, k);
@@ -228,6 +231,7 @@ std::vector<Sym> SymbolicDynamics::fdyn(const std::vector<Sym>& q, const std::ve
     d = Sym{&g_, g_.sqrt(d.id)};
     L(j, j) = d;
     const Sym inv = c(1) / d;
+    inverse[j] = inv;
     for (size_t i = j + 1; i < n; ++i) {
       Sym s = L(i, j);
       for (size_t k = 0; k < j; ++k) s -= L(i, k) * L(j, k);
@@ -237,12 +241,12 @@ std::vector<Sym> SymbolicDynamics::fdyn(const std::vector<Sym>& q, const std::ve
   for (size_t i = 0; i < n; ++i) {
     Sym s = x[i];
     for (size_t k = 0; k < i; ++k) s -= L(i, k) * x[k];
-    x[i] = s / L(i, i);
+    x[i] = s * inverse[i];
   }
   for (size_t i = n; i-- > 0;) {
     Sym s = x[i];
     for (size_t k = i + 1; k < n; ++k) s -= L(k, i) * x[k];
-    x[i] = s / L(i, i);
+    x[i] = s * inverse[i];
   }
   return x;
 }

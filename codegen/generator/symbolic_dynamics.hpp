@@ -7,8 +7,9 @@
 // model the code is generated from: those are assumed zero, and `assumptions()` lists them, so that the
 // code is used only for models where they are (codegen/generated_models.hpp, use_generated_dynamics).
 //
-// The arithmetic is the generic kernels', operation for operation and in the same order, so generated and
-// generic results agree to rounding (tests/codegen/generated_dynamics_test.cpp).
+// The arithmetic is the generic kernels', operation for operation and in the same order (but for fdyn's
+// triangular solves, see fdyn()), so generated and generic results agree to rounding
+// (tests/codegen/generated_dynamics_test.cpp).
 #include <string>
 #include <vector>
 
