@@ -1,8 +1,10 @@
 #include "scheduler/simulator.hpp"
 
 #include <algorithm>
+#include <bit>
 #include <chrono>
 #include <cmath>
+#include <cstdint>
 
 #include "scheduler/engine.hpp"
 #include "scheduler/solver.hpp"
@@ -141,11 +143,17 @@ double Engine::next_hit_after(double t) const {
 
 // ---- faults ----
 namespace {
+// Every major step scans all signals and states, so this is written to vectorise: a double is NaN or Inf
+// exactly when its exponent bits are all ones, and OR-ing that test over the array needs no branch per
+// element (an early exit would, and stops the compiler from vectorising).
 bool all_finite(const double* p, size_t n) {
+  constexpr std::uint64_t kExponent = 0x7ff0000000000000ULL;
+  std::uint64_t bad = 0;
   for (size_t i = 0; i < n; ++i) {
-    if (!std::isfinite(p[i])) return false;
+    const auto bits = std::bit_cast<std::uint64_t>(p[i]);
+    bad |= static_cast<std::uint64_t>((bits & kExponent) == kExponent);
   }
-  return true;
+  return bad == 0;
 }
 }  // namespace
 
