@@ -92,6 +92,13 @@ void BM_controller_terms(benchmark::State& state) {
   });
 }
 
+void BM_fkine(benchmark::State& state) {
+  over_states(state, [](const auto& m, auto&, const auto& q, const auto&, const auto&) {
+    Pose T = fkine(m, q);
+    benchmark::DoNotOptimize(T.data());
+  });
+}
+
 void joints_by_path(benchmark::internal::Benchmark* b) {
   b->ArgNames({"joints", "generated"})->ArgsProduct({{3, 6}, {0, 1}});
 }
@@ -99,6 +106,7 @@ BENCHMARK(BM_rne)->Apply(joints_by_path);
 BENCHMARK(BM_inertia)->Apply(joints_by_path);
 BENCHMARK(BM_fdyn)->Apply(joints_by_path);
 BENCHMARK(BM_controller_terms)->Apply(joints_by_path);
+BENCHMARK(BM_fkine)->Apply(joints_by_path);
 
 }  // namespace
 

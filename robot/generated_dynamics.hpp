@@ -2,8 +2,8 @@
 // Dynamics compiled for one robot: straight-line C++ that the code generator (codegen/) writes from a robot
 // file at build time, for the functions the simulation loop calls. A RobotModel whose `generated` points
 // at one of these is computed by it (robot/dynamics.cpp); any other model by the generic kernels, which
-// stay the reference. Signatures as the generic functions', over raw arrays of the model's n joints; the
-// inertia matrix is written column-major, n x n.
+// stay the reference. Signatures as the generic functions', over raw arrays of the model's n joints;
+// matrices are written column-major (the inertia n x n, the tool pose 4 x 4).
 namespace blocksim::robot {
 
 struct RobotModel;
@@ -17,6 +17,7 @@ struct GeneratedDynamics {
   void (*nonlinear)(const RobotModel& m, const double* q, const double* qd, double* h);
   void (*inertia)(const RobotModel& m, const double* q, double* M);
   bool (*fdyn)(const RobotModel& m, const double* q, const double* qd, const double* tau, double* qdd);
+  void (*fkine)(const RobotModel& m, const double* q, double* T);  // world <- tool, column-major 4 x 4
 };
 
 }  // namespace blocksim::robot

@@ -16,6 +16,11 @@ void fkine_all(const RobotModel& model, JointIn q, LinkFrames& frames) {
 }
 
 Pose fkine(const RobotModel& model, JointIn q) {
+  if (model.generated != nullptr) {
+    Pose T;
+    model.generated->fkine(model, q.data(), T.data());
+    return T;
+  }
   LinkFrames fr;
   fkine_all(model, q, fr);
   return fr.tool;

@@ -50,7 +50,7 @@ echo "Benchmarks ($(uname -n), $(nproc) cores, load $(cut -d' ' -f1-3 /proc/load
 echo "generic: the robot library's kernels; generated: the dynamics the build compiled from the robot file"
 row "figure" "generic" "generated" "target (generated)"
 row "------" "-------" "---------" "------------------"
-for f in rne inertia fdyn controller_terms; do
+for f in rne inertia fdyn controller_terms fkine; do
   for n in 3 6; do
     a=$(jget "$rd" "BM_$f/joints:$n/generated:0" cpu_time)
     b=$(jget "$rd" "BM_$f/joints:$n/generated:1" cpu_time)

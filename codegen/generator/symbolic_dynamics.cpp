@@ -12,7 +12,13 @@ std::string jf(int k, const std::string& member) {
 
 }  // namespace
 
-SymbolicDynamics::SymbolicDynamics(const robot::RobotModel& model) : n_(model.n) {
+SymbolicDynamics::SymbolicDynamics(const robot::RobotModel& model)
+    : n_(model.n), standard_(model.convention == robot::Convention::Standard) {
+  for (int k = 0; k < n_; ++k) {
+    const robot::Link& l = model.links[static_cast<size_t>(k)];
+    dh_.push_back({l.type == robot::JointType::Revolute, c(l.a), snapped(std::cos(l.alpha)),
+                   snapped(std::sin(l.alpha)), c(l.d), c(l.theta), c(l.offset)});
+  }
   const Eigen::Vector3d g0 = model.base.topLeftCorner<3, 3>().transpose() * model.gravity;
   gravity0_ = {c(g0.x()), c(g0.y()), c(g0.z())};
   for (int k = 0; k < n_; ++k) {
@@ -249,6 +255,50 @@ std::vector<Sym> SymbolicDynamics::fdyn(const std::vector<Sym>& q, const std::ve
     x[i] = s * inverse[i];
   }
   return x;
+}
+
+SymbolicDynamics::Pose4 SymbolicDynamics::link_transform(const DhRow& l, Sym q) {
+  const Sym theta = l.revolute ? q + l.offset : l.theta;
+  const Sym d = l.revolute ? l.d : q + l.offset;
+  const Sym ct{&g_, g_.cos(theta.id)}, st{&g_, g_.sin(theta.id)}, ca = l.ca, sa = l.sa;
+  const Sym zero = c(0), one = c(1);
+  if (standard_) {  // Rz(theta) Tz(d) Tx(a) Rx(alpha), as robot::link_transform (columns here)
+    return {ct,      st,       zero, zero, -st * ca, ct * ca,  sa, zero,
+            st * sa, -ct * sa, ca,   zero, l.a * ct, l.a * st, d,  one};
+  }
+  // Rx(alpha) Tx(a) Rz(theta) Tz(d)
+  return {ct,   st * ca, st * sa, zero, -st, ct * ca, ct * sa, zero,
+          zero, -sa,     ca,      zero, l.a, -sa * d, ca * d,  one};
+}
+
+SymbolicDynamics::Pose4 SymbolicDynamics::product(const Pose4& A, const Pose4& B) {
+  Pose4 C;
+  for (int col = 0; col < 4; ++col)
+    for (int r = 0; r < 4; ++r) {
+      Sym s = A[static_cast<size_t>(r)] * B[static_cast<size_t>(4 * col)];
+      for (int k = 1; k < 4; ++k)
+        s += A[static_cast<size_t>(4 * k + r)] * B[static_cast<size_t>(4 * col + k)];
+      C[static_cast<size_t>(4 * col + r)] = s;
+    }
+  return C;
+}
+
+SymbolicDynamics::Pose4 SymbolicDynamics::pose_field(const std::string& name) {
+  Pose4 P;
+  for (int col = 0; col < 4; ++col)
+    for (int r = 0; r < 4; ++r) {
+      const std::string entry = name + "(" + std::to_string(r) + ", " + std::to_string(col) + ")";
+      P[static_cast<size_t>(4 * col + r)] = r < 3 ? Sym{&g_, g_.input(entry)} : c(col == 3 ? 1.0 : 0.0);
+    }
+  return P;
+}
+
+std::vector<Sym> SymbolicDynamics::fkine(const std::vector<Sym>& q) {
+  Pose4 T = pose_field("m.base");
+  for (int i = 0; i < n_; ++i)
+    T = product(T, link_transform(dh_[static_cast<size_t>(i)], q[static_cast<size_t>(i)]));
+  T = product(T, pose_field("m.tool"));
+  return {T.begin(), T.end()};
 }
 
 }  // namespace blocksim::codegen

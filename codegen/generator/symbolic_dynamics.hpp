@@ -10,6 +10,7 @@
 // The arithmetic is the generic kernels', operation for operation and in the same order (but for fdyn's
 // triangular solves, see fdyn()), so generated and generic results agree to rounding
 // (tests/codegen/generated_dynamics_test.cpp).
+#include <array>
 #include <string>
 #include <vector>
 
@@ -39,6 +40,11 @@ class SymbolicDynamics {
   // (each must be > 0 and finite, else the model has no forward dynamics at q).
   std::vector<Sym> fdyn(const std::vector<Sym>& q, const std::vector<Sym>& qd, const std::vector<Sym>& tau,
                         std::vector<Sym>& pivots);
+
+  // World <- tool frame at q, column-major 4 x 4, as robot::fkine: base, the DH link transforms in the
+  // model's convention (twists, lengths, offsets folded), tool. Base and tool stay reads of the model (a
+  // reduced model moves its tool), except their last rows, taken as (0 0 0 1).
+  std::vector<Sym> fkine(const std::vector<Sym>& q);
 
   // The model fields the generated code assumes zero ("m.jf[1].h[2]", ...).
   const std::vector<std::string>& assumptions() const { return zero_; }
@@ -72,8 +78,19 @@ class SymbolicDynamics {
   void prepare(const std::vector<Sym>& q);
   std::vector<Sym> crba();
 
+  struct DhRow {  // one row of the DH table, folded
+    bool revolute = true;
+    Sym a, ca, sa, d, theta, offset;
+  };
+  using Pose4 = std::array<Sym, 16>;  // column-major
+  Pose4 link_transform(const DhRow& l, Sym q);
+  Pose4 product(const Pose4& A, const Pose4& B);
+  Pose4 pose_field(const std::string& name);
+
   ExprGraph g_;
   int n_ = 0;
+  bool standard_ = true;
+  std::vector<DhRow> dh_;
   V3 gravity0_;
   std::vector<Frame> jf_;
   std::vector<std::string> zero_;

@@ -36,6 +36,22 @@ void write_matches(std::ostream& os, const ModelToGenerate& g) {
     for (const auto& [name, value] : geometry) os << " || " << f << name << " != " << literal(value);
     os << ") return false;\n";
   }
+  // Forward kinematics folds the DH table itself (the joint frames above do not hold the last link's twist
+  // and length), and takes the last rows of base and tool as (0 0 0 1).
+  os << "  if (m.convention != robot::Convention::"
+     << (m.convention == robot::Convention::Standard ? "Standard" : "Modified") << ") return false;\n";
+  for (int k = 0; k < m.n; ++k) {
+    const robot::Link& l = m.links[static_cast<size_t>(k)];
+    const std::string f = "m.links[" + std::to_string(k) + "].";
+    os << "  if ((" << f << "type == robot::JointType::Revolute) != "
+       << (l.type == robot::JointType::Revolute ? "true" : "false");
+    const std::pair<const char*, double> row[] = {
+        {"a", l.a}, {"alpha", l.alpha}, {"d", l.d}, {"theta", l.theta}, {"offset", l.offset}};
+    for (const auto& [name, value] : row) os << " || " << f << name << " != " << literal(value);
+    os << ") return false;\n";
+  }
+  os << "  if (m.base.row(3) != Eigen::RowVector4d(0, 0, 0, 1) || m.tool.row(3) != Eigen::RowVector4d(0, 0, "
+        "0, 1)) return false;\n";
   SymbolicDynamics probe(m);
   os << "  return true";
   for (const std::string& field : probe.assumptions())
@@ -78,6 +94,13 @@ void write_functions(std::ostream& os, const ModelToGenerate& g) {
   }
   {
     SymbolicDynamics s(g.model);
+    const auto q = s.arguments("q");
+    os << "void " << g.id << "_fkine(" << model_arg << ", " << arg << "q, double* T) {\n";
+    emit_body(os, s.graph(), assign("T", s.fkine(q)));
+    os << "}\n\n";
+  }
+  {
+    SymbolicDynamics s(g.model);
     const auto q = s.arguments("q"), qd = s.arguments("qd"), tau = s.arguments("tau");
     std::vector<Sym> pivots;
     const auto qdd = s.fdyn(q, qd, tau, pivots);
@@ -103,7 +126,8 @@ void write_source(std::ostream& os, const std::vector<ModelToGenerate>& models) 
   os << "const robot::GeneratedDynamics kModels[] = {\n";
   for (const auto& g : models) {
     os << "    {\"" << g.source << "\", " << g.model.n << ", " << g.id << "_matches, " << g.id << "_rne, "
-       << g.id << "_gravload, " << g.id << "_nonlinear, " << g.id << "_inertia, " << g.id << "_fdyn},\n";
+       << g.id << "_gravload, " << g.id << "_nonlinear, " << g.id << "_inertia, " << g.id << "_fdyn, " << g.id
+       << "_fkine},\n";
   }
   os << "};\n\n}  // namespace\n\n";
   os << "std::span<const robot::GeneratedDynamics> generated_models() { return kModels; }\n\n";

@@ -1,6 +1,6 @@
 #pragma once
 // Writes the C++ source of the generated dynamics for a list of robot models: per model a match test and the
-// five functions of robot/generated_dynamics.hpp, then the table codegen::generated_models() returns.
+// functions of robot/generated_dynamics.hpp, then the table codegen::generated_models() returns.
 #include <ostream>
 #include <string>
 #include <vector>

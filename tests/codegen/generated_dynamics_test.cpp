@@ -1,6 +1,7 @@
 // The compiled dynamics against the generic kernels they were generated from (the reference): every
-// function, every shipped robot file, every joint count, over random states and over the model variants a
-// diagram builds from one file (locked wrist, payload, mass scale, friction, rigid bodies).
+// function (rne, gravload, C qd + g, inertia, fdyn, fkine), every shipped robot file, every joint count, over
+// random states and over the model variants a diagram builds from one file (locked wrist, payload, mass
+// scale, friction, rigid bodies).
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -78,6 +79,7 @@ TEST(GeneratedDynamics, AgreesWithTheGenericKernelsOnEveryShippedModel) {
               worst, relative_error(robot::nonlinear(fast, ws, q, qd), robot::nonlinear(generic, ws, q, qd)));
           worst =
               std::max(worst, relative_error(robot::inertia(fast, ws, q), robot::inertia(generic, ws, q)));
+          worst = std::max(worst, relative_error(robot::fkine(fast, q), robot::fkine(generic, q)));
           VectorJ a_fast, a_generic;
           ASSERT_TRUE(robot::fdyn(fast, ws, q, qd, tau, a_fast));
           ASSERT_TRUE(robot::fdyn(generic, ws, q, qd, tau, a_generic));
