@@ -5,6 +5,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "codegen/generated_models.hpp"
 #include "robot/robot.hpp"
 #include "tests/support/block_harness.hpp"
 
@@ -15,6 +16,13 @@ using testing::BlockHarness;
 using testing::make_block;
 
 const std::string kPuma = std::string(BLOCKSIM_SOURCE_DIR) + "/diagrams/robots/puma560.yaml";
+
+// A library model as the robot blocks hold it: on the dynamics the build compiled for it (codegen/), so that
+// block and library compute the same sums and can be compared bit for bit.
+blocksim::robot::RobotModel as_blocks_hold_it(blocksim::robot::RobotModel m) {
+  blocksim::codegen::use_generated_dynamics(m);
+  return m;
+}
 
 TEST(RobotBlocks, InverseThenForwardDynamicsRoundTrip) {
   for (int n : {3, 6}) {
@@ -40,8 +48,8 @@ TEST(RobotBlocks, InverseThenForwardDynamicsRoundTrip) {
 TEST(RobotBlocks, GravityLoadHoldsTheArmStill) {
   const std::string params = "{model: '" + kPuma + "', joints: 3, ideal: true}";
   BlockHarness plant(make_block("robot_dynamics", params), {3, 3});
-  const auto model =
-      blocksim::robot::reduced(blocksim::robot::load_robot(kPuma), 3, blocksim::robot::VectorJ::Zero(3));
+  const auto model = as_blocks_hold_it(
+      blocksim::robot::reduced(blocksim::robot::load_robot(kPuma), 3, blocksim::robot::VectorJ::Zero(3)));
   blocksim::robot::Workspace ws;
   const Eigen::Vector3d q(0.2, -0.5, 0.8);
   const blocksim::robot::VectorJ g = blocksim::robot::gravload(model, ws, q);
@@ -69,7 +77,7 @@ TEST(RobotBlocks, ForwardKinematicsMatchesTheLibrary) {
   const std::vector<double> q{0.1, -0.4, 0.7, 0.2, -0.3, 0.5};
   fk.set_input(0, q);
   fk.outputs(0);
-  const auto T = blocksim::robot::fkine(blocksim::robot::load_robot(kPuma),
+  const auto T = blocksim::robot::fkine(as_blocks_hold_it(blocksim::robot::load_robot(kPuma)),
                                         Eigen::Map<const Eigen::VectorXd>(q.data(), 6));
   for (int i = 0; i < 3; ++i) EXPECT_DOUBLE_EQ(fk.output(0)[i], T(i, 3));
   for (int r = 0; r < 4; ++r)
@@ -96,8 +104,8 @@ TEST(RobotBlocks, PayloadAddsItsWeightToTheShoulderLoad) {
 
 // The PUMA's first three joints as the plant's library model (wrist locked at zero).
 const blocksim::robot::RobotModel& puma3() {
-  static const auto m =
-      blocksim::robot::reduced(blocksim::robot::load_robot(kPuma), 3, blocksim::robot::VectorJ::Zero(3));
+  static const auto m = as_blocks_hold_it(
+      blocksim::robot::reduced(blocksim::robot::load_robot(kPuma), 3, blocksim::robot::VectorJ::Zero(3)));
   return m;
 }
 
