@@ -40,8 +40,8 @@ void print_one(const BlockInfo& info, bool with_example) {
   std::cout << "  sample time: " << to_string(info.sample_time) << "\n";
   try {
     const auto block = info.make(params_from_yaml(info, info.example, "example", example_dir()));
-    print_ports("inputs", port_lines(block->inputs()));
-    print_ports("outputs", port_lines(block->outputs_decl()));
+    print_ports("inputs", port_lines(block->input_ports()));
+    print_ports("outputs", port_lines(block->output_ports()));
   } catch (const InputError& e) {
     // A program moved out of its source tree, run elsewhere, finds no robot file for the example: the
     // catalogue still lists everything else and says why the ports are missing.

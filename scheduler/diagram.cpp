@@ -275,7 +275,7 @@ class DiagramCompiler {
   // Does a feedthrough input wired from `s` wait only for the early node of s's block (s is a state output
   // of a block that is computed twice)?
   bool reads_early(const OutputRef& s) const {
-    return early_[s.block] && !blocks_[s.block]->outputs_decl()[s.port].feedthrough;
+    return early_[s.block] && !blocks_[s.block]->output_ports()[s.port].feedthrough;
   }
 
   std::shared_ptr<Diagram> d_;
@@ -386,8 +386,8 @@ void DiagramCompiler::resolve_ports() {
   std::vector<std::vector<char>> output_used(n_);
   for (size_t b = 0; b < n_; ++b) {
     CompiledBlock& cb = rec(b);
-    for (const auto& p : blocks_[b]->inputs()) cb.in_names.push_back(p.name);
-    for (const auto& p : blocks_[b]->outputs_decl()) cb.out_names.push_back(p.name);
+    for (const auto& p : blocks_[b]->input_ports()) cb.in_names.push_back(p.name);
+    for (const auto& p : blocks_[b]->output_ports()) cb.out_names.push_back(p.name);
     cb.sources.assign(cb.in_names.size(), {});
     wired_at_[b].assign(cb.in_names.size(), {});
     output_used[b].assign(cb.out_names.size(), 0);
@@ -408,7 +408,7 @@ void DiagramCompiler::resolve_ports() {
   }
   for (size_t b = 0; b < n_; ++b) {
     const CompiledBlock& cb = rec(b);
-    const auto& decl = blocks_[b]->inputs();
+    const auto& decl = blocks_[b]->input_ports();
     for (size_t i = 0; i < decl.size(); ++i) {
       if (!cb.sources[i].valid() && !decl[i].optional) {
         throw InputError(cb.def.loc,
@@ -509,7 +509,7 @@ void DiagramCompiler::finalize_widths() {
   for (size_t b = 0; b < n_; ++b) {
     CompiledBlock& cb = rec(b);
     std::vector<int> in = gather_input_widths(b);
-    const auto& decl = blocks_[b]->inputs();
+    const auto& decl = blocks_[b]->input_ports();
     for (size_t i = 0; i < decl.size(); ++i) {
       const OutputRef s = cb.sources[i];
       if (s.valid() && decl[i].width != kInherit && decl[i].width != in[i]) {
@@ -536,14 +536,14 @@ bool DiagramCompiler::order_blocks() {
   early_.assign(n, 0);
   for (size_t b = 0; b < n; ++b) {
     bool state_out = false, any_ft_in = false;
-    for (const auto& o : blocks_[b]->outputs_decl()) state_out = state_out || !o.feedthrough;
-    for (const auto& i : blocks_[b]->inputs()) any_ft_in = any_ft_in || i.feedthrough;
+    for (const auto& o : blocks_[b]->output_ports()) state_out = state_out || !o.feedthrough;
+    for (const auto& i : blocks_[b]->input_ports()) any_ft_in = any_ft_in || i.feedthrough;
     early_[b] = state_out && any_ft_in ? 1 : 0;
   }
   std::vector<std::vector<size_t>> succ(2 * n);
   indeg_.assign(2 * n, 0);
   for (size_t b = 0; b < n; ++b) {
-    const auto& decl = blocks_[b]->inputs();
+    const auto& decl = blocks_[b]->input_ports();
     for (size_t i = 0; i < decl.size(); ++i) {
       const OutputRef s = rec(b).sources[i];
       if (s.valid() && decl[i].feedthrough) {
@@ -591,7 +591,7 @@ void DiagramCompiler::report_algebraic_loop() const {
   while (pos[cur] == kNone) {
     pos[cur] = path.size();
     path.push_back(cur);
-    const auto& decl = blocks_[cur]->inputs();
+    const auto& decl = blocks_[cur]->input_ports();
     size_t next = kNone;
     for (size_t i = 0; i < decl.size() && next == kNone; ++i) {
       const OutputRef s = rec(cur).sources[i];

@@ -29,9 +29,9 @@ void JointController::finalize(std::span<int> in, std::span<const int> out, cons
     }
     connected_[i] = 1;
     if (in[i] != n_) {
-      p.fail_block(p.block_prefix() + "input '" + inputs()[i].name + "' has width " + std::to_string(in[i]) +
-                   " but the controller drives " + std::to_string(n_) + " joint(s) (every input must be " +
-                   std::to_string(n_) + " wide" +
+      p.fail_block(p.block_prefix() + "input '" + input_ports()[i].name + "' has width " +
+                   std::to_string(in[i]) + " but the controller drives " + std::to_string(n_) +
+                   " joint(s) (every input must be " + std::to_string(n_) + " wide" +
                    (fixed_n_ > 0 ? ", from 'joints')" : ", the widest wired input)"));
     }
   }

@@ -50,6 +50,12 @@ struct OutputPort {
 };
 
 // What a block sees during one calculation: time, its inputs, outputs and states. Views into the Context.
+class Context;
+class Engine;
+namespace testing {
+class BlockHarness;
+}
+
 class BlockIo {
  public:
   double t = 0;        // evaluation time (a solver stage may be between major steps)
@@ -80,7 +86,12 @@ class BlockIo {
   Eigen::Map<Eigen::VectorXd> vxdot() const { return {xdot_, nx_}; }
   Eigen::Map<Eigen::VectorXd> vz() const { return {z_, nz_}; }
 
-  // Wiring, set once by the Context.
+ private:
+  // Wiring into the Context's buffers, set once by the Context (and by the block test harness, which plays
+  // its part); the solver loop reads the state pointers directly.
+  friend class Context;
+  friend class Engine;
+  friend class testing::BlockHarness;
   const double* const* in_ = nullptr;
   const int* in_w_ = nullptr;
   const char* in_connected_ = nullptr;
@@ -98,8 +109,9 @@ class Block {
  public:
   virtual ~Block() = default;
 
-  const std::vector<InputPort>& inputs() const { return inputs_; }
-  const std::vector<OutputPort>& outputs_decl() const { return outputs_; }
+  // The ports the constructor declared (add_input, add_output), in order.
+  const std::vector<InputPort>& input_ports() const { return inputs_; }
+  const std::vector<OutputPort>& output_ports() const { return outputs_; }
   int num_continuous_states() const { return nx_; }
   int num_discrete_states() const { return nz_; }
 

@@ -24,7 +24,7 @@ TEST(ControllerAllocation, OutputsAndDerivativesDoNotAllocate) {
   };
   for (const auto& [type, params] : cases) {
     auto block = make_block(type, params);
-    std::vector<int> widths(block->inputs().size(), 3);
+    std::vector<int> widths(block->input_ports().size(), 3);
     BlockHarness h(std::move(block), widths);
     for (size_t i = 0; i < widths.size(); ++i)
       h.set_input(static_cast<int>(i), {0.1 * static_cast<double>(i + 1), -0.2, 0.3});

@@ -45,8 +45,8 @@ TEST(Registry, EveryTypeBuildsFromItsExampleWithDocumentedPorts) {
     } catch (const InputError& e) {
       FAIL() << "the example does not build: " << e.formatted();
     }
-    EXPECT_EQ(check_ports("input", block->inputs()), "");
-    EXPECT_EQ(check_ports("output", block->outputs_decl()), "");
+    EXPECT_EQ(check_ports("input", block->input_ports()), "");
+    EXPECT_EQ(check_ports("output", block->output_ports()), "");
   }
 }
 

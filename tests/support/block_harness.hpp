@@ -38,7 +38,7 @@ class BlockHarness {
         params_(std::move(made.params)),
         info_(made.info),
         in_w_(std::move(input_widths)) {
-    const size_t ni = block_->inputs().size(), no = block_->outputs_decl().size();
+    const size_t ni = block_->input_ports().size(), no = block_->output_ports().size();
     if (in_w_.size() != ni) throw std::logic_error("BlockHarness: wrong number of input widths");
     out_w_.assign(no, 0);
     for (int round = 0; round < 4; ++round) block_->infer_widths(in_w_, out_w_);

@@ -13,7 +13,7 @@ using testing::make_block;
 
 TEST(DerivativeBlock, OutputAndStateRateAreTheFilterEquations) {
   BlockHarness h(make_block("derivative", "{tau: 0.1}"), {1});
-  EXPECT_TRUE(h.block().inputs()[0].feedthrough);
+  EXPECT_TRUE(h.block().input_ports()[0].feedthrough);
   h.x()[0] = 0.25;
   h.set_input(0, {1});
   EXPECT_DOUBLE_EQ(h.outputs(0)[0], 7.5);      // (1 - 0.25)/0.1

@@ -10,7 +10,7 @@ using testing::make_block;
 
 TEST(IntegratorBlock, StateStartsAtX0OutputIsStateDerivativeIsInput) {
   BlockHarness h(make_block("integrator", "{x0: 2}"), {1});
-  EXPECT_FALSE(h.block().inputs()[0].feedthrough);
+  EXPECT_FALSE(h.block().input_ports()[0].feedthrough);
   ASSERT_EQ(h.x().size(), 1u);
   EXPECT_EQ(h.x()[0], 2);
   EXPECT_EQ(h.outputs(0)[0], 2);
@@ -22,7 +22,7 @@ TEST(IntegratorBlock, WidthFollowsTheInputOrX0) {
   BlockHarness inherited(make_block("integrator", "{}"), {3});
   EXPECT_EQ(inherited.x().size(), 3u);
   auto block = make_block("integrator", "{x0: [1, 2]}");
-  EXPECT_EQ(block->outputs_decl()[0].width, 2);  // fixed before any wiring: settles feedback loops
+  EXPECT_EQ(block->output_ports()[0].width, 2);  // fixed before any wiring: settles feedback loops
   BlockHarness fixed(std::move(block), {2});
   EXPECT_EQ(fixed.x(), (std::vector<double>{1, 2}));
   EXPECT_THROW(BlockHarness(make_block("integrator", "{x0: [1, 2]}"), {3}), InputError);

@@ -14,7 +14,7 @@ const char* kOscillator = "{A: [[0, 1], [-2, -3]], B: [[0], [1]], C: [[1, 0]], x
 
 TEST(StateSpaceBlock, DerivativeAndOutputAtAKnownState) {
   BlockHarness h(make_block("state_space", kOscillator), {1});
-  EXPECT_FALSE(h.block().inputs()[0].feedthrough);  // D defaults to 0
+  EXPECT_FALSE(h.block().input_ports()[0].feedthrough);  // D defaults to 0
   EXPECT_EQ(h.x(), (std::vector<double>{1, 2}));
   h.set_input(0, {5});
   EXPECT_EQ(h.derivatives(0), (std::vector<double>{2, -3}));  // [2; -2 - 6 + 5]
@@ -23,7 +23,7 @@ TEST(StateSpaceBlock, DerivativeAndOutputAtAKnownState) {
 
 TEST(StateSpaceBlock, NonzeroDMeansFeedthrough) {
   BlockHarness h(make_block("state_space", "{A: -1, B: 1, C: 2, D: 0.5}"), {1});
-  EXPECT_TRUE(h.block().inputs()[0].feedthrough);
+  EXPECT_TRUE(h.block().input_ports()[0].feedthrough);
   h.x()[0] = 3;
   h.set_input(0, {4});
   EXPECT_EQ(h.outputs(0), (std::vector<double>{8}));  // 2*3 + 0.5*4

@@ -15,7 +15,7 @@ using cd = std::complex<double>;
 
 TEST(TransferFcnBlock, FirstOrderLagDerivativeAtAKnownState) {
   BlockHarness h(make_block("transfer_fcn", "{num: [1], den: [1, 1]}"), {1});  // 1/(s+1)
-  EXPECT_FALSE(h.block().inputs()[0].feedthrough);
+  EXPECT_FALSE(h.block().input_ports()[0].feedthrough);
   ASSERT_EQ(h.x().size(), 1u);
   EXPECT_EQ(h.x()[0], 0);
   h.x()[0] = 2;
@@ -44,7 +44,7 @@ TEST(TransferFcnBlock, SecondOrderControllableCanonicalForm) {
 
 TEST(TransferFcnBlock, BiproperHasFeedthroughAndTheRightDcGain) {
   BlockHarness h(make_block("transfer_fcn", "{num: [1, 3], den: [1, 1]}"), {1});  // (s+3)/(s+1) = 1 + 2/(s+1)
-  EXPECT_TRUE(h.block().inputs()[0].feedthrough);
+  EXPECT_TRUE(h.block().input_ports()[0].feedthrough);
   h.set_input(0, {1});
   h.x()[0] = 1;  // the equilibrium for u = 1: x' = 0
   EXPECT_EQ(h.derivatives(0)[0], 0);
@@ -53,9 +53,9 @@ TEST(TransferFcnBlock, BiproperHasFeedthroughAndTheRightDcGain) {
 
 TEST(TransferFcnBlock, LeadingZerosAreIgnoredAndAConstantIsAGain) {
   BlockHarness strictly(make_block("transfer_fcn", "{num: [0, 1], den: [1, 1]}"), {1});
-  EXPECT_FALSE(strictly.block().inputs()[0].feedthrough);
+  EXPECT_FALSE(strictly.block().input_ports()[0].feedthrough);
   BlockHarness gain(make_block("transfer_fcn", "{num: 3, den: 2}"), {1});
-  EXPECT_TRUE(gain.block().inputs()[0].feedthrough);
+  EXPECT_TRUE(gain.block().input_ports()[0].feedthrough);
   EXPECT_EQ(gain.x().size(), 0u);
   gain.set_input(0, {4});
   EXPECT_EQ(gain.outputs(0)[0], 6);

@@ -47,7 +47,7 @@ class ArmLoop {
   // Wires every input the controller has: ref, ref_d, ref_dd (zeros unless reference() sets them), q, qd.
   ArmLoop(MadeBlock controller, const robot::RobotModel& plant) : plant_(plant), n_(plant.n) {
     std::vector<int> widths;
-    for (const auto& in : controller->inputs()) {
+    for (const auto& in : controller->input_ports()) {
       widths.push_back(n_);
       port_[in.name] = static_cast<int>(widths.size()) - 1;
     }

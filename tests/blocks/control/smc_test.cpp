@@ -129,9 +129,9 @@ TEST(Smc, ModelParametersAreChecked) {
 TEST(Smc, OutputSOnlyWhenAskedFor) {
   TempDir dir;
   const std::string file = dir.write("one_link.yaml", kOneLinkYaml);
-  EXPECT_EQ(make_block("smc", "{model: '" + file + "', lambda: 1, k: 1}")->outputs_decl().size(), 1u);
+  EXPECT_EQ(make_block("smc", "{model: '" + file + "', lambda: 1, k: 1}")->output_ports().size(), 1u);
   EXPECT_EQ(
-      make_block("smc", "{model: '" + file + "', lambda: 1, k: 1, output_s: true}")->outputs_decl().size(),
+      make_block("smc", "{model: '" + file + "', lambda: 1, k: 1, output_s: true}")->output_ports().size(),
       2u);
 }
 

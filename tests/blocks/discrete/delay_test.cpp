@@ -30,7 +30,7 @@ TEST(DelayBlock, OneSampleMatchesUnitDelay) {
 TEST(DelayBlock, ThreeSamplesByHand) {
   BlockHarness h(make_block("delay", "{samples: 3, x0: -1}"), {1}, 0.5);
   EXPECT_EQ(h.info().sample_time, SampleTime::Discrete);
-  EXPECT_FALSE(h.block().inputs()[0].feedthrough);
+  EXPECT_FALSE(h.block().input_ports()[0].feedthrough);
   for (int k = 0; k < 12; ++k) {
     h.set_input(0, {static_cast<double>(k)});
     EXPECT_EQ(h.hit(k * 0.5)[0], k < 3 ? -1.0 : k - 3.0) << "hit " << k;

@@ -18,7 +18,7 @@ TEST(DiscreteDerivativeBlock, RampGivesExactlyItsSlopeAfterTheFirstSample) {
   const double T = 0.25;
   BlockHarness h(make_block("discrete_derivative", "{}"), {1}, T);
   EXPECT_EQ(h.info().sample_time, SampleTime::Discrete);
-  EXPECT_TRUE(h.block().inputs()[0].feedthrough);
+  EXPECT_TRUE(h.block().input_ports()[0].feedthrough);
   for (int k = 0; k < 10; ++k) {
     const double t = k * T;
     h.set_input(0, {3 + 2 * t});

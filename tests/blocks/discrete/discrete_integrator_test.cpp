@@ -13,7 +13,7 @@ TEST(DiscreteIntegratorBlock, ForwardEulerWithTheSamplePeriod) {
   const double T = 0.5;
   BlockHarness h(make_block("discrete_integrator", "{x0: 1}"), {1}, T);
   EXPECT_EQ(h.info().sample_time, SampleTime::Discrete);
-  EXPECT_FALSE(h.block().inputs()[0].feedthrough);
+  EXPECT_FALSE(h.block().input_ports()[0].feedthrough);
   for (int k = 0; k < 8; ++k) {
     h.set_input(0, {static_cast<double>(k)});  // u[k] = k: sum of u[0..k-1] = k(k-1)/2
     EXPECT_DOUBLE_EQ(h.hit(k * T)[0], 1 + T * k * (k - 1) / 2) << "hit " << k;

@@ -19,7 +19,7 @@ TEST(RateLimiterBlock, RisingStepGivesARampOfSlopeRising) {
   const double T = 0.1;
   BlockHarness h(make_block("rate_limiter", "{rising: 2, falling: -3}"), {1}, T);
   EXPECT_EQ(h.info().sample_time, SampleTime::Discrete);
-  EXPECT_TRUE(h.block().inputs()[0].feedthrough);
+  EXPECT_TRUE(h.block().input_ports()[0].feedthrough);
   h.set_input(0, {1});
   for (int k = 0; k < 10; ++k) {
     const double t = k * T;

@@ -11,7 +11,7 @@ using testing::make_block;
 TEST(UnitDelayBlock, FirstHitGivesX0ThenThePreviousInput) {
   BlockHarness h(make_block("unit_delay", "{x0: [1, 2]}"), {2}, 0.1);
   EXPECT_EQ(h.info().sample_time, SampleTime::Discrete);
-  EXPECT_FALSE(h.block().inputs()[0].feedthrough);
+  EXPECT_FALSE(h.block().input_ports()[0].feedthrough);
   EXPECT_EQ(h.outputs(0), (std::vector<double>{1, 2}));
   h.set_input(0, {3, 4});
   h.update(0);

@@ -12,7 +12,7 @@ using testing::make_block;
 TEST(ZeroOrderHoldBlock, SamplesItsInputAtAHit) {
   BlockHarness h(make_block("zero_order_hold", "{}"), {2}, 0.01);
   EXPECT_EQ(h.info().sample_time, SampleTime::Discrete);
-  EXPECT_TRUE(h.block().inputs()[0].feedthrough);
+  EXPECT_TRUE(h.block().input_ports()[0].feedthrough);
   EXPECT_EQ(h.x().size() + h.z().size(), 0u);
   h.set_input(0, {1.5, -2});
   EXPECT_EQ(h.outputs(0), (std::vector<double>{1.5, -2}));

@@ -10,8 +10,8 @@ using testing::make_block;
 
 TEST(DemuxBlock, CountSplitsEqually) {
   BlockHarness h(make_block("demux", "{outputs: 3}"), {6});
-  ASSERT_EQ(h.block().outputs_decl().size(), 3u);
-  EXPECT_EQ(h.block().outputs_decl()[2].name, "y3");
+  ASSERT_EQ(h.block().output_ports().size(), 3u);
+  EXPECT_EQ(h.block().output_ports()[2].name, "y3");
   h.set_input(0, {1, 2, 3, 4, 5, 6});
   h.outputs(0);
   EXPECT_EQ(h.output(0), (std::vector<double>{1, 2}));

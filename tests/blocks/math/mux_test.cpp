@@ -11,8 +11,8 @@ using testing::make_block;
 
 TEST(MuxBlock, CountConcatenatesInputsOfAnyWidth) {
   BlockHarness h(make_block("mux", "{inputs: 3}"), {1, 2, 3});
-  ASSERT_EQ(h.block().inputs().size(), 3u);
-  EXPECT_EQ(h.block().inputs()[1].name, "u2");
+  ASSERT_EQ(h.block().input_ports().size(), 3u);
+  EXPECT_EQ(h.block().input_ports()[1].name, "u2");
   ASSERT_EQ(h.output_width(0), 6);
   h.set_input(0, {1});
   h.set_input(1, {2, 3});
@@ -27,8 +27,8 @@ TEST(MuxBlock, DefaultIsTwoInputs) {
 
 TEST(MuxBlock, WidthListDeclaresInputWidths) {
   auto block = make_block("mux", "{inputs: [2, -1]}");
-  EXPECT_EQ(block->inputs()[0].width, 2);
-  EXPECT_EQ(block->inputs()[1].width, kInherit);
+  EXPECT_EQ(block->input_ports()[0].width, 2);
+  EXPECT_EQ(block->input_ports()[1].width, kInherit);
   BlockHarness h(std::move(block), {2, 3});
   EXPECT_EQ(h.output_width(0), 5);
 }

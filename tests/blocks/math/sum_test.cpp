@@ -11,8 +11,8 @@ using testing::make_block;
 
 TEST(SumBlock, OneSignPerInput) {
   BlockHarness h(make_block("sum", "{signs: '+-+'}"), {2, 2, 2});
-  ASSERT_EQ(h.block().inputs().size(), 3u);
-  EXPECT_EQ(h.block().inputs()[2].name, "u3");
+  ASSERT_EQ(h.block().input_ports().size(), 3u);
+  EXPECT_EQ(h.block().input_ports()[2].name, "u3");
   h.set_input(0, {1, 2});
   h.set_input(1, {3, 5});
   h.set_input(2, {10, 20});
@@ -42,7 +42,7 @@ TEST(SumBlock, ScalarInputsBroadcastToTheVectorWidth) {
 TEST(SumBlock, SingleSignSumsTheComponents) {
   BlockHarness h(make_block("sum", "{signs: '-'}"), {3});
   ASSERT_EQ(h.output_width(0), 1);
-  EXPECT_EQ(h.block().inputs()[0].name, "u");
+  EXPECT_EQ(h.block().input_ports()[0].name, "u");
   h.set_input(0, {1, 2, 3});
   EXPECT_EQ(h.outputs(0), (std::vector<double>{-6}));
 }

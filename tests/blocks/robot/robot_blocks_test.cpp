@@ -123,7 +123,7 @@ blocksim::robot::VectorJ library_qdd(const blocksim::robot::RobotModel& m, const
 // disturbance).
 TEST(RobotBlocks, DrivesSaturateTheCommandNotTheDisturbance) {
   BlockHarness plant(make_block("robot_dynamics", "{model: '" + kPuma + "', joints: 3}"), {3, 3});
-  ASSERT_EQ(plant.block().outputs_decl()[3].name, "tau_applied");
+  ASSERT_EQ(plant.block().output_ports()[3].name, "tau_applied");
   plant.set_input(0, {500.0, -300.0, 50.0});  // over, under, inside the limits
   plant.set_input(1, {400.0, 0.0, -5.0});     // far over the limit on joint 1: not clamped
   const Eigen::Vector3d q(0.2, -0.5, 0.8), qd(0.3, -0.1, 0.2);

@@ -12,8 +12,8 @@ using testing::make_block;
 TEST(TerminatorBlock, AcceptsAnyWidthAndDoesNothing) {
   for (int width : {1, 7}) {
     BlockHarness h(make_block("terminator", "{}"), {width});
-    EXPECT_FALSE(h.block().inputs()[0].feedthrough);
-    EXPECT_TRUE(h.block().outputs_decl().empty());
+    EXPECT_FALSE(h.block().input_ports()[0].feedthrough);
+    EXPECT_TRUE(h.block().output_ports().empty());
     EXPECT_EQ(h.block().num_continuous_states() + h.block().num_discrete_states(), 0);
     h.block().outputs(BlockIo{});  // a BlockIo with no wiring at all: it must touch nothing
   }
