@@ -86,7 +86,7 @@ std::optional<std::size_t> Table::find(std::string_view name) const {
   return std::nullopt;
 }
 
-Table parse_csv_table(std::string_view text, const std::string& file) {
+Table parse_csv_table(std::string_view text, const std::string& file, FirstColumn first) {
   Table table;
   table.file = file;
   std::vector<double> row_major;
@@ -117,7 +117,7 @@ Table parse_csv_table(std::string_view text, const std::string& file) {
         table.names.push_back(name);
         table.header_cols.push_back(cell.col);
       }
-      if (split_unit(table.names[0]).name != "t")
+      if (first == FirstColumn::Time && split_unit(table.names[0]).name != "t")
         throw InputError({file, line_no, 1}, "the first column is '" + table.names[0] + "', expected 't'",
                          {"scope files start with the header `t,<label>,...`"});
       continue;
@@ -131,7 +131,7 @@ Table parse_csv_table(std::string_view text, const std::string& file) {
     }
     for (size_t c = 0; c < n; ++c) {
       const double v = parse_number(cells[c], file, line_no);
-      if (c == 0) {
+      if (c == 0 && first == FirstColumn::Time) {
         if (!std::isfinite(v)) throw InputError({file, line_no, cells[0].col}, "time is not a finite number");
         if (table.rows > 0 && v < last_t)
           throw InputError({file, line_no, cells[0].col}, "time goes backwards: t=" + format_number(v) +
@@ -153,7 +153,7 @@ Table parse_csv_table(std::string_view text, const std::string& file) {
   return table;
 }
 
-Table read_csv_table(const std::string& path) {
+Table read_csv_table(const std::string& path, FirstColumn first) {
   std::error_code ec;
   if (std::filesystem::is_directory(path, ec))
     throw InputError({path, 0, 0}, "is a directory, expected a CSV file");
@@ -161,7 +161,7 @@ Table read_csv_table(const std::string& path) {
   if (!in) throw InputError({path, 0, 0}, "cannot open file");
   std::ostringstream buf;
   buf << in.rdbuf();
-  return parse_csv_table(buf.str(), path);
+  return parse_csv_table(buf.str(), path, first);
 }
 
 }  // namespace blocksim::metrics

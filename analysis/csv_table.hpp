@@ -25,11 +25,16 @@ struct Table {
   std::optional<std::size_t> find(std::string_view name) const;
 };
 
+// What the first column must be: a scope file's time, or anything (a convergence log's iteration, a sweep's
+// axis: `blocksim plot --x`).
+enum class FirstColumn { Time, Any };
+
 // `file` is only used in error locations. Blank lines are skipped; double-quoted cells are allowed (""
-// escapes a quote). The time column must be named `t` (a unit is allowed: `t[s]`) and must not decrease.
-Table parse_csv_table(std::string_view text, const std::string& file);
+// escapes a quote). With FirstColumn::Time the first column must be named `t` (a unit is allowed: `t[s]`)
+// and must not decrease.
+Table parse_csv_table(std::string_view text, const std::string& file, FirstColumn first = FirstColumn::Time);
 
 // Reads and parses a file; a file that cannot be opened is an InputError at FILE.
-Table read_csv_table(const std::string& path);
+Table read_csv_table(const std::string& path, FirstColumn first = FirstColumn::Time);
 
 }  // namespace blocksim::metrics

@@ -49,15 +49,43 @@ bool is_ref(const std::string& name) {
   return name.size() > 4 && name.compare(name.size() - 4, 4, "_ref") == 0;
 }
 
-// "MIN:MAX" with either side empty (automatic), as gnuplot's set xrange [MIN:MAX]. Errors name the option
-// (like the other option errors here, at the output file).
-void parse_range(const std::string& text, const char* option, const std::string& output,
+// The column `name` of `t` (exactly, or by its name without the unit); an InputError at the header with a
+// "did you mean" otherwise. `x` is the x axis, which is no line of its own.
+size_t find_column(const Table& t, const std::string& name, std::optional<size_t> x) {
+  const auto c = t.find(name);
+  if (c && (!x || *c != *x)) return *c;
+  InputError err({t.file, 1, 1},
+                 c ? "'" + name + "' is the x axis" : "no column '" + name + "' in the header");
+  if (!c) {
+    std::vector<std::string> bare;
+    for (size_t k = 0; k < t.columns(); ++k)
+      if (!x || k != *x) bare.push_back(split_unit(t.names[k]).name);
+    const std::string guess = closest_match(name, bare);
+    if (!guess.empty()) err.add_note("did you mean '" + guess + "'?");
+  }
+  throw err;
+}
+
+}  // namespace
+
+int picture_height(int rows) {
+  return rows <= 1 ? 540 : 110 + 260 * rows;
+}
+
+ImageFormat image_format_for(const std::string& output) {
+  const std::string ext = lower(std::filesystem::path(output).extension().string());
+  if (ext == ".png") return ImageFormat::Png;
+  if (ext == ".svg") return ImageFormat::Svg;
+  throw InputError({output, 0, 0},
+                   "unsupported image type '" + ext + "': the output must end in .png or .svg");
+}
+
+void parse_range(const std::string& text, const std::string& option, const std::string& where,
                  std::optional<double>& lo, std::optional<double>& hi) {
   if (text.empty()) return;
   const size_t colon = text.find(':');
   const auto bad = [&] {
-    return InputError({output, 0, 0},
-                      std::string(option) + " '" + text + "': expected MIN:MAX (either may be left out)");
+    return InputError({where, 0, 0}, option + " '" + text + "': expected MIN:MAX (either may be left out)");
   };
   if (colon == std::string::npos || text.find(':', colon + 1) != std::string::npos) throw bad();
   const auto part = [&](const std::string& p, std::optional<double>& out) {
@@ -77,55 +105,36 @@ void parse_range(const std::string& text, const char* option, const std::string&
   if (lo && hi && !(*lo < *hi)) throw bad();
 }
 
-}  // namespace
-
-ImageFormat image_format_for(const std::string& output) {
-  const std::string ext = lower(std::filesystem::path(output).extension().string());
-  if (ext == ".png") return ImageFormat::Png;
-  if (ext == ".svg") return ImageFormat::Svg;
-  throw InputError({output, 0, 0},
-                   "unsupported image type '" + ext + "': the output must end in .png or .svg");
-}
-
-PlotSpec make_plot_spec(const std::vector<Table>& tables, const PlotOptions& o) {
+PlotSpec make_plot_spec(const std::vector<PlotInput>& inputs, const PlotOptions& o) {
   PlotSpec spec;
   spec.output = o.output;
   spec.format = image_format_for(o.output);
   spec.title = o.title;
   spec.width = o.width;
-  spec.height = o.height;
 
   struct Chosen {
-    size_t file;
-    size_t column;
+    size_t input;
+    size_t x, column;
     ColumnName name;
   };
   std::vector<Chosen> chosen;
-  std::vector<size_t> per_file(tables.size(), 0);
-  for (size_t f = 0; f < tables.size(); ++f) {
-    const Table& t = tables[f];
+  std::vector<size_t> per_input(inputs.size(), 0);
+  for (size_t f = 0; f < inputs.size(); ++f) {
+    const Table& t = inputs[f].table;
+    const size_t x = o.x.empty() ? 0 : find_column(t, o.x, std::nullopt);
+    const std::vector<std::string>& names = inputs[f].columns.empty() ? o.columns : inputs[f].columns;
     std::vector<size_t> cols;
-    if (o.columns.empty()) {
-      for (size_t c = 1; c < t.columns(); ++c) cols.push_back(c);
+    if (names.empty()) {
+      for (size_t c = 0; c < t.columns(); ++c)
+        if (c != x) cols.push_back(c);
     } else {
-      for (const auto& name : o.columns) {
-        const auto c = t.find(name);
-        if (!c || *c == 0) {
-          InputError err({t.file, 1, 1}, "no column '" + name + "' in the header");
-          std::vector<std::string> bare;
-          for (size_t k = 1; k < t.columns(); ++k) bare.push_back(split_unit(t.names[k]).name);
-          const std::string guess = closest_match(name, bare);
-          if (!guess.empty()) err.add_note("did you mean '" + guess + "'?");
-          throw err;
-        }
-        cols.push_back(*c);
-      }
+      for (const auto& name : names) cols.push_back(find_column(t, name, x));
     }
-    for (size_t c : cols) chosen.push_back({f, c, split_unit(t.names[c])});
-    per_file[f] = cols.size();
+    for (size_t c : cols) chosen.push_back({f, x, c, split_unit(t.names[c])});
+    per_input[f] = cols.size();
   }
   if (chosen.empty())
-    throw InputError({tables.empty() ? o.output : tables[0].file, 1, 1}, "no columns to plot");
+    throw InputError({inputs.empty() ? o.output : inputs[0].table.file, 1, 1}, "no columns to plot");
 
   std::set<std::string> units;
   std::vector<std::string> bare_names;  // distinct, in order
@@ -140,53 +149,124 @@ PlotSpec make_plot_spec(const std::vector<Table>& tables, const PlotOptions& o) 
   };
 
   std::vector<std::string> file_names;
-  for (const auto& t : tables) file_names.push_back(t.file);
+  for (const auto& in : inputs) file_names.push_back(in.table.file);
   file_names = distinct_names(file_names);
-  if (!o.labels.empty()) {
-    if (o.labels.size() == chosen.size()) {
-      file_names.clear();
-    } else if (o.labels.size() == tables.size()) {
-      file_names = o.labels;
-    } else {
+  const bool label_per_line = !o.labels.empty() && o.labels.size() == chosen.size();
+  if (!o.labels.empty() && !label_per_line) {
+    if (o.labels.size() != inputs.size())
       throw InputError({o.output, 0, 0}, "--labels has " + std::to_string(o.labels.size()) +
                                              " entries; give one per line (" + std::to_string(chosen.size()) +
-                                             ") or one per file (" + std::to_string(tables.size()) + ")");
-    }
+                                             ") or one per file (" + std::to_string(inputs.size()) + ")");
+    file_names = o.labels;
   }
 
-  for (size_t i = 0; i < chosen.size(); ++i) {
-    const Chosen& ch = chosen[i];
-    PlotLine line{tables[ch.file].file, ch.column, "", is_ref(ch.name.name)};
-    if (!o.labels.empty() && file_names.empty()) {
-      line.title = o.labels[i];
-    } else if (!o.labels.empty()) {
-      line.title =
-          per_file[ch.file] > 1 ? file_names[ch.file] + ": " + column_label(ch.name) : file_names[ch.file];
-    } else if (tables.size() == 1) {
-      line.title = column_label(ch.name);
-    } else {
-      line.title = file_names[ch.file] + ": " + column_label(ch.name);
-    }
-    spec.lines.push_back(std::move(line));
+  // The axis labels, shared by every panel unless a panel is one quantity (then its own name and unit).
+  std::string xlabel = o.xlabel;
+  if (xlabel.empty()) {
+    const ColumnName xn = split_unit(inputs[0].table.names[chosen[0].x]);
+    if (chosen[0].x == 0 && xn.name == "t")
+      xlabel = "t [" + (xn.unit.empty() ? std::string("s") : xn.unit) + "]";
+    else
+      xlabel = xn.unit.empty() ? xn.name : xn.name + " [" + xn.unit + "]";
   }
-
-  parse_range(o.xrange, "--xrange", o.output, spec.xmin, spec.xmax);
-  parse_range(o.yrange, "--yrange", o.output, spec.ymin, spec.ymax);
-  if (!o.xlabel.empty()) {
-    spec.xlabel = o.xlabel;
-  } else {
-    const std::string t_unit = split_unit(tables[0].names[0]).unit;
-    spec.xlabel = "t [" + (t_unit.empty() ? std::string("s") : t_unit) + "]";
-  }
-  if (!o.ylabel.empty()) {
-    spec.ylabel = o.ylabel;
-  } else {
+  std::string ylabel = o.ylabel;
+  if (ylabel.empty()) {
     std::string names;
     if (bare_names.size() <= 3)
       for (const auto& n : bare_names) names += (names.empty() ? "" : ", ") + n;
     const std::string unit = common_unit ? *units.begin() : "";
-    spec.ylabel = unit.empty() ? names : (names.empty() ? "[" + unit + "]" : names + " [" + unit + "]");
+    ylabel = unit.empty() ? names : (names.empty() ? "[" + unit + "]" : names + " [" + unit + "]");
   }
+
+  PlotPanel base;
+  parse_range(o.xrange, "--xrange", o.output, base.xmin, base.xmax);
+  parse_range(o.yrange, "--yrange", o.output, base.ymin, base.ymax);
+  base.xlabel = xlabel;
+  base.log_y = o.log_y;
+  const auto line_of = [&](size_t i, const std::string& title, int colour) {
+    const Chosen& ch = chosen[i];
+    const bool ref = is_ref(ch.name.name);
+    PlotLine l;
+    l.file = inputs[ch.input].table.file;
+    l.x_column = ch.x;
+    l.column = ch.column;
+    l.title = label_per_line ? o.labels[i] : title;
+    l.colour = ref ? 0 : colour;
+    l.dashed = ref;
+    // Zero has no logarithm: on a log axis a signed quantity (an error) is drawn as its magnitude.
+    l.magnitude = o.log_y;
+    return l;
+  };
+
+  if (!o.panels) {
+    PlotPanel p = base;
+    p.ylabel = ylabel;
+    int colour = 0;  // data lines take gnuplot's colours in turn; references are black dashes
+    for (size_t i = 0; i < chosen.size(); ++i) {
+      const Chosen& ch = chosen[i];
+      std::string title;
+      if (!o.labels.empty())
+        title = per_input[ch.input] > 1 ? file_names[ch.input] + ": " + column_label(ch.name)
+                                        : file_names[ch.input];
+      else if (inputs.size() == 1)
+        title = column_label(ch.name);
+      else
+        title = file_names[ch.input] + ": " + column_label(ch.name);
+      p.lines.push_back(line_of(i, title, is_ref(ch.name.name) ? 0 : ++colour));
+    }
+    spec.panels.push_back(std::move(p));
+  } else {
+    // One panel per quantity; a reference joins the panel of the quantity it is the reference of.
+    std::vector<std::string> quantities;
+    for (const auto& n : bare_names)
+      if (!is_ref(n) ||
+          std::find(bare_names.begin(), bare_names.end(), n.substr(0, n.size() - 4)) == bare_names.end())
+        quantities.push_back(n);
+    const auto panel_of = [&](const std::string& n) {
+      for (size_t q = 0; q < quantities.size(); ++q)
+        if (quantities[q] == n || (is_ref(n) && quantities[q] == n.substr(0, n.size() - 4))) return q;
+      return quantities.size();
+    };
+    for (size_t q = 0; q < quantities.size(); ++q) {
+      PlotPanel p = base;
+      p.show_key = q == 0;
+      for (size_t i = 0; i < chosen.size(); ++i) {
+        const Chosen& ch = chosen[i];
+        if (panel_of(ch.name.name) != q) continue;
+        if (p.ylabel.empty())  // the quantity's name and unit (a reference has its quantity's)
+          p.ylabel = !o.ylabel.empty()      ? o.ylabel
+                     : ch.name.unit.empty() ? quantities[q]
+                                            : quantities[q] + " [" + ch.name.unit + "]";
+        const std::string title = is_ref(ch.name.name) ? "reference" : file_names[ch.input];
+        p.lines.push_back(line_of(i, title, static_cast<int>(ch.input) + 1));
+      }
+      spec.panels.push_back(std::move(p));
+    }
+  }
+  if (!o.zoom.empty()) {
+    PlotPanel z;
+    parse_range(o.zoom, "--zoom", o.output, z.xmin, z.xmax);
+    // Each panel, then the same panel over the zoom's x range, side by side.
+    std::vector<PlotPanel> both;
+    for (auto& p : spec.panels) {
+      PlotPanel zp = p;
+      zp.xmin = z.xmin, zp.xmax = z.xmax;
+      zp.show_key = false;
+      zp.ylabel.clear();
+      both.push_back(std::move(p));
+      both.push_back(std::move(zp));
+    }
+    spec.panels = std::move(both);
+    spec.columns = 2;
+  }
+  // Legend entries are drawn once: the first panel's. Later panels repeat the same lines untitled.
+  if (spec.panels.size() > 1)
+    for (size_t k = 1; k < spec.panels.size(); ++k)
+      if (!spec.panels[k].show_key)
+        for (auto& l : spec.panels[k].lines) l.title.clear();
+  const int rows = static_cast<int>((spec.panels.size() + static_cast<size_t>(spec.columns) - 1) /
+                                    static_cast<size_t>(spec.columns));
+  spec.height = o.height > 0 ? o.height : picture_height(rows);
   return spec;
 }
 
@@ -203,6 +283,58 @@ std::string gnuplot_quote(const std::string& text) {
   return q + "'";
 }
 
+namespace {
+
+std::string line_text(const PlotLine& l) {
+  std::string g;
+  if (l.constant) {
+    g = format_number(*l.constant);
+  } else {
+    // skip 1: the header line; columns are 1-based in gnuplot.
+    const std::string y = std::to_string(l.column + 1);
+    g = gnuplot_quote(l.file) + " skip 1 using " + std::to_string(l.x_column + 1) + ":" +
+        (l.magnitude ? "(abs($" + y + ") > 0 ? abs($" + y + ") : NaN)" : y);
+  }
+  g += " with lines";
+  g += l.colour > 0 ? " linetype " + std::to_string(l.colour) : std::string(" linecolor rgb 'black'");
+  if (l.dashed) g += " dashtype 2";
+  g += l.title.empty() ? std::string(" notitle") : " title " + gnuplot_quote(l.title);
+  return g;
+}
+
+std::string plot_command(const PlotPanel& p) {
+  std::string g = "plot";
+  for (size_t i = 0; i < p.lines.size(); ++i) g += (i ? ", \\\n     " : " ") + line_text(p.lines[i]);
+  return g + "\n";
+}
+
+std::string limit(const std::optional<double>& v) {
+  return v ? format_number(*v) : std::string("*");
+}
+
+std::string axes(const PlotPanel& p, bool reset) {
+  std::string g;
+  if (p.xmin || p.xmax)
+    g += "set xrange [" + limit(p.xmin) + ":" + limit(p.xmax) + "]\n";
+  else if (reset)
+    g += "set autoscale x\nset autoscale xfixmin\nset autoscale xfixmax\n";
+  if (p.ymin || p.ymax)
+    g += "set yrange [" + limit(p.ymin) + ":" + limit(p.ymax) + "]\n";
+  else if (reset)
+    g += "set autoscale y\n";
+  if (p.log_y)
+    g += "set logscale y\nset format y '%.0e'\n";
+  else if (reset)
+    g += "unset logscale y\nset format y '% h'\n";
+  return g;
+}
+
+bool has_titles(const PlotPanel& p) {
+  return std::any_of(p.lines.begin(), p.lines.end(), [](const PlotLine& l) { return !l.title.empty(); });
+}
+
+}  // namespace
+
 std::string gnuplot_script(const PlotSpec& s) {
   const std::string size = std::to_string(s.width) + "," + std::to_string(s.height);
   std::string g = "# written by blocksim plot\n";
@@ -218,27 +350,70 @@ std::string gnuplot_script(const PlotSpec& s) {
   }
   g += "set output " + gnuplot_quote(s.output) + "\n";
   g += "set datafile separator ','\n";
-  if (!s.title.empty()) g += "set title " + gnuplot_quote(s.title) + "\n";
-  g += "set xlabel " + gnuplot_quote(s.xlabel) + "\n";
-  if (!s.ylabel.empty()) g += "set ylabel " + gnuplot_quote(s.ylabel) + "\n";
-  g += "set grid\n";
-  // Above the plot, in rows: the plot keeps the full width however many lines, and nothing is hidden.
-  g += "set key outside top center horizontal box width 1\n";
-  g += "set autoscale xfixmin\nset autoscale xfixmax\n";
-  const auto limit = [](const std::optional<double>& v) { return v ? format_number(*v) : std::string("*"); };
-  if (s.xmin || s.xmax) g += "set xrange [" + limit(s.xmin) + ":" + limit(s.xmax) + "]\n";
-  if (s.ymin || s.ymax) g += "set yrange [" + limit(s.ymin) + ":" + limit(s.ymax) + "]\n";
-  g += "plot";
-  int colour = 0;  // data lines take gnuplot's colours in turn; references are black dashes
-  for (size_t i = 0; i < s.lines.size(); ++i) {
-    const PlotLine& l = s.lines[i];
-    g += i ? ", \\\n     " : " ";
-    // skip 1: the header line; columns are 1-based in gnuplot.
-    g += gnuplot_quote(l.file) + " skip 1 using 1:" + std::to_string(l.column + 1) + " with lines";
-    g += l.dashed ? " linecolor rgb 'black' dashtype 2" : " linetype " + std::to_string(++colour);
-    g += " title " + gnuplot_quote(l.title);
+  if (s.panels.size() == 1) {
+    const PlotPanel& p = s.panels[0];
+    const std::string title = s.title.empty() ? p.title : s.title;
+    if (!title.empty()) g += "set title " + gnuplot_quote(title) + "\n";
+    g += "set xlabel " + gnuplot_quote(p.xlabel) + "\n";
+    if (!p.ylabel.empty()) g += "set ylabel " + gnuplot_quote(p.ylabel) + "\n";
+    g += "set grid\n";
+    // Above the plot, in rows: the plot keeps the full width however many lines, and nothing is hidden.
+    g += has_titles(p) ? "set key outside top center horizontal box width 1\n" : "unset key\n";
+    g += "set autoscale xfixmin\nset autoscale xfixmax\n";
+    g += axes(p, false);
+    g += plot_command(p) + "unset output\n";
+    return g;
   }
-  g += "\nunset output\n";
+
+  // Several panels: one multiplot of equal panels. The space above them holds the title and the legend, the
+  // space below the x label; all in pixels, turned into the screen fractions gnuplot's layout takes.
+  const int cols = std::max(1, s.columns);
+  const int rows =
+      static_cast<int>((s.panels.size() + static_cast<size_t>(cols) - 1) / static_cast<size_t>(cols));
+  // gnuplot fits as many legend entries in a row as the panel's width takes: about 7 px a character and
+  // 50 px for the sample line; the rows that makes decide the space above the panels.
+  const double W = s.width, H = s.height;
+  size_t entries = 0, longest = 1;
+  for (const auto& p : s.panels)
+    if (p.show_key)
+      for (const auto& l : p.lines)
+        if (!l.title.empty()) ++entries, longest = std::max(longest, l.title.size());
+  const double panel_px = (W - 100 - 78.0 * (cols - 1)) / cols;
+  const size_t fit =
+      static_cast<size_t>(std::max(1.0, std::floor(panel_px / (7.0 * static_cast<double>(longest) + 50))));
+  const size_t per_row = std::min(std::max<size_t>(entries, 1), fit);
+  const int key_rows = static_cast<int>((entries + per_row - 1) / per_row);
+  const bool any_panel_title =
+      std::any_of(s.panels.begin(), s.panels.end(), [](const PlotPanel& p) { return !p.title.empty(); });
+  const double title_px = s.title.empty() ? 8 : 34;
+  const double key_px = key_rows ? 20.0 * key_rows + 14 : 0;
+  const double panel_title_px = any_panel_title ? 24 : 4;
+  const double top = 1 - (title_px + key_px + panel_title_px) / H;
+  const auto frac = [](double v) { return format_number(std::round(v * 10000) / 10000); };
+  // Room above and below the data, so that a reference on the axis's end is not hidden by the border.
+  g += "set grid\nset offsets 0, 0, graph 0.05, graph 0.05\n";
+  g += "set multiplot layout " + std::to_string(rows) + "," + std::to_string(cols) + " rowsfirst margins " +
+       frac(78 / W) + "," + frac(1 - 22 / W) + "," + frac(50 / H) + "," + frac(top) + " spacing " +
+       frac((cols > 1 ? 78 : 0) / W) + "," + frac((panel_title_px + 48) / H) + "\n";
+  for (size_t k = 0; k < s.panels.size(); ++k) {
+    const PlotPanel& p = s.panels[k];
+    const int row = static_cast<int>(k) / cols;
+    if (k == 0 && !s.title.empty())
+      g += "set label 1001 " + gnuplot_quote(s.title) + " at screen 0.5," + frac(1 - 18 / H) +
+           " center font ',13'\n";
+    g += p.title.empty() ? std::string("unset title\n") : "set title " + gnuplot_quote(p.title) + "\n";
+    g += "set xlabel " + gnuplot_quote(row == rows - 1 ? p.xlabel : "") + "\n";
+    g += "set ylabel " + gnuplot_quote(p.ylabel) + "\n";
+    if (p.show_key && has_titles(p))
+      g += "set key at screen 0.5," + frac(1 - title_px / H) + " center top horizontal box maxcols " +
+           std::to_string(per_row) + " width 1\n";
+    else
+      g += "unset key\n";
+    g += axes(p, true);
+    g += plot_command(p);
+    if (k == 0 && !s.title.empty()) g += "unset label 1001\n";
+  }
+  g += "unset multiplot\nunset output\n";
   return g;
 }
 

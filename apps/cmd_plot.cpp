@@ -1,5 +1,6 @@
-// `blocksim plot CSV… -o FILE.png|.svg [--columns a,b] [--labels …] [--title …] [--xlabel …] [--ylabel …]`:
-// line plots of scope files through gnuplot. Naming and unit conventions: analysis/plot_script.hpp.
+// `blocksim plot FILE[:COL,COL]… -o FILE.png|.svg [--columns a,b] [--x COL] [--panels] [--zoom MIN:MAX]
+// [--logy] [--labels …] [--title …] [--xlabel …] [--ylabel …]`: line plots of CSV files through gnuplot.
+// Naming, panel and unit conventions: analysis/plot_script.hpp.
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -22,15 +23,37 @@ struct PlotArgs {
   std::string script_out;
 };
 
+// "FILE" or "FILE:COL,COL" (columns of that file alone). A name that is an existing file is a file, so a
+// path with a colon in it still works.
+std::pair<std::string, std::vector<std::string>> split_file_columns(const std::string& arg) {
+  std::error_code ec;
+  const size_t colon = arg.rfind(':');
+  if (colon == std::string::npos || colon == 0 || std::filesystem::exists(arg, ec)) return {arg, {}};
+  std::vector<std::string> columns;
+  const std::string list = arg.substr(colon + 1);
+  for (size_t start = 0;;) {
+    const size_t comma = list.find(',', start);
+    columns.push_back(list.substr(start, comma - start));
+    if (comma == std::string::npos) break;
+    start = comma + 1;
+  }
+  for (const auto& c : columns)
+    if (c.empty())
+      throw InputError({"<command line>", 0, 0}, "'" + arg + "': an empty column name after ':'");
+  return {arg.substr(0, colon), columns};
+}
+
 int run_plot(const PlotArgs& a) {
   metrics::PlotSpec spec;
   try {
-    std::vector<metrics::Table> tables;
-    for (const auto& file : a.csv) {
-      tables.push_back(metrics::read_csv_table(file));
-      if (tables.back().rows == 0) throw InputError({file, 1, 1}, "no data rows to plot");
+    std::vector<metrics::PlotInput> inputs;
+    const auto first = a.options.x.empty() ? metrics::FirstColumn::Time : metrics::FirstColumn::Any;
+    for (const auto& arg : a.csv) {
+      const auto [file, columns] = split_file_columns(arg);
+      inputs.push_back({metrics::read_csv_table(file, first), columns});
+      if (inputs.back().table.rows == 0) throw InputError({file, 1, 1}, "no data rows to plot");
     }
-    spec = metrics::make_plot_spec(tables, a.options);
+    spec = metrics::make_plot_spec(inputs, a.options);
   } catch (const InputError& e) {
     std::cerr << e.formatted() << "\n";
     return 2;
@@ -68,14 +91,23 @@ int run_plot(const PlotArgs& a) {
 
 void add_plot_command(CLI::App& app, int& status) {
   auto args = std::make_shared<PlotArgs>();
-  CLI::App* cmd =
-      app.add_subcommand("plot", "Line plots of scope CSV files (through gnuplot); several files overlay");
-  cmd->add_option("csv", args->csv, "Scope CSV files (header t,<label>,...)")->required();
+  CLI::App* cmd = app.add_subcommand(
+      "plot", "Line plots of CSV files (through gnuplot): lines overlaid, or one panel per quantity");
+  cmd->add_option("csv", args->csv,
+                  "CSV files (header t,<label>,...), each FILE or FILE:COL,COL (those columns of that file)")
+      ->required();
   cmd->add_option("-o,--output", args->options.output, "Picture to write: FILE.png or FILE.svg")->required();
   cmd->add_option("--columns", args->options.columns, "Columns to draw from each file (default: all)")
       ->delimiter(',');
   cmd->add_option("--labels", args->options.labels, "Legend entries: one per line, or one per file")
       ->delimiter(',');
+  cmd->add_option("--x", args->options.x,
+                  "x-axis column in every file (default: the first, t; then the first may be anything)");
+  cmd->add_flag("--panels", args->options.panels,
+                "One panel per column name, stacked, one line per file in each (the legend drawn once)");
+  cmd->add_option("--zoom", args->options.zoom,
+                  "Beside each panel, the same over this x range MIN:MAX (the transient of a long run)");
+  cmd->add_flag("--logy", args->options.log_y, "Logarithmic y axis (a column is drawn as its magnitude)");
   cmd->add_option("--title", args->options.title, "Plot title");
   cmd->add_option("--xlabel", args->options.xlabel, "x-axis label (default: t [s])");
   cmd->add_option("--ylabel", args->options.ylabel,
@@ -85,8 +117,8 @@ void add_plot_command(CLI::App& app, int& status) {
   cmd->add_option("--width", args->options.width, "Width in pixels")
       ->default_val(900)
       ->check(CLI::Range(100, 10000));
-  cmd->add_option("--height", args->options.height, "Height in pixels")
-      ->default_val(540)
+  cmd->add_option("--height", args->options.height,
+                  "Height in pixels (default: 540, or 110 + 260 per row of panels)")
       ->check(CLI::Range(100, 10000));
   cmd->add_option("--script", args->script_out, "Also write the gnuplot script to this file");
   cmd->callback([args, &status] { status = run_plot(*args); });

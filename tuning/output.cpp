@@ -80,9 +80,22 @@ std::string plot_convergence(const std::string& csv_path, const std::string& png
   spec.output = png_path;
   spec.format = metrics::ImageFormat::Png;
   spec.title = title;
-  spec.xlabel = "iteration";
-  spec.ylabel = "best objective";
-  spec.lines.push_back({csv_path, 1, "best so far", false});
+  // convergence.csv: iteration,best,mean,...; the swarm's mean shows how far it still is from converging,
+  // and a log axis shows both when they are decades apart.
+  metrics::PlotPanel p;
+  p.xlabel = "iteration";
+  p.ylabel = "objective";
+  p.log_y = true;
+  for (const std::size_t column : {1, 2}) {
+    metrics::PlotLine l;
+    l.file = csv_path;
+    l.column = column;
+    l.title = column == 1 ? "best so far" : "mean of the swarm";
+    l.colour = 1;
+    l.dashed = column == 2;
+    p.lines.push_back(l);
+  }
+  spec.panels.push_back(std::move(p));
   std::error_code ec;
   fs::remove(png_path, ec);
   const metrics::GnuplotRun run = metrics::run_gnuplot(metrics::gnuplot_script(spec));

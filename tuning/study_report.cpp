@@ -356,13 +356,8 @@ std::string study_report(const StudyResults& r) {
   // ---- figures ----
   if (!r.figures.empty() || !r.diagram_links.empty()) {
     s += "## Figures\n\n";
-    if (!r.figures.empty()) {
-      s += "| | |\n|---|---|\n";
-      for (std::size_t k = 0; k < r.figures.size(); k += 2)
-        s += "| ![](" + r.figures[k] + ") | " +
-             (k + 1 < r.figures.size() ? "![](" + r.figures[k + 1] + ")" : "") + " |\n";
-      s += "\n";
-    }
+    // One per row: each figure holds a panel per link and is drawn to be read at its full width.
+    for (const auto& f : r.figures) s += "![](" + f + ")\n\n";
     if (!r.diagram_links.empty()) {
       s += "Diagrams: ";
       for (std::size_t k = 0; k < r.diagram_links.size(); ++k)

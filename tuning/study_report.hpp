@@ -86,7 +86,7 @@ struct StudyResults {
   double chattering_threshold = 1.0;
   std::vector<std::string> robustness_terms;                       // empty: every term of the first sweep
   std::map<std::string, std::string> robustness_labels;            // axis / term name -> heading
-  std::vector<std::string> figures;                                // pictures for the figure grid, in order
+  std::vector<std::string> figures;                                // pictures, one per row, in order
   std::vector<std::pair<std::string, std::string>> diagram_links;  // file, caption
   double tune_seconds = 0, total_seconds = 0;
 };

@@ -1,5 +1,6 @@
 #include "tuning/study_run.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdlib>
@@ -201,6 +202,15 @@ void set_range(const std::string& range, std::optional<double>& lo, std::optiona
   const auto colon = range.find(':');
   lo = std::stod(range.substr(0, colon));
   hi = std::stod(range.substr(colon + 1));
+}
+
+// The smallest 1, 2 or 5 × 10^k at or above v (0 for v <= 0): a round end for a time axis.
+double nice_ceiling(double v) {
+  if (!(v > 0)) return 0;
+  const double decade = std::pow(10.0, std::floor(std::log10(v)));
+  for (const double m : {1.0, 2.0, 5.0, 10.0})
+    if (m * decade >= v * (1 - 1e-12)) return m * decade;
+  return 10 * decade;
 }
 
 // Graphviz: the diagram as DOT, rendered by `dot` for .svg/.png. Returns "" or why it was skipped.
@@ -485,6 +495,8 @@ StudyOutcome run_study(const StudyArgs& a, std::ostream& out, std::ostream& err)
   for (const auto* e : yardsticks) res.yardsticks.push_back(entries[e->id]);
 
   // ---- figures ----
+  // One picture per quantity with one panel per link (or, for a file name with {i}, one picture per link);
+  // each controller keeps its colour in every figure; the legend is drawn once, above the panels.
   Figures fig{&oc.warnings};
   const auto chosen = [&](const StudyFigure& f) {
     std::vector<const StudyEntry*> out;
@@ -494,77 +506,143 @@ StudyOutcome run_study(const StudyArgs& a, std::ostream& out, std::ostream& err)
         out.push_back(e);
     return out;
   };
-  const auto base_spec = [&](const StudyFigure& f, int i) {
-    metrics::PlotSpec p;
-    p.output = (dir / expand(f.file, i)).string();
-    p.format = metrics::image_format_for(p.output);
-    p.title = expand(f.title, i);
+  const auto colour_of = [&](const StudyEntry* e) {
+    return static_cast<int>(std::find(controllers.begin(), controllers.end(), e) - controllers.begin()) + 1;
+  };
+  const auto line = [&](const StudyEntry* e, const StudySignal& sig, int i, bool reference) {
+    metrics::PlotLine l;
+    l.file = run_file(*e, expand(sig.file, i));
+    l.column = column_of(tables.get(l.file), expand(reference ? sig.reference : sig.column, i), sig.loc);
+    l.title = reference ? std::string("reference") : e->name;
+    l.colour = reference ? 0 : colour_of(e);
+    l.dashed = reference;
+    return l;
+  };
+  const auto panel = [&](const StudyFigure& f, int i) {
+    metrics::PlotPanel p;
+    p.title = "link " + std::to_string(i);
     p.xlabel = "t [s]";
     p.ylabel = expand(f.ylabel, i);
+    p.log_y = f.log_y;
     set_range(f.xrange, p.xmin, p.xmax);
     set_range(f.yrange, p.ymin, p.ymax);
     return p;
   };
+  // Draws `panels_of(i)` for every link: all in one picture, or one picture per link.
+  const auto draw_links = [&](const StudyFigure& f, int columns, auto&& panels_of) {
+    std::vector<std::string> written;
+    const bool per_link = f.file.find("{i}") != std::string::npos;
+    metrics::PlotSpec p;
+    const auto finish = [&](int i) {
+      p.output = (dir / expand(f.file, i)).string();
+      p.format = metrics::image_format_for(p.output);
+      p.title = expand(f.title, i);
+      p.columns = columns;
+      for (std::size_t k = 0; k < p.panels.size(); ++k) {
+        p.panels[k].show_key = k == 0;
+        if (k > 0)
+          for (auto& l : p.panels[k].lines) l.title.clear();
+      }
+      p.height = metrics::picture_height(static_cast<int>(
+          (p.panels.size() + static_cast<std::size_t>(columns) - 1) / static_cast<std::size_t>(columns)));
+      if (fig.draw(p)) written.push_back(expand(f.file, i));
+      p.panels.clear();
+    };
+    for (int i = 1; i <= spec.links; ++i) {
+      for (auto& q : panels_of(i)) p.panels.push_back(std::move(q));
+      if (per_link) finish(i);
+    }
+    if (!per_link) finish(0);
+    return written;
+  };
   std::vector<std::string> step_figs, torque_figs, error_figs;
   if (a.figures) {
-    for (int i = 1; i <= spec.links; ++i) {
-      if (spec.step.enabled) {
-        metrics::PlotSpec p = base_spec(spec.step, i);
-        const auto list = chosen(spec.step);
-        for (const auto* e : list) {
-          const std::string f = run_file(*e, expand(spec.position.file, i));
-          p.lines.push_back({f, column_of(tables.get(f), expand(spec.position.column, i), spec.position.loc),
-                             e->name, false});
-        }
-        if (!list.empty()) {
-          const std::string f = run_file(*list.back(), expand(spec.position.file, i));
-          p.lines.push_back({f,
-                             column_of(tables.get(f), expand(spec.position.reference, i), spec.position.loc),
-                             "reference", true});
-        }
-        if (fig.draw(p)) step_figs.push_back(expand(spec.step.file, i));
+    if (spec.step.enabled && !chosen(spec.step).empty()) {
+      // The whole horizon, and beside it the transient: the study's xrange, or else 1.5 times the latest
+      // settling time of any link, rounded up to 1, 2 or 5 × 10^k (none when that is most of the horizon).
+      std::optional<double> near_lo, near_hi;
+      set_range(spec.step.xrange, near_lo, near_hi);
+      if (!near_hi) {
+        double latest = 0, horizon = 0;
+        for (int i = 1; i <= spec.links; ++i)
+          for (const auto* e : chosen(spec.step)) {
+            const double ts = entries[e->id].links[static_cast<std::size_t>(i - 1)].settling_time_s;
+            if (std::isfinite(ts)) latest = std::max(latest, ts);
+            const auto t = tables.get(run_file(*e, expand(spec.position.file, i))).time();
+            horizon = std::max(horizon, t.back() - t.front());
+          }
+        if (latest > 0 && nice_ceiling(1.5 * latest) < 0.5 * horizon)
+          near_lo = 0, near_hi = nice_ceiling(1.5 * latest);
       }
-      if (spec.torque_fig.enabled) {
-        metrics::PlotSpec p = base_spec(spec.torque_fig, i);
-        const auto list = chosen(spec.torque_fig);
-        for (const auto* e : list) {
-          const std::string f = run_file(*e, expand(spec.torque.file, i));
-          p.lines.push_back(
-              {f, column_of(tables.get(f), expand(spec.torque.column, i), spec.torque.loc), e->name, false});
+      const bool zoom = near_hi.has_value();
+      step_figs = draw_links(spec.step, zoom ? 2 : 1, [&](int i) {
+        metrics::PlotPanel whole = panel(spec.step, i);
+        whole.xmin.reset(), whole.xmax.reset();
+        for (const auto* e : chosen(spec.step)) whole.lines.push_back(line(e, spec.position, i, false));
+        whole.lines.push_back(line(chosen(spec.step).back(), spec.position, i, true));
+        std::vector<metrics::PlotPanel> out{whole};
+        if (zoom) {
+          metrics::PlotPanel near = whole;
+          near.xmin = near_lo, near.xmax = near_hi;
+          near.title = "link " + std::to_string(i) + ", " + format_number(near.xmin.value_or(0)) + "–" +
+                       format_number(*near.xmax) + " s";
+          near.ylabel.clear();
+          out.push_back(std::move(near));
         }
-        if (res.has_tau_limit && !list.empty()) {
-          const auto& t = tables.get(run_file(*list.front(), expand(spec.torque.file, i)));
+        return out;
+      });
+    }
+    if (spec.torque_fig.enabled && !chosen(spec.torque_fig).empty()) {
+      torque_figs = draw_links(spec.torque_fig, 1, [&](int i) {
+        metrics::PlotPanel p = panel(spec.torque_fig, i);
+        for (const auto* e : chosen(spec.torque_fig)) p.lines.push_back(line(e, spec.torque, i, false));
+        if (res.has_tau_limit) {
           const double lim = spec.torque_limit[static_cast<std::size_t>(i - 1)];
-          const std::string lf = (dir / "runs" / ("tau_limit_link" + std::to_string(i) + ".csv")).string();
-          write_file_atomic(lf, "t,limit,-limit\n" + format_number(t.time().front()) + "," +
-                                    format_number(lim) + "," + format_number(-lim) + "\n" +
-                                    format_number(t.time().back()) + "," + format_number(lim) + "," +
-                                    format_number(-lim) + "\n");
-          p.lines.push_back({lf, 1, "drive limit", true});
-          p.lines.push_back({lf, 2, "", true});
+          for (const double v : {lim, -lim}) {
+            metrics::PlotLine l;
+            l.constant = v;
+            l.title = v > 0 ? "drive limit" : "";
+            l.dashed = true;
+            p.lines.push_back(l);
+          }
         }
-        if (fig.draw(p)) torque_figs.push_back(expand(spec.torque_fig.file, i));
-      }
-      if (spec.error_fig.enabled) {
-        metrics::PlotSpec p = base_spec(spec.error_fig, i);
+        return std::vector<metrics::PlotPanel>{p};
+      });
+    }
+    if (spec.error_fig.enabled && !chosen(spec.error_fig).empty()) {
+      error_figs = draw_links(spec.error_fig, 1, [&](int i) {
+        metrics::PlotPanel p = panel(spec.error_fig, i);
         for (const auto* e : chosen(spec.error_fig)) {
-          const std::string f = run_file(*e, expand(spec.error.file, i));
-          p.lines.push_back(
-              {f, column_of(tables.get(f), expand(spec.error.column, i), spec.error.loc), e->name, false});
+          p.lines.push_back(line(e, spec.error, i, false));
+          p.lines.back().magnitude = p.log_y;  // a log axis shows |e|
         }
-        if (fig.draw(p)) error_figs.push_back(expand(spec.error_fig.file, i));
-      }
+        if (p.log_y && p.ylabel.empty()) p.ylabel = "|" + expand(spec.error.column, i) + "|";
+        return std::vector<metrics::PlotPanel>{p};
+      });
     }
     std::vector<std::string> conv;
-    if (spec.convergence.enabled) {
+    if (spec.convergence.enabled && !chosen(spec.convergence).empty()) {
+      // convergence.csv: iteration,best,mean,...; the best solid and the swarm's mean dashed, in the
+      // controller's colour.
       metrics::PlotSpec p;
       p.output = (dir / spec.convergence.file).string();
       p.format = metrics::image_format_for(p.output);
       p.title = spec.convergence.title;
-      p.xlabel = "iteration";
-      p.ylabel = spec.convergence.ylabel;
+      metrics::PlotPanel q;
+      q.xlabel = "iteration";
+      q.ylabel = spec.convergence.ylabel;
+      q.log_y = spec.convergence.log_y;
       for (const auto* e : chosen(spec.convergence))
-        p.lines.push_back({(dir / "tune" / e->id / "convergence.csv").string(), 1, e->name, false});
+        for (const std::size_t column : {1, 2}) {
+          metrics::PlotLine l;
+          l.file = (dir / "tune" / e->id / "convergence.csv").string();
+          l.column = column;
+          l.title = e->name + (column == 1 ? " best" : " mean");
+          l.colour = colour_of(e);
+          l.dashed = column == 2;
+          q.lines.push_back(l);
+        }
+      p.panels.push_back(std::move(q));
       if (fig.draw(p)) conv.push_back(spec.convergence.file);
     }
     // The grid of the report: step responses, convergence, torques, errors.

@@ -115,6 +115,11 @@ class Parser {
   SourceLoc loc(const YAML::Node& n) const { return loc_of(n, file_); }
   double number(const YAML::Node& n, const std::string& what) const { return yaml_number(n, file_, what); }
   std::string str(const YAML::Node& n, const std::string& what) const { return yaml_string(n, file_, what); }
+  bool boolean(const YAML::Node& n, const std::string& what) const {
+    const std::string b = str(n, what);
+    if (b != "true" && b != "false") throw InputError(loc(n), what + " must be true or false");
+    return b == "true";
+  }
 
   std::uint64_t whole(const YAML::Node& node, const std::string& what, std::uint64_t lo, std::uint64_t hi) {
     const SourceLoc l = loc(node);
@@ -345,12 +350,20 @@ class Parser {
     }
   }
 
+  // One picture per quantity, one panel per link (a file name with {i} draws one picture per link instead).
   void set_figure_defaults() {
-    s_.step = {true, "fig5_step_link{i}.png", "Figure 5: step response, link {i}", "", "", "", {}, {}};
-    s_.torque_fig = {true, "fig6_torque_link{i}.png", "Figure 6: torque, link {i}", "", "", "", {}, {}};
-    s_.error_fig = {true, "fig7_error_link{i}.png", "Figure 7: error, link {i}", "", "", "", {}, {}};
-    s_.convergence = {true, "fig8_convergence.png", "Figure 8: PSO convergence", "best objective", "", "", {},
-                      {}};
+    s_.step = {true, "fig5_step.png", "Figure 5: step responses", "", "", "", {}, {}, false};
+    s_.torque_fig = {true, "fig6_torque.png", "Figure 6: joint torques", "", "", "", {}, {}, false};
+    s_.error_fig = {true, "fig7_error.png", "Figure 7: tracking errors", "", "", "", {}, {}, true};
+    s_.convergence = {true,
+                      "fig8_convergence.png",
+                      "Figure 8: PSO convergence (solid: best, dashed: mean)",
+                      "objective",
+                      "",
+                      "",
+                      {},
+                      {},
+                      true};
   }
 
   std::string range(const YAML::Node& n, const std::string& what) {
@@ -369,14 +382,15 @@ class Parser {
     if (n.IsNull()) return;
     require_map(n, file_, what);
     if (has_ranges)
-      check_keys(n, file_, {"file", "title", "ylabel", "xrange", "yrange", "controllers"}, what);
+      check_keys(n, file_, {"file", "title", "ylabel", "xrange", "yrange", "logy", "controllers"}, what);
     else
-      check_keys(n, file_, {"file", "title", "ylabel", "controllers"}, what);
+      check_keys(n, file_, {"file", "title", "ylabel", "logy", "controllers"}, what);
     if (n["file"]) f.file = str(n["file"], "file");
     if (n["title"]) f.title = str(n["title"], "title");
     if (n["ylabel"]) f.ylabel = str(n["ylabel"], "ylabel");
     if (n["xrange"]) f.xrange = range(n["xrange"], "xrange");
     if (n["yrange"]) f.yrange = range(n["yrange"], "yrange");
+    if (n["logy"]) f.log_y = boolean(n["logy"], "logy");
     if (const YAML::Node c = n["controllers"]) {
       f.controllers = strings(c, "controllers");
       std::vector<std::string> names;

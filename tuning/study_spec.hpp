@@ -37,6 +37,7 @@ struct StudyFigure {
   std::string xrange, yrange;            // "MIN:MAX" or ""
   std::vector<std::string> controllers;  // names; empty: every controller
   SourceLoc loc;
+  bool log_y = false;  // a logarithmic y axis (errors, convergence: |y| is drawn)
 };
 
 struct StudyDiagramFigure {

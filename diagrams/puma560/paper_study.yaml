@@ -33,17 +33,20 @@ robustness:
   terms: [mse, overshoot, final_error]
   labels: {payload: "payload (kg)", mse: MSE, overshoot: "overshoot %", final_error: "final error"}
 figures:
-  step:   {ylabel: "q{i} [rad]"}
+  # One picture per quantity, one panel per link. The step responses: the whole 10 s, and beside them the
+  # first second, where the transient is.
+  step:   {ylabel: "q{i} [rad]", xrange: [0, 1]}
   # The first second, at the scale of the switching gain: an unlimited model-based controller opens with a
   # spike of kN m that would flatten everything else.
   torque: {controllers: [SMC-PSO, ISMC-PSO], xrange: [0, 1], yrange: [-600, 600],
-           title: "Figure 6: torque, link {i} (first second)", ylabel: "tau{i} [N m]"}
-  error:  {ylabel: "e{i} [rad]"}
-  convergence: {ylabel: "best objective (MSE)"}
+           title: "Figure 6: joint torques in the first second (clipped at ±600 N m)", ylabel: "tau{i} [N m]"}
+  error:  {ylabel: "|e{i}| [rad]"}
+  convergence: {ylabel: "objective (mean MSE of the joints)"}
   diagrams:
-    - {diagram: plant_open_loop.yaml, file: fig2_plant.svg, caption: "Figure 2, plant"}
-    - {diagram: pid.yaml,             file: fig3_pid.svg,   caption: "Figure 3, PID"}
+    - {diagram: pid.yaml,             file: fig2_pid.svg,   caption: "Figure 2, PID"}
+    - {diagram: smc.yaml,             file: fig3_smc.svg,   caption: "Figure 3, SMC"}
     - {diagram: ismc.yaml,            file: fig4_ismc.svg,  caption: "Figure 4, ISMC"}
+    - {diagram: plant_open_loop.yaml, file: plant.svg,      caption: "the plant, open loop"}
 quick: {particles: 4, iterations: 2}
 notes:
   parameters: |

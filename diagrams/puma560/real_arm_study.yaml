@@ -61,12 +61,13 @@ robustness:
            reversals: "reversals/s"}
 figures:
   step:   {ylabel: "q{i} [rad]", xrange: [0, 1.5]}
-  torque: {controllers: [SMC-PSO, ISMC-PSO], xrange: [0, 1], title: "Figure 6: applied torque, link {i} (first second)",
+  torque: {controllers: [SMC-PSO, ISMC-PSO], xrange: [0, 1], title: "Figure 6: applied torques in the first second",
            ylabel: "tau{i} [N m]"}
-  error:  {ylabel: "e{i} [rad]", xrange: [0, 1.5]}
-  convergence: {ylabel: "best objective"}
+  error:  {ylabel: "|e{i}| [rad]"}
+  convergence: {ylabel: "objective"}
   diagrams:
-    - {diagram: real_arm/open_loop.yaml, file: fig2_plant.svg, caption: "the real plant, driven open loop"}
-    - {diagram: real_arm/pid.yaml,   file: fig3_pid.svg,   caption: "PID, sampled"}
-    - {diagram: real_arm/ismc.yaml,  file: fig4_ismc.svg,  caption: "ISMC, sampled"}
+    - {diagram: real_arm/pid.yaml,       file: fig2_pid.svg,   caption: "PID, sampled"}
+    - {diagram: real_arm/smc.yaml,       file: fig3_smc.svg,   caption: "SMC, sampled"}
+    - {diagram: real_arm/ismc.yaml,      file: fig4_ismc.svg,  caption: "ISMC, sampled"}
+    - {diagram: real_arm/open_loop.yaml, file: plant.svg,      caption: "the real plant, driven open loop"}
 quick: {particles: 4, iterations: 2}

@@ -38,6 +38,66 @@ TEST(CmdPlot, WritesAnSvg) {
   EXPECT_NE(data.find("q1_ref"), std::string::npos);  // the legend entry, not turned into a subscript
 }
 
+size_t count(const std::string& text, const std::string& what) {
+  size_t n = 0;
+  for (size_t at = text.find(what); at != std::string::npos; at = text.find(what, at + what.size())) ++n;
+  return n;
+}
+
+// Four FILE:COLUMN arguments are four lines: the SVG holds four legend entries, each once (the Figure 5
+// script once passed four files and four --columns and got sixteen).
+TEST(CmdPlot, FileColumnPairsDrawOneLineEach) {
+  if (!have_gnuplot()) GTEST_SKIP() << "gnuplot is not installed";
+  const TempDir dir;
+  const std::string pid = dir.write("pid/joints.csv", kCsv), smc = dir.write("smc/joints.csv", kCsv),
+                    ismc = dir.write("ismc/joints.csv", kCsv);
+  const std::string svg = dir.file("fig5.svg"), script = dir.file("fig5.gp");
+  const ProcessResult r =
+      run_blocksim({"plot", pid + ":q1", smc + ":q1", ismc + ":q1", ismc + ":q1_ref", "--labels",
+                    "PIDline,SMCline,ISMCline,REFline", "-o", svg, "--script", script});
+  ASSERT_EQ(r.status, 0) << r.err;
+  const std::string g = read_file(script);
+  EXPECT_EQ(count(g, " skip 1 using "), 4u) << g;
+  EXPECT_EQ(count(g, " title '"), 4u) << g;
+  const std::string data = read_file(svg);
+  for (const char* label : {">PIDline<", ">SMCline<", ">ISMCline<", ">REFline<"})
+    EXPECT_EQ(count(data, label), 1u) << label;
+  // An unknown column of one file is that file's error.
+  const ProcessResult bad = run_blocksim({"plot", pid + ":q1", smc + ":q9", "-o", svg});
+  EXPECT_EQ(bad.status, 2);
+  EXPECT_EQ(bad.err.rfind(smc + ":1:1: error: no column 'q9' in the header", 0), 0u) << bad.err;
+}
+
+// A convergence log: iteration on x (--x), best and mean on a log axis, each controller one panel.
+TEST(CmdPlot, AnyXColumnLogAxisAndPanels) {
+  if (!have_gnuplot()) GTEST_SKIP() << "gnuplot is not installed";
+  const TempDir dir;
+  const std::string conv =
+      dir.write("convergence.csv", "iteration,best,mean\n1,0.5,3\n2,0.1,1\n3,0.01,0.2\n");
+  const std::string png = dir.file("conv.png"), script = dir.file("conv.gp");
+  ProcessResult r = run_blocksim({"plot", conv, "--x", "iteration", "--logy", "-o", png, "--script", script});
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(read_file(png).substr(0, 8), std::string("\x89PNG\r\n\x1a\n", 8));
+  std::string g = read_file(script);
+  EXPECT_NE(g.find("set xlabel 'iteration'"), std::string::npos) << g;
+  EXPECT_NE(g.find("set logscale y"), std::string::npos) << g;
+  EXPECT_EQ(count(g, " skip 1 using 1:"), 2u) << g;
+  // Without --x the first column must be t, as for any scope file.
+  r = run_blocksim({"plot", conv, "-o", png});
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("the first column is 'iteration', expected 't'"), std::string::npos) << r.err;
+  // --panels: q1 (with its reference) and q2 in two panels, the transient beside each with --zoom.
+  const std::string a = dir.write("a.csv", "t,q1,q1_ref,q2\n0,0,1,0\n1,1,1,0.5\n10,1,1,1\n"),
+                    b = dir.write("b.csv", "t,q1,q1_ref,q2\n0,0,1,0\n1,0.9,1,0.4\n10,1,1,1\n");
+  r = run_blocksim({"plot", a, b, "--columns", "q1,q1_ref,q2", "--panels", "--zoom", "0:2", "-o", png,
+                    "--script", script});
+  ASSERT_EQ(r.status, 0) << r.err;
+  g = read_file(script);
+  EXPECT_NE(g.find("set multiplot layout 2,2 "), std::string::npos) << g;
+  EXPECT_EQ(count(g, "\nplot "), 4u) << g;
+  EXPECT_EQ(count(g, " title '"), 4u) << g;  // a, a's reference, b, b's reference: the first panel's legend
+}
+
 TEST(CmdPlot, MissingGnuplotIsAClearError) {
   const TempDir dir;
   const std::string a = dir.write("joints.csv", kCsv);

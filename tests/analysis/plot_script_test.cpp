@@ -10,14 +10,31 @@
 namespace blocksim::metrics {
 namespace {
 
-Table table(const std::string& file, const std::string& header) {
+PlotInput table(const std::string& file, const std::string& header, FirstColumn first = FirstColumn::Time) {
   std::string row = "0";  // one row of zeros, as wide as the header
   for (long i = 0; i < std::count(header.begin(), header.end(), ','); ++i) row += ",0";
-  return parse_csv_table(header + "\n" + row + "\n", file);
+  return {parse_csv_table(header + "\n" + row + "\n", file, first), {}};
 }
 
-Table joints(const std::string& file) {
-  return parse_csv_table("t,q1[rad],q1_ref[rad],tau1[Nm]\n0,0,1,2\n1,1,1,2\n", file);
+PlotLine line(const std::string& file, std::size_t column, const std::string& title, int colour,
+              bool dashed = false) {
+  PlotLine l;
+  l.file = file;
+  l.column = column;
+  l.title = title;
+  l.colour = colour;
+  l.dashed = dashed;
+  return l;
+}
+
+// The single panel of a spec (make_plot_spec without --panels or --zoom draws one).
+const PlotPanel& only(const PlotSpec& s) {
+  EXPECT_EQ(s.panels.size(), 1u);
+  return s.panels.at(0);
+}
+
+PlotInput joints(const std::string& file, std::vector<std::string> columns = {}) {
+  return {parse_csv_table("t,q1[rad],q1_ref[rad],tau1[Nm]\n0,0,1,2\n1,1,1,2\n", file), std::move(columns)};
 }
 
 TEST(PlotSpec, OneFileNamesColumnsAndPutsTheCommonUnitOnTheAxis) {
@@ -25,14 +42,14 @@ TEST(PlotSpec, OneFileNamesColumnsAndPutsTheCommonUnitOnTheAxis) {
   o.output = "out.png";
   o.columns = {"q1", "q1_ref"};
   const PlotSpec s = make_plot_spec({joints("a/joints.csv")}, o);
-  ASSERT_EQ(s.lines.size(), 2u);
-  EXPECT_EQ(s.lines[0].title, "q1");
-  EXPECT_EQ(s.lines[0].column, 1u);
-  EXPECT_FALSE(s.lines[0].dashed);
-  EXPECT_EQ(s.lines[1].title, "q1_ref");
-  EXPECT_TRUE(s.lines[1].dashed);
-  EXPECT_EQ(s.ylabel, "q1, q1_ref [rad]");
-  EXPECT_EQ(s.xlabel, "t [s]");
+  ASSERT_EQ(only(s).lines.size(), 2u);
+  EXPECT_EQ(only(s).lines[0].title, "q1");
+  EXPECT_EQ(only(s).lines[0].column, 1u);
+  EXPECT_FALSE(only(s).lines[0].dashed);
+  EXPECT_EQ(only(s).lines[1].title, "q1_ref");
+  EXPECT_TRUE(only(s).lines[1].dashed);
+  EXPECT_EQ(only(s).ylabel, "q1, q1_ref [rad]");
+  EXPECT_EQ(only(s).xlabel, "t [s]");
   EXPECT_EQ(s.format, ImageFormat::Png);
 }
 
@@ -40,10 +57,10 @@ TEST(PlotSpec, MixedUnitsGoIntoTheLegend) {
   PlotOptions o;
   o.output = "out.svg";
   const PlotSpec s = make_plot_spec({joints("joints.csv")}, o);
-  ASSERT_EQ(s.lines.size(), 3u);
-  EXPECT_EQ(s.lines[0].title, "q1 [rad]");
-  EXPECT_EQ(s.lines[2].title, "tau1 [Nm]");
-  EXPECT_EQ(s.ylabel, "q1, q1_ref, tau1");
+  ASSERT_EQ(only(s).lines.size(), 3u);
+  EXPECT_EQ(only(s).lines[0].title, "q1 [rad]");
+  EXPECT_EQ(only(s).lines[2].title, "tau1 [Nm]");
+  EXPECT_EQ(only(s).ylabel, "q1, q1_ref, tau1");
   EXPECT_EQ(s.format, ImageFormat::Svg);
 }
 
@@ -53,13 +70,13 @@ TEST(PlotSpec, SeveralFilesAreToldApartByTheirFolders) {
   o.columns = {"q1"};
   const PlotSpec s = make_plot_spec(
       {joints("out/pid/joints.csv"), joints("out/smc/joints.csv"), joints("out/ismc/other.csv")}, o);
-  ASSERT_EQ(s.lines.size(), 3u);
-  EXPECT_EQ(s.lines[0].title, "pid/joints: q1");
-  EXPECT_EQ(s.lines[1].title, "smc/joints: q1");
-  EXPECT_EQ(s.lines[2].title, "ismc/other: q1");
-  EXPECT_EQ(s.lines[1].file, "out/smc/joints.csv");
+  ASSERT_EQ(only(s).lines.size(), 3u);
+  EXPECT_EQ(only(s).lines[0].title, "pid/joints: q1");
+  EXPECT_EQ(only(s).lines[1].title, "smc/joints: q1");
+  EXPECT_EQ(only(s).lines[2].title, "ismc/other: q1");
+  EXPECT_EQ(only(s).lines[1].file, "out/smc/joints.csv");
   const PlotSpec stems = make_plot_spec({joints("pid.csv"), joints("smc.csv")}, o);
-  EXPECT_EQ(stems.lines[0].title, "pid: q1");
+  EXPECT_EQ(only(stems).lines[0].title, "pid: q1");
 }
 
 TEST(PlotSpec, LabelsPerFileOrPerLine) {
@@ -68,14 +85,14 @@ TEST(PlotSpec, LabelsPerFileOrPerLine) {
   o.columns = {"q1", "q1_ref"};
   o.labels = {"PID", "SMC"};
   const PlotSpec per_file = make_plot_spec({joints("a.csv"), joints("b.csv")}, o);
-  EXPECT_EQ(per_file.lines[0].title, "PID: q1");
-  EXPECT_EQ(per_file.lines[3].title, "SMC: q1_ref");
+  EXPECT_EQ(only(per_file).lines[0].title, "PID: q1");
+  EXPECT_EQ(only(per_file).lines[3].title, "SMC: q1_ref");
   o.labels = {"a", "b", "c", "d"};
   const PlotSpec per_line = make_plot_spec({joints("a.csv"), joints("b.csv")}, o);
-  EXPECT_EQ(per_line.lines[2].title, "c");
+  EXPECT_EQ(only(per_line).lines[2].title, "c");
   o.columns = {"q1"};
   o.labels = {"PID", "SMC"};
-  EXPECT_EQ(make_plot_spec({joints("a.csv"), joints("b.csv")}, o).lines[1].title, "SMC");
+  EXPECT_EQ(only(make_plot_spec({joints("a.csv"), joints("b.csv")}, o)).lines[1].title, "SMC");
   o.labels = {"x", "y", "z"};
   EXPECT_THROW(make_plot_spec({joints("a.csv"), joints("b.csv")}, o), InputError);
 }
@@ -87,8 +104,8 @@ TEST(PlotSpec, ExplicitLabelsWin) {
   o.ylabel = "angle";
   o.title = "T";
   const PlotSpec s = make_plot_spec({joints("j.csv")}, o);
-  EXPECT_EQ(s.xlabel, "time");
-  EXPECT_EQ(s.ylabel, "angle");
+  EXPECT_EQ(only(s).xlabel, "time");
+  EXPECT_EQ(only(s).ylabel, "angle");
   EXPECT_EQ(s.title, "T");
   EXPECT_EQ(s.format, ImageFormat::Png);
 }
@@ -96,8 +113,8 @@ TEST(PlotSpec, ExplicitLabelsWin) {
 TEST(PlotSpec, TimeUnitFromTheHeader) {
   PlotOptions o;
   o.output = "x.png";
-  EXPECT_EQ(make_plot_spec({table("m.csv", "t[ms],a")}, o).xlabel, "t [ms]");
-  EXPECT_EQ(make_plot_spec({table("m.csv", "t,a")}, o).ylabel, "a");
+  EXPECT_EQ(only(make_plot_spec({table("m.csv", "t[ms],a")}, o)).xlabel, "t [ms]");
+  EXPECT_EQ(only(make_plot_spec({table("m.csv", "t,a")}, o)).ylabel, "a");
 }
 
 TEST(PlotSpec, Errors) {
@@ -132,9 +149,11 @@ TEST(GnuplotScript, PngScript) {
   PlotSpec s;
   s.output = "o'ut.png";
   s.title = "Step";
-  s.xlabel = "t [s]";
-  s.ylabel = "q1 [rad]";
-  s.lines = {{"a.csv", 1, "q1", false}, {"a.csv", 2, "q1_ref", true}, {"b.csv", 1, "b: q1", false}};
+  PlotPanel p;
+  p.xlabel = "t [s]";
+  p.ylabel = "q1 [rad]";
+  p.lines = {line("a.csv", 1, "q1", 1), line("a.csv", 2, "q1_ref", 0, true), line("b.csv", 1, "b: q1", 2)};
+  s.panels = {p};
   EXPECT_EQ(gnuplot_script(s),
             "# written by blocksim plot\n"
             "if (strstrt(GPVAL_TERMINALS, 'pngcairo') > 0) {\n"
@@ -161,10 +180,12 @@ TEST(GnuplotScript, SvgScriptWithoutTitleOrYlabel) {
   PlotSpec s;
   s.output = "o.svg";
   s.format = ImageFormat::Svg;
-  s.xlabel = "t [s]";
   s.width = 640;
   s.height = 480;
-  s.lines = {{"a.csv", 3, "x", false}};
+  PlotPanel p;
+  p.xlabel = "t [s]";
+  p.lines = {line("a.csv", 3, "x", 1)};
+  s.panels = {p};
   const std::string g = gnuplot_script(s);
   EXPECT_NE(g.find("set terminal svg size 640,480 noenhanced"), std::string::npos);
   EXPECT_EQ(g.find("pngcairo"), std::string::npos);
@@ -179,10 +200,10 @@ TEST(PlotSpec, AxisRangesAreMinMaxWithEitherSideOptional) {
   o.xrange = "0.5:";
   o.yrange = "-250:250";
   const PlotSpec s = make_plot_spec({joints("a/joints.csv")}, o);
-  EXPECT_EQ(s.xmin, 0.5);
-  EXPECT_FALSE(s.xmax.has_value());
-  EXPECT_EQ(s.ymin, -250.0);
-  EXPECT_EQ(s.ymax, 250.0);
+  EXPECT_EQ(only(s).xmin, 0.5);
+  EXPECT_FALSE(only(s).xmax.has_value());
+  EXPECT_EQ(only(s).ymin, -250.0);
+  EXPECT_EQ(only(s).ymax, 250.0);
   const std::string g = gnuplot_script(s);
   EXPECT_NE(g.find("set xrange [0.5:*]\n"), std::string::npos) << g;
   EXPECT_NE(g.find("set yrange [-250:250]\n"), std::string::npos) << g;
@@ -193,6 +214,154 @@ TEST(PlotSpec, AxisRangesAreMinMaxWithEitherSideOptional) {
     o.xrange = bad;
     EXPECT_THROW(make_plot_spec({joints("a/joints.csv")}, o), InputError) << bad;
   }
+}
+
+size_t count(const std::string& text, const std::string& what) {
+  size_t n = 0;
+  for (size_t at = text.find(what); at != std::string::npos; at = text.find(what, at + what.size())) ++n;
+  return n;
+}
+
+// The Figure 5 case that once gave 16 legend entries: four files, one column asked of each, draw four lines
+// with four legend titles.
+TEST(PlotSpec, AColumnNamedPerFileIsOneLine) {
+  PlotOptions o;
+  o.output = "fig5.png";
+  o.labels = {"PID", "SMC", "ISMC", "reference"};
+  const PlotSpec s =
+      make_plot_spec({joints("pid/joints.csv", {"q1"}), joints("smc/joints.csv", {"q1"}),
+                      joints("ismc/joints.csv", {"q1"}), joints("ismc/joints.csv", {"q1_ref"})},
+                     o);
+  ASSERT_EQ(only(s).lines.size(), 4u);
+  EXPECT_EQ(only(s).lines[3].title, "reference");
+  EXPECT_TRUE(only(s).lines[3].dashed);
+  EXPECT_EQ(only(s).lines[3].column, 2u);
+  const std::string g = gnuplot_script(s);
+  EXPECT_EQ(count(g, " skip 1 using "), 4u) << g;
+  EXPECT_EQ(count(g, " title '"), 4u) << g;
+  EXPECT_EQ(count(g, "notitle"), 0u) << g;
+  // Without labels, each line is named by its file and column.
+  o.labels.clear();
+  const PlotSpec named =
+      make_plot_spec({joints("pid/joints.csv", {"q1"}), joints("smc/joints.csv", {"q1"})}, o);
+  EXPECT_EQ(only(named).lines[1].title, "smc/joints: q1");
+}
+
+TEST(PlotSpec, PanelsHoldOneQuantityEachWithItsReferenceAndOneLegend) {
+  const auto three = [](const std::string& file) {
+    return table(file, "t,q1[rad],q1_ref[rad],q2[rad],q2_ref[rad]");
+  };
+  PlotOptions o;
+  o.output = "fig5.png";
+  o.panels = true;
+  o.columns = {"q1", "q2", "q1_ref"};
+  const PlotSpec s = make_plot_spec({three("pid.csv"), three("smc.csv")}, o);
+  ASSERT_EQ(s.panels.size(), 2u);  // q1 (with q1_ref) and q2
+  EXPECT_EQ(s.columns, 1);
+  const PlotPanel& q1 = s.panels[0];
+  ASSERT_EQ(q1.lines.size(), 4u);  // pid q1, pid q1_ref, smc q1, smc q1_ref
+  EXPECT_EQ(q1.ylabel, "q1 [rad]");
+  EXPECT_TRUE(q1.show_key);
+  EXPECT_EQ(q1.lines[0].title, "pid");
+  EXPECT_EQ(q1.lines[1].title, "reference");
+  EXPECT_EQ(q1.lines[2].title, "smc");
+  const PlotPanel& q2 = s.panels[1];
+  ASSERT_EQ(q2.lines.size(), 2u);
+  EXPECT_FALSE(q2.show_key);
+  EXPECT_EQ(q2.ylabel, "q2 [rad]");
+  // A file keeps its colour in every panel; the legend is the first panel's only.
+  EXPECT_EQ(q2.lines[0].colour, q1.lines[0].colour);
+  EXPECT_EQ(q2.lines[1].colour, q1.lines[2].colour);
+  EXPECT_NE(q1.lines[0].colour, q1.lines[2].colour);
+  EXPECT_TRUE(q2.lines[0].title.empty());
+  const std::string g = gnuplot_script(s);
+  EXPECT_NE(g.find("set multiplot layout 2,1 rowsfirst margins "), std::string::npos) << g;
+  EXPECT_EQ(count(g, "\nplot "), 2u) << g;
+  EXPECT_EQ(count(g, " skip 1 using "), 6u) << g;
+  EXPECT_EQ(count(g, " title '"), 4u) << g;
+  EXPECT_EQ(count(g, "set key at screen"), 1u) << g;
+  EXPECT_EQ(count(g, "unset key"), 1u) << g;
+  // Only the bottom row carries the x label.
+  EXPECT_EQ(count(g, "set xlabel 't [s]'"), 1u) << g;
+  EXPECT_NE(g.find("unset multiplot\nunset output\n"), std::string::npos) << g;
+  EXPECT_EQ(s.height, 110 + 260 * 2);
+}
+
+TEST(PlotSpec, ZoomPutsTheSamePanelOverAShorterRangeBesideIt) {
+  PlotOptions o;
+  o.output = "z.png";
+  o.columns = {"q1"};
+  o.zoom = "0:0.5";
+  const PlotSpec s = make_plot_spec({joints("a.csv"), joints("b.csv")}, o);
+  ASSERT_EQ(s.panels.size(), 2u);
+  EXPECT_EQ(s.columns, 2);
+  EXPECT_FALSE(s.panels[0].xmax.has_value());
+  EXPECT_EQ(s.panels[1].xmin, 0.0);
+  EXPECT_EQ(s.panels[1].xmax, 0.5);
+  EXPECT_EQ(s.panels[1].lines.size(), s.panels[0].lines.size());
+  const std::string g = gnuplot_script(s);
+  EXPECT_NE(g.find("set multiplot layout 1,2 "), std::string::npos) << g;
+  EXPECT_NE(g.find("set xrange [0:0.5]\n"), std::string::npos) << g;
+  EXPECT_EQ(count(g, " title '"), 2u) << g;  // the legend once
+  o.zoom = "1";
+  EXPECT_THROW(make_plot_spec({joints("a.csv")}, o), InputError);
+}
+
+TEST(PlotSpec, AnyColumnOnTheXAxis) {
+  PlotOptions o;
+  o.output = "conv.png";
+  o.x = "iteration";
+  o.log_y = true;
+  const PlotInput conv = table("tune/convergence.csv", "iteration,best,mean", FirstColumn::Any);
+  const PlotSpec s = make_plot_spec({conv}, o);
+  ASSERT_EQ(only(s).lines.size(), 2u);  // every column but x
+  EXPECT_EQ(only(s).xlabel, "iteration");
+  EXPECT_EQ(only(s).lines[0].x_column, 0u);
+  EXPECT_EQ(only(s).lines[0].column, 1u);
+  EXPECT_TRUE(only(s).log_y);
+  const std::string g = gnuplot_script(s);
+  EXPECT_NE(g.find("set logscale y\n"), std::string::npos) << g;
+  // Zero has no logarithm: a column on a log axis is drawn as its magnitude, zeros left out.
+  EXPECT_NE(g.find("using 1:(abs($2) > 0 ? abs($2) : NaN) with lines"), std::string::npos) << g;
+  o.x = "mean";
+  o.log_y = false;
+  const PlotSpec by_mean = make_plot_spec({conv}, o);
+  EXPECT_EQ(only(by_mean).lines[0].x_column, 2u);
+  EXPECT_NE(gnuplot_script(by_mean).find("using 3:1 with lines"), std::string::npos);
+  o.x = "iteraton";
+  try {
+    make_plot_spec({conv}, o);
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.formatted(),
+              "tune/convergence.csv:1:1: error: no column 'iteraton' in the header\n"
+              "tune/convergence.csv:1:1: note: did you mean 'iteration'?");
+  }
+  o.x = "best";
+  o.columns = {"best"};
+  EXPECT_THROW(make_plot_spec({conv}, o), InputError);  // the x axis is no line
+}
+
+TEST(GnuplotScript, ConstantsAreHorizontalLines) {
+  PlotSpec s;
+  s.output = "tau.png";
+  PlotPanel p;
+  p.xlabel = "t [s]";
+  p.lines = {line("a.csv", 1, "SMC", 2)};
+  PlotLine limit;
+  limit.constant = 97.6;
+  limit.title = "drive limit";
+  limit.dashed = true;
+  p.lines.push_back(limit);
+  limit.constant = -97.6;
+  limit.title.clear();
+  p.lines.push_back(limit);
+  s.panels = {p};
+  const std::string g = gnuplot_script(s);
+  EXPECT_NE(g.find(", \\\n     97.6 with lines linecolor rgb 'black' dashtype 2 title 'drive limit', \\\n"
+                   "     -97.6 with lines linecolor rgb 'black' dashtype 2 notitle\n"),
+            std::string::npos)
+      << g;
 }
 
 }  // namespace

@@ -70,7 +70,7 @@ TEST(Cli, ValidateGraphAndBlocks) {
   r = run({"graph", "diagrams/examples/mass_spring_damper.yaml"});
   EXPECT_EQ(r.status, 0);
   EXPECT_EQ(r.out.rfind("digraph \"mass_spring_damper\"", 0), 0u);
-  EXPECT_NE(r.out.find("\"vel\" -> \"pos\" [label=\"y→u [1]\"]"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("  \"vel\":o0:e -> \"pos\":i0:w;\n"), std::string::npos) << r.out;
   r = run({"blocks", "gain"});
   EXPECT_EQ(r.status, 0);
   EXPECT_EQ(r.out.rfind("gain (math)", 0), 0u) << r.out;
@@ -112,6 +112,11 @@ TEST(Cli, GraphRendersSvgThroughDot) {
   const ProcessResult r = run({"graph", "diagrams/examples/multirate_pi.yaml", "-o", dir.file("g.svg")});
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_NE(testing::read_file(dir.file("g.svg")).find("<svg"), std::string::npos);
+  EXPECT_EQ(r.err, "");  // dot said nothing
+  const ProcessResult png = run({"graph", "diagrams/puma560/ismc.yaml", "-o", dir.file("g.png")});
+  ASSERT_EQ(png.status, 0) << png.err;
+  EXPECT_EQ(png.err, "");
+  EXPECT_EQ(testing::read_file(dir.file("g.png")).substr(0, 8), "\x89PNG\r\n\x1a\n");
 }
 
 }  // namespace

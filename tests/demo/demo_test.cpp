@@ -7,6 +7,7 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "tests/support/run_blocksim.hpp"
@@ -17,6 +18,18 @@ namespace {
 namespace fs = std::filesystem;
 
 using testing::read_file;
+
+// Width and height of a PNG from its IHDR chunk (big-endian, bytes 16-23); (0, 0) if it is no PNG.
+std::pair<unsigned, unsigned> png_size(const std::string& path) {
+  const std::string data = read_file(path);
+  if (data.size() < 24 || data.substr(0, 8) != "\x89PNG\r\n\x1a\n") return {0, 0};
+  const auto be = [&](std::size_t at) {
+    unsigned v = 0;
+    for (std::size_t k = 0; k < 4; ++k) v = v << 8 | static_cast<unsigned char>(data[at + k]);
+    return v;
+  };
+  return {be(16), be(20)};
+}
 
 TEST(Demo, ShortBudgetPipelineProducesEveryOutput) {
   if (!testing::have_command("gnuplot") || !testing::have_command("dot")) {
@@ -56,18 +69,19 @@ TEST(Demo, ShortBudgetPipelineProducesEveryOutput) {
   EXPECT_EQ(rows, 9);
 
   const std::string report = read_file(paper("report.md"));
-  for (const char* part : {"## Link 1 (paper Table 2)", "## Link 3 (paper Table 4)", "| MSE |",
-                           "ISMC-PSO ours", "## Tuned parameters", "| `ctrl.kp[0]` |",
-                           "## Where ours is worse", "## The ordering", "## Robustness", "| payload (kg) |",
-                           "Short-budget run", "## Reasons that apply", "![](fig6_torque_link3.png)"}) {
+  for (const char* part :
+       {"## Link 1 (paper Table 2)", "## Link 3 (paper Table 4)", "| MSE |", "ISMC-PSO ours",
+        "## Tuned parameters", "| `ctrl.kp[0]` |", "## Where ours is worse", "## The ordering",
+        "## Robustness", "| payload (kg) |", "Short-budget run", "## Reasons that apply",
+        "![](fig5_step.png)", "![](fig6_torque.png)"}) {
     EXPECT_NE(report.find(part), std::string::npos) << part;
   }
-  for (const char* fig :
-       {"fig5_step_link1.png", "fig5_step_link2.png", "fig5_step_link3.png", "fig6_torque_link1.png",
-        "fig6_torque_link2.png", "fig6_torque_link3.png", "fig7_error_link1.png", "fig7_error_link2.png",
-        "fig7_error_link3.png", "fig8_convergence.png"}) {
-    EXPECT_EQ(read_file(paper(fig)).substr(0, 8), "\x89PNG\r\n\x1a\n") << fig;
+  // One picture per quantity, one panel per link: three rows of panels (Figure 5 two columns, the whole run
+  // and its first second), 900 px wide and, by the layout's rule, 110 + 260 px a row tall.
+  for (const char* fig : {"fig5_step.png", "fig6_torque.png", "fig7_error.png"}) {
+    EXPECT_EQ(png_size(paper(fig)), std::make_pair(900u, 110u + 260u * 3)) << fig;
   }
+  EXPECT_EQ(png_size(paper("fig8_convergence.png")), std::make_pair(900u, 540u));
   // The robustness sweeps: one row per payload 0..5 kg, every run ok.
   for (const char* c : {"pid", "smc", "ismc"}) {
     std::istringstream sweep(read_file(paper(std::string("robust/") + c + "/sweep.csv")));
@@ -80,7 +94,7 @@ TEST(Demo, ShortBudgetPipelineProducesEveryOutput) {
     }
     EXPECT_EQ(n, 6) << c;
   }
-  for (const char* fig : {"fig2_plant.svg", "fig3_pid.svg", "fig4_ismc.svg"}) {
+  for (const char* fig : {"fig2_pid.svg", "fig3_smc.svg", "fig4_ismc.svg", "plant.svg"}) {
     EXPECT_NE(read_file(paper(fig)).find("<svg"), std::string::npos) << fig;
   }
 
@@ -114,12 +128,11 @@ TEST(Demo, ShortBudgetPipelineProducesEveryOutput) {
     EXPECT_FALSE(read_file(real(std::string("tune/") + c + "/best.yaml")).empty()) << c;
     EXPECT_FALSE(read_file(real(std::string("tune/") + c + "/convergence.csv")).empty()) << c;
   }
-  for (const char* fig :
-       {"fig5_step_link1.png", "fig5_step_link2.png", "fig5_step_link3.png", "fig6_torque_link1.png",
-        "fig6_torque_link2.png", "fig6_torque_link3.png", "fig7_error_link1.png", "fig7_error_link2.png",
-        "fig7_error_link3.png", "fig8_convergence.png"}) {
-    EXPECT_EQ(read_file(real(fig)).substr(0, 8), "\x89PNG\r\n\x1a\n") << fig;
-  }
+  for (const char* fig : {"fig5_step.png", "fig6_torque.png", "fig7_error.png"})
+    EXPECT_EQ(png_size(real(fig)), std::make_pair(900u, 110u + 260u * 3)) << fig;
+  EXPECT_EQ(png_size(real("fig8_convergence.png")), std::make_pair(900u, 540u));
+  for (const char* fig : {"fig2_pid.svg", "fig3_smc.svg", "fig4_ismc.svg", "plant.svg"})
+    EXPECT_NE(read_file(real(fig)).find("<svg"), std::string::npos) << fig;
 }
 
 }  // namespace
