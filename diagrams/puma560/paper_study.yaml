@@ -43,10 +43,10 @@ figures:
   error:  {ylabel: "|e{i}| [rad]"}
   convergence: {ylabel: "objective (mean MSE of the joints)"}
   diagrams:
-    - {diagram: pid.yaml,             file: fig2_pid.svg,   caption: "Figure 2, PID"}
-    - {diagram: smc.yaml,             file: fig3_smc.svg,   caption: "Figure 3, SMC"}
+    - {diagram: plant_open_loop.yaml, file: fig2_plant.svg, caption: "Figure 2, plant"}
+    - {diagram: pid.yaml,             file: fig3_pid.svg,   caption: "Figure 3, PID"}
     - {diagram: ismc.yaml,            file: fig4_ismc.svg,  caption: "Figure 4, ISMC"}
-    - {diagram: plant_open_loop.yaml, file: plant.svg,      caption: "the plant, open loop"}
+    - {diagram: smc.yaml,             file: smc.svg,        caption: "SMC (the paper draws no figure of it)"}
 quick: {particles: 4, iterations: 2}
 notes:
   parameters: |

@@ -66,8 +66,8 @@ figures:
   error:  {ylabel: "|e{i}| [rad]"}
   convergence: {ylabel: "objective"}
   diagrams:
-    - {diagram: real_arm/pid.yaml,       file: fig2_pid.svg,   caption: "PID, sampled"}
-    - {diagram: real_arm/smc.yaml,       file: fig3_smc.svg,   caption: "SMC, sampled"}
+    - {diagram: real_arm/open_loop.yaml, file: fig2_plant.svg, caption: "the real plant, driven open loop"}
+    - {diagram: real_arm/pid.yaml,       file: fig3_pid.svg,   caption: "PID, sampled"}
     - {diagram: real_arm/ismc.yaml,      file: fig4_ismc.svg,  caption: "ISMC, sampled"}
-    - {diagram: real_arm/open_loop.yaml, file: plant.svg,      caption: "the real plant, driven open loop"}
+    - {diagram: real_arm/smc.yaml,       file: smc.svg,        caption: "SMC, sampled"}
 quick: {particles: 4, iterations: 2}

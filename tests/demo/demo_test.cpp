@@ -94,7 +94,7 @@ TEST(Demo, ShortBudgetPipelineProducesEveryOutput) {
     }
     EXPECT_EQ(n, 6) << c;
   }
-  for (const char* fig : {"fig2_pid.svg", "fig3_smc.svg", "fig4_ismc.svg", "plant.svg"}) {
+  for (const char* fig : {"fig2_plant.svg", "fig3_pid.svg", "fig4_ismc.svg", "smc.svg"}) {
     EXPECT_NE(read_file(paper(fig)).find("<svg"), std::string::npos) << fig;
   }
 
@@ -131,7 +131,7 @@ TEST(Demo, ShortBudgetPipelineProducesEveryOutput) {
   for (const char* fig : {"fig5_step.png", "fig6_torque.png", "fig7_error.png"})
     EXPECT_EQ(png_size(real(fig)), std::make_pair(900u, 110u + 260u * 3)) << fig;
   EXPECT_EQ(png_size(real("fig8_convergence.png")), std::make_pair(900u, 540u));
-  for (const char* fig : {"fig2_pid.svg", "fig3_smc.svg", "fig4_ismc.svg", "plant.svg"})
+  for (const char* fig : {"fig2_plant.svg", "fig3_pid.svg", "fig4_ismc.svg", "smc.svg"})
     EXPECT_NE(read_file(real(fig)).find("<svg"), std::string::npos) << fig;
 }
 

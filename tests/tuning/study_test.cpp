@@ -132,6 +132,29 @@ TEST(StudySpec, ControllerIdTwice) {
       "s.yaml:3:21: note: first used at s.yaml:2:20");
 }
 
+// One picture per quantity by default (a panel per link), errors and convergence on a log axis.
+TEST(StudySpec, FigureDefaultsAndLogAxis) {
+  TempDir dir;
+  dir.write("pd.yaml", kDiagram);
+  dir.write("tune.yaml", kTune);
+  dir.write("sweep.yaml", kSweep);
+  StudySpec s = load_study(dir.write("s.yaml", kStudyBody));
+  EXPECT_EQ(s.step.file, "fig5_step.png");
+  EXPECT_EQ(s.torque_fig.file, "fig6_torque.png");
+  EXPECT_EQ(s.error_fig.file, "fig7_error.png");
+  EXPECT_EQ(s.convergence.file, "fig8_convergence.png");
+  EXPECT_FALSE(s.step.log_y);
+  EXPECT_FALSE(s.torque_fig.log_y);
+  EXPECT_TRUE(s.error_fig.log_y);
+  EXPECT_TRUE(s.convergence.log_y);
+  s = load_study(
+      dir.write("s.yaml", kStudyBody + "figures: {torque: {logy: true}, convergence: {logy: false}}\n"));
+  EXPECT_TRUE(s.torque_fig.log_y);
+  EXPECT_FALSE(s.convergence.log_y);
+  EXPECT_EQ(error_of(kStudyBody + "figures: {step: {logy: maybe}}\n"),
+            "s.yaml:6:24: error: logy must be true or false");
+}
+
 TEST(StudySpec, UnknownControllerInAFigure) {
   EXPECT_EQ(error_of(kStudyBody + "figures: {torque: {controllers: [PDD]}}\n"),
             "s.yaml:6:34: error: no controller is named 'PDD'\n"
