@@ -312,20 +312,23 @@ std::string limit(const std::optional<double>& v) {
   return v ? format_number(*v) : std::string("*");
 }
 
-std::string axes(const PlotPanel& p, bool reset) {
+// Every panel sets its axes in full: a multiplot keeps the settings of the panel before.
+std::string axes(const PlotPanel& p) {
   std::string g;
   if (p.xmin || p.xmax)
     g += "set xrange [" + limit(p.xmin) + ":" + limit(p.xmax) + "]\n";
-  else if (reset)
+  else
     g += "set autoscale x\nset autoscale xfixmin\nset autoscale xfixmax\n";
   if (p.ymin || p.ymax)
     g += "set yrange [" + limit(p.ymin) + ":" + limit(p.ymax) + "]\n";
-  else if (reset)
+  else
     g += "set autoscale y\n";
+  // A linear axis gets room above and below the data, so that a reference on the axis's end is not hidden
+  // by the border; on a log axis that room would be whole decades.
   if (p.log_y)
-    g += "set logscale y\nset format y '%.0e'\n";
-  else if (reset)
-    g += "unset logscale y\nset format y '% h'\n";
+    g += "set logscale y\nset format y '%.0e'\nset offsets 0, 0, 0, 0\n";
+  else
+    g += "unset logscale y\nset format y '% h'\nset offsets 0, 0, graph 0.05, graph 0.05\n";
   return g;
 }
 
@@ -350,23 +353,9 @@ std::string gnuplot_script(const PlotSpec& s) {
   }
   g += "set output " + gnuplot_quote(s.output) + "\n";
   g += "set datafile separator ','\n";
-  if (s.panels.size() == 1) {
-    const PlotPanel& p = s.panels[0];
-    const std::string title = s.title.empty() ? p.title : s.title;
-    if (!title.empty()) g += "set title " + gnuplot_quote(title) + "\n";
-    g += "set xlabel " + gnuplot_quote(p.xlabel) + "\n";
-    if (!p.ylabel.empty()) g += "set ylabel " + gnuplot_quote(p.ylabel) + "\n";
-    g += "set grid\n";
-    // Above the plot, in rows: the plot keeps the full width however many lines, and nothing is hidden.
-    g += has_titles(p) ? "set key outside top center horizontal box width 1\n" : "unset key\n";
-    g += "set autoscale xfixmin\nset autoscale xfixmax\n";
-    g += axes(p, false);
-    g += plot_command(p) + "unset output\n";
-    return g;
-  }
-
-  // Several panels: one multiplot of equal panels. The space above them holds the title and the legend, the
-  // space below the x label; all in pixels, turned into the screen fractions gnuplot's layout takes.
+  // One multiplot of equal panels (one panel is a multiplot of one). The space above them holds the title and
+  // then the legend, the space below the x label; all in pixels, turned into the screen fractions gnuplot's
+  // layout takes.
   const int cols = std::max(1, s.columns);
   const int rows =
       static_cast<int>((s.panels.size() + static_cast<size_t>(cols) - 1) / static_cast<size_t>(cols));
@@ -390,8 +379,7 @@ std::string gnuplot_script(const PlotSpec& s) {
   const double panel_title_px = any_panel_title ? 24 : 4;
   const double top = 1 - (title_px + key_px + panel_title_px) / H;
   const auto frac = [](double v) { return format_number(std::round(v * 10000) / 10000); };
-  // Room above and below the data, so that a reference on the axis's end is not hidden by the border.
-  g += "set grid\nset offsets 0, 0, graph 0.05, graph 0.05\n";
+  g += "set grid\n";
   g += "set multiplot layout " + std::to_string(rows) + "," + std::to_string(cols) + " rowsfirst margins " +
        frac(78 / W) + "," + frac(1 - 22 / W) + "," + frac(50 / H) + "," + frac(top) + " spacing " +
        frac((cols > 1 ? 78 : 0) / W) + "," + frac((panel_title_px + 48) / H) + "\n";
@@ -409,7 +397,7 @@ std::string gnuplot_script(const PlotSpec& s) {
            std::to_string(per_row) + " width 1\n";
     else
       g += "unset key\n";
-    g += axes(p, true);
+    g += axes(p);
     g += plot_command(p);
     if (k == 0 && !s.title.empty()) g += "unset label 1001\n";
   }

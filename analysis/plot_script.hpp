@@ -94,8 +94,8 @@ PlotSpec make_plot_spec(const std::vector<PlotInput>& inputs, const PlotOptions&
 
 // The gnuplot script drawing `spec`: prefers the pngcairo terminal and falls back to libgd's png when gnuplot
 // was built without cairo; plain SVG for .svg. Text is set `noenhanced` so `q1_ref` is not read as a
-// subscript. Several panels are one multiplot with equal panels, the x label under the bottom row and one
-// legend above them all (from the panels with show_key).
+// subscript. The panels are one multiplot of equal panels, the x label under the bottom row, the title and
+// then one legend above them all (from the panel with show_key).
 std::string gnuplot_script(const PlotSpec& spec);
 
 // A gnuplot single-quoted string literal ('' stands for a quote inside it).

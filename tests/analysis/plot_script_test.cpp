@@ -163,16 +163,27 @@ TEST(GnuplotScript, PngScript) {
             "}\n"
             "set output 'o''ut.png'\n"
             "set datafile separator ','\n"
-            "set title 'Step'\n"
+            "set grid\n"
+            // In pixels of 900 x 540: 78 left, 22 right, 50 below; above, 34 for the title, 34 for the one
+            // row of legend (3 entries of at most 6 characters fit 800 px) and 4 over the panel.
+            "set multiplot layout 1,1 rowsfirst margins 0.0867,0.9756,0.0926,0.8667 spacing 0,0.0963\n"
+            "set label 1001 'Step' at screen 0.5,0.9667 center font ',13'\n"
+            "unset title\n"
             "set xlabel 't [s]'\n"
             "set ylabel 'q1 [rad]'\n"
-            "set grid\n"
-            "set key outside top center horizontal box width 1\n"
+            "set key at screen 0.5,0.937 center top horizontal box maxcols 3 width 1\n"
+            "set autoscale x\n"
             "set autoscale xfixmin\n"
             "set autoscale xfixmax\n"
+            "set autoscale y\n"
+            "unset logscale y\n"
+            "set format y '% h'\n"
+            "set offsets 0, 0, graph 0.05, graph 0.05\n"
             "plot 'a.csv' skip 1 using 1:2 with lines linetype 1 title 'q1', \\\n"
             "     'a.csv' skip 1 using 1:3 with lines linecolor rgb 'black' dashtype 2 title 'q1_ref', \\\n"
             "     'b.csv' skip 1 using 1:2 with lines linetype 2 title 'b: q1'\n"
+            "unset label 1001\n"
+            "unset multiplot\n"
             "unset output\n");
 }
 
@@ -189,8 +200,10 @@ TEST(GnuplotScript, SvgScriptWithoutTitleOrYlabel) {
   const std::string g = gnuplot_script(s);
   EXPECT_NE(g.find("set terminal svg size 640,480 noenhanced"), std::string::npos);
   EXPECT_EQ(g.find("pngcairo"), std::string::npos);
-  EXPECT_EQ(g.find("set title"), std::string::npos);
-  EXPECT_EQ(g.find("set ylabel"), std::string::npos);
+  EXPECT_EQ(g.find("\nset title"), std::string::npos);
+  EXPECT_EQ(g.find("set label 1001"), std::string::npos);  // no figure title
+  EXPECT_NE(g.find("\nunset title\n"), std::string::npos);
+  EXPECT_NE(g.find("\nset ylabel ''\n"), std::string::npos);
   EXPECT_NE(g.find("plot 'a.csv' skip 1 using 1:4 with lines linetype 1 title 'x'\n"), std::string::npos);
 }
 
@@ -321,6 +334,7 @@ TEST(PlotSpec, AnyColumnOnTheXAxis) {
   EXPECT_TRUE(only(s).log_y);
   const std::string g = gnuplot_script(s);
   EXPECT_NE(g.find("set logscale y\n"), std::string::npos) << g;
+  EXPECT_NE(g.find("set offsets 0, 0, 0, 0\n"), std::string::npos) << g;  // no decades of padding
   // Zero has no logarithm: a column on a log axis is drawn as its magnitude, zeros left out.
   EXPECT_NE(g.find("using 1:(abs($2) > 0 ? abs($2) : NaN) with lines"), std::string::npos) << g;
   o.x = "mean";
