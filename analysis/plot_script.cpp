@@ -230,6 +230,7 @@ PlotSpec make_plot_spec(const std::vector<PlotInput>& inputs, const PlotOptions&
     for (size_t q = 0; q < quantities.size(); ++q) {
       PlotPanel p = base;
       p.show_key = q == 0;
+      bool have_reference = false;
       for (size_t i = 0; i < chosen.size(); ++i) {
         const Chosen& ch = chosen[i];
         if (panel_of(ch.name.name) != q) continue;
@@ -237,7 +238,12 @@ PlotSpec make_plot_spec(const std::vector<PlotInput>& inputs, const PlotOptions&
           p.ylabel = !o.ylabel.empty()      ? o.ylabel
                      : ch.name.unit.empty() ? quantities[q]
                                             : quantities[q] + " [" + ch.name.unit + "]";
-        const std::string title = is_ref(ch.name.name) ? "reference" : file_names[ch.input];
+        // Every file may carry the same reference: the legend names it once.
+        std::string title = file_names[ch.input];
+        if (is_ref(ch.name.name)) {
+          title = have_reference ? "" : "reference";
+          have_reference = true;
+        }
         p.lines.push_back(line_of(i, title, static_cast<int>(ch.input) + 1));
       }
       spec.panels.push_back(std::move(p));

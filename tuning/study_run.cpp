@@ -645,7 +645,7 @@ StudyOutcome run_study(const StudyArgs& a, std::ostream& out, std::ostream& err)
       p.panels.push_back(std::move(q));
       if (fig.draw(p)) conv.push_back(spec.convergence.file);
     }
-    // The grid of the report: step responses, convergence, torques, errors.
+    // The report shows them one per row: step responses, convergence, torques, errors.
     for (const auto* list : {&step_figs, &conv, &torque_figs, &error_figs})
       for (const auto& f : *list) res.figures.push_back(f);
     for (const auto& d : spec.diagrams) {

@@ -95,7 +95,7 @@ TEST(CmdPlot, AnyXColumnLogAxisAndPanels) {
   g = read_file(script);
   EXPECT_NE(g.find("set multiplot layout 2,2 "), std::string::npos) << g;
   EXPECT_EQ(count(g, "\nplot "), 4u) << g;
-  EXPECT_EQ(count(g, " title '"), 4u) << g;  // a, a's reference, b, b's reference: the first panel's legend
+  EXPECT_EQ(count(g, " title '"), 3u) << g;  // a, b and one reference: the first panel's legend
 }
 
 TEST(CmdPlot, MissingGnuplotIsAClearError) {

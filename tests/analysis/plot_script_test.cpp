@@ -278,6 +278,7 @@ TEST(PlotSpec, PanelsHoldOneQuantityEachWithItsReferenceAndOneLegend) {
   EXPECT_EQ(q1.lines[0].title, "pid");
   EXPECT_EQ(q1.lines[1].title, "reference");
   EXPECT_EQ(q1.lines[2].title, "smc");
+  EXPECT_EQ(q1.lines[3].title, "");  // smc's reference: the legend has one "reference"
   const PlotPanel& q2 = s.panels[1];
   ASSERT_EQ(q2.lines.size(), 2u);
   EXPECT_FALSE(q2.show_key);
@@ -291,7 +292,7 @@ TEST(PlotSpec, PanelsHoldOneQuantityEachWithItsReferenceAndOneLegend) {
   EXPECT_NE(g.find("set multiplot layout 2,1 rowsfirst margins "), std::string::npos) << g;
   EXPECT_EQ(count(g, "\nplot "), 2u) << g;
   EXPECT_EQ(count(g, " skip 1 using "), 6u) << g;
-  EXPECT_EQ(count(g, " title '"), 4u) << g;
+  EXPECT_EQ(count(g, " title '"), 3u) << g;
   EXPECT_EQ(count(g, "set key at screen"), 1u) << g;
   EXPECT_EQ(count(g, "unset key"), 1u) << g;
   // Only the bottom row carries the x label.

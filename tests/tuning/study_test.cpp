@@ -400,6 +400,38 @@ TEST(Study, QuickStudyWritesEveryOutputAndAgreesWithBlocksimMetrics) {
   EXPECT_NE(report.find("Short-budget run"), std::string::npos);
 }
 
+// A figure file with {i} is one picture per link; without, one picture with a panel per link. The report
+// shows each, one per row.
+TEST(Study, FiguresPerQuantityOrPerLink) {
+  if (!testing::have_command("gnuplot")) GTEST_SKIP() << "gnuplot is not installed";
+  TempDir dir;
+  dir.write("pd.yaml", kDiagram);
+  dir.write("tune.yaml", kTune);
+  dir.write("sweep.yaml", kSweep);
+  const std::string study =
+      dir.write("s.yaml", "study: small\nlinks: 1\n" + kStudyBody +
+                              "torque_limit: [3]\nfigures: {error: off, step: {file: \"step_link{i}.png\"}}\n"
+                              "quick: {particles: 3, iterations: 2}\n");
+  StudyArgs a;
+  a.study = study;
+  a.out = dir.file("out");
+  a.quick = true;
+  a.threads = 1;
+  a.quiet = true;
+  std::ostringstream out, err;
+  run_study(a, out, err);
+  EXPECT_EQ(err.str(), "");
+  const fs::path o(a.out);
+  for (const char* f : {"step_link1.png", "fig6_torque.png", "fig8_convergence.png"})
+    EXPECT_EQ(testing::read_file((o / f).string()).substr(0, 8), "\x89PNG\r\n\x1a\n") << f;
+  EXPECT_FALSE(fs::exists(o / "fig5_step.png"));
+  EXPECT_FALSE(fs::exists(o / "fig7_error.png"));
+  const std::string report = testing::read_file((o / "report.md").string());
+  EXPECT_NE(report.find("![](step_link1.png)\n\n![](fig8_convergence.png)\n\n![](fig6_torque.png)\n"),
+            std::string::npos)
+      << report;
+}
+
 TEST(Study, OnlyNamesAKnownId) {
   TempDir dir;
   dir.write("pd.yaml", kDiagram);
