@@ -128,6 +128,29 @@ TEST(StudySpec, ControllerIdTwice) {
       "s.yaml:3:21: note: first used at s.yaml:2:20");
 }
 
+// One picture per quantity by default (a panel per link), errors and convergence on a log axis.
+TEST(StudySpec, FigureDefaultsAndLogAxis) {
+  TempDir dir;
+  dir.write("pd.yaml", kDiagram);
+  dir.write("tune.yaml", kTune);
+  dir.write("sweep.yaml", kSweep);
+  StudySpec s = load_study(dir.write("s.yaml", kStudyBody));
+  EXPECT_EQ(s.step.file, "fig5_step.png");
+  EXPECT_EQ(s.torque_fig.file, "fig6_torque.png");
+  EXPECT_EQ(s.error_fig.file, "fig7_error.png");
+  EXPECT_EQ(s.convergence.file, "fig8_convergence.png");
+  EXPECT_FALSE(s.step.log_y);
+  EXPECT_FALSE(s.torque_fig.log_y);
+  EXPECT_TRUE(s.error_fig.log_y);
+  EXPECT_TRUE(s.convergence.log_y);
+  s = load_study(
+      dir.write("s.yaml", kStudyBody + "figures: {torque: {logy: true}, convergence: {logy: false}}\n"));
+  EXPECT_TRUE(s.torque_fig.log_y);
+  EXPECT_FALSE(s.convergence.log_y);
+  EXPECT_EQ(error_of(kStudyBody + "figures: {step: {logy: maybe}}\n"),
+            "s.yaml:6:24: error: logy must be true or false");
+}
+
 TEST(StudySpec, UnknownControllerInAFigure) {
   EXPECT_EQ(error_of(kStudyBody + "figures: {torque: {controllers: [PDD]}}\n"),
             "s.yaml:6:34: error: no controller is named 'PDD'\n"
@@ -371,6 +394,38 @@ TEST(Study, QuickStudyWritesEveryOutputAndAgreesWithBlocksimMetrics) {
         "| `kp` |", "## Robustness", "| m |", "The end note.", "[pd.dot](pd.dot)"})
     EXPECT_NE(report.find(part), std::string::npos) << part << "\n" << report;
   EXPECT_NE(report.find("Short-budget run"), std::string::npos);
+}
+
+// A figure file with {i} is one picture per link; without, one picture with a panel per link. The report
+// shows each, one per row.
+TEST(Study, FiguresPerQuantityOrPerLink) {
+  if (!testing::have_command("gnuplot")) GTEST_SKIP() << "gnuplot is not installed";
+  TempDir dir;
+  dir.write("pd.yaml", kDiagram);
+  dir.write("tune.yaml", kTune);
+  dir.write("sweep.yaml", kSweep);
+  const std::string study =
+      dir.write("s.yaml", "study: small\nlinks: 1\n" + kStudyBody +
+                              "torque_limit: [3]\nfigures: {error: off, step: {file: \"step_link{i}.png\"}}\n"
+                              "quick: {particles: 3, iterations: 2}\n");
+  StudyArgs a;
+  a.study = study;
+  a.out = dir.file("out");
+  a.quick = true;
+  a.threads = 1;
+  a.quiet = true;
+  std::ostringstream out, err;
+  run_study(a, out, err);
+  EXPECT_EQ(err.str(), "");
+  const fs::path o(a.out);
+  for (const char* f : {"step_link1.png", "fig6_torque.png", "fig8_convergence.png"})
+    EXPECT_EQ(testing::read_file((o / f).string()).substr(0, 8), "\x89PNG\r\n\x1a\n") << f;
+  EXPECT_FALSE(fs::exists(o / "fig5_step.png"));
+  EXPECT_FALSE(fs::exists(o / "fig7_error.png"));
+  const std::string report = testing::read_file((o / "report.md").string());
+  EXPECT_NE(report.find("![](step_link1.png)\n\n![](fig8_convergence.png)\n\n![](fig6_torque.png)\n"),
+            std::string::npos)
+      << report;
 }
 
 TEST(Study, OnlyNamesAKnownId) {
