@@ -46,6 +46,7 @@ pkg_check_modules(MUPARSER REQUIRED IMPORTED_TARGET muparser)
 # Sources are globbed per folder, so that adding a block is adding a file (plus its register.cpp line).
 function(blocksim_library name dir)
   file(GLOB_RECURSE srcs CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/${dir}/*.cpp)
+  list(FILTER srcs EXCLUDE REGEX "/tuning/mpi/")  # its own library below: the only code that sees MPI
   add_library(${name} STATIC ${srcs})
   target_include_directories(${name} PUBLIC ${CMAKE_SOURCE_DIR})
   target_link_libraries(${name} PUBLIC ${ARGN})
@@ -65,9 +66,23 @@ if(BLOCKSIM_PCH)
   endforeach()
 endif()
 
+# MPI ranks for tune and sweep (tuning/mpi/): Open MPI from Debian (libopenmpi-dev). Without it blocksim still
+# builds, and says so when it is started by mpirun or srun.
+find_package(MPI COMPONENTS CXX)
+if(MPI_CXX_FOUND)
+  add_library(blocksim_mpi STATIC ${CMAKE_SOURCE_DIR}/tuning/mpi/cluster.cpp ${CMAKE_SOURCE_DIR}/tuning/mpi/wire.cpp
+              ${CMAKE_SOURCE_DIR}/tuning/mpi/launch.cpp)
+  target_link_libraries(blocksim_mpi PUBLIC blocksim_tuning PRIVATE MPI::MPI_CXX)
+else()
+  message(STATUS "MPI not found (apt-get install libopenmpi-dev): blocksim tune/sweep run in one process only")
+  add_library(blocksim_mpi STATIC ${CMAKE_SOURCE_DIR}/tuning/mpi/no_mpi.cpp ${CMAKE_SOURCE_DIR}/tuning/mpi/launch.cpp)
+  target_link_libraries(blocksim_mpi PUBLIC blocksim_tuning)
+endif()
+target_include_directories(blocksim_mpi PUBLIC ${CMAKE_SOURCE_DIR})
+
 file(GLOB_RECURSE app_srcs CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/apps/*.cpp)
 add_executable(blocksim ${app_srcs})
-target_link_libraries(blocksim PRIVATE blocksim_tuning CLI11::CLI11)
+target_link_libraries(blocksim PRIVATE blocksim_mpi blocksim_tuning CLI11::CLI11)
 if(BLOCKSIM_PCH)  # CLI11 is header-only and took a dozen seconds per command file
   target_precompile_headers(blocksim PRIVATE <CLI/CLI.hpp> <Eigen/Dense> <string> <vector>)
 endif()

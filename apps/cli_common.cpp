@@ -1,5 +1,6 @@
 #include "apps/cli_common.hpp"
 
+#include <csignal>
 #include <iostream>
 
 #include "util/input_error.hpp"
@@ -41,6 +42,43 @@ SolverSpec solver_with(const Diagram& d, const SolverArgs& args) {
 
 std::string output_dir(const std::string& out, const std::string& diagram_name) {
   return out.empty() ? "out/" + diagram_name : out;
+}
+
+namespace {
+
+std::atomic<bool> g_stop{false};
+volatile std::sig_atomic_t g_signal = 0;
+static_assert(std::atomic<bool>::is_always_lock_free, "the signal handler needs a lock-free flag");
+
+extern "C" void on_stop_signal(int sig) {
+  g_signal = sig;
+  g_stop.store(true);
+}
+
+}  // namespace
+
+StopSignals::StopSignals() {
+  g_stop.store(false);
+  g_signal = 0;
+  struct sigaction sa {};
+  sa.sa_handler = on_stop_signal;
+  sigemptyset(&sa.sa_mask);
+  sa.sa_flags = SA_RESETHAND;
+  sigaction(SIGINT, &sa, &old_int_);
+  sigaction(SIGTERM, &sa, &old_term_);
+}
+
+StopSignals::~StopSignals() {
+  sigaction(SIGINT, &old_int_, nullptr);
+  sigaction(SIGTERM, &old_term_, nullptr);
+}
+
+const std::atomic<bool>& StopSignals::flag() const {
+  return g_stop;
+}
+
+int StopSignals::signal() const {
+  return static_cast<int>(g_signal);
 }
 
 }  // namespace blocksim::cli

@@ -1,6 +1,9 @@
 #pragma once
 // Pieces shared by the subcommands: reporting input errors the contract way, loading a diagram with the
-// --set/--params overrides, and the solver overrides of the command line.
+// --set/--params overrides, the solver overrides of the command line, stopping on a signal.
+#include <signal.h>
+
+#include <atomic>
 #include <functional>
 #include <memory>
 #include <optional>
@@ -11,7 +14,8 @@
 
 namespace blocksim::cli {
 
-// Runs `body`; an InputError is printed as "FILE:LINE:COL: error: …" and gives 2, any other exception gives 1.
+// Runs `body`; an InputError is printed as "FILE:LINE:COL: error: …" and gives 2, any other exception
+// gives 1.
 int guarded(const std::function<int()>& body);
 
 struct DiagramArgs {
@@ -29,5 +33,21 @@ SolverSpec solver_with(const Diagram& d, const SolverArgs& args);
 
 // Output directory: the --out value, or out/<diagram name>/.
 std::string output_dir(const std::string& out, const std::string& diagram_name);
+
+// SIGINT and SIGTERM, while one of these lives, set flag() instead of ending the program (the tuner stops
+// after the current iteration); SA_RESETHAND makes a second signal end it at once.
+class StopSignals {
+ public:
+  StopSignals();
+  ~StopSignals();
+  StopSignals(const StopSignals&) = delete;
+  StopSignals& operator=(const StopSignals&) = delete;
+  const std::atomic<bool>& flag() const;
+  int signal() const;  // the signal that set the flag, 0 if none came
+
+ private:
+  struct sigaction old_int_ {
+  }, old_term_{};
+};
 
 }  // namespace blocksim::cli

@@ -1,11 +1,16 @@
 // blocksim sweep SPEC [--params FILE] [--set NAME=VALUE]… [--out DIR] [--threads N]
-// The tune spec's objective over a grid or a Monte-Carlo sample of parameters (tuning/sweep.hpp).
+// The tune spec's objective over a grid or a Monte-Carlo sample of parameters (tuning/sweep.hpp); under
+// mpirun/srun the rows are shared out over the ranks (tuning/mpi/).
 #include <unistd.h>
 
+#include <csignal>
 #include <iostream>
+#include <optional>
 
 #include "apps/cli_common.hpp"
 #include "apps/commands.hpp"
+#include "tuning/cluster.hpp"
+#include "tuning/mpi/launch.hpp"
 #include "tuning/sweep.hpp"
 
 namespace blocksim::cli {
@@ -26,7 +31,28 @@ void add_sweep_command(CLI::App& app, int& status) {
     status = guarded([&] {
       tune::SweepArgs a = *args;
       a.terminal = ::isatty(STDERR_FILENO) == 1;
-      const tune::SweepOutcome oc = tune::run_sweep(a, std::cout, std::cerr);
+      // Started by mpirun/srun: rank 0 sweeps and writes, the other ranks evaluate rows for it. Only then
+      // are signals caught, to tell a lost rank (mpirun signals the job) from a stop.
+      const std::unique_ptr<tune::Cluster> cluster = mpi::join_if_launched();
+      std::optional<StopSignals> signals;
+      if (cluster) {
+        signals.emplace();
+        a.stop = &signals->flag();
+        if (a.threads == 0) a.threads = mpi::affinity_cores();
+        if (!cluster->root()) {
+          tune::serve_sweep(a, *cluster);
+          return 0;
+        }
+        a.cluster = cluster.get();
+      }
+      tune::SweepOutcome oc;
+      try {
+        oc = tune::run_sweep(a, std::cout, std::cerr);
+      } catch (const tune::ClusterError& e) {
+        if (!e.reported()) std::cerr << "error: " << e.what() << "\n";
+        return 1;
+      }
+      if (oc.interrupted) return 128 + (signals && signals->signal() ? signals->signal() : SIGINT);
       return oc.runs > 0 && oc.failed == oc.runs ? 1 : 0;
     });
   });

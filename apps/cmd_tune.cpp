@@ -1,55 +1,21 @@
 // blocksim tune SPEC [--out DIR] [--seed N] [--threads N] [--resume] [--iterations N] [--particles N]
 //                    [--variant inertia|constriction|random]
 // PSO over a diagram's parameters (tuning/). SIGINT/SIGTERM stop after the current iteration, with a
-// checkpoint that --resume continues exactly; a second signal ends the program at once.
+// checkpoint that --resume continues exactly; a second signal ends the program at once. Under mpirun/srun
+// rank 0 tunes and the other ranks evaluate points for it (tuning/mpi/).
 #include <unistd.h>
 
-#include <atomic>
 #include <csignal>
 #include <iostream>
 
 #include "apps/cli_common.hpp"
 #include "apps/commands.hpp"
+#include "tuning/cluster.hpp"
+#include "tuning/mpi/launch.hpp"
 #include "tuning/pso/checkpoint.hpp"
 #include "tuning/tuner.hpp"
 
 namespace blocksim::cli {
-
-namespace {
-
-std::atomic<bool> g_stop{false};
-volatile std::sig_atomic_t g_signal = 0;
-static_assert(std::atomic<bool>::is_always_lock_free, "the signal handler needs a lock-free flag");
-
-extern "C" void on_stop_signal(int sig) {
-  g_signal = sig;
-  g_stop.store(true);
-}
-
-// Installs the handlers for the lifetime of the tuning; SA_RESETHAND makes a second signal fatal.
-class StopSignals {
- public:
-  StopSignals() {
-    struct sigaction sa {};
-    sa.sa_handler = on_stop_signal;
-    sigemptyset(&sa.sa_mask);
-    sa.sa_flags = SA_RESETHAND;
-    sigaction(SIGINT, &sa, &old_int_);
-    sigaction(SIGTERM, &sa, &old_term_);
-  }
-  ~StopSignals() {
-    sigaction(SIGINT, &old_int_, nullptr);
-    sigaction(SIGTERM, &old_term_, nullptr);
-  }
-  StopSignals(const StopSignals&) = delete;
-  StopSignals& operator=(const StopSignals&) = delete;
-
- private:
-  struct sigaction old_int_ {
-  }, old_term_{};
-};
-
-}  // namespace
 
 void add_tune_command(CLI::App& app, int& status) {
   auto* cmd =
@@ -79,10 +45,16 @@ void add_tune_command(CLI::App& app, int& status) {
       if (!variant->empty()) a.variant = pso::parse_variant(*variant);
       a.plot = !*no_plot;
       a.terminal = ::isatty(STDERR_FILENO) == 1;
-      g_stop.store(false);
-      g_signal = 0;
-      a.stop = &g_stop;
       const StopSignals signals;
+      a.stop = &signals.flag();
+      // Started by mpirun/srun: every rank runs this command; rank 0 tunes, the others evaluate for it.
+      const std::unique_ptr<tune::Cluster> cluster = mpi::join_if_launched();
+      if (cluster && a.threads == 0) a.threads = mpi::affinity_cores();
+      if (cluster && !cluster->root()) {
+        tune::serve_tune(a, *cluster);
+        return 0;
+      }
+      a.cluster = cluster.get();
       tune::TuneOutcome oc;
       try {
         oc = tune::run_tune(a, std::cout, std::cerr);
@@ -90,8 +62,11 @@ void add_tune_command(CLI::App& app, int& status) {
         std::cerr << "error: cannot resume: " << e.what() << "\n"
                   << "note: the checkpoint is left as it is; run without --resume to start over\n";
         return 2;
+      } catch (const tune::ClusterError& e) {
+        if (!e.reported()) std::cerr << "error: " << e.what() << "\n";
+        return 1;
       }
-      if (oc.interrupted) return 128 + (g_signal ? static_cast<int>(g_signal) : SIGINT);
+      if (oc.interrupted) return 128 + (signals.signal() ? signals.signal() : SIGINT);
       if (oc.result.evaluations > 0 && oc.result.failures == oc.result.evaluations) return 1;
       return 0;
     });

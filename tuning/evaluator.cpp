@@ -212,35 +212,55 @@ void Evaluator::evaluate(const pso::Problem& problem, std::span<const double> po
   evaluate_within(problem, points, {}, out);
 }
 
+pso::Evaluation to_evaluation(const PointResult& r) {
+  pso::Evaluation e;
+  e.value = r.total;
+  e.stopped = r.stopped;
+  e.failed = !r.ok && !r.stopped;
+  e.error = r.stopped ? "" : r.error;
+  return e;
+}
+
+Evaluator::Effort operator+(const Evaluator::Effort& a, const Evaluator::Effort& b) {
+  return {.evaluations = a.evaluations + b.evaluations,
+          .stopped = a.stopped + b.stopped,
+          .simulated_s = a.simulated_s + b.simulated_s,
+          .full_s = a.full_s + b.full_s};
+}
+
+PointResult Evaluator::evaluate_on(unsigned worker, const ParameterSet& set, double bound) {
+  try {
+    return evaluate_with(set, work_[worker], bound);
+  } catch (const std::exception& ex) {  // only allocation failure can get here
+    PointResult r;
+    r.run_failed = true;
+    r.error = ex.what();
+    r.terms.assign(objective_.size(), std::nan(""));
+    r.total = std::nan("");
+    return r;
+  }
+}
+
+void Evaluator::on_every_worker(const std::function<void(unsigned worker)>& task) {
+  pool_.parallel_for(pool_.size(), [&task](std::size_t, unsigned worker) { task(worker); });
+}
+
 void Evaluator::evaluate_within(const pso::Problem& problem, std::span<const double> points,
                                 std::span<const double> bounds, std::span<pso::Evaluation> out) {
   const std::size_t dim = problem.dimension();
   pool_.parallel_for(out.size(), [&](std::size_t i, unsigned worker) {
-    pso::Evaluation& e = out[i];
+    const double bound = i < bounds.size() ? bounds[i] : std::numeric_limits<double>::infinity();
     try {
-      const double bound = i < bounds.size() ? bounds[i] : std::numeric_limits<double>::infinity();
-      const PointResult r = evaluate_with(tunable_set(points.subspan(i * dim, dim)), work_[worker], bound);
-      e.value = r.total;
-      e.stopped = r.stopped;
-      e.failed = !r.ok && !r.stopped;
-      e.error = r.stopped ? "" : r.error;
+      out[i] = to_evaluation(evaluate_on(worker, tunable_set(points.subspan(i * dim, dim)), bound));
     } catch (const std::exception& ex) {  // only allocation failure can get here
-      e = pso::Evaluation{.value = 0.0, .failed = true, .stopped = false, .error = ex.what()};
+      out[i] = pso::Evaluation{.value = 0.0, .failed = true, .stopped = false, .error = ex.what()};
     }
   });
 }
 
 void Evaluator::evaluate_sets(std::span<const ParameterSet> sets, std::span<PointResult> out) {
   pool_.parallel_for(out.size(), [&](std::size_t i, unsigned worker) {
-    try {
-      out[i] = evaluate_with(sets[i], work_[worker], std::numeric_limits<double>::infinity());
-    } catch (const std::exception& ex) {
-      out[i] = PointResult{};
-      out[i].run_failed = true;
-      out[i].error = ex.what();
-      out[i].terms.assign(objective_.size(), std::nan(""));
-      out[i].total = std::nan("");
-    }
+    out[i] = evaluate_on(worker, sets[i], std::numeric_limits<double>::infinity());
   });
 }
 

@@ -4,6 +4,7 @@
 // those logs. Nothing is written to disk. Each result is a pure function of the point (fresh Context, no
 // shared mutable state, fixed scenario and term order), so results do not depend on the thread count.
 #include <atomic>
+#include <functional>
 #include <memory>
 #include <span>
 #include <string>
@@ -55,6 +56,14 @@ class Evaluator final : public pso::Evaluator {
   };
   Effort effort() const;
 
+  // For work shared with other consumers (the MPI ranks, tuning/cluster.hpp): runs task(worker) on every
+  // thread of the pool (the caller is worker 0) and returns when each has returned. A task claims points
+  // itself until none are left; a worker may run two tasks one after the other, never two at once.
+  void on_every_worker(const std::function<void(unsigned worker)>& task);
+  // One point with worker `worker`'s scratch (one call at a time per worker), below `bound` (+inf: to the
+  // end). Never throws: an allocation failure is a failed result.
+  PointResult evaluate_on(unsigned worker, const ParameterSet& set, double bound);
+
   // Arbitrary parameter sets (the sweep): each is applied on top of every scenario's set.
   void evaluate_sets(std::span<const ParameterSet> sets, std::span<PointResult> out);
 
@@ -93,6 +102,12 @@ class Evaluator final : public pso::Evaluator {
   std::size_t total_rows_ = 0;  // log rows of a whole run
   mutable std::atomic<long long> evaluations_{0}, stopped_{0}, simulated_us_{0};
 };
+
+// What the swarm sees of a point's result: its total, failed unless ok or stopped early.
+pso::Evaluation to_evaluation(const PointResult& r);
+
+// Totals of two parts of a job (rank 0 and the other ranks).
+Evaluator::Effort operator+(const Evaluator::Effort& a, const Evaluator::Effort& b);
 
 // The pso::Problem of a spec: tunables as dimensions, objective through `evaluator` (identity: the spec's
 // canonical text and a hash of the diagram file, so a checkpoint of another spec is refused).

@@ -4,6 +4,7 @@
 // order per sample) of parameters, optionally on top of fixed ones (`--params best.yaml`: the tuned gains).
 // Writes sweep.csv: run, the swept parameters, each objective term (mean over scenarios), the total, a status
 // (ok, undefined: a metric is NaN, failed: the run failed) and the error message.
+#include <atomic>
 #include <iosfwd>
 #include <string>
 #include <vector>
@@ -11,6 +12,8 @@
 #include "tuning/spec.hpp"
 
 namespace blocksim::tune {
+
+class Cluster;
 
 struct SweepArgs {
   std::string spec;
@@ -20,9 +23,14 @@ struct SweepArgs {
   unsigned threads = 0;
   bool terminal = false;
   bool quiet = false;
+  // Rank 0 of an MPI job (tuning/cluster.hpp): rows go to every rank; null: this process only.
+  Cluster* cluster = nullptr;
+  // Checked after every chunk of rows when set: the sweep then stops, writing nothing (interrupted).
+  const std::atomic<bool>* stop = nullptr;
 };
 
 struct SweepOutcome {
+  bool interrupted = false;
   std::size_t runs = 0, failed = 0, undefined = 0;
   std::string csv;  // path of sweep.csv
 };
@@ -34,5 +42,8 @@ std::string default_sweep_dir(const std::string& spec);
 
 // Throws InputError for a bad spec or parameter file, std::runtime_error when files cannot be written.
 SweepOutcome run_sweep(const SweepArgs& args, std::ostream& out, std::ostream& err);
+
+// Another rank of an MPI job: the same spec and fixed parameters, evaluating the rows rank 0 hands over.
+void serve_sweep(const SweepArgs& args, Cluster& cluster);
 
 }  // namespace blocksim::tune

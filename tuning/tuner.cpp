@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "scheduler/scope_writer.hpp"
+#include "tuning/cluster.hpp"
 #include "tuning/evaluator.hpp"
 #include "tuning/output.hpp"
 #include "tuning/progress.hpp"
@@ -105,12 +106,29 @@ TuneOutcome run_tune(const TuneArgs& a, std::ostream& out, std::ostream& err) {
     err << "resuming " << oc.checkpoint << " at iteration " << start_iter << " of " << options.iterations
         << "\n";
 
+  // On MPI ranks the swarm's points go to every rank; what a lost rank's message says about the checkpoint.
+  std::optional<ClusterEvaluator> shared;
+  if (a.cluster) {
+    shared.emplace(*a.cluster, ev, [&ev](std::span<const double> x) { return ev.tunable_set(x); });
+    a.cluster->watch(a.stop);
+    a.cluster->set_loss_note(a.resume ? "the checkpoint " + oc.checkpoint + " (iteration " +
+                                            std::to_string(start_iter) + " of " +
+                                            std::to_string(options.iterations) +
+                                            ") is intact: continue with --resume, on any number of ranks"
+                                      : "no iteration was complete, so there is no checkpoint: start again");
+  }
+  pso::Evaluator& evaluator = shared ? static_cast<pso::Evaluator&>(*shared) : ev;
+
   Progress progress(err, a.terminal, "tune", options.iterations, start_iter, start_seconds);
   std::size_t failures_seen = st0.failures;
   bool failure_noted = false;
-  const pso::RunResult r = pso::run(*swarm, ev, [&](const pso::Swarm& s) {
+  const pso::RunResult r = pso::run(*swarm, evaluator, [&](const pso::Swarm& s) {
     s.save(oc.checkpoint);
     const pso::IterationRecord& h = s.state().history.back();
+    if (a.cluster)
+      a.cluster->set_loss_note("the last complete iteration is " + std::to_string(h.iteration) + " of " +
+                               std::to_string(options.iterations) + ", saved in " + oc.checkpoint +
+                               " (intact): continue with --resume, on any number of ranks");
     if (!a.quiet) {
       if (h.failures > failures_seen && !failure_noted) {
         progress.note("note: " + std::to_string(h.failures - failures_seen) +
@@ -125,6 +143,8 @@ TuneOutcome run_tune(const TuneArgs& a, std::ostream& out, std::ostream& err) {
     return !(a.stop && a.stop->load());
   });
   if (!a.quiet) progress.finish();
+  // Under mpirun a stop signal is also how a lost rank shows: tell the two apart before reporting a stop.
+  if (r.interrupted && a.cluster) a.cluster->check_ranks();
   oc.result = r;
   oc.interrupted = r.interrupted;
 
@@ -188,11 +208,16 @@ TuneOutcome run_tune(const TuneArgs& a, std::ostream& out, std::ostream& err) {
                10.0)
         << " %)";
   out << ", wall time " << Progress::duration(st.seconds);
-  if (session_s > 0 && session_evals > 0)
+  const unsigned threads = a.cluster ? a.cluster->threads(ev) : ev.threads();
+  if (session_s > 0 && session_evals > 0) {
     out << " (" << format_number(std::round(static_cast<double>(session_evals) / session_s * 10.0) / 10.0)
-        << " evaluations/s on " << ev.threads() << " thread" << (ev.threads() == 1 ? "" : "s") << ")";
+        << " evaluations/s on " << threads << " thread" << (threads == 1 ? "" : "s");
+    if (a.cluster) out << " over " << a.cluster->size() << " rank" << (a.cluster->size() == 1 ? "" : "s");
+    out << ")";
+  }
   out << "\n";
-  if (const Evaluator::Effort e = ev.effort(); ev.early_stop() && e.evaluations > 0 && e.full_s > 0) {
+  const Evaluator::Effort effort = a.cluster ? ev.effort() + a.cluster->remote_effort() : ev.effort();
+  if (const Evaluator::Effort& e = effort; ev.early_stop() && e.evaluations > 0 && e.full_s > 0) {
     // The best-point check above counts too: one evaluation, run to the end.
     out << "early stop: " << e.stopped << " of " << e.evaluations << " runs stopped once worse than their "
         << "particle's best; simulated "
@@ -204,6 +229,24 @@ TuneOutcome run_tune(const TuneArgs& a, std::ostream& out, std::ostream& err) {
   for (const auto& f : files) out << " " << f;
   out << "\n";
   return oc;
+}
+
+void serve_tune(const TuneArgs& a, Cluster& cluster) {
+  std::optional<Spec> spec;
+  std::unique_ptr<Evaluator> ev;
+  std::string error;
+  try {
+    spec.emplace(load_spec(a.spec));
+    require_tunables(*spec);
+    ev = std::make_unique<Evaluator>(Diagram::load(spec->diagram), *spec, a.threads);
+  } catch (const InputError& e) {
+    error = e.formatted();
+  } catch (const std::exception& e) {
+    error = e.what();
+  }
+  Evaluator* local = ev.get();
+  cluster.serve(
+      local, [local](std::span<const double> x) { return local->tunable_set(x); }, error);
 }
 
 }  // namespace blocksim::tune

@@ -13,6 +13,8 @@
 
 namespace blocksim::tune {
 
+class Cluster;
+
 struct TuneArgs {
   std::string spec;
   std::string out;  // "" = out/tune/<spec file stem>/
@@ -28,6 +30,8 @@ struct TuneArgs {
   bool terminal = false;  // progress bar (stderr is a terminal) or plain lines
   bool plot = true;       // convergence.png through gnuplot
   bool quiet = false;     // no progress and no summary
+  // Rank 0 of an MPI job (tuning/cluster.hpp): the other ranks evaluate too; null: this process only.
+  Cluster* cluster = nullptr;
 };
 
 struct TuneOutcome {
@@ -47,5 +51,9 @@ std::string default_out_dir(const std::string& spec);
 // std::runtime_error for files that cannot be written. The summary goes to `out`, progress and notes to
 // `err`.
 TuneOutcome run_tune(const TuneArgs& args, std::ostream& out, std::ostream& err);
+
+// Another rank of an MPI job: reads the same spec, builds the same evaluator and evaluates what rank 0 hands
+// over until it says stop. Writes nothing; a spec that does not load goes to rank 0, which reports it.
+void serve_tune(const TuneArgs& args, Cluster& cluster);
 
 }  // namespace blocksim::tune

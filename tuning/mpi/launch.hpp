@@ -1,0 +1,26 @@
+#pragma once
+// Starting on MPI ranks: whether this process was started by an MPI launcher, and joining the other ranks.
+// Started without one, blocksim never initialises MPI, so it behaves (and costs) exactly as without MPI.
+#include <iosfwd>
+#include <memory>
+
+#include "tuning/cluster.hpp"
+
+namespace blocksim::mpi {
+
+// The number of processes the launcher started (mpirun sets OMPI_COMM_WORLD_SIZE, PMI-1/2 launchers such as
+// srun PMI_SIZE), 1 for a launcher that says no size (PMIx: PMIX_RANK only), 0 when not started by one.
+int launched_size();
+
+// Cores this process may run on (its CPU affinity: under mpirun the cores the rank was bound to), at least 1.
+unsigned affinity_cores();
+
+// Joins the job's ranks (MPI_Init_thread, MPI_THREAD_FUNNELED: only the main thread calls MPI) when started
+// by a launcher; null otherwise. Throws std::runtime_error when started by one but built without MPI. The
+// returned object finalises MPI when it goes (rank 0: after telling the other ranks to stop).
+std::unique_ptr<tune::Cluster> join_if_launched();
+
+// Whether this blocksim was built with MPI.
+bool built_with_mpi();
+
+}  // namespace blocksim::mpi
