@@ -24,6 +24,9 @@ foreach(group ${groups})
       if(name STREQUAL "alloc")
         list(APPEND srcs ${CMAKE_CURRENT_SOURCE_DIR}/support/alloc_guard.cpp)
       endif()
+      if(name STREQUAL "mpi")  # runs the tuner's small diagrams on MPI ranks
+        list(APPEND srcs ${CMAKE_CURRENT_SOURCE_DIR}/tuning/tune_helpers.cpp)
+      endif()
       add_executable(${name}_tests ${srcs})
       target_link_libraries(${name}_tests PRIVATE blocksim_test_support blocksim_tuning GTest::gtest GTest::gtest_main)
       target_compile_definitions(${name}_tests PRIVATE

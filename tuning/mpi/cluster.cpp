@@ -157,14 +157,14 @@ void MpiCluster::ping(int r, Clock::duration limit) {
   if (p.pinged) return;
   p.pinged = Clock::now();
   p.ping_limit = limit;
-  if (!send(r, wire::ping)) lose(r, "a message to it failed");
+  if (!send(r, wire::ping)) lose(r, "could not be reached (a message to it failed)");
 }
 
 void MpiCluster::lose(int r, const std::string& why) {
   peers_[r].lost = true;
   lost_ = true;
-  std::string msg = "rank " + std::to_string(r) + " of " + std::to_string(size_) + " " + why +
-                    " (killed, or its node failed): the job cannot go on";
+  std::string msg =
+      "rank " + std::to_string(r) + " of " + std::to_string(size_) + " " + why + ": the job cannot go on";
   std::cerr << "error: " << msg << "\n";
   if (!note_.empty()) std::cerr << "note: " << note_ << "\n";
   std::cerr.flush();
@@ -230,8 +230,9 @@ void MpiCluster::check_liveness() {
     if (!p.ready || p.lost) continue;
     if (!p.pinged && p.outstanding > 0 && now - p.last_heard > kQuiet) ping(r, kPingTimeout);
     if (p.pinged && now - *p.pinged > p.ping_limit)
-      lose(r, "stopped answering (no reply for " +
-                  std::to_string(static_cast<int>(seconds_since(*p.pinged) * 1000 + 0.5)) + " ms)");
+      lose(r, "stopped answering (no reply in " +
+                  std::to_string(static_cast<int>(seconds_since(*p.pinged) * 1000 + 0.5)) +
+                  " ms: killed, or its node failed)");
   }
 }
 
