@@ -38,7 +38,7 @@ void add_sweep_command(CLI::App& app, int& status) {
       if (cluster) {
         signals.emplace();
         a.stop = &signals->flag();
-        if (a.threads == 0) a.threads = mpi::affinity_cores();
+        if (a.threads == 0) a.threads = cluster->default_threads();
         if (!cluster->root()) {
           tune::serve_sweep(a, *cluster);
           return 0;

@@ -49,7 +49,7 @@ void add_tune_command(CLI::App& app, int& status) {
       a.stop = &signals.flag();
       // Started by mpirun/srun: every rank runs this command; rank 0 tunes, the others evaluate for it.
       const std::unique_ptr<tune::Cluster> cluster = mpi::join_if_launched();
-      if (cluster && a.threads == 0) a.threads = mpi::affinity_cores();
+      if (cluster && a.threads == 0) a.threads = cluster->default_threads();
       if (cluster && !cluster->root()) {
         tune::serve_tune(a, *cluster);
         return 0;

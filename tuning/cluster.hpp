@@ -35,6 +35,9 @@ class Cluster {
   virtual int rank() const = 0;
   virtual int size() const = 0;  // ranks, this one included
   bool root() const { return rank() == 0; }
+  // Threads per rank when --threads is not given: this node's cores shared out over the ranks on it, at most
+  // the cores the launcher bound the rank to (ranks x threads = cores: one thread per core, none idle).
+  virtual unsigned default_threads() const = 0;
 
   // --- rank 0 ---
   // Evaluates out.size() points, `dim` values each, row after row in `values`, point i only below bounds[i]

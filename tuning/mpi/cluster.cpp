@@ -5,6 +5,7 @@
 // keeps it free to answer "are you there" even in the middle of a long run.
 #include <mpi.h>
 
+#include <algorithm>
 #include <chrono>
 #include <condition_variable>
 #include <deque>
@@ -62,13 +63,14 @@ bool send(int dest, int tag, const wire::Writer& w = {}) {
                   MPI_COMM_WORLD) == MPI_SUCCESS;
 }
 
-// Sleeps between polls that found nothing: 20 us, doubling up to 1 ms (a fraction of any run's cost, and a
-// polling rank then takes next to no CPU from the threads that evaluate).
+// Sleeps between polls that found nothing: 20 us, doubling up to 250 us. A result then waits 0.1 ms on
+// average for its next point (under 1 % of a 20 ms run), and a poll (a few us) takes about 1 % of a core from
+// the threads that evaluate.
 class Backoff {
  public:
   void idle() {
     std::this_thread::sleep_for(std::chrono::microseconds(us_));
-    us_ = std::min(us_ * 2, 1000);
+    us_ = std::min(us_ * 2, 250);
   }
   void reset() { us_ = 20; }
 
@@ -100,6 +102,15 @@ class MpiCluster final : public tune::Cluster {
     MPI_Comm_rank(MPI_COMM_WORLD, &rank_);
     MPI_Comm_size(MPI_COMM_WORLD, &size_);
     peers_.resize(static_cast<std::size_t>(size_));
+    MPI_Comm node;  // the ranks that share this node's memory, hence its cores
+    int local = 1;
+    if (MPI_Comm_split_type(MPI_COMM_WORLD, MPI_COMM_TYPE_SHARED, 0, MPI_INFO_NULL, &node) == MPI_SUCCESS) {
+      MPI_Comm_size(node, &local);
+      MPI_Comm_free(&node);
+    }
+    const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
+    default_threads_ =
+        std::min(std::max(1u, cores / static_cast<unsigned>(std::max(local, 1))), affinity_cores());
   }
 
   ~MpiCluster() override {
@@ -110,6 +121,7 @@ class MpiCluster final : public tune::Cluster {
     if (!lost_) MPI_Finalize();
   }
 
+  unsigned default_threads() const override { return default_threads_; }
   int rank() const override { return rank_; }
   int size() const override { return size_; }
 
@@ -138,6 +150,7 @@ class MpiCluster final : public tune::Cluster {
   [[noreturn]] void lose(int r, const std::string& why);
 
   int rank_ = 0, size_ = 1;
+  unsigned default_threads_ = 1;
   std::vector<Peer> peers_;  // by rank; [0] unused
   std::string note_;
   const std::atomic<bool>* stop_ = nullptr;

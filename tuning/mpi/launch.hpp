@@ -12,7 +12,8 @@ namespace blocksim::mpi {
 // srun PMI_SIZE), 1 for a launcher that says no size (PMIx: PMIX_RANK only), 0 when not started by one.
 int launched_size();
 
-// Cores this process may run on (its CPU affinity: under mpirun the cores the rank was bound to), at least 1.
+// Cores this process may run on (its CPU affinity: under mpirun or srun the cores the rank was bound to), at
+// least 1.
 unsigned affinity_cores();
 
 // Joins the job's ranks (MPI_Init_thread, MPI_THREAD_FUNNELED: only the main thread calls MPI) when started
