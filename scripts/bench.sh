@@ -65,4 +65,7 @@ while read -r _ _ _ file extra _ _ _ steps _; do
   row "heap allocations in $steps steps after the first, ${file%:}" "$extra" "0"
 done < <(grep '^\[ alloc' "$alloc_log")
 echo "raw JSON: $out/*.json"
+# Real tunings on 1 process and on 2 MPI ranks (skipped, saying so, without mpirun).
+echo
+scripts/mpi_bench.sh "$build" || status=1
 exit $status

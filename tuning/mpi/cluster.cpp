@@ -33,6 +33,9 @@ using Clock = std::chrono::steady_clock;
 constexpr auto kQuiet = std::chrono::seconds(5);
 constexpr auto kPingTimeout = std::chrono::seconds(10);
 constexpr auto kUrgentTimeout = std::chrono::milliseconds(400);
+// Every rank reads the same spec and builds the same evaluator at the same time as rank 0, which takes
+// milliseconds; one that has not reported after this long (a file system that hangs) is given up.
+constexpr auto kSetupTimeout = std::chrono::seconds(120);
 
 double seconds_since(Clock::time_point t) {
   return std::chrono::duration<double>(Clock::now() - t).count();
@@ -146,6 +149,7 @@ class MpiCluster final : public tune::Cluster {
   struct Batch;
   void handle(const Message& m, Batch* batch);
   void check_liveness();
+  void await_ready();
   void ping(int r, Clock::duration limit);
   [[noreturn]] void lose(int r, const std::string& why);
 
@@ -154,7 +158,7 @@ class MpiCluster final : public tune::Cluster {
   std::vector<Peer> peers_;  // by rank; [0] unused
   std::string note_;
   const std::atomic<bool>* stop_ = nullptr;
-  bool stop_seen_ = false, lost_ = false;
+  bool stop_seen_ = false, lost_ = false, all_ready_ = false;
   std::vector<tune::Evaluator::Effort> efforts_;
   std::size_t efforts_in_ = 0;
 };
@@ -249,9 +253,36 @@ void MpiCluster::check_liveness() {
   }
 }
 
+// Waits for every rank to have set up, so that each takes part from the first batch on and a rank that
+// could not read the spec is reported before any work is done.
+void MpiCluster::await_ready() {
+  const auto start = Clock::now();
+  std::optional<Clock::time_point> stopped_at;  // a stop signal came: a rank lost while setting up?
+  Backoff backoff;
+  for (;;) {
+    int waiting = 0;
+    for (int r = size_ - 1; r >= 1; --r)
+      if (!peers_[r].ready && !peers_[r].lost) waiting = r;
+    if (waiting == 0) break;
+    bool heard = false;
+    while (auto m = poll()) {
+      heard = true;
+      handle(*m, nullptr);
+    }
+    if (heard) continue;
+    if (stop_ && stop_->load() && !stopped_at) stopped_at = Clock::now();
+    if ((stopped_at && Clock::now() - *stopped_at > kUrgentTimeout) || Clock::now() - start > kSetupTimeout)
+      lose(waiting, "did not report after setting up (" +
+                        std::to_string(static_cast<int>(seconds_since(start) + 0.5)) + " s)");
+    backoff.idle();
+  }
+  all_ready_ = true;
+}
+
 void MpiCluster::evaluate(tune::Evaluator& local, const tune::PointMap& map, std::size_t dim,
                           std::span<const double> values, std::span<const double> bounds,
                           std::span<tune::PointResult> out) {
+  if (!all_ready_) await_ready();
   const std::size_t n = out.size();
   const auto bound_of = [&](std::size_t i) {
     return i < bounds.size() ? bounds[i] : std::numeric_limits<double>::infinity();
