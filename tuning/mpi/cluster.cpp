@@ -408,7 +408,7 @@ void MpiCluster::serve(tune::Evaluator* local, const tune::PointMap& map, const 
     std::vector<double> values;
   };
   std::mutex mutex;
-  std::condition_variable wake;
+  std::condition_variable wake, done_cv;
   std::deque<Item> queue;
   std::deque<std::pair<std::uint64_t, tune::PointResult>> finished;
   bool closed = false;
@@ -426,8 +426,11 @@ void MpiCluster::serve(tune::Evaluator* local, const tune::PointMap& map, const 
             queue.pop_front();
           }
           tune::PointResult r = local->evaluate_on(worker, map(it.values), it.bound);
-          const std::lock_guard lock(mutex);
-          finished.emplace_back(it.index, std::move(r));
+          {
+            const std::lock_guard lock(mutex);
+            finished.emplace_back(it.index, std::move(r));
+          }
+          done_cv.notify_one();
         }
       });
     });
@@ -446,6 +449,11 @@ void MpiCluster::serve(tune::Evaluator* local, const tune::PointMap& map, const 
     }
   } close{mutex, wake, closed, helper};
 
+  // While every thread has a point, rank 0 sends nothing new but a ping: this thread then sleeps until a
+  // result is ready (sent at once), looking for messages every 20 ms, instead of polling beside the
+  // evaluations.
+  std::size_t busy = 0;  // points received, result not yet sent
+  const std::size_t threads = local ? local->threads() : 0;
   Backoff backoff;
   for (;;) {
     bool heard = false;
@@ -454,6 +462,7 @@ void MpiCluster::serve(tune::Evaluator* local, const tune::PointMap& map, const 
       wire::Reader in(m->bytes);
       switch (m->tag) {
         case wire::work: {
+          ++busy;
           Item it;
           it.index = in.get<std::uint64_t>();
           it.bound = in.get<double>();
@@ -495,12 +504,17 @@ void MpiCluster::serve(tune::Evaluator* local, const tune::PointMap& map, const 
       w.put(index);
       wire::put(w, r);
       if (!send(0, wire::result, w)) return;
+      --busy;
       heard = true;
     }
-    if (heard)
+    if (heard) {
       backoff.reset();
-    else
+    } else if (threads > 0 && busy >= threads) {
+      std::unique_lock lock(mutex);
+      done_cv.wait_for(lock, std::chrono::milliseconds(20), [&] { return !finished.empty(); });
+    } else {
       backoff.idle();
+    }
   }
 }
 
