@@ -23,10 +23,19 @@ std::string mpirun_path() {
 }
 
 ProcessOptions mpi_options() {
-  return ProcessOptions()
-      .set_env("OMPI_ALLOW_RUN_AS_ROOT", "1")
-      .set_env("OMPI_ALLOW_RUN_AS_ROOT_CONFIRM", "1")
-      .timeout(300);
+  ProcessOptions o = ProcessOptions()
+                         .set_env("OMPI_ALLOW_RUN_AS_ROOT", "1")
+                         .set_env("OMPI_ALLOW_RUN_AS_ROOT_CONFIRM", "1")
+                         .timeout(300);
+  // Under make check-sanitize: Open MPI's libraries keep memory until the process ends, which blocksim's
+  // LeakSanitizer suppressions name by library (tuning/mpi/cluster.cpp); naming them needs whole stacks, and
+  // those libraries have no frame pointers, so the ranks unwind the slow way.
+  if (const char* s = std::getenv("BLOCKSIM_SANITIZED"); s && *s) {
+    const char* asan = std::getenv("ASAN_OPTIONS");
+    o.set_env("ASAN_OPTIONS",
+              std::string(asan && *asan ? std::string(asan) + ":" : "") + "fast_unwind_on_malloc=0");
+  }
+  return o;
 }
 
 std::vector<std::string> mpirun_args(int ranks, const std::vector<std::string>& blocksim_args) {

@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <chrono>
 #include <condition_variable>
+#include <cstdlib>
 #include <deque>
 #include <exception>
 #include <iostream>
@@ -93,6 +94,9 @@ struct Peer {
 class MpiCluster final : public tune::Cluster {
  public:
   MpiCluster() {
+#if defined(__SANITIZE_ADDRESS__)
+    ::setenv("OMPI_MCA_mca_base_component_disable_dlclose", "1", 0);  // see __lsan_default_suppressions
+#endif
     int provided = 0;
     MPI_Init_thread(nullptr, nullptr, MPI_THREAD_FUNNELED, &provided);
     if (provided < MPI_THREAD_FUNNELED) {
@@ -124,12 +128,22 @@ class MpiCluster final : public tune::Cluster {
     if (!lost_) MPI_Finalize();
   }
 
-  unsigned default_threads() const override { return default_threads_; }
-  int rank() const override { return rank_; }
-  int size() const override { return size_; }
+  unsigned default_threads() const override {
+    return default_threads_;
+  }
+  int rank() const override {
+    return rank_;
+  }
+  int size() const override {
+    return size_;
+  }
 
-  void set_loss_note(std::string note) override { note_ = std::move(note); }
-  void watch(const std::atomic<bool>* stop) override { stop_ = stop; }
+  void set_loss_note(std::string note) override {
+    note_ = std::move(note);
+  }
+  void watch(const std::atomic<bool>* stop) override {
+    stop_ = stop;
+  }
 
   unsigned threads(const tune::Evaluator& local) override {
     unsigned n = local.threads();
@@ -519,6 +533,18 @@ void MpiCluster::serve(tune::Evaluator* local, const tune::PointMap& map, const 
 }
 
 }  // namespace
+
+// Under AddressSanitizer (make check-sanitize) LeakSanitizer would report what Open MPI keeps until the
+// process ends (its components, hwloc's topology, PMIx): not ours to free, so not reported. MPI_Init is told
+// not to unload its components at the end, so that their frames can be named here; matching a library needs
+// whole stacks (ASAN_OPTIONS=fast_unwind_on_malloc=0, as tests/mpi sets it), since Open MPI has no frame
+// pointers.
+#if defined(__SANITIZE_ADDRESS__)
+extern "C" const char* __lsan_default_suppressions() {
+  return "leak:libmpi.so\nleak:libopen-pal.so\nleak:libopen-rte.so\nleak:libpmix.so\nleak:libhwloc.so\n"
+         "leak:libevent\nleak:mca_\n";
+}
+#endif
 
 bool built_with_mpi() {
   return true;
