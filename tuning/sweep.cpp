@@ -129,12 +129,13 @@ SweepOutcome run_sweep(const SweepArgs& a, std::ostream& out, std::ostream& err)
     a.cluster->set_loss_note("a sweep keeps no checkpoint: run it again");
   }
 
-  // In chunks, for progress; the results do not depend on the chunking. On MPI ranks a chunk is a barrier that
-  // leaves ranks idle while the last rows finish, so there are at most 50 of them.
+  // In chunks, for progress; the results do not depend on the chunking. On MPI ranks a chunk is a barrier
+  // that leaves ranks idle while the last rows finish, so there are at most 50 of them.
   const auto start = std::chrono::steady_clock::now();
   std::size_t chunk = std::max<std::size_t>(4 * ev.threads(), 1);
   if (a.cluster)
-    chunk = std::max<std::size_t>(chunk * static_cast<std::size_t>(a.cluster->size()), (points.size() + 49) / 50);
+    chunk =
+        std::max<std::size_t>(chunk * static_cast<std::size_t>(a.cluster->size()), (points.size() + 49) / 50);
   Progress progress(err, a.terminal, "sweep", points.size(), 0, 0,
                     std::max<std::size_t>(points.size() / 10, 1));
   double best = std::numeric_limits<double>::infinity();
