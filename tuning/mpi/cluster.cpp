@@ -72,9 +72,9 @@ bool send(int dest, int tag, const wire::Writer& w = {}) {
 // the threads that evaluate.
 class Backoff {
  public:
-  void idle() {
-    std::this_thread::sleep_for(std::chrono::microseconds(us_));
-    us_ = std::min(us_ * 2, 250);
+  void idle(int cap_us = 250) {
+    std::this_thread::sleep_for(std::chrono::microseconds(std::min(us_, cap_us)));
+    us_ = std::min(us_ * 2, cap_us);
   }
   void reset() { us_ = 20; }
 
@@ -326,12 +326,21 @@ void MpiCluster::evaluate(tune::Evaluator& local, const tune::PointMap& map, std
     }
   } join{helper, next, n};
 
+  // While many points are left, each thread of another rank gets a second one to start as soon as its first
+  // is done: it then never waits for this thread, which can poll ten times less often, sparing the core it
+  // shares with this rank's own evaluations. Near the end of the batch, one point per thread, so that no
+  // point waits behind another while a thread elsewhere is free.
+  std::size_t slots = local.threads();
+  for (int r = 1; r < size_; ++r)
+    if (peers_[r].ready && !peers_[r].lost) slots += peers_[r].threads;
   Batch batch{out, 0, &next};
   Backoff backoff;
   for (;;) {
+    const std::size_t claimed = std::min(next.load(), n);
+    const std::size_t depth = n - claimed >= 2 * slots ? 2 : 1;
     for (int r = 1; r < size_; ++r) {
       Peer& p = peers_[r];
-      while (p.ready && !p.lost && p.outstanding < p.threads) {
+      while (p.ready && !p.lost && p.outstanding < p.threads * depth) {
         const std::size_t i = next.fetch_add(1);
         if (i >= n) break;
         wire::Writer w;
@@ -353,7 +362,7 @@ void MpiCluster::evaluate(tune::Evaluator& local, const tune::PointMap& map, std
     if (heard)
       backoff.reset();
     else
-      backoff.idle();
+      backoff.idle(depth == 2 ? 2500 : 250);
   }
   if (local_error) std::rethrow_exception(local_error);
 }
