@@ -67,9 +67,9 @@ bool send(int dest, int tag, const wire::Writer& w = {}) {
                   MPI_COMM_WORLD) == MPI_SUCCESS;
 }
 
-// Sleeps between polls that found nothing: 20 us, doubling up to 250 us. A result then waits 0.1 ms on
-// average for its next point (under 1 % of a 20 ms run), and a poll (a few us) takes about 1 % of a core from
-// the threads that evaluate.
+// Sleeps between polls that found nothing: 20 us, doubling up to a cap (250 us unless told). A result then
+// waits 0.1 ms on average for its next point (under 1 % of a 20 ms run), and a poll (a few us) takes about 1
+// % of a core from the threads that evaluate.
 class Backoff {
  public:
   void idle(int cap_us = 250) {
