@@ -2,7 +2,7 @@
 diagram: pid.yaml
 tunables:
   # The rate estimate's filter: a longer time constant quiets the encoder noise and lags the rate.
-  - {name: vel.tau, lower: 0.0002, upper: 0.05, scale: log}
+  - {name: vel.tau, lower: 0.0002, upper: 0.2, scale: log}
   - {name: "ctrl.kp[0]", lower: 1, upper: 20000, scale: log}
   - {name: "ctrl.kp[1]", lower: 1, upper: 20000, scale: log}
   - {name: "ctrl.kp[2]", lower: 1, upper: 20000, scale: log}

@@ -2,13 +2,13 @@
 diagram: smc.yaml
 tunables:
   # The rate estimate's filter: a longer time constant quiets the encoder noise and lags the rate.
-  - {name: vel.tau, lower: 0.0002, upper: 0.05, scale: log}
+  - {name: vel.tau, lower: 0.0002, upper: 0.2, scale: log}
   - {name: "ctrl.lambda[0]", lower: 1, upper: 200, scale: log}
   - {name: "ctrl.lambda[1]", lower: 1, upper: 200, scale: log}
   - {name: "ctrl.lambda[2]", lower: 1, upper: 200, scale: log}
-  - {name: "ctrl.k[0]", lower: 0.1, upper: 500, scale: log}
-  - {name: "ctrl.k[1]", lower: 0.1, upper: 500, scale: log}
-  - {name: "ctrl.k[2]", lower: 0.1, upper: 500, scale: log}
+  - {name: "ctrl.k[0]", lower: 0.1, upper: 2000, scale: log}
+  - {name: "ctrl.k[1]", lower: 0.1, upper: 2000, scale: log}
+  - {name: "ctrl.k[2]", lower: 0.1, upper: 2000, scale: log}
 objective:
   # The paper's MSE (eq. 50) of the three joints, plus what a designer also pays for (weights in the README):
   #  - chattering: torque reversals per second (a reversal counts once the torque has come back 1 N m), mean
