@@ -163,6 +163,8 @@ class MpiCluster final : public tune::Cluster {
   struct Batch;
   void handle(const Message& m, Batch* batch);
   void check_liveness();
+  // Handles every message that has arrived, checks the other ranks are alive, and backs off when nothing did.
+  void drain(Backoff& backoff);
   void await_ready();
   void ping(int r, Clock::duration limit);
   [[noreturn]] void lose(int r, const std::string& why);
@@ -367,6 +369,19 @@ void MpiCluster::evaluate(tune::Evaluator& local, const tune::PointMap& map, std
   if (local_error) std::rethrow_exception(local_error);
 }
 
+void MpiCluster::drain(Backoff& backoff) {
+  bool heard = false;
+  while (auto m = poll()) {
+    heard = true;
+    handle(*m, nullptr);
+  }
+  check_liveness();
+  if (heard)
+    backoff.reset();
+  else
+    backoff.idle();
+}
+
 void MpiCluster::check_ranks() {
   if (stop_ && stop_->load()) stop_seen_ = true;
   for (int r = 1; r < size_; ++r)
@@ -376,16 +391,7 @@ void MpiCluster::check_ranks() {
     bool waiting = false;
     for (int r = 1; r < size_; ++r) waiting = waiting || (peers_[r].pinged && !peers_[r].lost);
     if (!waiting) return;
-    bool heard = false;
-    while (auto m = poll()) {
-      heard = true;
-      handle(*m, nullptr);
-    }
-    check_liveness();
-    if (heard)
-      backoff.reset();
-    else
-      backoff.idle();
+    drain(backoff);
   }
 }
 
@@ -401,16 +407,7 @@ tune::Evaluator::Effort MpiCluster::remote_effort() {
   }
   Backoff backoff;
   while (efforts_in_ < asked) {
-    bool heard = false;
-    while (auto m = poll()) {
-      heard = true;
-      handle(*m, nullptr);
-    }
-    check_liveness();
-    if (heard)
-      backoff.reset();
-    else
-      backoff.idle();
+    drain(backoff);
   }
   tune::Evaluator::Effort total;
   for (const auto& e : efforts_) total = total + e;
