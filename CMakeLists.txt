@@ -122,11 +122,15 @@ if(BLOCKSIM_FUZZ)
     message(FATAL_ERROR "BLOCKSIM_FUZZ needs clang++ (libFuzzer): configure with -DCMAKE_CXX_COMPILER=clang++")
   endif()
   set(fuzz_flags -fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
-  foreach(lib blocksim_util blocksim_robot blocksim_blocks blocksim_scheduler blocksim_analysis blocksim_tuning)
+  foreach(lib blocksim_util blocksim_robot blocksim_codegen_models blocksim_blocks blocksim_scheduler
+          blocksim_analysis blocksim_tuning)
     target_compile_options(${lib} PRIVATE ${fuzz_flags})
   endforeach()
-  target_compile_options(blocksim PRIVATE ${fuzz_flags})  # links against the instrumented libraries
-  target_link_options(blocksim PRIVATE -fsanitize=fuzzer-no-link,address,undefined)
+  # The programs that link the instrumented libraries: the command and the build-time code generator.
+  foreach(exe blocksim blocksim_codegen)
+    target_compile_options(${exe} PRIVATE ${fuzz_flags})
+    target_link_options(${exe} PRIVATE -fsanitize=fuzzer-no-link,address,undefined)
+  endforeach()
   add_executable(diagram_fuzzer tests/fuzz/diagram_fuzzer.cpp)
   target_compile_options(diagram_fuzzer PRIVATE -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined)
   target_link_options(diagram_fuzzer PRIVATE -fsanitize=fuzzer,address,undefined)
