@@ -73,6 +73,17 @@ const std::string kStudyBody =
     "  position: {file: resp.csv, column: \"x{i}\", reference: \"x{i}_ref\"}\n"
     "  torque: {file: force.csv, column: \"f{i}\"}\n";
 
+// A quick, quiet, one-thread run of `study` into DIR/out (what the run tests below have in common).
+StudyArgs quick_run(const TempDir& dir, const std::string& study) {
+  StudyArgs a;
+  a.study = study;
+  a.out = dir.file("out");
+  a.quick = true;
+  a.threads = 1;
+  a.quiet = true;
+  return a;
+}
+
 // Writes the files and a study; returns the formatted error of loading it with the folder removed, or "".
 std::string error_of(const std::string& study) {
   TempDir dir;
@@ -332,12 +343,7 @@ TEST(Study, QuickStudyWritesEveryOutputAndAgreesWithBlocksimMetrics) {
                     "figures: {error: off, diagrams: [{diagram: pd.yaml, file: pd.dot}]}\n"
                     "quick: {particles: 3, iterations: 2}\n"
                     "notes: {end: The end note.}\n");
-  StudyArgs a;
-  a.study = study;
-  a.out = dir.file("out");
-  a.quick = true;
-  a.threads = 1;
-  a.quiet = true;
+  const StudyArgs a = quick_run(dir, study);
   std::ostringstream out, err;
   const StudyOutcome oc = run_study(a, out, err);
   const fs::path o(a.out);
@@ -408,12 +414,7 @@ TEST(Study, FiguresPerQuantityOrPerLink) {
       dir.write("s.yaml", "study: small\nlinks: 1\n" + kStudyBody +
                               "torque_limit: [3]\nfigures: {error: off, step: {file: \"step_link{i}.png\"}}\n"
                               "quick: {particles: 3, iterations: 2}\n");
-  StudyArgs a;
-  a.study = study;
-  a.out = dir.file("out");
-  a.quick = true;
-  a.threads = 1;
-  a.quiet = true;
+  const StudyArgs a = quick_run(dir, study);
   std::ostringstream out, err;
   run_study(a, out, err);
   EXPECT_EQ(err.str(), "");
