@@ -218,41 +218,57 @@ std::vector<Sym> SymbolicDynamics::crba() {
   return M;
 }
 
+// The sum of terms as a balanced tree: the same value as a running sum up to rounding, but a critical path of
+// log2(n) additions instead of n, and these sums sit on the factorization's serial chain.
+Sym SymbolicDynamics::tree_sum(std::vector<Sym> terms) {
+  if (terms.empty()) return c(0);
+  while (terms.size() > 1) {
+    std::vector<Sym> next;
+    for (size_t i = 0; i + 1 < terms.size(); i += 2) next.push_back(terms[i] + terms[i + 1]);
+    if (terms.size() % 2 == 1) next.push_back(terms.back());
+    terms = std::move(next);
+  }
+  return terms.front();
+}
+
 std::vector<Sym> SymbolicDynamics::fdyn(const std::vector<Sym>& q, const std::vector<Sym>& qd,
                                         const std::vector<Sym>& tau, std::vector<Sym>& pivots) {
   const auto n = static_cast<size_t>(n_);
-  std::vector<Sym> x = rne(q, qd, {}, true, true);  // prepares the joint frames for crba() too
-  for (size_t i = 0; i < n; ++i) x[i] = tau[i] - x[i];
-  std::vector<Sym> A = crba();
-  const auto L = [&](size_t r, size_t col) -> Sym& { return A[col * n + r]; };
-  // Cholesky of the lower triangle, then the two triangular solves, as robot/dynamics.cpp, except that the
-  // solves multiply by the reciprocal pivots the factorization computed instead of dividing again: a division
-  // costs as much as a dozen multiplications and these sit on the critical path (a rounding of difference).
+  std::vector<Sym> b = rne(q, qd, {}, true, true);  // prepares the joint frames for crba() too
+  for (size_t i = 0; i < n; ++i) b[i] = tau[i] - b[i];
+  const std::vector<Sym> M = crba();
+  // M = L D L^T (L unit lower triangular) rather than the generic kernel's Cholesky L L^T: the same pivots
+  // D_j (the Cholesky pivots before their square roots), no square root on the serial chain from one column
+  // to the next, one reciprocal per column, and the inner sums as balanced trees. Straight-line code is
+  // bound by that chain's latency, not by its operation count, so this is where the time goes; the results
+  // differ from the generic kernel's by rounding only (tests/codegen/generated_dynamics_test.cpp).
+  std::vector<Sym> L(n * n), W(n * n), inv(n);  // W(i, j) = L(i, j) D_j, column-major like M
+  const auto at = [n](std::vector<Sym>& A, size_t r, size_t col) -> Sym& { return A[col * n + r]; };
   pivots.clear();
-  std::vector<Sym> inverse(n);
   for (size_t j = 0; j < n; ++j) {
-    Sym d = L(j, j);
-    for (size_t k = 0; k < j; ++k) d -= L(j, k) * L(j, k);
+    std::vector<Sym> terms;
+    for (size_t k = 0; k < j; ++k) terms.push_back(at(W, j, k) * at(L, j, k));
+    const Sym d = M[j * n + j] - tree_sum(terms);
     pivots.push_back(d);
-    d = Sym{&g_, g_.sqrt(d.id)};
-    L(j, j) = d;
-    const Sym inv = c(1) / d;
-    inverse[j] = inv;
+    inv[j] = c(1) / d;
     for (size_t i = j + 1; i < n; ++i) {
-      Sym s = L(i, j);
-      for (size_t k = 0; k < j; ++k) s -= L(i, k) * L(j, k);
-      L(i, j) = s * inv;
+      terms.clear();
+      for (size_t k = 0; k < j; ++k) terms.push_back(at(W, i, k) * at(L, j, k));
+      at(W, i, j) = M[j * n + i] - tree_sum(terms);
+      at(L, i, j) = at(W, i, j) * inv[j];
     }
   }
-  for (size_t i = 0; i < n; ++i) {
-    Sym s = x[i];
-    for (size_t k = 0; k < i; ++k) s -= L(i, k) * x[k];
-    x[i] = s * inverse[i];
+  std::vector<Sym> x(n);
+  for (size_t i = 0; i < n; ++i) {  // L y = b
+    std::vector<Sym> terms;
+    for (size_t k = 0; k < i; ++k) terms.push_back(at(L, i, k) * x[k]);
+    x[i] = b[i] - tree_sum(terms);
   }
-  for (size_t i = n; i-- > 0;) {
-    Sym s = x[i];
-    for (size_t k = i + 1; k < n; ++k) s -= L(k, i) * x[k];
-    x[i] = s * inverse[i];
+  for (size_t i = 0; i < n; ++i) x[i] = x[i] * inv[i];  // D z = y
+  for (size_t i = n; i-- > 0;) {                        // L^T x = z
+    std::vector<Sym> terms;
+    for (size_t k = i + 1; k < n; ++k) terms.push_back(at(L, k, i) * x[k]);
+    x[i] = x[i] - tree_sum(terms);
   }
   return x;
 }

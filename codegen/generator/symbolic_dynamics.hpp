@@ -8,7 +8,7 @@
 // code is used only for models where they are (codegen/generated_models.hpp, use_generated_dynamics).
 //
 // The arithmetic is the generic kernels', operation for operation and in the same order (but for fdyn's
-// triangular solves, see fdyn()), so generated and generic results agree to rounding
+// factorization, see fdyn()), so generated and generic results agree to rounding
 // (tests/codegen/generated_dynamics_test.cpp).
 #include <array>
 #include <string>
@@ -36,8 +36,8 @@ class SymbolicDynamics {
                        bool gravity, bool drive);
   // M(q), column-major n x n.
   std::vector<Sym> inertia(const std::vector<Sym>& q);
-  // qdd = M^-1 (tau - rne(q, qd, 0)); `pivots` receives the Cholesky pivots before their square roots
-  // (each must be > 0 and finite, else the model has no forward dynamics at q).
+  // qdd = M^-1 (tau - rne(q, qd, 0)) by M = L D L^T; `pivots` receives D, the Cholesky pivots before their
+  // square roots (each must be > 0 and finite, else the model has no forward dynamics at q).
   std::vector<Sym> fdyn(const std::vector<Sym>& q, const std::vector<Sym>& qd, const std::vector<Sym>& tau,
                         std::vector<Sym>& pivots);
 
@@ -77,6 +77,7 @@ class SymbolicDynamics {
   V3 rot_t(const Frame& j, Sym ct, Sym st, const V3& v);
   void prepare(const std::vector<Sym>& q);
   std::vector<Sym> crba();
+  Sym tree_sum(std::vector<Sym> terms);
 
   struct DhRow {  // one row of the DH table, folded
     bool revolute = true;
