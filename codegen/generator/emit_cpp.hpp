@@ -1,7 +1,8 @@
 #pragma once
 // Prints the part of an expression graph that some outputs need as the body of a C++ function: one
-// `const double tN = ...;` per operation in dependency order (the graph's node order), constants as
-// round-trip literals, model fields and arguments by name.
+// `const double tN = ...;` per operation, in an order that interleaves long dependency chains with
+// independent work (list scheduling, see emit_cpp.cpp), constants as round-trip literals, model fields and
+// arguments by name.
 #include <ostream>
 #include <string>
 #include <vector>
