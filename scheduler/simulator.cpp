@@ -144,16 +144,14 @@ double Engine::next_hit_after(double t) const {
 // ---- faults ----
 namespace {
 // Every major step scans all signals and states, so this is written to vectorise: a double is NaN or Inf
-// exactly when its exponent bits are all ones, and OR-ing that test over the array needs no branch per
-// element (an early exit would, and stops the compiler from vectorising).
+// exactly when its exponent bits are all ones, and then adding one to the exponent field carries into the
+// sign bit. OR-ing those sums over the array needs no branch and no 64-bit compare (which SSE2, the x86-64
+// baseline, lacks), so the loop runs two doubles at a time; an early exit would stop that.
 bool all_finite(const double* p, size_t n) {
-  constexpr std::uint64_t kExponent = 0x7ff0000000000000ULL;
-  std::uint64_t bad = 0;
-  for (size_t i = 0; i < n; ++i) {
-    const auto bits = std::bit_cast<std::uint64_t>(p[i]);
-    bad |= static_cast<std::uint64_t>((bits & kExponent) == kExponent);
-  }
-  return bad == 0;
+  constexpr std::uint64_t kExponent = 0x7ff0000000000000ULL, kExponentOne = 0x0010000000000000ULL;
+  std::uint64_t carry = 0;
+  for (size_t i = 0; i < n; ++i) carry |= (std::bit_cast<std::uint64_t>(p[i]) & kExponent) + kExponentOne;
+  return (carry >> 63) == 0;
 }
 }  // namespace
 
