@@ -3,6 +3,7 @@
 // parameters of each link and its drive. Constant once built; algorithms take it by const reference together
 // with a per-thread Workspace (Pinocchio's Model/Data split).
 #include <array>
+#include <cmath>
 #include <limits>
 #include <string>
 #include <utility>
@@ -49,6 +50,21 @@ struct Link {
 // The joint-side resolution of a link's encoder, 2 pi / (encoder_counts |G|) rad (m for a prismatic joint);
 // 0 when the link has no encoder.
 double encoder_resolution(const Link& link);
+
+// What an encoder of that joint-side resolution reports for the angle q: the nearest multiple of the
+// resolution, halves away from zero (std::round), q itself for resolution 0. The same value as
+// std::round(q / resolution) * resolution, computed without a library call (the plant evaluates it for every
+// joint at every solver stage): the conversion truncates, q / r - trunc is exact, and copysign keeps the
+// sign of a zero.
+inline double encoder_reading(double q, double resolution) {
+  if (!(resolution > 0)) return q;
+  const double v = q / resolution;
+  if (!(std::abs(v) < 0x1p52)) return std::round(v) * resolution;  // whole already, or Inf / NaN
+  const double whole = static_cast<double>(static_cast<long long>(v));
+  const double fraction = v - whole;
+  const double rounded = whole + static_cast<double>(fraction >= 0.5) - static_cast<double>(fraction <= -0.5);
+  return std::copysign(rounded, v) * resolution;
+}
 
 // What the dynamics kernels read, computed once by finalize(): every chain is handled in joint frames (the
 // modified-DH frame of each link, z on its joint axis), into which standard-DH inertial data are transformed.

@@ -79,9 +79,7 @@ class RobotDynamics final : public Block {
       const auto k = static_cast<size_t>(i);
       q[k] = x[k];
       qd[k] = x[static_cast<size_t>(n_ + i)];
-      // The encoder: the nearest multiple of its joint-side resolution.
-      const double r = resolution_(i);
-      q_enc[k] = r > 0 ? std::round(x[k] / r) * r : x[k];
+      q_enc[k] = robot::encoder_reading(x[k], resolution_(i));
       applied[k] = drive(tau[k], i);
     }
   }
