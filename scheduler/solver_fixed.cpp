@@ -17,19 +17,20 @@ void euler_step(Engine& e, double t0, double h, double* x) {
   for (int i = 0; i < nx; ++i) x[i] += h * k1[i];
 }
 
+// x is the context's own state vector (Engine::x()): each stage's state is written straight into it, where
+// eval() reads it, rather than into scratch that eval() would copy in.
 void rk4_step(Engine& e, double t0, double h, double* x) {
   const int nx = e.nx();
   auto& w = e.work();
-  double *k1 = w[0].data(), *k2 = w[1].data(), *k3 = w[2].data(), *k4 = w[3].data(), *xt = w[4].data(),
-         *x0 = w[5].data();
+  double *k1 = w[0].data(), *k2 = w[1].data(), *k3 = w[2].data(), *k4 = w[3].data(), *x0 = w[5].data();
   e.eval(t0, x, k1, false);
-  std::copy(x, x + nx, x0);  // eval() writes each stage's state into the context
-  for (int i = 0; i < nx; ++i) xt[i] = x0[i] + 0.5 * h * k1[i];
-  e.eval(t0 + 0.5 * h, xt, k2, true);
-  for (int i = 0; i < nx; ++i) xt[i] = x0[i] + 0.5 * h * k2[i];
-  e.eval(t0 + 0.5 * h, xt, k3, true);
-  for (int i = 0; i < nx; ++i) xt[i] = x0[i] + h * k3[i];
-  e.eval(t0 + h, xt, k4, true);
+  std::copy(x, x + nx, x0);
+  for (int i = 0; i < nx; ++i) x[i] = x0[i] + 0.5 * h * k1[i];
+  e.eval(t0 + 0.5 * h, x, k2, true);
+  for (int i = 0; i < nx; ++i) x[i] = x0[i] + 0.5 * h * k2[i];
+  e.eval(t0 + 0.5 * h, x, k3, true);
+  for (int i = 0; i < nx; ++i) x[i] = x0[i] + h * k3[i];
+  e.eval(t0 + h, x, k4, true);
   for (int i = 0; i < nx; ++i) x[i] = x0[i] + h / 6.0 * (k1[i] + 2 * k2[i] + 2 * k3[i] + k4[i]);
 }
 

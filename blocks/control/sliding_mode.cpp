@@ -46,26 +46,32 @@ class SlidingMode final : public ModelBasedController {
     set_states(surface_ == Surface::Integral ? n_ : 0, 0);  // ismc: x = int e dt, from 0
   }
 
+  // Per joint, as plain loops: this runs at every solver stage of a closed loop.
   void outputs(const BlockIo& io) const override {
-    const auto q = io.vin(in_q), qd = io.vin(in_qd);
-    const robot::VectorJ e = q - io.vin(in_ref);      // eq. 23
-    const robot::VectorJ de = qd - io.vin(in_ref_d);  // eq. 30
-    const auto& L = lambda_;
-    robot::VectorJ s, v;
-    if (surface_ == Surface::Proportional) {
-      s = de + L.cwiseProduct(e);                  // eq. 29 / 31
-      v = io.vin(in_ref_dd) - L.cwiseProduct(de);  // eq. 36: makes ds/dt = 0 on the model
-    } else {
-      const auto x = io.vx();
-      s = de + 2 * L.cwiseProduct(e) + L.cwiseProduct(L).cwiseProduct(x);  // eq. 40 (cleaned)
-      v = io.vin(in_ref_dd) - 2 * L.cwiseProduct(de) -
-          L.cwiseProduct(L).cwiseProduct(e);  // eq. 41 (sign fixed)
+    const auto q = io.in(in_q), qd = io.in(in_qd), ref = io.in(in_ref), ref_d = io.in(in_ref_d),
+               ref_dd = io.in(in_ref_dd);
+    const bool integral = surface_ == Surface::Integral;
+    const auto x = io.x();
+    robot::VectorJ s(n_), v(n_);
+    for (int i = 0; i < n_; ++i) {
+      const auto k = static_cast<size_t>(i);
+      const double L = lambda_[i];
+      const double e = q[k] - ref[k];      // eq. 23
+      const double de = qd[k] - ref_d[k];  // eq. 30
+      if (integral) {
+        s[i] = de + 2 * L * e + L * L * x[k];       // eq. 40 (cleaned)
+        v[i] = ref_dd[k] - 2 * L * de - L * L * e;  // eq. 41 (sign fixed)
+      } else {
+        s[i] = de + L * e;          // eq. 29 / 31
+        v[i] = ref_dd[k] - L * de;  // eq. 36: makes ds/dt = 0 on the model
+      }
     }
-    robot::VectorJ tau = inverse_dynamics(io, v);  // eq. 43 (cleaned): tau_eq = M^ v + C^ qd + g^ (+ F^)
-    for (int i = 0; i < n_; ++i) tau[i] -= k_[i] * switching(s[i], phi_[i]);  // eqs. 37-38, 45 (sign fixed)
-    auto out = io.vout(0);
-    out = tau;
-    saturate(io.out(0));
+    const robot::VectorJ tau =
+        inverse_dynamics(io, v);  // eq. 43 (cleaned): tau_eq = M^ v + C^ qd + g^ (+ F^)
+    const auto out = io.out(0);
+    for (int i = 0; i < n_; ++i)  // eqs. 37-38, 45 (sign fixed)
+      out[static_cast<size_t>(i)] = tau[i] - k_[i] * switching(s[i], phi_[i]);
+    saturate(out);
     if (output_s_) io.vout(1) = s;
   }
 
@@ -111,7 +117,7 @@ class SlidingMode final : public ModelBasedController {
   bool output_s_;
   bool on_surface_;   // ismc with start_on_surface
   bool anti_windup_;  // ismc with anti_windup (acts only with tau_max)
-  Eigen::VectorXd lambda_, k_, phi_;
+  robot::VectorJ lambda_, k_, phi_;
 };
 
 }  // namespace
