@@ -74,14 +74,19 @@ for d in pid smc ismc; do
 done
 e1=$(jget "$tt" evaluations/puma_ismc/1/real_time items_per_second)
 e2=$(jget "$tt" evaluations/puma_ismc/2/real_time items_per_second)
-row "tuning evaluations/s, 1 thread (ismc_tune.yaml)" "" "$(fmt "$e1" 1)" ""
-row "tuning evaluations/s, 2 threads (ismc_tune.yaml)" "" "$(fmt "$e2" 1)" ""
+# Targets: 2.5 x what the same tuning managed before the generated dynamics (52.9 / 93.5 evaluations/s).
+row "tuning evaluations/s, 1 thread (ismc_tune.yaml)" "" "$(fmt "$e1" 1)" ">= 132 (2.5 x 52.9)"
+row "tuning evaluations/s, 2 threads (ismc_tune.yaml)" "" "$(fmt "$e2" 1)" ">= 234 (2.5 x 93.5)"
 scale=""
 [ -n "$e1" ] && [ -n "$e2" ] && scale=$(awk -v a="$e1" -v b="$e2" 'BEGIN { print b / a }')
 row "tuning scaling 2 threads / 1 thread" "" "$(fmt "$scale" 2)" ">= 1.8"
-# "[ alloc    ] FILE: N extra allocations over M extra steps": N is what the steps after the first run allocate.
-while read -r _ _ _ file extra _ _ _ steps _; do
-  row "heap allocations in $steps steps after the first, ${file%:}" "" "$extra" "0"
+# "[ alloc    ] WHAT: N extra allocations over M extra steps (...)": N is what the steps after the first run
+# allocate; WHAT names the diagram (and "streaming its scopes" for the run that writes CSV as it goes).
+while IFS= read -r line; do
+  what=${line#*] }
+  what=${what%%: *}
+  counts=$(sed -E 's/.*: ([0-9]+) extra allocations over ([0-9]+) extra steps.*/\1 \2/' <<<"$line")
+  row "heap allocations in ${counts#* } steps after the first, $what" "" "${counts%% *}" "0"
 done < <(grep '^\[ alloc' "$alloc_log")
 echo "raw JSON: $out/*.json"
 # Real tunings on 1 process and on 2 MPI ranks (skipped, saying so, without mpirun).

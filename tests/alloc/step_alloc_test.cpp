@@ -58,9 +58,10 @@ void expect_no_per_step_allocation(const char* file, const std::string& stream_d
   // Printed for the bench table (scripts/bench.sh greps "[ alloc    ]"): the extra allocations of the long
   // run.
   std::printf(
-      "[ alloc    ] %s: %ld extra allocations over %lld extra steps (%ld in a %lld-step run, %ld in a "
+      "[ alloc    ] %s%s: %ld extra allocations over %lld extra steps (%ld in a %lld-step run, %ld in a "
       "%ld-step run)\n",
-      file, long_run - short_run, r.steps - short_steps, long_run, r.steps, short_run, short_steps);
+      file, stream_dir.empty() ? "" : " streaming its scopes", long_run - short_run, r.steps - short_steps,
+      long_run, r.steps, short_run, short_steps);
 #endif
 }
 
