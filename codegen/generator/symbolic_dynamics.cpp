@@ -237,24 +237,29 @@ std::vector<Sym> SymbolicDynamics::fdyn(const std::vector<Sym>& q, const std::ve
   std::vector<Sym> b = rne(q, qd, {}, true, true);  // prepares the joint frames for crba() too
   for (size_t i = 0; i < n; ++i) b[i] = tau[i] - b[i];
   const std::vector<Sym> M = crba();
-  // M = L D L^T (L unit lower triangular) rather than the generic kernel's Cholesky L L^T: the same pivots
-  // D_j (the Cholesky pivots before their square roots), no square root on the serial chain from one column
-  // to the next, one reciprocal per column, and the inner sums as balanced trees. Straight-line code is
-  // bound by that chain's latency, not by its operation count, so this is where the time goes; the results
-  // differ from the generic kernel's by rounding only (tests/codegen/generated_dynamics_test.cpp).
-  std::vector<Sym> L(n * n), W(n * n), inv(n);  // W(i, j) = L(i, j) D_j, column-major like M
-  const auto at = [n](std::vector<Sym>& A, size_t r, size_t col) -> Sym& { return A[col * n + r]; };
+  // M = L D L^T (L unit lower triangular) rather than the generic kernel's Cholesky L L^T: no square root on
+  // the serial chain from one column to the next, one reciprocal per column, and the inner sums as balanced
+  // trees. And the joints in reverse, from the tip to the base (the order of Featherstone's LTDL): the
+  // composite-inertia recursion finishes the tip's entries of M first and the base's last, so the
+  // factorization starts while the rest of M is still being computed. Straight-line code is bound by that
+  // chain's latency, not by its operation count, so this is where the time goes. The pivots are those of
+  // this order; all are positive exactly when M is positive definite, in any order. The results differ from
+  // the generic kernel's by rounding only (tests/codegen/generated_dynamics_test.cpp).
+  const auto tip_first = [n](size_t i) { return n - 1 - i; };
+  const auto A = [&](size_t r, size_t col) { return M[tip_first(col) * n + tip_first(r)]; };
+  std::vector<Sym> L(n * n), W(n * n), inv(n);  // W(i, j) = L(i, j) D_j, column-major
+  const auto at = [n](std::vector<Sym>& X, size_t r, size_t col) -> Sym& { return X[col * n + r]; };
   pivots.clear();
   for (size_t j = 0; j < n; ++j) {
     std::vector<Sym> terms;
     for (size_t k = 0; k < j; ++k) terms.push_back(at(W, j, k) * at(L, j, k));
-    const Sym d = M[j * n + j] - tree_sum(terms);
+    const Sym d = A(j, j) - tree_sum(terms);
     pivots.push_back(d);
     inv[j] = c(1) / d;
     for (size_t i = j + 1; i < n; ++i) {
       terms.clear();
       for (size_t k = 0; k < j; ++k) terms.push_back(at(W, i, k) * at(L, j, k));
-      at(W, i, j) = M[j * n + i] - tree_sum(terms);
+      at(W, i, j) = A(i, j) - tree_sum(terms);
       at(L, i, j) = at(W, i, j) * inv[j];
     }
   }
@@ -262,7 +267,7 @@ std::vector<Sym> SymbolicDynamics::fdyn(const std::vector<Sym>& q, const std::ve
   for (size_t i = 0; i < n; ++i) {  // L y = b
     std::vector<Sym> terms;
     for (size_t k = 0; k < i; ++k) terms.push_back(at(L, i, k) * x[k]);
-    x[i] = b[i] - tree_sum(terms);
+    x[i] = b[tip_first(i)] - tree_sum(terms);
   }
   for (size_t i = 0; i < n; ++i) x[i] = x[i] * inv[i];  // D z = y
   for (size_t i = n; i-- > 0;) {                        // L^T x = z
@@ -270,7 +275,9 @@ std::vector<Sym> SymbolicDynamics::fdyn(const std::vector<Sym>& q, const std::ve
     for (size_t k = i + 1; k < n; ++k) terms.push_back(at(L, k, i) * x[k]);
     x[i] = x[i] - tree_sum(terms);
   }
-  return x;
+  std::vector<Sym> qdd(n);
+  for (size_t i = 0; i < n; ++i) qdd[tip_first(i)] = x[i];
+  return qdd;
 }
 
 SymbolicDynamics::Pose4 SymbolicDynamics::link_transform(const DhRow& l, Sym q) {
