@@ -48,12 +48,12 @@ class JointController : public Block {
   // Same for a parameter that may be absent (then n copies of `fallback`).
   Eigen::VectorXd per_joint_or(const Params& p, const std::string& name, double fallback) const;
 
-  // tau_max: |tau_i| <= tau_max_i (infinity when the parameter is absent).
+  // tau_max: |tau_i| <= tau_max_i (infinity when the parameter is absent). limit() is one joint's, for a loop
+  // that computes the torque and stores it once (a separate pass over values just stored by single writes
+  // stalls on reading them back as pairs).
+  double limit(int i, double tau_i) const { return std::clamp(tau_i, -tau_max_[i], tau_max_[i]); }
   void saturate(std::span<double> tau) const {
-    for (size_t i = 0; i < tau.size(); ++i) {
-      const double lim = tau_max_[static_cast<Eigen::Index>(i)];
-      tau[i] = std::clamp(tau[i], -lim, lim);
-    }
+    for (size_t i = 0; i < tau.size(); ++i) tau[i] = limit(static_cast<int>(i), tau[i]);
   }
   bool limited() const { return limited_; }
   double tau_max(int i) const { return tau_max_[i]; }

@@ -52,18 +52,16 @@ class Pid final : public JointController {
     const auto ref = io.in(in_ref), q = io.in(in_q), x = io.x();
     auto tau = io.out(0);
     const size_t n = tau.size();
-    for (size_t i = 0; i < n; ++i) {
+    // Gravity feed-forward g(q) from the controller's model: then the integral need not hold the arm up.
+    robot::VectorJ g = robot::VectorJ::Zero(static_cast<Eigen::Index>(n));  // fixed capacity: no heap
+    if (model_) g = robot::gravload(*model_, ws_, io.vin(in_q));
+    for (size_t i = 0; i < n; ++i) {  // one pass, each torque stored once (see JointController::limit)
       const auto k = static_cast<Eigen::Index>(i);
       const double e =
           q[i] - ref[i];  // docs/CONTROLLERS.md's e = q - q_d; the paper's eq. 20 uses q_d - q and +gains
-      tau[i] = -(kp_[k] * e + ki_[k] * x[i] + kd_[k] * rate(io, i, e));
+      const double pid = -(kp_[k] * e + ki_[k] * x[i] + kd_[k] * rate(io, i, e));
+      tau[i] = limit(static_cast<int>(i), model_ ? pid + g[k] : pid);
     }
-    if (model_) {
-      // Gravity feed-forward g(q) from the controller's model: then the integral need not hold the arm up.
-      const robot::VectorJ g = robot::gravload(*model_, ws_, io.vin(in_q));  // fixed capacity: no heap
-      for (size_t i = 0; i < n; ++i) tau[i] += g[static_cast<Eigen::Index>(i)];
-    }
-    saturate(tau);
   }
 
   void derivatives(const BlockIo& io) const override {

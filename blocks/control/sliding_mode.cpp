@@ -69,9 +69,8 @@ class SlidingMode final : public ModelBasedController {
     const robot::VectorJ tau =
         inverse_dynamics(io, v);  // eq. 43 (cleaned): tau_eq = M^ v + C^ qd + g^ (+ F^)
     const auto out = io.out(0);
-    for (int i = 0; i < n_; ++i)  // eqs. 37-38, 45 (sign fixed)
-      out[static_cast<size_t>(i)] = tau[i] - k_[i] * switching(s[i], phi_[i]);
-    saturate(out);
+    for (int i = 0; i < n_; ++i)  // eqs. 37-38, 45 (sign fixed), within tau_max
+      out[static_cast<size_t>(i)] = limit(i, tau[i] - k_[i] * switching(s[i], phi_[i]));
     if (output_s_) io.vout(1) = s;
   }
 
