@@ -80,9 +80,30 @@ std::vector<size_t> Engine::live_order() {
       if (src.valid()) mark(src.block);
     }
   }
+  // Which outputs the live blocks read, so that a block may skip the others (BlockIo::output_read).
+  for (size_t b = 0; b < n; ++b) c_.slot(b).io.out_read_ = 0;
+  for (size_t b = 0; b < n; ++b) {
+    if (!live_[b]) continue;
+    for (const OutputRef& src : d_.compiled(b).sources) {
+      if (src.valid() && src.port < 64) c_.slot(src.block).io.out_read_ |= std::uint64_t{1} << src.port;
+    }
+  }
+  // A block listed twice (order_blocks in diagram.cpp: an early entry for the outputs that read only its
+  // states, then the full one after its feedthrough inputs) needs the second call only when something reads
+  // one of its feedthrough outputs; otherwise that call would only recompute the state outputs.
+  const auto reads_feedthrough_output = [&](size_t b) {
+    const auto& outs = c_.block(b).output_ports();
+    for (size_t i = 0; i < outs.size(); ++i) {
+      if (outs[i].feedthrough && c_.slot(b).io.output_read(static_cast<int>(i))) return true;
+    }
+    return false;
+  };
+  std::vector<char> listed(n, 0);
   std::vector<size_t> order;
   for (size_t b : d_.order()) {
-    if (live_[b]) order.push_back(b);
+    if (!live_[b] || (listed[b] && !reads_feedthrough_output(b))) continue;
+    listed[b] = 1;
+    order.push_back(b);
   }
   return order;
 }

@@ -7,6 +7,7 @@
 // simulation loop: no I/O, no global state, no heap allocation, and they must not change the block itself —
 // everything that changes during a run lives in the Context and is reached through BlockIo.
 #include <Eigen/Dense>
+#include <cstdint>
 #include <span>
 #include <string>
 #include <vector>
@@ -65,6 +66,12 @@ class BlockIo {
 
   std::span<const double> in(int i) const { return {in_[i], static_cast<size_t>(in_w_[i])}; }
   std::span<double> out(int i) const { return {out_[i], static_cast<size_t>(out_w_[i])}; }
+  // Whether anything in this run reads output i: an input of a block that runs, or a scope being recorded.
+  // outputs() may skip an output nothing reads (its values are then left as they were). Always true outside
+  // a simulation, and for i >= 64. (A block with outputs that read only its states and feedthrough inputs is
+  // called twice per evaluation, the second time after its inputs; the engine leaves that call out when
+  // nothing reads a feedthrough output, so derivatives() must not read those.)
+  bool output_read(int i) const { return i >= 64 || ((out_read_ >> i) & 1U) != 0; }
   bool connected(int i) const { return in_connected_[i] != 0; }
   std::span<const double> x() const { return {x_, static_cast<size_t>(nx_)}; }  // continuous state
   std::span<double> x_mut() const { return {x_, static_cast<size_t>(nx_)}; }    // initialize/constrain only
@@ -103,6 +110,7 @@ class BlockIo {
   double* z_ = nullptr;
   int nz_ = 0;
   const char** fault_ = nullptr;
+  std::uint64_t out_read_ = ~std::uint64_t{0};  // bit i: output i is read (set by the Engine for its run)
 };
 
 class Block {

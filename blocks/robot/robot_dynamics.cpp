@@ -71,16 +71,19 @@ class RobotDynamics final : public Block {
     for (int i = 0; i < n_; ++i) x[static_cast<size_t>(i)] = q0_(i), x[static_cast<size_t>(n_ + i)] = qd0_(i);
   }
 
+  // q_enc and tau_applied only when something reads them: this runs at every solver stage, and a closed
+  // loop on exact angles reads neither.
   void outputs(const BlockIo& io) const override {
     const auto x = io.x();
     const auto tau = io.in(0);
     auto q = io.out(0), qd = io.out(1), q_enc = io.out(2), applied = io.out(3);
+    const bool encoders = io.output_read(2), drives = io.output_read(3);
     for (int i = 0; i < n_; ++i) {
       const auto k = static_cast<size_t>(i);
       q[k] = x[k];
       qd[k] = x[static_cast<size_t>(n_ + i)];
-      q_enc[k] = robot::encoder_reading(x[k], resolution_(i));
-      applied[k] = drive(tau[k], i);
+      if (encoders) q_enc[k] = robot::encoder_reading(x[k], resolution_(i));
+      if (drives) applied[k] = drive(tau[k], i);
     }
   }
 

@@ -80,5 +80,31 @@ TEST(StateOutputLoop, AppliedTorqueIsTheClampedCommandAtTheSameTime) {
   EXPECT_NEAR(q[10], 0.5 * 2 / 0.275 * 0.01, 1e-9);
 }
 
+// Outputs nothing reads are not computed (BlockIo::output_read), and the plant's second call in the order,
+// which exists for tau_applied, is left out when nothing reads tau_applied: the run is the same to the bit.
+TEST(StateOutputLoop, OutputsNothingReadsAreLeftOutWithTheSameResult) {
+  TempDir dir;
+  dir.write("robots/flat_link.yaml", kLink);
+  std::string only_q = kLoop;
+  const std::string applied_edge = "  - arm.tau_applied -> scope.u2\n";
+  only_q.replace(only_q.find(applied_edge), applied_edge.size(), "  - ctrl -> scope.u2\n");
+  auto full = testing::load_text(dir, kLoop);
+  auto lean = testing::load_text(dir, only_q);
+  Context a(full), b(lean);
+  ASSERT_TRUE(simulate(a, full->solver()).ok);
+  ASSERT_TRUE(simulate(b, lean->solver()).ok);
+  EXPECT_EQ(testing::column(a, "scope", "q"), testing::column(b, "scope", "q"));
+  EXPECT_EQ(testing::column(a, "scope", "tau"), testing::column(b, "scope", "tau"));
+  // In the lean run tau_applied (read by no one) and q_enc (read only by a terminator, which does not run)
+  // were never written: they hold the zeros of the reset, while q moved.
+  const auto& slot = b.slot(static_cast<size_t>(lean->find_block("arm")));
+  const double* out = b.signals().data() + slot.out_begin;  // q, qd, q_enc, tau_applied: 1 wide each
+  EXPECT_GT(out[0], 0.5);
+  EXPECT_EQ(out[2], 0.0);
+  EXPECT_EQ(out[3], 0.0);
+  const auto& full_slot = a.slot(static_cast<size_t>(full->find_block("arm")));
+  EXPECT_NE(a.signals()[full_slot.out_begin + 3], 0.0);  // read there: computed
+}
+
 }  // namespace
 }  // namespace blocksim
