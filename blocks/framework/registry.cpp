@@ -1,5 +1,7 @@
 #include "blocks/framework/registry.hpp"
 
+#include <cctype>
+
 namespace blocksim {
 
 const char* to_string(SampleTime s) {
@@ -29,6 +31,19 @@ const BlockInfo* find_in(const InfoMap& infos, const std::string& type) {
   return it == infos.end() ? nullptr : &it->second;
 }
 
+// A doc as its block's .cpp writes it (a raw string over several indented lines, say) as one paragraph.
+std::string one_paragraph(const std::string& text) {
+  std::string out;
+  for (char c : text) {
+    if (!std::isspace(static_cast<unsigned char>(c)))
+      out += c;
+    else if (!out.empty() && out.back() != ' ')
+      out += ' ';
+  }
+  if (!out.empty() && out.back() == ' ') out.pop_back();
+  return out;
+}
+
 std::vector<std::string> types_in(const InfoMap& infos) {
   std::vector<std::string> out;
   for (const auto& [type, info] : infos) out.push_back(type);
@@ -39,11 +54,13 @@ std::vector<std::string> types_in(const InfoMap& infos) {
 
 void Registry::add(const std::string& kind, BlockInfo info) {
   info.kind = kind;
+  info.doc = one_paragraph(info.doc);
   const std::string type = info.type;
   infos_[type] = std::move(info);
 }
 
 void Registry::add_structure(BlockInfo info) {
+  info.doc = one_paragraph(info.doc);
   const std::string type = info.type;
   structure_[type] = std::move(info);
 }

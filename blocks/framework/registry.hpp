@@ -29,17 +29,22 @@ const char* to_string(SampleTime s);
 // joins the wiring through their inports and outports. Their entries have no factory.
 enum class BlockRole { Plain, Scope, Subsystem, Inport, Outport };
 
+// A block's <name>_info() returns one as a designated initializer, `return {.type = "gain", .doc = …};`,
+// naming only what it sets. Every member has a default (the `{}`s tell GCC so, which would otherwise warn
+// of each one left out).
 struct BlockInfo {
-  std::string type;  // YAML type name
-  std::string kind;  // sources, math, …: the folder it is registered from (Registry::add sets it)
-  std::string doc;   // one paragraph
-  std::vector<ParamSpec> params;
+  std::string type{};  // YAML type name
+  std::string kind{};  // sources, math, …: the folder it is registered from (Registry::add sets it)
+  // One paragraph. It may be written as a raw string over several indented lines: the registry folds each
+  // run of white space to one space and trims the ends, so the catalogue prints it as one line.
+  std::string doc{};
+  std::vector<ParamSpec> params{};
   SampleTime sample_time = SampleTime::Inherited;
   // Parameters a user might write, as a YAML map ("{signs: '+-+'}"). `blocksim blocks` lists the ports
   // (and their PortDocs) of a block built from it, so it should declare every port the type can have
   // (output_s: true, say) and more than one of numbered ports, which the catalogue shows as "u1…un".
-  std::string example;
-  std::function<std::unique_ptr<Block>(const Params&)> make;  // factory<B> for a block built from Params
+  std::string example{};
+  std::function<std::unique_ptr<Block>(const Params&)> make{};  // factory<B> for a block built from Params
   // Blocks with numbered inputs u1…un whose count is a parameter `inputs` (scope): when the user leaves
   // `inputs` out, the loader sets it from the highest uN that the diagram wires.
   bool inputs_from_wiring = false;
