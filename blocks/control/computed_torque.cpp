@@ -33,24 +33,24 @@ class ComputedTorque final : public ModelBasedController {
 }  // namespace
 
 BlockInfo computed_torque_info() {
-  BlockInfo info;
-  info.type = "computed_torque";
-  info.doc =
-      "Computed-torque control, the textbook model-based baseline: with e = q - q_d, de = qd - ref_d, "
-      "tau = M^(q) (ref_dd - Kp e - Kd de) + C^(q, qd) qd + g^(q) + F^(qd), from the controller's own robot "
-      "model (model, joints, locked, payload, mass_scale, rigid as for smc). With an exact model every joint "
-      "follows e'' + Kd e' + Kp e = 0: Kp = w^2, Kd = 2 w is critically damped, e(t) = e0 (1 + w t) "
-      "exp(-w t) after a step.";
-  info.params = robot_model_params("model", "the controller's robot model", /*required=*/true,
-                                   /*with_rigid=*/true);
+  BlockInfo info{
+      .type = "computed_torque",
+      .doc = R"(Computed-torque control, the textbook model-based baseline: with e = q - q_d, de = qd -
+          ref_d, tau = M^(q) (ref_dd - Kp e - Kd de) + C^(q, qd) qd + g^(q) + F^(qd), from the controller's
+          own robot model (model, joints, locked, payload, mass_scale, rigid as for smc). With an exact
+          model every joint follows e'' + Kd e' + Kp e = 0: Kp = w^2, Kd = 2 w is critically damped, e(t) =
+          e0 (1 + w t) exp(-w t) after a step.)",
+      .params = robot_model_params("model", "the controller's robot model", /*required=*/true,
+                                   /*with_rigid=*/true),
+      .sample_time = SampleTime::ContinuousOrDiscrete,
+      .example = "{model: puma560, joints: 3, kp: 100, kd: 20}",
+      .make = factory<ComputedTorque>,
+  };
   info.params.push_back(
       required_param("kp", ParamType::Vector, "position gain Kp (1/s^2; one number or one per joint)")
           .at_least(0));
   info.params.push_back(required_param("kd", ParamType::Vector, "velocity gain Kd (1/s)").at_least(0));
   info.params.push_back(tau_max_param());
-  info.sample_time = SampleTime::ContinuousOrDiscrete;
-  info.example = "{model: puma560, joints: 3, kp: 100, kd: 20}";
-  info.make = factory<ComputedTorque>;
   return info;
 }
 

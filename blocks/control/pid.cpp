@@ -108,33 +108,35 @@ class Pid final : public JointController {
 }  // namespace
 
 BlockInfo pid_info() {
-  BlockInfo info;
-  info.type = "pid";
-  info.doc =
-      "Independent-joint PID (the paper's eq. 19, Figure 3): tau = -(Kp e + Ki int e dt + Kd de/dt) with "
-      "e = q - q_d, the same law as the paper's tau = Kp e' + ... with e' = q_d - q. By default de/dt is "
-      "Simulink's filtered derivative N s/(s + N) applied to e (the filter starts at 0: a step in the "
-      "reference gives a derivative kick Kd N that decays with time constant 1/N); derivative: measured "
-      "uses qd - ref_d instead. With gravity_model the controller adds the gravity load g(q) of its own "
-      "robot model (feed-forward). With tau_max the output is clamped per joint and the integral of a "
-      "saturated joint stops while its error drives it further into the limit (clamping anti-windup; "
-      "anti_windup: false turns it off). "
-      "Run discrete (sample_time T), the states advance by forward Euler: keep T N < 2.";
-  info.params = {
-      required_param("kp", ParamType::Vector, "proportional gain (N m/rad; one number or one per joint)")
-          .at_least(0),
-      param("ki", ParamType::Vector, "0", "integral gain (N m/(rad s))").at_least(0),
-      param("kd", ParamType::Vector, "0", "derivative gain (N m s/rad)").at_least(0),
-      param("n_filter", ParamType::Vector, "100",
-            "derivative filter coefficient N (rad/s, > 0): Kd N s/(s + N)")
-          .at_least(0),
-      param("derivative", ParamType::String, "filtered",
-            "'filtered' (N s/(s + N) of e; qd and ref_d are not read) or 'measured' (qd - ref_d)"),
-      tau_max_param(),
-      param("anti_windup", ParamType::Bool, "true",
-            "with tau_max: hold the integral of a joint whose torque is saturated while its error would "
-            "push it further into the limit (clamping anti-windup; no effect without tau_max). false: "
-            "the integral always integrates e and may wind up"),
+  BlockInfo info{
+      .type = "pid",
+      .doc = R"(Independent-joint PID (the paper's eq. 19, Figure 3): tau = -(Kp e + Ki int e dt + Kd
+          de/dt) with e = q - q_d, the same law as the paper's tau = Kp e' + ... with e' = q_d - q. By
+          default de/dt is Simulink's filtered derivative N s/(s + N) applied to e (the filter starts at 0:
+          a step in the reference gives a derivative kick Kd N that decays with time constant 1/N);
+          derivative: measured uses qd - ref_d instead. With gravity_model the controller adds the gravity
+          load g(q) of its own robot model (feed-forward). With tau_max the output is clamped per joint and
+          the integral of a saturated joint stops while its error drives it further into the limit
+          (clamping anti-windup; anti_windup: false turns it off). Run discrete (sample_time T), the states
+          advance by forward Euler: keep T N < 2.)",
+      .params = {required_param("kp", ParamType::Vector,
+                                "proportional gain (N m/rad; one number or one per joint)")
+                     .at_least(0),
+                 param("ki", ParamType::Vector, "0", "integral gain (N m/(rad s))").at_least(0),
+                 param("kd", ParamType::Vector, "0", "derivative gain (N m s/rad)").at_least(0),
+                 param("n_filter", ParamType::Vector, "100",
+                       "derivative filter coefficient N (rad/s, > 0): Kd N s/(s + N)")
+                     .at_least(0),
+                 param("derivative", ParamType::String, "filtered",
+                       "'filtered' (N s/(s + N) of e; qd and ref_d are not read) or 'measured' (qd - ref_d)"),
+                 tau_max_param(),
+                 param("anti_windup", ParamType::Bool, "true",
+                       "with tau_max: hold the integral of a joint whose torque is saturated while its error "
+                       "would push it further into the limit (clamping anti-windup; no effect without "
+                       "tau_max). false: the integral always integrates e and may wind up")},
+      .sample_time = SampleTime::ContinuousOrDiscrete,
+      .example = "{kp: 100, ki: 10, kd: 20, tau_max: 50}",
+      .make = factory<Pid>,
   };
   for (auto& spec : robot_model_params("gravity_model",
                                        "robot file for the gravity feed-forward g(q) "
@@ -142,9 +144,6 @@ BlockInfo pid_info() {
                                        /*required=*/false, /*with_rigid=*/false)) {
     info.params.push_back(spec);
   }
-  info.sample_time = SampleTime::ContinuousOrDiscrete;
-  info.example = "{kp: 100, ki: 10, kd: 20, tau_max: 50}";
-  info.make = factory<Pid>;
   return info;
 }
 

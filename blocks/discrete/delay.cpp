@@ -68,21 +68,19 @@ class Delay final : public Block {
 }  // namespace
 
 BlockInfo delay_info() {
-  BlockInfo info;
-  info.type = "delay";
-  info.doc =
-      "N-sample delay z^-N: at each sample hit k outputs the input of hit k-N (x0 at the first N hits), as "
-      "Simulink's Delay block with a fixed length. samples: 1 is unit_delay. Needs a block-level "
-      "sample_time; no direct feedthrough, so it breaks algebraic loops. The N past inputs are a ring buffer "
-      "in the discrete state (N times the signal width values).";
-  info.params = {
-      param("samples", ParamType::Integer, "1", "delay length N in sample periods (>= 1)").at_least(1),
-      param("x0", ParamType::Vector, "0", "output at the first N hits"),
+  return {
+      .type = "delay",
+      .doc = R"(N-sample delay z^-N: at each sample hit k outputs the input of hit k-N (x0 at the first N
+          hits), as Simulink's Delay block with a fixed length. samples: 1 is unit_delay. Needs a
+          block-level sample_time; no direct feedthrough, so it breaks algebraic loops. The N past inputs
+          are a ring buffer in the discrete state (N times the signal width values).)",
+      .params =
+          {param("samples", ParamType::Integer, "1", "delay length N in sample periods (>= 1)").at_least(1),
+           param("x0", ParamType::Vector, "0", "output at the first N hits")},
+      .sample_time = SampleTime::Discrete,
+      .example = "{samples: 3, x0: 0}",
+      .make = factory<Delay>,
   };
-  info.sample_time = SampleTime::Discrete;
-  info.example = "{samples: 3, x0: 0}";
-  info.make = factory<Delay>;
-  return info;
 }
 
 }  // namespace blocksim

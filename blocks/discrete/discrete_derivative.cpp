@@ -68,24 +68,21 @@ class DiscreteDerivative final : public Block {
 }  // namespace
 
 BlockInfo discrete_derivative_info() {
-  BlockInfo info;
-  info.type = "discrete_derivative";
-  info.doc =
-      "Discrete derivative, the velocity estimate of a sampled controller (encoder angle -> rate): at each "
-      "sample hit k the backward difference d[k] = (u[k] - u[k-1]) / T with T the block's sample_time, "
-      "d[0] = 0 (u[-1] = u[0], so a non-zero initial value gives no kick), then, if tau > 0, the first-order "
-      "low-pass y[k] = a y[k-1] + (1 - a) d[k], a = exp(-T/tau), y[-1] = 0: the sampled pole of "
-      "1/(tau s + 1), stable and with unit DC gain for every T/tau. tau = 0: y = d. Needs a block-level "
-      "sample_time; direct feedthrough.";
-  info.params = {
-      param("tau", ParamType::Vector, "0",
-            "time constant of the low-pass in s (0 = no filter; a number, or one per component)")
-          .at_least(0),
+  return {
+      .type = "discrete_derivative",
+      .doc = R"(Discrete derivative, the velocity estimate of a sampled controller (encoder angle -> rate):
+          at each sample hit k the backward difference d[k] = (u[k] - u[k-1]) / T with T the block's
+          sample_time, d[0] = 0 (u[-1] = u[0], so a non-zero initial value gives no kick), then, if tau >
+          0, the first-order low-pass y[k] = a y[k-1] + (1 - a) d[k], a = exp(-T/tau), y[-1] = 0: the
+          sampled pole of 1/(tau s + 1), stable and with unit DC gain for every T/tau. tau = 0: y = d.
+          Needs a block-level sample_time; direct feedthrough.)",
+      .params = {param("tau", ParamType::Vector, "0",
+                       "time constant of the low-pass in s (0 = no filter; a number, or one per component)")
+                     .at_least(0)},
+      .sample_time = SampleTime::Discrete,
+      .example = "{tau: 0.01}",
+      .make = factory<DiscreteDerivative>,
   };
-  info.sample_time = SampleTime::Discrete;
-  info.example = "{tau: 0.01}";
-  info.make = factory<DiscreteDerivative>;
-  return info;
 }
 
 }  // namespace blocksim

@@ -49,17 +49,16 @@ class DiscreteIntegrator final : public Block {
 }  // namespace
 
 BlockInfo discrete_integrator_info() {
-  BlockInfo info;
-  info.type = "discrete_integrator";
-  info.doc =
-      "Discrete-time integrator, forward Euler: y[k] = x[k], x[k+1] = x[k] + T u[k] with T the block's "
-      "sample_time, x[0] = x0. With lower and/or upper the state is clamped to [lower, upper] after each "
-      "step. Needs a block-level sample_time; no direct feedthrough.";
-  info.params = integrator_params();
-  info.sample_time = SampleTime::Discrete;
-  info.example = "{x0: 0, upper: 1}";
-  info.make = factory<DiscreteIntegrator>;
-  return info;
+  return {
+      .type = "discrete_integrator",
+      .doc = R"(Discrete-time integrator, forward Euler: y[k] = x[k], x[k+1] = x[k] + T u[k] with T the
+          block's sample_time, x[0] = x0. With lower and/or upper the state is clamped to [lower, upper]
+          after each step. Needs a block-level sample_time; no direct feedthrough.)",
+      .params = integrator_params(),
+      .sample_time = SampleTime::Discrete,
+      .example = "{x0: 0, upper: 1}",
+      .make = factory<DiscreteIntegrator>,
+  };
 }
 
 }  // namespace blocksim

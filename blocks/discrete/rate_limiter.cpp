@@ -56,28 +56,27 @@ class RateLimiter final : public Block {
 }  // namespace
 
 BlockInfo rate_limiter_info() {
-  BlockInfo info;
-  info.type = "rate_limiter";
-  info.doc =
-      "Rate limiter, discrete form of Simulink's Rate Limiter: at each sample hit k, y[k] = y[k-1] + "
-      "clamp(u[k] - y[k-1], falling T, rising T) with T the block's sample_time, so the output moves at most "
-      "rising (up) or |falling| (down) units per second and follows u exactly once it has caught up. y[-1] = "
-      "y0: the first hit is already limited relative to y0. Needs a block-level sample_time; direct "
-      "feedthrough.";
-  info.params = {
-      param("rising", ParamType::Vector, "1",
-            "largest rate of increase, units/s (>= 0; a number, or one per component)")
-          .at_least(0),
-      param("falling", ParamType::Vector, "-1",
-            "largest rate of decrease, units/s, as a negative rate (<= 0; a number, or one per component)")
-          .at_most(0),
-      param("y0", ParamType::Vector, "0",
-            "output before the first hit, the one the first hit is limited from"),
+  return {
+      .type = "rate_limiter",
+      .doc = R"(Rate limiter, discrete form of Simulink's Rate Limiter: at each sample hit k, y[k] = y[k-1]
+          + clamp(u[k] - y[k-1], falling T, rising T) with T the block's sample_time, so the output moves
+          at most rising (up) or |falling| (down) units per second and follows u exactly once it has caught
+          up. y[-1] = y0: the first hit is already limited relative to y0. Needs a block-level sample_time;
+          direct feedthrough.)",
+      .params =
+          {param("rising", ParamType::Vector, "1",
+                 "largest rate of increase, units/s (>= 0; a number, or one per component)")
+               .at_least(0),
+           param(
+               "falling", ParamType::Vector, "-1",
+               "largest rate of decrease, units/s, as a negative rate (<= 0; a number, or one per component)")
+               .at_most(0),
+           param("y0", ParamType::Vector, "0",
+                 "output before the first hit, the one the first hit is limited from")},
+      .sample_time = SampleTime::Discrete,
+      .example = "{rising: 2, falling: -2}",
+      .make = factory<RateLimiter>,
   };
-  info.sample_time = SampleTime::Discrete;
-  info.example = "{rising: 2, falling: -2}";
-  info.make = factory<RateLimiter>;
-  return info;
 }
 
 }  // namespace blocksim

@@ -44,16 +44,15 @@ class UnitDelay final : public Block {
 }  // namespace
 
 BlockInfo unit_delay_info() {
-  BlockInfo info;
-  info.type = "unit_delay";
-  info.doc =
-      "Unit delay z^-1: at each sample hit k outputs the input of hit k-1 (x0 at the first hit). Needs a "
-      "block-level sample_time; no direct feedthrough, so it breaks algebraic loops.";
-  info.params = {param("x0", ParamType::Vector, "0", "output at the first hit")};
-  info.sample_time = SampleTime::Discrete;
-  info.example = "{x0: 0}";
-  info.make = factory<UnitDelay>;
-  return info;
+  return {
+      .type = "unit_delay",
+      .doc = R"(Unit delay z^-1: at each sample hit k outputs the input of hit k-1 (x0 at the first hit).
+          Needs a block-level sample_time; no direct feedthrough, so it breaks algebraic loops.)",
+      .params = {param("x0", ParamType::Vector, "0", "output at the first hit")},
+      .sample_time = SampleTime::Discrete,
+      .example = "{x0: 0}",
+      .make = factory<UnitDelay>,
+  };
 }
 
 }  // namespace blocksim

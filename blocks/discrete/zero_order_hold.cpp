@@ -24,15 +24,14 @@ class ZeroOrderHold final : public Block {
 }  // namespace
 
 BlockInfo zero_order_hold_info() {
-  BlockInfo info;
-  info.type = "zero_order_hold";
-  info.doc =
-      "Zero-order hold: samples u at each sample hit and holds it until the next. Needs a block-level "
-      "sample_time.";
-  info.sample_time = SampleTime::Discrete;
-  info.example = "{}";
-  info.make = factory<ZeroOrderHold>;
-  return info;
+  return {
+      .type = "zero_order_hold",
+      .doc = R"(Zero-order hold: samples u at each sample hit and holds it until the next. Needs a
+          block-level sample_time.)",
+      .sample_time = SampleTime::Discrete,
+      .example = "{}",
+      .make = factory<ZeroOrderHold>,
+  };
 }
 
 }  // namespace blocksim

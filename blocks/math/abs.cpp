@@ -17,13 +17,13 @@ class Abs final : public Block {
 }  // namespace
 
 BlockInfo abs_info() {
-  BlockInfo info;
-  info.type = "abs";
-  info.doc = "Absolute value of each component.";
-  info.sample_time = SampleTime::Inherited;
-  info.example = "{}";
-  info.make = factory<Abs>;
-  return info;
+  return {
+      .type = "abs",
+      .doc = "Absolute value of each component.",
+      .sample_time = SampleTime::Inherited,
+      .example = "{}",
+      .make = factory<Abs>,
+  };
 }
 
 }  // namespace blocksim

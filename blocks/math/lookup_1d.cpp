@@ -59,23 +59,20 @@ class Lookup1d final : public Block {
 }  // namespace
 
 BlockInfo lookup_1d_info() {
-  BlockInfo info;
-  info.type = "lookup_1d";
-  info.doc =
-      "1-D lookup table: y = the piecewise-linear interpolation of the points (x_i, y_i) at u, for each "
-      "component of u with the same table. Outside [x_1, x_n] the end values hold (extrapolate: clip, "
-      "Simulink's 'Clip') or the first/last segment is extended (extrapolate: linear). No state: its sample "
-      "time is that of its input.";
-  info.params = {
-      required_param("x", ParamType::Vector, "breakpoints, strictly increasing (at least two)"),
-      required_param("y", ParamType::Vector, "table values, one per breakpoint"),
-      param("extrapolate", ParamType::String, "clip",
-            "'clip' (hold the end values) or 'linear' (extend the end segments)"),
+  return {
+      .type = "lookup_1d",
+      .doc = R"(1-D lookup table: y = the piecewise-linear interpolation of the points (x_i, y_i) at u, for
+          each component of u with the same table. Outside [x_1, x_n] the end values hold (extrapolate:
+          clip, Simulink's 'Clip') or the first/last segment is extended (extrapolate: linear). No state:
+          its sample time is that of its input.)",
+      .params = {required_param("x", ParamType::Vector, "breakpoints, strictly increasing (at least two)"),
+                 required_param("y", ParamType::Vector, "table values, one per breakpoint"),
+                 param("extrapolate", ParamType::String, "clip",
+                       "'clip' (hold the end values) or 'linear' (extend the end segments)")},
+      .sample_time = SampleTime::Inherited,
+      .example = "{x: [0, 1, 2], y: [0, 1, 4], extrapolate: clip}",
+      .make = factory<Lookup1d>,
   };
-  info.sample_time = SampleTime::Inherited;
-  info.example = "{x: [0, 1, 2], y: [0, 1, 4], extrapolate: clip}";
-  info.make = factory<Lookup1d>;
-  return info;
 }
 
 }  // namespace blocksim

@@ -53,17 +53,17 @@ class Mux final : public Block {
 }  // namespace
 
 BlockInfo mux_info() {
-  BlockInfo info;
-  info.type = "mux";
-  info.doc = "Concatenates its inputs u1…un, in order, into one vector y.";
-  info.params = {param("inputs", ParamType::Vector, "2",
+  return {
+      .type = "mux",
+      .doc = "Concatenates its inputs u1…un, in order, into one vector y.",
+      .params = {param("inputs", ParamType::Vector, "2",
                        "number of inputs (widths inherited; left out: the highest uN wired), or a list of "
-                       "their widths (-1: inherited)")};
-  info.sample_time = SampleTime::Inherited;
-  info.example = "{inputs: 3}";
-  info.inputs_from_wiring = true;  // `inputs` left out: as many as the diagram wires
-  info.make = factory<Mux>;
-  return info;
+                       "their widths (-1: inherited)")},
+      .sample_time = SampleTime::Inherited,
+      .example = "{inputs: 3}",
+      .make = factory<Mux>,
+      .inputs_from_wiring = true,  // `inputs` left out: as many as the diagram wires
+  };
 }
 
 }  // namespace blocksim

@@ -42,18 +42,17 @@ class Product final : public ElementwiseBlock {
 }  // namespace
 
 BlockInfo product_info() {
-  BlockInfo info;
-  info.type = "product";
-  info.doc =
-      "Elementwise product: ops \"**\" gives y = u1 .* u2, \"*/\" gives y = u1 ./ u2; inputs of width 1 are "
-      "broadcast to the widest input. With a single op the block has one input u and outputs the product of "
-      "its components ('*') or its reciprocal ('/'), width 1, as Simulink does.";
-  info.params = {
-      param("ops", ParamType::String, "'**'", "one '*' (multiply) or '/' (divide) per input u1…un")};
-  info.sample_time = SampleTime::Inherited;
-  info.example = "{ops: '*/'}";
-  info.make = factory<Product>;
-  return info;
+  return {
+      .type = "product",
+      .doc = R"(Elementwise product: ops "**" gives y = u1 .* u2, "*/" gives y = u1 ./ u2; inputs of width
+          1 are broadcast to the widest input. With a single op the block has one input u and outputs the
+          product of its components ('*') or its reciprocal ('/'), width 1, as Simulink does.)",
+      .params = {param("ops", ParamType::String, "'**'",
+                       "one '*' (multiply) or '/' (divide) per input u1…un")},
+      .sample_time = SampleTime::Inherited,
+      .example = "{ops: '*/'}",
+      .make = factory<Product>,
+  };
 }
 
 }  // namespace blocksim

@@ -17,13 +17,13 @@ class Terminator final : public Block {
 }  // namespace
 
 BlockInfo terminator_info() {
-  BlockInfo info;
-  info.type = "terminator";
-  info.doc = "Accepts a signal of any width and ignores it: marks an output as deliberately unused.";
-  info.sample_time = SampleTime::Inherited;
-  info.example = "{}";
-  info.make = factory<Terminator>;
-  return info;
+  return {
+      .type = "terminator",
+      .doc = "Accepts a signal of any width and ignores it: marks an output as deliberately unused.",
+      .sample_time = SampleTime::Inherited,
+      .example = "{}",
+      .make = factory<Terminator>,
+  };
 }
 
 }  // namespace blocksim

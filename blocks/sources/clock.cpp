@@ -14,13 +14,13 @@ class Clock final : public Block {
 }  // namespace
 
 BlockInfo clock_info() {
-  BlockInfo info;
-  info.type = "clock";
-  info.doc = "Outputs the simulation time t (the solver stage time).";
-  info.sample_time = SampleTime::Continuous;
-  info.example = "{}";
-  info.make = factory<Clock>;
-  return info;
+  return {
+      .type = "clock",
+      .doc = "Outputs the simulation time t (the solver stage time).",
+      .sample_time = SampleTime::Continuous,
+      .example = "{}",
+      .make = factory<Clock>,
+  };
 }
 
 }  // namespace blocksim

@@ -20,15 +20,15 @@ class Constant final : public Block {
 }  // namespace
 
 BlockInfo constant_info() {
-  BlockInfo info;
-  info.type = "constant";
-  info.doc = "Outputs a constant number or vector.";
-  info.params = {param("value", ParamType::Vector, "1",
-                       "the output: a number or a list (its length is the output width)")};
-  info.sample_time = SampleTime::Constant;
-  info.example = "{value: [1, 2]}";
-  info.make = factory<Constant>;
-  return info;
+  return {
+      .type = "constant",
+      .doc = "Outputs a constant number or vector.",
+      .params = {param("value", ParamType::Vector, "1",
+                       "the output: a number or a list (its length is the output width)")},
+      .sample_time = SampleTime::Constant,
+      .example = "{value: [1, 2]}",
+      .make = factory<Constant>,
+  };
 }
 
 }  // namespace blocksim

@@ -65,26 +65,24 @@ class Noise final : public Block {
 }  // namespace
 
 BlockInfo noise_info() {
-  BlockInfo info;
-  info.type = "noise";
-  info.doc =
-      "Band-limited white noise, as Simulink's block of that name: at each sample hit a new Gaussian sample "
-      "with mean 0 and variance variance/sample_time, held until the next hit. So `variance` is the noise "
-      "power (height of the power spectral density) and the noise integrated over a time T has variance "
-      "variance*T whatever the sample time. Reproducible: the stream depends only on seed and the sample "
-      "index, and restarts when the run is reset.";
-  info.params = {
-      param("variance", ParamType::Vector, "0.1",
-            "noise power (PSD height); samples have variance variance/sample_time. A list gives "
-            "one independent noise per component")
-          .at_least(0),
-      param("seed", ParamType::Integer, "23341", "random seed: the same seed gives the same samples")
-          .at_least(0),
+  return {
+      .type = "noise",
+      .doc = R"(Band-limited white noise, as Simulink's block of that name: at each sample hit a new
+          Gaussian sample with mean 0 and variance variance/sample_time, held until the next hit. So
+          `variance` is the noise power (height of the power spectral density) and the noise integrated
+          over a time T has variance variance*T whatever the sample time. Reproducible: the stream depends
+          only on seed and the sample index, and restarts when the run is reset.)",
+      .params = {param("variance", ParamType::Vector, "0.1",
+                       "noise power (PSD height); samples have variance variance/sample_time. A list gives "
+                       "one independent noise per component")
+                     .at_least(0),
+                 param("seed", ParamType::Integer, "23341",
+                       "random seed: the same seed gives the same samples")
+                     .at_least(0)},
+      .sample_time = SampleTime::Discrete,
+      .example = "{variance: 0.01, seed: 1}",
+      .make = factory<Noise>,
   };
-  info.sample_time = SampleTime::Discrete;
-  info.example = "{variance: 0.01, seed: 1}";
-  info.make = factory<Noise>;
-  return info;
 }
 
 }  // namespace blocksim

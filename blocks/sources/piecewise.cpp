@@ -130,30 +130,28 @@ class Piecewise final : public Block {
 }  // namespace
 
 BlockInfo piecewise_info() {
-  BlockInfo info;
-  info.type = "piecewise";
-  info.doc =
-      "Piecewise profile of time from a table, as Simulink's Signal Builder / Repeating Sequence: row i of "
-      "values is the output at times_i; in between, linear interpolation (interpolation: linear) or the row "
-      "of the last time <= t (interpolation: hold, zero-order). Before the first time the first row holds, "
-      "after the last time the last row. With repeat: true the profile repeats with period = the last time "
-      "(the last row is then the end of a linear ramp; with hold it only marks the end of the period). A row "
-      "may be a vector, so one block drives several joints. Every time is a solver breakpoint, so edges and "
-      "kinks are exact.";
-  info.params = {
-      required_param("times", ParamType::Vector, "knot times in s, strictly increasing, the first >= 0")
-          .at_least(0),
-      required_param(
-          "values", ParamType::Matrix,
-          "one row per time: a list of numbers (scalar output) or a list of lists (vector output)"),
-      param("interpolation", ParamType::String, "linear",
-            "'linear' (ramps between the knots) or 'hold' (steps at the knots)"),
-      param("repeat", ParamType::Bool, "false", "repeat the profile with period = the last time"),
+  return {
+      .type = "piecewise",
+      .doc = R"(Piecewise profile of time from a table, as Simulink's Signal Builder / Repeating Sequence:
+          row i of values is the output at times_i; in between, linear interpolation (interpolation:
+          linear) or the row of the last time <= t (interpolation: hold, zero-order). Before the first time
+          the first row holds, after the last time the last row. With repeat: true the profile repeats with
+          period = the last time (the last row is then the end of a linear ramp; with hold it only marks
+          the end of the period). A row may be a vector, so one block drives several joints. Every time is
+          a solver breakpoint, so edges and kinks are exact.)",
+      .params =
+          {required_param("times", ParamType::Vector, "knot times in s, strictly increasing, the first >= 0")
+               .at_least(0),
+           required_param(
+               "values", ParamType::Matrix,
+               "one row per time: a list of numbers (scalar output) or a list of lists (vector output)"),
+           param("interpolation", ParamType::String, "linear",
+                 "'linear' (ramps between the knots) or 'hold' (steps at the knots)"),
+           param("repeat", ParamType::Bool, "false", "repeat the profile with period = the last time")},
+      .sample_time = SampleTime::Continuous,
+      .example = "{times: [0, 1, 3], values: [0, 1, 1]}",
+      .make = factory<Piecewise>,
   };
-  info.sample_time = SampleTime::Continuous;
-  info.example = "{times: [0, 1, 3], values: [0, 1, 1]}";
-  info.make = factory<Piecewise>;
-  return info;
 }
 
 }  // namespace blocksim

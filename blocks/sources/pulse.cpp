@@ -73,21 +73,19 @@ class Pulse final : public Block {
 }  // namespace
 
 BlockInfo pulse_info() {
-  BlockInfo info;
-  info.type = "pulse";
-  info.doc =
-      "Pulse train: y = amplitude during [delay + k*period, delay + k*period + duty*period) for k = 0, 1, "
-      "..., else 0. Every edge is a solver breakpoint, so edges are exact.";
-  info.params = {
-      param("amplitude", ParamType::Vector, "1", "level while high (a list gives one component each)"),
-      param("period", ParamType::Real, "1", "period in s (> 0)"),
-      param("duty", ParamType::Real, "0.5", "fraction of each period spent high").within(0, 1),
-      param("delay", ParamType::Real, "0", "time of the first rising edge, in s").at_least(0),
+  return {
+      .type = "pulse",
+      .doc = R"(Pulse train: y = amplitude during [delay + k*period, delay + k*period + duty*period) for k
+          = 0, 1, ..., else 0. Every edge is a solver breakpoint, so edges are exact.)",
+      .params = {param("amplitude", ParamType::Vector, "1",
+                       "level while high (a list gives one component each)"),
+                 param("period", ParamType::Real, "1", "period in s (> 0)"),
+                 param("duty", ParamType::Real, "0.5", "fraction of each period spent high").within(0, 1),
+                 param("delay", ParamType::Real, "0", "time of the first rising edge, in s").at_least(0)},
+      .sample_time = SampleTime::Continuous,
+      .example = "{amplitude: 1, period: 2, duty: 0.25}",
+      .make = factory<Pulse>,
   };
-  info.sample_time = SampleTime::Continuous;
-  info.example = "{amplitude: 1, period: 2, duty: 0.25}";
-  info.make = factory<Pulse>;
-  return info;
 }
 
 }  // namespace blocksim

@@ -35,21 +35,18 @@ class Sine final : public Block {
 }  // namespace
 
 BlockInfo sine_info() {
-  BlockInfo info;
-  info.type = "sine";
-  info.doc =
-      "Sine wave: y = amplitude*sin(frequency*t + phase) + bias. Parameters may be lists (one wave per "
-      "output component).";
-  info.params = {
-      param("amplitude", ParamType::Vector, "1", "peak deviation from bias"),
-      param("frequency", ParamType::Vector, "1", "angular frequency in rad/s"),
-      param("phase", ParamType::Vector, "0", "phase at t = 0, in rad"),
-      param("bias", ParamType::Vector, "0", "offset added to the wave"),
+  return {
+      .type = "sine",
+      .doc = R"(Sine wave: y = amplitude*sin(frequency*t + phase) + bias. Parameters may be lists (one wave
+          per output component).)",
+      .params = {param("amplitude", ParamType::Vector, "1", "peak deviation from bias"),
+                 param("frequency", ParamType::Vector, "1", "angular frequency in rad/s"),
+                 param("phase", ParamType::Vector, "0", "phase at t = 0, in rad"),
+                 param("bias", ParamType::Vector, "0", "offset added to the wave")},
+      .sample_time = SampleTime::Continuous,
+      .example = "{amplitude: 1, frequency: 0.5}",
+      .make = factory<Sine>,
   };
-  info.sample_time = SampleTime::Continuous;
-  info.example = "{amplitude: 1, frequency: 0.5}";
-  info.make = factory<Sine>;
-  return info;
 }
 
 }  // namespace blocksim

@@ -7,12 +7,7 @@ namespace blocksim {
 namespace {
 
 BlockInfo structure(std::string type, BlockRole role, std::string doc) {
-  BlockInfo info;
-  info.type = std::move(type);
-  info.kind = "structure";
-  info.doc = std::move(doc);
-  info.role = role;
-  return info;
+  return {.type = std::move(type), .kind = "structure", .doc = std::move(doc), .role = role};
 }
 
 }  // namespace
