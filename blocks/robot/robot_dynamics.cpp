@@ -141,19 +141,22 @@ class RobotDynamics final : public Block {
 }  // namespace
 
 BlockInfo robot_dynamics_info() {
-  BlockInfo info;
-  info.type = "robot_dynamics";
-  info.doc =
-      "Rigid-body dynamics of a serial robot (the plant): M(q) q'' + C(q,q') q' + g(q) + F(q') = tau_applied "
-      "+ tau_dist, with motor inertia G^2 Jm in M and viscous + Coulomb drive friction F. States q, q'; "
-      "forward dynamics by the inertia matrix and Cholesky. The drives obey the robot file: tau_applied = "
-      "clamp(tau, -tau_max, tau_max) per joint where the file gives tau_max (the disturbance tau_dist is "
-      "external and not limited), and q_enc is q rounded to the encoder's joint resolution 2 pi / "
-      "(encoder_counts |G|) where the file gives encoder_counts. ideal: true removes both (the paper's "
-      "idealised arm). q, qd and q_enc are computed from the states alone (no direct feedthrough), "
-      "tau_applied from tau (direct feedthrough), so a controller -> plant -> controller loop is no "
-      "algebraic loop. A mass matrix that is not positive definite stops the run.";
-  info.params = robot_model_params("model", "the robot", true, false);
+  BlockInfo info{
+      .type = "robot_dynamics",
+      .doc = R"(Rigid-body dynamics of a serial robot (the plant): M(q) q'' + C(q,q') q' + g(q) + F(q') =
+          tau_applied + tau_dist, with motor inertia G^2 Jm in M and viscous + Coulomb drive friction F.
+          States q, q'; forward dynamics by the inertia matrix and Cholesky. The drives obey the robot
+          file: tau_applied = clamp(tau, -tau_max, tau_max) per joint where the file gives tau_max (the
+          disturbance tau_dist is external and not limited), and q_enc is q rounded to the encoder's joint
+          resolution 2 pi / (encoder_counts |G|) where the file gives encoder_counts. ideal: true removes
+          both (the paper's idealised arm). q, qd and q_enc are computed from the states alone (no direct
+          feedthrough), tau_applied from tau (direct feedthrough), so a controller -> plant -> controller
+          loop is no algebraic loop. A mass matrix that is not positive definite stops the run.)",
+      .params = robot_model_params("model", "the robot", true, false),
+      .sample_time = SampleTime::Continuous,
+      .example = "{model: puma560, joints: 3, payload: 1}",
+      .make = factory<RobotDynamics>,
+  };
   info.params[0].doc =
       "robot file: a name (puma560) found next to the diagram, in its robots/ or ../robots/ folder or "
       "in ./diagrams/robots, or a path relative to the diagram";
@@ -171,9 +174,6 @@ BlockInfo robot_dynamics_info() {
       param("ideal", ParamType::Bool, "false",
             "true: ignore the robot file's drive limits tau_max and encoders encoder_counts "
             "(tau_applied = tau, q_enc = q): the paper's idealised arm"));
-  info.sample_time = SampleTime::Continuous;
-  info.example = "{model: puma560, joints: 3, payload: 1}";
-  info.make = factory<RobotDynamics>;
   return info;
 }
 

@@ -8,20 +8,10 @@ namespace blocksim {
 
 namespace {
 
-int joints_of(const Params& p) {
-  if (robot_model_joints(p) > 0) return robot_model_joints(p);
-  for (int n = robot::kMaxJoints; n > 1; --n) {  // all joints: the largest n the robot accepts
-    try {
-      return load_robot_model(p, "model", n)->n;
-    } catch (const InputError&) {
-    }
-  }
-  return 1;
-}
-
 class RobotFk final : public Block {
  public:
-  explicit RobotFk(const Params& p) : n_(joints_of(p)), model_(load_robot_model(p, "model", n_)) {
+  explicit RobotFk(const Params& p)
+      : n_(robot_model_joints_or_all(p)), model_(load_robot_model(p, "model", n_)) {
     add_input("q", n_, {"joint angles (rad)", "n"});
     add_output("p", 3, {"tool position in the base frame (m)"});
     add_output("rotvec", 3, {"tool orientation as a rotation vector (axis times angle, rad)"});
@@ -46,7 +36,7 @@ class RobotFk final : public Block {
 class RobotInverseDynamics final : public Block {
  public:
   explicit RobotInverseDynamics(const Params& p)
-      : n_(joints_of(p)), model_(load_robot_model(p, "model", n_)) {
+      : n_(robot_model_joints_or_all(p)), model_(load_robot_model(p, "model", n_)) {
     add_input("q", n_, {"joint angles (rad)", "n"});
     add_input("qd", n_, {"joint rates (rad/s)", "n"});
     add_input("qdd", n_, {"joint accelerations", "n"});
@@ -65,27 +55,27 @@ class RobotInverseDynamics final : public Block {
 }  // namespace
 
 BlockInfo robot_fk_info() {
-  BlockInfo info;
-  info.type = "robot_fk";
-  info.doc =
-      "Forward kinematics: the tool frame of the robot at joint angles q (joints after the first n locked).";
-  info.params = robot_model_params("model", "the robot", true, false);
-  info.params.resize(5);  // model, joints, locked, payload, mass_scale (kinematics ignore the last two)
-  info.sample_time = SampleTime::Inherited;
-  info.example = "{model: puma560}";
-  info.make = factory<RobotFk>;
-  return info;
+  return {
+      .type = "robot_fk",
+      .doc = R"(Forward kinematics: the tool frame of the robot at joint angles q (joints after the first n
+          locked).)",
+      // model, joints, locked, payload, mass_scale (kinematics ignore the last two)
+      .params = robot_model_params("model", "the robot", /*required=*/true, /*with_rigid=*/false),
+      .sample_time = SampleTime::Inherited,
+      .example = "{model: puma560}",
+      .make = factory<RobotFk>,
+  };
 }
 
 BlockInfo robot_inverse_dynamics_info() {
-  BlockInfo info;
-  info.type = "robot_inverse_dynamics";
-  info.doc = "Inverse dynamics by recursive Newton-Euler: tau = M(q) q'' + C(q,q') q' + g(q) + F(q').";
-  info.params = robot_model_params("model", "the robot", true, true);
-  info.sample_time = SampleTime::Inherited;
-  info.example = "{model: puma560, joints: 3}";
-  info.make = factory<RobotInverseDynamics>;
-  return info;
+  return {
+      .type = "robot_inverse_dynamics",
+      .doc = "Inverse dynamics by recursive Newton-Euler: tau = M(q) q'' + C(q,q') q' + g(q) + F(q').",
+      .params = robot_model_params("model", "the robot", true, true),
+      .sample_time = SampleTime::Inherited,
+      .example = "{model: puma560, joints: 3}",
+      .make = factory<RobotInverseDynamics>,
+  };
 }
 
 }  // namespace blocksim

@@ -12,24 +12,14 @@ namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
-int all_joints(const Params& p) {
-  if (robot_model_joints(p) > 0) return robot_model_joints(p);
-  for (int n = robot::kMaxJoints; n > 1; --n) {  // the largest n the robot accepts is its own
-    try {
-      return load_robot_model(p, "model", n)->n;
-    } catch (const InputError&) {
-    }
-  }
-  return 1;
-}
-
 // Closed form (all eight PUMA branches) when the model is PUMA-like and the target a full pose; otherwise
 // damped least squares from q0 (position only for a 3-vector target). An unreachable target or a numerical
 // solve that does not converge writes NaN into q: the simulator then stops and names this block with the time
 // (a singular wrist is not a failure: q4 = 0 and q6 take up the free rotation).
 class RobotIk final : public Block {
  public:
-  explicit RobotIk(const Params& p) : n_(all_joints(p)), model_(load_robot_model(p, "model", n_)) {
+  explicit RobotIk(const Params& p)
+      : n_(robot_model_joints_or_all(p)), model_(load_robot_model(p, "model", n_)) {
     if (!robot::parse_puma_config(p.string("config"), config_))
       p.fail("config", "uses letters other than l/r (arm), u/d (elbow), n/f (wrist)");
     const Eigen::VectorXd q0 = p.vector("q0");
@@ -86,22 +76,22 @@ class RobotIk final : public Block {
 }  // namespace
 
 BlockInfo robot_ik_info() {
-  BlockInfo info;
-  info.type = "robot_ik";
-  info.doc =
-      "Inverse kinematics: target tool position (width 3) or pose (width 16, 4x4 row-major) -> joint angles. "
-      "PUMA-like arms with a pose target use the closed form (branch chosen by config, as the Robotics "
-      "Toolbox's ikine6s); other cases use damped least squares from q0. An unreachable target stops the run "
-      "(NaN on q, naming this block).";
-  info.params = robot_model_params("model", "the robot", true, false);
-  info.params.resize(5);  // model, joints, locked, payload, mass_scale (kinematics ignore the last two)
+  BlockInfo info{
+      .type = "robot_ik",
+      .doc = R"(Inverse kinematics: target tool position (width 3) or pose (width 16, 4x4 row-major) ->
+          joint angles. PUMA-like arms with a pose target use the closed form (branch chosen by config, as
+          the Robotics Toolbox's ikine6s); other cases use damped least squares from q0. An unreachable
+          target stops the run (NaN on q, naming this block).)",
+      // model, joints, locked, payload, mass_scale (kinematics ignore the last two)
+      .params = robot_model_params("model", "the robot", /*required=*/true, /*with_rigid=*/false),
+      .sample_time = SampleTime::Inherited,
+      .example = "{model: puma560, joints: 3, q0: 0}",
+      .make = factory<RobotIk>,
+  };
   info.params.push_back(param("config", ParamType::String, "'lun'",
                               "branch: l/r arm, u/d elbow, n/f wrist (closed form only)"));
   info.params.push_back(param("q0", ParamType::Vector, "0",
                               "starting guess of the numerical solver (rad; one number for all joints)"));
-  info.sample_time = SampleTime::Inherited;
-  info.example = "{model: puma560, joints: 3, q0: 0}";
-  info.make = factory<RobotIk>;
   return info;
 }
 

@@ -48,6 +48,17 @@ int robot_model_joints(const Params& p) {
   return p.has("joints") ? p.integer("joints") : 0;
 }
 
+int robot_model_joints_or_all(const Params& p) {
+  if (robot_model_joints(p) > 0) return robot_model_joints(p);
+  for (int n = robot::kMaxJoints; n > 1; --n) {
+    try {
+      return load_robot_model(p, "model", n)->n;
+    } catch (const InputError&) {
+    }
+  }
+  return 1;
+}
+
 namespace {
 
 std::string find_robot_file(const Params& p, const std::string& param, const std::string& name) {

@@ -30,6 +30,10 @@ std::vector<ParamSpec> robot_model_params(const std::string& model_param, const 
 // `joints` when given (0 otherwise): lets a block fix its port widths in its constructor.
 int robot_model_joints(const Params& p);
 
+// `joints` when given, else all the robot's joints (the largest n it accepts; 1 when it accepts none, so that
+// loading the model reports why): the width of q for the kinematics blocks (robot_fk, robot_ik, …).
+int robot_model_joints_or_all(const Params& p);
+
 // The model with n joints, loaded once per diagram through Params::cache() (the key folds in the file's
 // canonical path and every parameter above; robot::make_variant builds it). Throws InputError at the
 // offending parameter: unknown robot (with "did you mean"), n larger than the robot, wrong number of locked
