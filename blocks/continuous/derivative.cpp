@@ -42,18 +42,16 @@ class Derivative final : public Block {
 }  // namespace
 
 BlockInfo derivative_info() {
-  return {
-      .type = "derivative",
-      .doc = R"(Filtered derivative, transfer function s/(tau s + 1) per component: y = (u - x)/tau, dx/dt
-          = (u - x)/tau. It approaches du/dt for time scales much longer than tau. Start with x0 = u(0) to
-          avoid an initial kick of u(0)/tau.)",
-      .params = {required_param("tau", ParamType::Real, "filter time constant in s (> 0)"),
-                 param("x0", ParamType::Vector, "0",
-                       "initial filter state (the output starts at (u(0) - x0)/tau)")},
-      .sample_time = SampleTime::Continuous,
-      .example = "{tau: 0.01}",
-      .make = factory<Derivative>,
-  };
+  return {.type = "derivative",
+          .doc = R"(Filtered derivative, transfer function s/(tau s + 1) per component: y = (u - x)/tau,
+              dx/dt = (u - x)/tau. It approaches du/dt for time scales much longer than tau. Start with x0
+              = u(0) to avoid an initial kick of u(0)/tau.)",
+          .params = {required_param("tau", ParamType::Real, "filter time constant in s (> 0)"),
+                     param("x0", ParamType::Vector, "0",
+                           "initial filter state (the output starts at (u(0) - x0)/tau)")},
+          .sample_time = SampleTime::Continuous,
+          .example = "{tau: 0.01}",
+          .make = factory<Derivative>};
 }
 
 }  // namespace blocksim

@@ -72,16 +72,15 @@ class Integrator final : public Block {
 }  // namespace
 
 BlockInfo integrator_info() {
-  return {
-      .type = "integrator",
-      .doc = R"(Integrator y = x, dx/dt = u, x(0) = x0. With lower and/or upper it is a limited integrator
-          (Simulink semantics): the state stays inside [lower, upper], and while it sits on a limit an
-          input pushing outward is ignored. Single numbers apply to every component; lists fix the width.)",
-      .params = integrator_params(),
-      .sample_time = SampleTime::Continuous,
-      .example = "{x0: 0, lower: -1, upper: 1}",
-      .make = factory<Integrator>,
-  };
+  return {.type = "integrator",
+          .doc = R"(Integrator y = x, dx/dt = u, x(0) = x0. With lower and/or upper it is a limited
+              integrator (Simulink semantics): the state stays inside [lower, upper], and while it sits on
+              a limit an input pushing outward is ignored. Single numbers apply to every component; lists
+              fix the width.)",
+          .params = integrator_params(),
+          .sample_time = SampleTime::Continuous,
+          .example = "{x0: 0, lower: -1, upper: 1}",
+          .make = factory<Integrator>};
 }
 
 }  // namespace blocksim

@@ -73,21 +73,19 @@ class StateSpace final : public Block {
 }  // namespace
 
 BlockInfo state_space_info() {
-  return {
-      .type = "state_space",
-      .doc = R"(Linear state-space model dx/dt = A x + B u, y = C x + D u, x(0) = x0. With n states, m
-          inputs and q outputs: A is n x n, B n x m, C q x n, D q x m (or 0). Matrices are lists of rows: a
-          plain list is one row, so a column B is written [[0], [1]]. Direct feedthrough only when D has a
-          nonzero entry.)",
-      .params = {required_param("A", ParamType::Matrix, "state matrix, n x n"),
-                 required_param("B", ParamType::Matrix, "input matrix, n x m"),
-                 required_param("C", ParamType::Matrix, "output matrix, q x n"),
-                 param("D", ParamType::Matrix, "0", "feedthrough matrix, q x m (0: all zeros)"),
-                 param("x0", ParamType::Vector, "0", "initial state (a number: every state)")},
-      .sample_time = SampleTime::Continuous,
-      .example = "{A: [[0, 1], [-2, -0.5]], B: [[0], [1]], C: [[1, 0]]}",
-      .make = factory<StateSpace>,
-  };
+  return {.type = "state_space",
+          .doc = R"(Linear state-space model dx/dt = A x + B u, y = C x + D u, x(0) = x0. With n states, m
+              inputs and q outputs: A is n x n, B n x m, C q x n, D q x m (or 0). Matrices are lists of
+              rows: a plain list is one row, so a column B is written [[0], [1]]. Direct feedthrough only
+              when D has a nonzero entry.)",
+          .params = {required_param("A", ParamType::Matrix, "state matrix, n x n"),
+                     required_param("B", ParamType::Matrix, "input matrix, n x m"),
+                     required_param("C", ParamType::Matrix, "output matrix, q x n"),
+                     param("D", ParamType::Matrix, "0", "feedthrough matrix, q x m (0: all zeros)"),
+                     param("x0", ParamType::Vector, "0", "initial state (a number: every state)")},
+          .sample_time = SampleTime::Continuous,
+          .example = "{A: [[0, 1], [-2, -0.5]], B: [[0], [1]], C: [[1, 0]]}",
+          .make = factory<StateSpace>};
 }
 
 }  // namespace blocksim

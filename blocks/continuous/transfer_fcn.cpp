@@ -79,19 +79,17 @@ class TransferFcn final : public Block {
 }  // namespace
 
 BlockInfo transfer_fcn_info() {
-  return {
-      .type = "transfer_fcn",
-      .doc = R"(SISO transfer function Y(s)/U(s) = num(s)/den(s), coefficients in descending powers of s
-          (num: [1], den: [1, 2] is 1/(s + 2)). Must be proper. Realised in controllable canonical form (as
-          MATLAB's tf2ss), zero initial state; direct feedthrough only when num and den have the same
-          degree.)",
-      .params = {param("num", ParamType::Vector, "1", "numerator coefficients, descending powers of s"),
-                 param("den", ParamType::Vector, "[1, 1]",
-                       "denominator coefficients, descending powers of s (degree >= that of num)")},
-      .sample_time = SampleTime::Continuous,
-      .example = "{num: 1, den: [1, 2, 1]}",
-      .make = factory<TransferFcn>,
-  };
+  return {.type = "transfer_fcn",
+          .doc = R"(SISO transfer function Y(s)/U(s) = num(s)/den(s), coefficients in descending powers of
+              s (num: [1], den: [1, 2] is 1/(s + 2)). Must be proper. Realised in controllable canonical
+              form (as MATLAB's tf2ss), zero initial state; direct feedthrough only when num and den have
+              the same degree.)",
+          .params = {param("num", ParamType::Vector, "1", "numerator coefficients, descending powers of s"),
+                     param("den", ParamType::Vector, "[1, 1]",
+                           "denominator coefficients, descending powers of s (degree >= that of num)")},
+          .sample_time = SampleTime::Continuous,
+          .example = "{num: 1, den: [1, 2, 1]}",
+          .make = factory<TransferFcn>};
 }
 
 }  // namespace blocksim

@@ -68,19 +68,17 @@ class Delay final : public Block {
 }  // namespace
 
 BlockInfo delay_info() {
-  return {
-      .type = "delay",
-      .doc = R"(N-sample delay z^-N: at each sample hit k outputs the input of hit k-N (x0 at the first N
-          hits), as Simulink's Delay block with a fixed length. samples: 1 is unit_delay. Needs a
-          block-level sample_time; no direct feedthrough, so it breaks algebraic loops. The N past inputs
-          are a ring buffer in the discrete state (N times the signal width values).)",
-      .params =
-          {param("samples", ParamType::Integer, "1", "delay length N in sample periods (>= 1)").at_least(1),
-           param("x0", ParamType::Vector, "0", "output at the first N hits")},
-      .sample_time = SampleTime::Discrete,
-      .example = "{samples: 3, x0: 0}",
-      .make = factory<Delay>,
-  };
+  return {.type = "delay",
+          .doc = R"(N-sample delay z^-N: at each sample hit k outputs the input of hit k-N (x0 at the first
+              N hits), as Simulink's Delay block with a fixed length. samples: 1 is unit_delay. Needs a
+              block-level sample_time; no direct feedthrough, so it breaks algebraic loops. The N past
+              inputs are a ring buffer in the discrete state (N times the signal width values).)",
+          .params = {param("samples", ParamType::Integer, "1", "delay length N in sample periods (>= 1)")
+                         .at_least(1),
+                     param("x0", ParamType::Vector, "0", "output at the first N hits")},
+          .sample_time = SampleTime::Discrete,
+          .example = "{samples: 3, x0: 0}",
+          .make = factory<Delay>};
 }
 
 }  // namespace blocksim

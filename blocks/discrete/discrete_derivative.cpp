@@ -81,8 +81,7 @@ BlockInfo discrete_derivative_info() {
                      .at_least(0)},
       .sample_time = SampleTime::Discrete,
       .example = "{tau: 0.01}",
-      .make = factory<DiscreteDerivative>,
-  };
+      .make = factory<DiscreteDerivative>};
 }
 
 }  // namespace blocksim

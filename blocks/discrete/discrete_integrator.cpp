@@ -49,16 +49,14 @@ class DiscreteIntegrator final : public Block {
 }  // namespace
 
 BlockInfo discrete_integrator_info() {
-  return {
-      .type = "discrete_integrator",
-      .doc = R"(Discrete-time integrator, forward Euler: y[k] = x[k], x[k+1] = x[k] + T u[k] with T the
-          block's sample_time, x[0] = x0. With lower and/or upper the state is clamped to [lower, upper]
-          after each step. Needs a block-level sample_time; no direct feedthrough.)",
-      .params = integrator_params(),
-      .sample_time = SampleTime::Discrete,
-      .example = "{x0: 0, upper: 1}",
-      .make = factory<DiscreteIntegrator>,
-  };
+  return {.type = "discrete_integrator",
+          .doc = R"(Discrete-time integrator, forward Euler: y[k] = x[k], x[k+1] = x[k] + T u[k] with T the
+              block's sample_time, x[0] = x0. With lower and/or upper the state is clamped to [lower,
+              upper] after each step. Needs a block-level sample_time; no direct feedthrough.)",
+          .params = integrator_params(),
+          .sample_time = SampleTime::Discrete,
+          .example = "{x0: 0, upper: 1}",
+          .make = factory<DiscreteIntegrator>};
 }
 
 }  // namespace blocksim

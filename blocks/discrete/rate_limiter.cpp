@@ -75,8 +75,7 @@ BlockInfo rate_limiter_info() {
                  "output before the first hit, the one the first hit is limited from")},
       .sample_time = SampleTime::Discrete,
       .example = "{rising: 2, falling: -2}",
-      .make = factory<RateLimiter>,
-  };
+      .make = factory<RateLimiter>};
 }
 
 }  // namespace blocksim

@@ -44,15 +44,13 @@ class UnitDelay final : public Block {
 }  // namespace
 
 BlockInfo unit_delay_info() {
-  return {
-      .type = "unit_delay",
-      .doc = R"(Unit delay z^-1: at each sample hit k outputs the input of hit k-1 (x0 at the first hit).
-          Needs a block-level sample_time; no direct feedthrough, so it breaks algebraic loops.)",
-      .params = {param("x0", ParamType::Vector, "0", "output at the first hit")},
-      .sample_time = SampleTime::Discrete,
-      .example = "{x0: 0}",
-      .make = factory<UnitDelay>,
-  };
+  return {.type = "unit_delay",
+          .doc = R"(Unit delay z^-1: at each sample hit k outputs the input of hit k-1 (x0 at the first
+              hit). Needs a block-level sample_time; no direct feedthrough, so it breaks algebraic loops.)",
+          .params = {param("x0", ParamType::Vector, "0", "output at the first hit")},
+          .sample_time = SampleTime::Discrete,
+          .example = "{x0: 0}",
+          .make = factory<UnitDelay>};
 }
 
 }  // namespace blocksim

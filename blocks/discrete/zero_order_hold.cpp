@@ -24,14 +24,12 @@ class ZeroOrderHold final : public Block {
 }  // namespace
 
 BlockInfo zero_order_hold_info() {
-  return {
-      .type = "zero_order_hold",
-      .doc = R"(Zero-order hold: samples u at each sample hit and holds it until the next. Needs a
-          block-level sample_time.)",
-      .sample_time = SampleTime::Discrete,
-      .example = "{}",
-      .make = factory<ZeroOrderHold>,
-  };
+  return {.type = "zero_order_hold",
+          .doc = R"(Zero-order hold: samples u at each sample hit and holds it until the next. Needs a
+              block-level sample_time.)",
+          .sample_time = SampleTime::Discrete,
+          .example = "{}",
+          .make = factory<ZeroOrderHold>};
 }
 
 }  // namespace blocksim

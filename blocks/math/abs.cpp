@@ -17,13 +17,11 @@ class Abs final : public Block {
 }  // namespace
 
 BlockInfo abs_info() {
-  return {
-      .type = "abs",
-      .doc = "Absolute value of each component.",
-      .sample_time = SampleTime::Inherited,
-      .example = "{}",
-      .make = factory<Abs>,
-  };
+  return {.type = "abs",
+          .doc = "Absolute value of each component.",
+          .sample_time = SampleTime::Inherited,
+          .example = "{}",
+          .make = factory<Abs>};
 }
 
 }  // namespace blocksim

@@ -79,16 +79,14 @@ class Demux final : public Block {
 }  // namespace
 
 BlockInfo demux_info() {
-  return {
-      .type = "demux",
-      .doc = R"(Splits its input u into consecutive pieces y1…yn: a count splits it into equal parts; a
-          list gives each output's width (one may be -1: whatever is left).)",
-      .params = {param("outputs", ParamType::Vector, "2",
-                       "number of equal outputs, or a list of their widths (at most one -1: the rest)")},
-      .sample_time = SampleTime::Inherited,
-      .example = "{outputs: 3}",
-      .make = factory<Demux>,
-  };
+  return {.type = "demux",
+          .doc = R"(Splits its input u into consecutive pieces y1…yn: a count splits it into equal parts; a
+              list gives each output's width (one may be -1: whatever is left).)",
+          .params = {param("outputs", ParamType::Vector, "2",
+                           "number of equal outputs, or a list of their widths (at most one -1: the rest)")},
+          .sample_time = SampleTime::Inherited,
+          .example = "{outputs: 3}",
+          .make = factory<Demux>};
 }
 
 }  // namespace blocksim

@@ -66,16 +66,15 @@ class Function final : public Block {
 }  // namespace
 
 BlockInfo function_info() {
-  return {
-      .type = "function",
-      .doc = R"(y = expr, an arithmetic expression (muparser syntax: + - * / ^, sin, cos, tan, exp, log,
-          sqrt, abs, min, max, sign, rint, a ? b : c, …) over the components u0, u1, … of the input u (a
-          scalar input may also be called u), the diagram parameters as $name, and pi, e. Output width 1.)",
-      .params = {required_param("expr", ParamType::String, "the expression, e.g. \"u0*sin(u1) + $k\"")},
-      .sample_time = SampleTime::Inherited,
-      .example = "{expr: 'u0^2 + sin(u1)'}",
-      .make = factory<Function>,
-  };
+  return {.type = "function",
+          .doc = R"(y = expr, an arithmetic expression (muparser syntax: + - * / ^, sin, cos, tan, exp,
+              log, sqrt, abs, min, max, sign, rint, a ? b : c, …) over the components u0, u1, … of the
+              input u (a scalar input may also be called u), the diagram parameters as $name, and pi, e.
+              Output width 1.)",
+          .params = {required_param("expr", ParamType::String, "the expression, e.g. \"u0*sin(u1) + $k\"")},
+          .sample_time = SampleTime::Inherited,
+          .example = "{expr: 'u0^2 + sin(u1)'}",
+          .make = factory<Function>};
 }
 
 }  // namespace blocksim

@@ -64,17 +64,15 @@ class Gain final : public Block {
 }  // namespace
 
 BlockInfo gain_info() {
-  return {
-      .type = "gain",
-      .doc = R"(Gain y = k*u. A number scales every component; a list multiplies elementwise (a scalar
-          input is spread over its components); a list of lists is a matrix K and gives y = K u with output
-          width rows(K).)",
-      .params = {param("k", ParamType::Matrix, "1",
-                       "the gain: number, list (elementwise) or list of lists (matrix)")},
-      .sample_time = SampleTime::Inherited,
-      .example = "{k: 2.5}",
-      .make = factory<Gain>,
-  };
+  return {.type = "gain",
+          .doc = R"(Gain y = k*u. A number scales every component; a list multiplies elementwise (a scalar
+              input is spread over its components); a list of lists is a matrix K and gives y = K u with
+              output width rows(K).)",
+          .params = {param("k", ParamType::Matrix, "1",
+                           "the gain: number, list (elementwise) or list of lists (matrix)")},
+          .sample_time = SampleTime::Inherited,
+          .example = "{k: 2.5}",
+          .make = factory<Gain>};
 }
 
 }  // namespace blocksim

@@ -71,8 +71,7 @@ BlockInfo lookup_1d_info() {
                        "'clip' (hold the end values) or 'linear' (extend the end segments)")},
       .sample_time = SampleTime::Inherited,
       .example = "{x: [0, 1, 2], y: [0, 1, 4], extrapolate: clip}",
-      .make = factory<Lookup1d>,
-  };
+      .make = factory<Lookup1d>};
 }
 
 }  // namespace blocksim

@@ -62,8 +62,7 @@ BlockInfo mux_info() {
       .sample_time = SampleTime::Inherited,
       .example = "{inputs: 3}",
       .make = factory<Mux>,
-      .inputs_from_wiring = true,  // `inputs` left out: as many as the diagram wires
-  };
+      .inputs_from_wiring = true};  // `inputs` left out: as many as the diagram wires
 }
 
 }  // namespace blocksim

@@ -42,17 +42,16 @@ class Product final : public ElementwiseBlock {
 }  // namespace
 
 BlockInfo product_info() {
-  return {
-      .type = "product",
-      .doc = R"(Elementwise product: ops "**" gives y = u1 .* u2, "*/" gives y = u1 ./ u2; inputs of width
-          1 are broadcast to the widest input. With a single op the block has one input u and outputs the
-          product of its components ('*') or its reciprocal ('/'), width 1, as Simulink does.)",
-      .params = {param("ops", ParamType::String, "'**'",
-                       "one '*' (multiply) or '/' (divide) per input u1…un")},
-      .sample_time = SampleTime::Inherited,
-      .example = "{ops: '*/'}",
-      .make = factory<Product>,
-  };
+  return {.type = "product",
+          .doc = R"(Elementwise product: ops "**" gives y = u1 .* u2, "*/" gives y = u1 ./ u2; inputs of
+              width 1 are broadcast to the widest input. With a single op the block has one input u and
+              outputs the product of its components ('*') or its reciprocal ('/'), width 1, as Simulink
+              does.)",
+          .params = {param("ops", ParamType::String, "'**'",
+                           "one '*' (multiply) or '/' (divide) per input u1…un")},
+          .sample_time = SampleTime::Inherited,
+          .example = "{ops: '*/'}",
+          .make = factory<Product>};
 }
 
 }  // namespace blocksim

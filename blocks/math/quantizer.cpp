@@ -42,17 +42,16 @@ class Quantizer final : public Block {
 }  // namespace
 
 BlockInfo quantizer_info() {
-  return {
-      .type = "quantizer",
-      .doc = R"(Quantizer: y = q round(u/q) for each component, so the output is a whole multiple of the
-          interval q (an encoder's or an ADC's resolution). Halves round away from zero (0.5 q -> q, -0.5 q
-          -> -q), as Simulink's Quantizer block. No state: its sample time is that of its input.)",
-      .params = {required_param("q", ParamType::Vector,
-                                "quantization interval, > 0 (a number, or one per component)")},
-      .sample_time = SampleTime::Inherited,
-      .example = "{q: 0.001}",
-      .make = factory<Quantizer>,
-  };
+  return {.type = "quantizer",
+          .doc = R"(Quantizer: y = q round(u/q) for each component, so the output is a whole multiple of
+              the interval q (an encoder's or an ADC's resolution). Halves round away from zero (0.5 q ->
+              q, -0.5 q -> -q), as Simulink's Quantizer block. No state: its sample time is that of its
+              input.)",
+          .params = {required_param("q", ParamType::Vector,
+                                    "quantization interval, > 0 (a number, or one per component)")},
+          .sample_time = SampleTime::Inherited,
+          .example = "{q: 0.001}",
+          .make = factory<Quantizer>};
 }
 
 }  // namespace blocksim

@@ -46,16 +46,14 @@ class Saturation final : public Block {
 }  // namespace
 
 BlockInfo saturation_info() {
-  return {
-      .type = "saturation",
-      .doc = R"(Limits each component of u to [lower, upper]. A limit that is left out is no limit on that
-          side; a single number applies to every component.)",
-      .params = {param("lower", ParamType::Vector, "", "lower limit (a number, or one per component)"),
-                 param("upper", ParamType::Vector, "", "upper limit (a number, or one per component)")},
-      .sample_time = SampleTime::Inherited,
-      .example = "{lower: -1, upper: 1}",
-      .make = factory<Saturation>,
-  };
+  return {.type = "saturation",
+          .doc = R"(Limits each component of u to [lower, upper]. A limit that is left out is no limit on
+              that side; a single number applies to every component.)",
+          .params = {param("lower", ParamType::Vector, "", "lower limit (a number, or one per component)"),
+                     param("upper", ParamType::Vector, "", "upper limit (a number, or one per component)")},
+          .sample_time = SampleTime::Inherited,
+          .example = "{lower: -1, upper: 1}",
+          .make = factory<Saturation>};
 }
 
 }  // namespace blocksim

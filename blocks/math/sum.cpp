@@ -43,17 +43,15 @@ class Sum final : public ElementwiseBlock {
 }  // namespace
 
 BlockInfo sum_info() {
-  return {
-      .type = "sum",
-      .doc = R"(Sum of its inputs with signs: signs "+-+" gives y = u1 - u2 + u3. Inputs of width 1 are
-          broadcast to the widest input. With a single sign the block has one input u and outputs the
-          signed sum of its components (width 1), as Simulink does. '|' in signs is ignored (a spacer, as
-          in Simulink).)",
-      .params = {param("signs", ParamType::String, "'++'", "one '+' or '-' per input u1…un")},
-      .sample_time = SampleTime::Inherited,
-      .example = "{signs: '+-+'}",
-      .make = factory<Sum>,
-  };
+  return {.type = "sum",
+          .doc = R"(Sum of its inputs with signs: signs "+-+" gives y = u1 - u2 + u3. Inputs of width 1 are
+              broadcast to the widest input. With a single sign the block has one input u and outputs the
+              signed sum of its components (width 1), as Simulink does. '|' in signs is ignored (a spacer,
+              as in Simulink).)",
+          .params = {param("signs", ParamType::String, "'++'", "one '+' or '-' per input u1…un")},
+          .sample_time = SampleTime::Inherited,
+          .example = "{signs: '+-+'}",
+          .make = factory<Sum>};
 }
 
 }  // namespace blocksim

@@ -34,8 +34,7 @@ BlockInfo scope_info() {
       .example = "{file: arm.csv, labels: [q1, q2], inputs: 2}",
       .make = factory<Scope>,
       .inputs_from_wiring = true,
-      .role = BlockRole::Scope,
-  };
+      .role = BlockRole::Scope};
 }
 
 }  // namespace blocksim

@@ -17,13 +17,11 @@ class Terminator final : public Block {
 }  // namespace
 
 BlockInfo terminator_info() {
-  return {
-      .type = "terminator",
-      .doc = "Accepts a signal of any width and ignores it: marks an output as deliberately unused.",
-      .sample_time = SampleTime::Inherited,
-      .example = "{}",
-      .make = factory<Terminator>,
-  };
+  return {.type = "terminator",
+          .doc = "Accepts a signal of any width and ignores it: marks an output as deliberately unused.",
+          .sample_time = SampleTime::Inherited,
+          .example = "{}",
+          .make = factory<Terminator>};
 }
 
 }  // namespace blocksim

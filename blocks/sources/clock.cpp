@@ -14,13 +14,11 @@ class Clock final : public Block {
 }  // namespace
 
 BlockInfo clock_info() {
-  return {
-      .type = "clock",
-      .doc = "Outputs the simulation time t (the solver stage time).",
-      .sample_time = SampleTime::Continuous,
-      .example = "{}",
-      .make = factory<Clock>,
-  };
+  return {.type = "clock",
+          .doc = "Outputs the simulation time t (the solver stage time).",
+          .sample_time = SampleTime::Continuous,
+          .example = "{}",
+          .make = factory<Clock>};
 }
 
 }  // namespace blocksim

@@ -20,15 +20,13 @@ class Constant final : public Block {
 }  // namespace
 
 BlockInfo constant_info() {
-  return {
-      .type = "constant",
-      .doc = "Outputs a constant number or vector.",
-      .params = {param("value", ParamType::Vector, "1",
-                       "the output: a number or a list (its length is the output width)")},
-      .sample_time = SampleTime::Constant,
-      .example = "{value: [1, 2]}",
-      .make = factory<Constant>,
-  };
+  return {.type = "constant",
+          .doc = "Outputs a constant number or vector.",
+          .params = {param("value", ParamType::Vector, "1",
+                           "the output: a number or a list (its length is the output width)")},
+          .sample_time = SampleTime::Constant,
+          .example = "{value: [1, 2]}",
+          .make = factory<Constant>};
 }
 
 }  // namespace blocksim

@@ -81,8 +81,7 @@ BlockInfo noise_info() {
                      .at_least(0)},
       .sample_time = SampleTime::Discrete,
       .example = "{variance: 0.01, seed: 1}",
-      .make = factory<Noise>,
-  };
+      .make = factory<Noise>};
 }
 
 }  // namespace blocksim

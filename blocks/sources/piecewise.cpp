@@ -150,8 +150,7 @@ BlockInfo piecewise_info() {
            param("repeat", ParamType::Bool, "false", "repeat the profile with period = the last time")},
       .sample_time = SampleTime::Continuous,
       .example = "{times: [0, 1, 3], values: [0, 1, 1]}",
-      .make = factory<Piecewise>,
-  };
+      .make = factory<Piecewise>};
 }
 
 }  // namespace blocksim

@@ -73,19 +73,17 @@ class Pulse final : public Block {
 }  // namespace
 
 BlockInfo pulse_info() {
-  return {
-      .type = "pulse",
-      .doc = R"(Pulse train: y = amplitude during [delay + k*period, delay + k*period + duty*period) for k
-          = 0, 1, ..., else 0. Every edge is a solver breakpoint, so edges are exact.)",
-      .params = {param("amplitude", ParamType::Vector, "1",
-                       "level while high (a list gives one component each)"),
-                 param("period", ParamType::Real, "1", "period in s (> 0)"),
-                 param("duty", ParamType::Real, "0.5", "fraction of each period spent high").within(0, 1),
-                 param("delay", ParamType::Real, "0", "time of the first rising edge, in s").at_least(0)},
-      .sample_time = SampleTime::Continuous,
-      .example = "{amplitude: 1, period: 2, duty: 0.25}",
-      .make = factory<Pulse>,
-  };
+  return {.type = "pulse",
+          .doc = R"(Pulse train: y = amplitude during [delay + k*period, delay + k*period + duty*period)
+              for k = 0, 1, ..., else 0. Every edge is a solver breakpoint, so edges are exact.)",
+          .params = {param("amplitude", ParamType::Vector, "1",
+                           "level while high (a list gives one component each)"),
+                     param("period", ParamType::Real, "1", "period in s (> 0)"),
+                     param("duty", ParamType::Real, "0.5", "fraction of each period spent high").within(0, 1),
+                     param("delay", ParamType::Real, "0", "time of the first rising edge, in s").at_least(0)},
+          .sample_time = SampleTime::Continuous,
+          .example = "{amplitude: 1, period: 2, duty: 0.25}",
+          .make = factory<Pulse>};
 }
 
 }  // namespace blocksim

@@ -38,17 +38,15 @@ class Ramp final : public Block {
 }  // namespace
 
 BlockInfo ramp_info() {
-  return {
-      .type = "ramp",
-      .doc = R"(Ramp: y = initial for t < start, initial + slope*(t - start) after. Parameters may be lists
-          (one ramp per output component). The start time is a solver breakpoint.)",
-      .params = {param("slope", ParamType::Vector, "1", "rate of change after start, per s"),
-                 param("start", ParamType::Vector, "0", "time the ramp starts, in s"),
-                 param("initial", ParamType::Vector, "0", "output before the start")},
-      .sample_time = SampleTime::Continuous,
-      .example = "{slope: 0.5, start: 1}",
-      .make = factory<Ramp>,
-  };
+  return {.type = "ramp",
+          .doc = R"(Ramp: y = initial for t < start, initial + slope*(t - start) after. Parameters may be
+              lists (one ramp per output component). The start time is a solver breakpoint.)",
+          .params = {param("slope", ParamType::Vector, "1", "rate of change after start, per s"),
+                     param("start", ParamType::Vector, "0", "time the ramp starts, in s"),
+                     param("initial", ParamType::Vector, "0", "output before the start")},
+          .sample_time = SampleTime::Continuous,
+          .example = "{slope: 0.5, start: 1}",
+          .make = factory<Ramp>};
 }
 
 }  // namespace blocksim

@@ -35,18 +35,16 @@ class Sine final : public Block {
 }  // namespace
 
 BlockInfo sine_info() {
-  return {
-      .type = "sine",
-      .doc = R"(Sine wave: y = amplitude*sin(frequency*t + phase) + bias. Parameters may be lists (one wave
-          per output component).)",
-      .params = {param("amplitude", ParamType::Vector, "1", "peak deviation from bias"),
-                 param("frequency", ParamType::Vector, "1", "angular frequency in rad/s"),
-                 param("phase", ParamType::Vector, "0", "phase at t = 0, in rad"),
-                 param("bias", ParamType::Vector, "0", "offset added to the wave")},
-      .sample_time = SampleTime::Continuous,
-      .example = "{amplitude: 1, frequency: 0.5}",
-      .make = factory<Sine>,
-  };
+  return {.type = "sine",
+          .doc = R"(Sine wave: y = amplitude*sin(frequency*t + phase) + bias. Parameters may be lists (one
+              wave per output component).)",
+          .params = {param("amplitude", ParamType::Vector, "1", "peak deviation from bias"),
+                     param("frequency", ParamType::Vector, "1", "angular frequency in rad/s"),
+                     param("phase", ParamType::Vector, "0", "phase at t = 0, in rad"),
+                     param("bias", ParamType::Vector, "0", "offset added to the wave")},
+          .sample_time = SampleTime::Continuous,
+          .example = "{amplitude: 1, frequency: 0.5}",
+          .make = factory<Sine>};
 }
 
 }  // namespace blocksim

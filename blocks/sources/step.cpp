@@ -38,18 +38,16 @@ class Step final : public Block {
 }  // namespace
 
 BlockInfo step_info() {
-  return {
-      .type = "step",
-      .doc = R"(Step: y = initial for t < time, final for t >= time. Any parameter may be a list (one step
-          per output component; single numbers are repeated). Each step time is a solver breakpoint, so the
-          edge is exact.)",
-      .params = {param("time", ParamType::Vector, "1", "step time in s"),
-                 param("initial", ParamType::Vector, "0", "output before the step"),
-                 param("final", ParamType::Vector, "1", "output from the step time on")},
-      .sample_time = SampleTime::Continuous,
-      .example = "{time: 1, final: 2}",
-      .make = factory<Step>,
-  };
+  return {.type = "step",
+          .doc = R"(Step: y = initial for t < time, final for t >= time. Any parameter may be a list (one
+              step per output component; single numbers are repeated). Each step time is a solver
+              breakpoint, so the edge is exact.)",
+          .params = {param("time", ParamType::Vector, "1", "step time in s"),
+                     param("initial", ParamType::Vector, "0", "output before the step"),
+                     param("final", ParamType::Vector, "1", "output from the step time on")},
+          .sample_time = SampleTime::Continuous,
+          .example = "{time: 1, final: 2}",
+          .make = factory<Step>};
 }
 
 }  // namespace blocksim
