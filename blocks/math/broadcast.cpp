@@ -3,12 +3,16 @@
 #include <limits>
 
 #include <string>
+#include <vector>
 
 #include "blocks/framework/block.hpp"
 
 namespace blocksim {
 
-int common_width(const Params& p, std::initializer_list<const char*> names) {
+namespace {
+
+template <class Names>
+int common_width_of(const Params& p, const Names& names) {
   int n = 1;
   const char* widest = nullptr;
   for (const char* name : names) {
@@ -23,6 +27,21 @@ int common_width(const Params& p, std::initializer_list<const char*> names) {
                        std::to_string(n) + " (each must have 1 or the same number)");
     }
   }
+  return n;
+}
+
+}  // namespace
+
+int common_width(const Params& p, std::initializer_list<const char*> names) {
+  return common_width_of(p, names);
+}
+
+int broadcast_common(const Params& p,
+                     std::initializer_list<std::pair<const char*, Eigen::VectorXd*>> params) {
+  std::vector<const char*> names;
+  for (const auto& param : params) names.push_back(param.first);
+  const int n = common_width_of(p, names);
+  for (const auto& [name, into] : params) *into = broadcast(p, name, n, "the output width");
   return n;
 }
 

@@ -4,6 +4,7 @@
 #include <Eigen/Dense>
 #include <initializer_list>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "blocks/framework/params.hpp"
@@ -18,6 +19,11 @@ int common_width(const Params& p, std::initializer_list<const char*> names);
 // common width when a list makes it more than 1, else kInherit (a single number fixes nothing: it is
 // repeated over whatever is wired). A fixed width also settles widths around feedback loops.
 int width_fixed_by(const Params& p, std::initializer_list<const char*> names);
+
+// A source's per-component parameters, given as (name, member) pairs: each read into its member as n
+// components (a single number is repeated), n their common width, which it returns (the output width).
+// `const int n = broadcast_common(p, {{"slope", &slope_}, {"start", &start_}});`
+int broadcast_common(const Params& p, std::initializer_list<std::pair<const char*, Eigen::VectorXd*>> params);
 
 // The parameter as n components: a single number is repeated. Throws at the parameter if it has neither
 // 1 nor n components. `what` names n in the message ("the input width", "the output width").

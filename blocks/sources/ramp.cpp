@@ -10,10 +10,7 @@ namespace {
 class Ramp final : public Block {
  public:
   explicit Ramp(const Params& p) {
-    const int n = common_width(p, {"slope", "start", "initial"});
-    slope_ = broadcast(p, "slope", n, "the output width");
-    start_ = broadcast(p, "start", n, "the output width");
-    initial_ = broadcast(p, "initial", n, "the output width");
+    const int n = broadcast_common(p, {{"slope", &slope_}, {"start", &start_}, {"initial", &initial_}});
     add_output("y", n, {"the ramp signal", "widest of slope, start, initial"});
   }
 

@@ -12,11 +12,8 @@ namespace {
 class Sine final : public Block {
  public:
   explicit Sine(const Params& p) {
-    const int n = common_width(p, {"amplitude", "frequency", "phase", "bias"});
-    amplitude_ = broadcast(p, "amplitude", n, "the output width");
-    frequency_ = broadcast(p, "frequency", n, "the output width");
-    phase_ = broadcast(p, "phase", n, "the output width");
-    bias_ = broadcast(p, "bias", n, "the output width");
+    const int n = broadcast_common(
+        p, {{"amplitude", &amplitude_}, {"frequency", &frequency_}, {"phase", &phase_}, {"bias", &bias_}});
     add_output("y", n, {"the sine wave", "widest of the parameters"});
   }
 

@@ -10,10 +10,7 @@ namespace {
 class Step final : public Block {
  public:
   explicit Step(const Params& p) {
-    const int n = common_width(p, {"time", "initial", "final"});
-    time_ = broadcast(p, "time", n, "the output width");
-    initial_ = broadcast(p, "initial", n, "the output width");
-    final_ = broadcast(p, "final", n, "the output width");
+    const int n = broadcast_common(p, {{"time", &time_}, {"initial", &initial_}, {"final", &final_}});
     add_output("y", n, {"the step signal", "widest of time, initial, final"});
   }
 
