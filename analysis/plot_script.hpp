@@ -47,13 +47,14 @@ struct PlotOptions {
   int height = 0;       // 0: 540 for one row of panels, else 110 + 260 per row
 };
 
+// Every member has a default (the `{}`s say so to GCC), so a designated initializer names only what it sets.
 struct PlotLine {
-  std::string file;          // path as given (gnuplot reads it); empty for a constant
+  std::string file{};        // path as given (gnuplot reads it); empty for a constant
   std::size_t x_column = 0;  // 0-based column indices in that file
   std::size_t column = 0;
-  std::optional<double> constant;  // a horizontal line at this value instead of a column (a drive limit)
-  std::string title;               // legend entry; empty: none
-  int colour = 0;                  // 0: black; k > 0: gnuplot's linetype k (the same k is the same colour)
+  std::optional<double> constant{};  // a horizontal line at this value instead of a column (a drive limit)
+  std::string title{};               // legend entry; empty: none
+  int colour = 0;                    // 0: black; k > 0: gnuplot's linetype k (the same k is the same colour)
   bool dashed = false;
   bool magnitude = false;  // plot |y| (an error on a log axis); zero is left out
 };

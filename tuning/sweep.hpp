@@ -15,11 +15,12 @@ namespace blocksim::tune {
 
 class Cluster;
 
+// Every member has a default (the `{}`s say so to GCC), so a designated initializer names only what it sets.
 struct SweepArgs {
-  std::string spec;
-  std::string out;  // "" = out/sweep/<spec file stem>/
-  std::string params_file;
-  std::vector<std::string> sets;  // NAME=VALUE, after params_file
+  std::string spec{};
+  std::string out{};  // "" = out/sweep/<spec file stem>/
+  std::string params_file{};
+  std::vector<std::string> sets{};  // NAME=VALUE, after params_file
   unsigned threads = 0;
   bool terminal = false;
   bool quiet = false;

@@ -15,14 +15,16 @@ namespace blocksim::tune {
 
 class Cluster;
 
+// Every member has a default (the `{}`s say so to GCC), so a designated initializer names only what it sets:
+// run_tune({.spec = spec, .quiet = true}, out, err).
 struct TuneArgs {
-  std::string spec;
-  std::string out;  // "" = out/tune/<spec file stem>/
-  std::optional<std::uint64_t> seed;
-  std::optional<std::size_t> iterations, particles;
+  std::string spec{};
+  std::string out{};  // "" = out/tune/<spec file stem>/
+  std::optional<std::uint64_t> seed{};
+  std::optional<std::size_t> iterations{}, particles{};
   // Overrides pso.variant; a variant other than the spec's brings its own w, c1, c2 (Options::defaults:
   // constriction c1 = c2 = 2.05), every other pso setting stays the spec's.
-  std::optional<pso::Variant> variant;
+  std::optional<pso::Variant> variant{};
   unsigned threads = 0;  // 0 = all cores
   bool resume = false;
   // Checked after every iteration: when set, the run stops there (checkpoint written, resumable).

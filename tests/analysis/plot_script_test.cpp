@@ -18,13 +18,7 @@ PlotInput table(const std::string& file, const std::string& header, FirstColumn 
 
 PlotLine line(const std::string& file, std::size_t column, const std::string& title, int colour,
               bool dashed = false) {
-  PlotLine l;
-  l.file = file;
-  l.column = column;
-  l.title = title;
-  l.colour = colour;
-  l.dashed = dashed;
-  return l;
+  return {.file = file, .column = column, .title = title, .colour = colour, .dashed = dashed};
 }
 
 // The single panel of a spec (make_plot_spec without --panels or --zoom draws one).

@@ -23,14 +23,9 @@ using testing::TempDir;
 
 SweepOutcome sweep_quietly(const std::string& spec, const std::string& out, unsigned threads,
                            const std::string& params = "") {
-  SweepArgs a;
-  a.spec = spec;
-  a.out = out;
-  a.threads = threads;
-  a.quiet = true;
-  a.params_file = params;
   std::ostringstream o, e;
-  return run_sweep(a, o, e);
+  return run_sweep({.spec = spec, .out = out, .params_file = params, .threads = threads, .quiet = true}, o,
+                   e);
 }
 
 const std::string kObjective =

@@ -14,13 +14,7 @@ namespace {
 using testing::TempDir;
 
 pso::RunResult tune(const std::string& spec, const std::string& out, std::optional<pso::Variant> variant) {
-  TuneArgs a;
-  a.spec = spec;
-  a.out = out;
-  a.threads = 1;
-  a.quiet = true;
-  a.plot = false;
-  a.variant = variant;
+  const TuneArgs a{.spec = spec, .out = out, .variant = variant, .threads = 1, .plot = false, .quiet = true};
   std::ostringstream o, e;
   return run_tune(a, o, e).result;
 }

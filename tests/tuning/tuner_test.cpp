@@ -26,15 +26,9 @@ using testing::TempDir;
 
 TuneOutcome tune_quietly(const std::string& spec, const std::string& out, unsigned threads,
                          bool resume = false) {
-  TuneArgs a;
-  a.spec = spec;
-  a.out = out;
-  a.threads = threads;
-  a.quiet = true;
-  a.plot = false;
-  a.resume = resume;
   std::ostringstream o, e;
-  return run_tune(a, o, e);
+  return run_tune(
+      {.spec = spec, .out = out, .threads = threads, .resume = resume, .plot = false, .quiet = true}, o, e);
 }
 
 double value_of(const ParameterSet& set, const std::string& target) {
@@ -106,14 +100,8 @@ TEST(Tuner, ASeedChangesTheSearchButNotTheAnswerQuality) {
   TempDir dir;
   dir.write("pd.yaml", testing::pd_diagram());
   const std::string spec = dir.write("tune.yaml", testing::pd_spec("pd.yaml", 12, 15, 7));
-  TuneArgs a;
-  a.spec = spec;
-  a.out = dir.file("seeded");
-  a.seed = 8;
-  a.quiet = true;
-  a.plot = false;
   std::ostringstream o, e;
-  run_tune(a, o, e);
+  run_tune({.spec = spec, .out = dir.file("seeded"), .seed = 8, .plot = false, .quiet = true}, o, e);
   tune_quietly(spec, dir.file("default"), 1);
   EXPECT_NE(csv_column(dir.file("seeded/convergence.csv"), "mean"),
             csv_column(dir.file("default/convergence.csv"), "mean"));
@@ -229,13 +217,8 @@ TEST(Tuner, EarlyStoppingGivesTheSameTuningWithLessSimulation) {
   const std::string on = dir.write("on.yaml", testing::pd_spec("pd.yaml", 12, 15, 7, "", "mse"));
   const std::string off =
       dir.write("off.yaml", testing::pd_spec("pd.yaml", 12, 15, 7, "run: {early_stop: false}\n", "mse"));
-  TuneArgs a;
-  a.spec = on;
-  a.out = dir.file("on");
-  a.threads = 2;
-  a.plot = false;
   std::ostringstream o, e;
-  run_tune(a, o, e);
+  run_tune({.spec = on, .out = dir.file("on"), .threads = 2, .plot = false}, o, e);
   tune_quietly(off, dir.file("off"), 2);
   const auto after_header = [](const std::string& s) { return s.substr(s.find('\n')); };  // names the spec
   EXPECT_EQ(after_header(read_file(dir.file("on/best.yaml"))),
