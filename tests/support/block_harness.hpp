@@ -162,6 +162,19 @@ inline MadeBlock make_block(const std::string& type, const std::string& params_y
   return {std::move(block), std::move(p), info};
 }
 
+// A `type` block built from `params_yaml` and wired with these input widths is refused with an InputError
+// whose message contains `says`: EXPECT_TRUE(refused_with("gain", "{k: [1, 2]}", {3}, "has width 3")).
+inline ::testing::AssertionResult refused_with(const std::string& type, const std::string& params_yaml,
+                                               std::vector<int> input_widths, const std::string& says) {
+  try {
+    BlockHarness h(make_block(type, params_yaml), std::move(input_widths));
+  } catch (const InputError& e) {
+    if (std::string(e.what()).find(says) != std::string::npos) return ::testing::AssertionSuccess();
+    return ::testing::AssertionFailure() << "the InputError does not say \"" << says << "\": " << e.what();
+  }
+  return ::testing::AssertionFailure() << "expected an InputError saying \"" << says << "\"";
+}
+
 // Each of the parameter sets is refused with an InputError when a block of `type` is built from it.
 inline void expect_input_errors(const std::string& type, std::initializer_list<const char*> params_yaml) {
   for (const char* yaml : params_yaml)

@@ -7,6 +7,7 @@ namespace {
 
 using testing::BlockHarness;
 using testing::make_block;
+using testing::refused_with;
 
 TEST(DemuxBlock, CountSplitsEqually) {
   BlockHarness h(make_block("demux", "{outputs: 3}"), {6});
@@ -40,14 +41,8 @@ TEST(DemuxBlock, MinusOneTakesTheRest) {
 }
 
 TEST(DemuxBlock, WidthsThatDoNotAddUpAreInputErrors) {
-  try {
-    BlockHarness h(make_block("demux", "{outputs: 3}"), {4});
-    FAIL() << "expected an InputError";
-  } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("width 4, which cannot be split into 3 equal outputs"),
-              std::string::npos)
-        << e.what();
-  }
+  EXPECT_TRUE(
+      refused_with("demux", "{outputs: 3}", {4}, "width 4, which cannot be split into 3 equal outputs"));
   EXPECT_THROW(BlockHarness(make_block("demux", "{outputs: [1, 2]}"), {4}), InputError);
   EXPECT_THROW(BlockHarness(make_block("demux", "{outputs: [2, -1]}"), {2}), InputError);
 }

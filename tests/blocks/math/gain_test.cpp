@@ -7,6 +7,7 @@ namespace {
 
 using testing::BlockHarness;
 using testing::make_block;
+using testing::refused_with;
 
 TEST(GainBlock, ScalarScalesEveryComponent) {
   BlockHarness h(make_block("gain", "{k: 3}"), {2});
@@ -47,14 +48,8 @@ TEST(GainBlock, OneByOneMatrixAndOneRowMatrix) {
 }
 
 TEST(GainBlock, MatrixWidthMismatchNamesBothShapes) {
-  try {
-    BlockHarness h(make_block("gain", "{k: [[1, 2, 3], [4, 5, 6]]}"), {4});
-    FAIL() << "expected an InputError";
-  } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("block 'blk': gain k is 2x3 but input u has width 4"),
-              std::string::npos)
-        << e.what();
-  }
+  EXPECT_TRUE(refused_with("gain", "{k: [[1, 2, 3], [4, 5, 6]]}", {4},
+                           "block 'blk': gain k is 2x3 but input u has width 4"));
 }
 
 TEST(GainBlock, ElementwiseWidthMismatchIsAnInputError) {

@@ -8,6 +8,7 @@ namespace {
 using testing::BlockHarness;
 using testing::expect_input_errors;
 using testing::make_block;
+using testing::refused_with;
 
 TEST(SumBlock, OneSignPerInput) {
   BlockHarness h(make_block("sum", "{signs: '+-+'}"), {2, 2, 2});
@@ -55,14 +56,8 @@ TEST(SumBlock, SpacersAreIgnored) {
 }
 
 TEST(SumBlock, MismatchedVectorWidthsAreAnInputError) {
-  try {
-    BlockHarness h(make_block("sum", "{signs: '++'}"), {2, 3});
-    FAIL() << "expected an InputError";
-  } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("input u1 has width 2 but the widest input has width 3"),
-              std::string::npos)
-        << e.what();
-  }
+  EXPECT_TRUE(
+      refused_with("sum", "{signs: '++'}", {2, 3}, "input u1 has width 2 but the widest input has width 3"));
 }
 
 TEST(SumBlock, BadSignsAreAnInputError) {
