@@ -21,12 +21,13 @@
 
 namespace blocksim::metrics {
 
+// Every member has a default (the `{}`s say so to GCC), so a designated initializer names only what it sets.
 struct ReportOptions {
-  std::optional<std::string> ref;    // a number, or a column name
-  std::vector<std::string> columns;  // empty: the default selection
-  std::vector<std::string> torque;
-  StepOptions step;
-  TorqueOptions torque_options;
+  std::optional<std::string> ref{};    // a number, or a column name
+  std::vector<std::string> columns{};  // empty: the default selection
+  std::vector<std::string> torque{};
+  StepOptions step{};
+  TorqueOptions torque_options{};
 };
 
 struct ReportRow {

@@ -38,10 +38,7 @@ TEST(MetricsReport, PairsColumnsWithTheirRefColumnsByDefault) {
 
 TEST(MetricsReport, ConstantReferenceAppliesToAllDataColumns) {
   const Table t = parse_csv_table(kCsv, "f.csv");
-  ReportOptions o;
-  o.ref = "1";
-  o.torque = {"tau1"};
-  const Report r = build_report(t, o);
+  const Report r = build_report(t, {.ref = "1", .torque = {"tau1"}});
   ASSERT_EQ(r.rows.size(), 3u);  // q1, q2 (q1_ref is a reference by its name), then tau1
   EXPECT_EQ(r.rows[1].column, "q2");
   EXPECT_DOUBLE_EQ(r.rows[1].step->mse, 16);  // e = −4 throughout
@@ -52,10 +49,7 @@ TEST(MetricsReport, ConstantReferenceAppliesToAllDataColumns) {
 
 TEST(MetricsReport, ColumnReferenceAndExplicitColumns) {
   const Table t = parse_csv_table(kCsv, "f.csv");
-  ReportOptions o;
-  o.ref = "q2";
-  o.columns = {"q1"};
-  const Report r = build_report(t, o);
+  const Report r = build_report(t, {.ref = "q2", .columns = {"q1"}});
   ASSERT_EQ(r.rows.size(), 1u);
   EXPECT_EQ(r.rows[0].reference, "q2");
   EXPECT_DOUBLE_EQ(r.rows[0].step->final_reference, 5);
@@ -64,18 +58,14 @@ TEST(MetricsReport, ColumnReferenceAndExplicitColumns) {
 
 TEST(MetricsReport, Errors) {
   const Table t = parse_csv_table(kCsv, "f.csv");
-  ReportOptions o;
-  o.columns = {"q3"};
-  EXPECT_EQ(error_of(t, o).substr(0, 56), "f.csv:1:1: error: no data column 'q3' in the header\nf.cs");
-  EXPECT_NE(error_of(t, o).find("note: did you mean 'q1'?"), std::string::npos);
-  o.columns = {"q2"};
-  EXPECT_EQ(error_of(t, o).substr(0, 46), "f.csv:1:1: error: no reference for column 'q2'");
-  o = {};
-  o.ref = "abc";
-  EXPECT_EQ(error_of(t, o).substr(0, 60), "f.csv:1:1: error: --ref 'abc' is neither a number nor a colu");
-  o = {};
-  o.torque = {"tau9"};
-  EXPECT_EQ(error_of(t, o).substr(0, 55), "f.csv:1:1: error: no torque column 'tau9' in the header");
+  EXPECT_EQ(error_of(t, {.columns = {"q3"}}).substr(0, 56),
+            "f.csv:1:1: error: no data column 'q3' in the header\nf.cs");
+  EXPECT_NE(error_of(t, {.columns = {"q3"}}).find("note: did you mean 'q1'?"), std::string::npos);
+  EXPECT_EQ(error_of(t, {.columns = {"q2"}}).substr(0, 46), "f.csv:1:1: error: no reference for column 'q2'");
+  EXPECT_EQ(error_of(t, {.ref = "abc"}).substr(0, 60),
+            "f.csv:1:1: error: --ref 'abc' is neither a number nor a colu");
+  EXPECT_EQ(error_of(t, {.torque = {"tau9"}}).substr(0, 55),
+            "f.csv:1:1: error: no torque column 'tau9' in the header");
   const Table one = parse_csv_table("t,a\n0,1\n", "g.csv");
   EXPECT_EQ(error_of(one, {}), "g.csv:1:1: error: needs at least 2 data rows, found 1");
   const Table none = parse_csv_table("t,a\n0,1\n1,2\n", "h.csv");
@@ -85,9 +75,7 @@ TEST(MetricsReport, Errors) {
 
 TEST(MetricsReport, CsvFormat) {
   const Table t = parse_csv_table(kCsv, "f.csv");
-  ReportOptions o;
-  o.torque = {"tau1"};
-  const std::string csv = format_report_csv(build_report(t, o));
+  const std::string csv = format_report_csv(build_report(t, {.torque = {"tau1"}}));
   EXPECT_EQ(
       csv,
       "column,overshoot_pct,rise_time_s,settling_time_s,steady_state_error,final_error,mse,iae,ise,itae,"
