@@ -27,6 +27,16 @@ const PlotPanel& only(const PlotSpec& s) {
   return s.panels.at(0);
 }
 
+// The InputError make_plot_spec throws, formatted ("" when it makes a spec).
+std::string error_of(const std::vector<PlotInput>& inputs, const PlotOptions& o) {
+  try {
+    make_plot_spec(inputs, o);
+  } catch (const InputError& e) {
+    return e.formatted();
+  }
+  return "";
+}
+
 PlotInput joints(const std::string& file, std::vector<std::string> columns = {}) {
   return {parse_csv_table("t,q1[rad],q1_ref[rad],tau1[Nm]\n0,0,1,2\n1,1,1,2\n", file), std::move(columns)};
 }
@@ -114,22 +124,12 @@ TEST(PlotSpec, TimeUnitFromTheHeader) {
 TEST(PlotSpec, Errors) {
   PlotOptions o;
   o.output = "x.jpg";
-  try {
-    make_plot_spec({joints("j.csv")}, o);
-    FAIL();
-  } catch (const InputError& e) {
-    EXPECT_EQ(e.formatted(),
-              "x.jpg: error: unsupported image type '.jpg': the output must end in .png or .svg");
-  }
+  EXPECT_EQ(error_of({joints("j.csv")}, o),
+            "x.jpg: error: unsupported image type '.jpg': the output must end in .png or .svg");
   o.output = "x.png";
   o.columns = {"q2"};
-  try {
-    make_plot_spec({joints("j.csv")}, o);
-    FAIL();
-  } catch (const InputError& e) {
-    EXPECT_EQ(e.formatted(),
-              "j.csv:1:1: error: no column 'q2' in the header\nj.csv:1:1: note: did you mean 'q1'?");
-  }
+  EXPECT_EQ(error_of({joints("j.csv")}, o),
+            "j.csv:1:1: error: no column 'q2' in the header\nj.csv:1:1: note: did you mean 'q1'?");
   o.columns = {};
   EXPECT_THROW(make_plot_spec({table("e.csv", "t")}, o), InputError);
 }
@@ -338,14 +338,9 @@ TEST(PlotSpec, AnyColumnOnTheXAxis) {
   EXPECT_EQ(only(by_mean).lines[0].x_column, 2u);
   EXPECT_NE(gnuplot_script(by_mean).find("using 3:1 with lines"), std::string::npos);
   o.x = "iteraton";
-  try {
-    make_plot_spec({conv}, o);
-    FAIL();
-  } catch (const InputError& e) {
-    EXPECT_EQ(e.formatted(),
-              "tune/convergence.csv:1:1: error: no column 'iteraton' in the header\n"
-              "tune/convergence.csv:1:1: note: did you mean 'iteration'?");
-  }
+  EXPECT_EQ(error_of({conv}, o),
+            "tune/convergence.csv:1:1: error: no column 'iteraton' in the header\n"
+            "tune/convergence.csv:1:1: note: did you mean 'iteration'?");
   o.x = "best";
   o.columns = {"best"};
   EXPECT_THROW(make_plot_spec({conv}, o), InputError);  // the x axis is no line
