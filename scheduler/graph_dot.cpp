@@ -5,20 +5,11 @@
 #include <vector>
 
 #include "util/number_format.hpp"
+#include "util/quoted.hpp"
 
 namespace blocksim {
 
 namespace {
-
-// A DOT double-quoted string: only the quote and the backslash are special.
-std::string quoted(const std::string& s) {
-  std::string out = "\"";
-  for (char c : s) {
-    if (c == '"' || c == '\\') out += '\\';
-    out += c;
-  }
-  return out + "\"";
-}
 
 // Text inside an HTML-like label: markup characters as entities.
 std::string html(const std::string& s) {

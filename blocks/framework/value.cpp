@@ -1,6 +1,7 @@
 #include "blocks/framework/value.hpp"
 
 #include "util/number_format.hpp"
+#include "util/quoted.hpp"
 
 namespace blocksim {
 
@@ -41,17 +42,6 @@ Value Value::strings(std::vector<std::string> s, SourceLoc loc) {
   out.loc = std::move(loc);
   return out;
 }
-
-namespace {
-std::string quoted(const std::string& s) {
-  std::string out = "\"";
-  for (char c : s) {
-    if (c == '"' || c == '\\') out += '\\';
-    out += c;
-  }
-  return out + "\"";
-}
-}  // namespace
 
 std::string Value::to_yaml() const {
   switch (kind) {
