@@ -140,6 +140,27 @@ const std::string kTail =
     "connections:\n"
     "  - src -> out\n";
 
+// The nesting and size attacks, on diagrams (key "blocks") and robot files ("links") alike.
+
+// 100000 nested flow lists: must not overflow the stack.
+std::string deep_flow_nesting(const std::string& key) {
+  return "name: deep\n" + key + ": " + std::string(100000, '[') + "\n";
+}
+
+// 100000 nested block sequences on one line ("- - - …"), which no bracket count sees.
+std::string deep_block_nesting(const std::string& key) {
+  std::string s = "name: deep\n" + key + ":\n  ";
+  for (int i = 0; i < 100000; ++i) s += "- ";
+  return s + "x\n";
+}
+
+// A valid file followed by a comment up to 50 MB: it must be refused by its size, before it is read.
+std::string padded_to_50mb(std::string text) {
+  const std::string pad = "# " + std::string(97, 'x') + "\n";
+  while (text.size() < 50'000'000) text += pad;
+  return text;
+}
+
 std::vector<Entry> generated_entries() {
   std::vector<Entry> g;
   auto add = [&](Kind kind, std::string rel, std::function<void(const fs::path&)> gen) {
@@ -152,22 +173,14 @@ std::vector<Entry> generated_entries() {
     write_text(p, "name: huge_width\nblocks:\n  - {name: src, type: constant, params: {value: [" + v +
                       "]}}\n" + kTail);
   });
-  // 50 MB: a valid diagram followed by a comment. It must be refused by its size, before it is read.
   add(Kind::Diagram, "file_50mb.yaml", [](const fs::path& p) {
-    std::string text = "name: big\nblocks:\n  - {name: src, type: constant, params: {value: 1}}\n" + kTail;
-    const std::string pad = "# " + std::string(97, 'x') + "\n";
-    while (text.size() < 50'000'000) text += pad;
-    write_text(p, text);
+    write_text(p, padded_to_50mb("name: big\nblocks:\n  - {name: src, type: constant, params: {value: 1}}\n" +
+                                 kTail));
   });
-  // 100000 nested flow lists: must not overflow the stack.
   add(Kind::Diagram, "deep_flow_nesting.yaml",
-      [](const fs::path& p) { write_text(p, "name: deep\nblocks: " + std::string(100000, '[') + "\n"); });
-  // 100000 nested block sequences on one line ("- - - …"), which no bracket count sees.
-  add(Kind::Diagram, "deep_block_nesting.yaml", [](const fs::path& p) {
-    std::string s = "name: deep\nblocks:\n  ";
-    for (int i = 0; i < 100000; ++i) s += "- ";
-    write_text(p, s + "x\n");
-  });
+      [](const fs::path& p) { write_text(p, deep_flow_nesting("blocks")); });
+  add(Kind::Diagram, "deep_block_nesting.yaml",
+      [](const fs::path& p) { write_text(p, deep_block_nesting("blocks")); });
   // 100000 nested flow maps in a parameter value.
   add(Kind::Diagram, "deep_param_nesting.yaml", [](const fs::path& p) {
     std::string s = "name: deep\nblocks:\n  - {name: src, type: constant, params: {value: ";
@@ -187,21 +200,16 @@ std::vector<Entry> generated_entries() {
     s += "  - g" + std::to_string(n) + " -> bad\n  - bad -> out\n";
     write_text(p, s);
   });
-  // Robot files: the same nesting attacks.
+  // Robot files: the same nesting and size attacks.
   add(Kind::Robot, "robots/deep_flow_nesting.yaml",
-      [](const fs::path& p) { write_text(p, "name: deep\nlinks: " + std::string(100000, '[') + "\n"); });
-  add(Kind::Robot, "robots/deep_block_nesting.yaml", [](const fs::path& p) {
-    std::string s = "name: deep\nlinks:\n  ";
-    for (int i = 0; i < 100000; ++i) s += "- ";
-    write_text(p, s + "x\n");
-  });
+      [](const fs::path& p) { write_text(p, deep_flow_nesting("links")); });
+  add(Kind::Robot, "robots/deep_block_nesting.yaml",
+      [](const fs::path& p) { write_text(p, deep_block_nesting("links")); });
   add(Kind::Robot, "robots/file_50mb.yaml", [](const fs::path& p) {
     std::string text = "name: big\nlinks:\n";
     for (int i = 0; i < 6; ++i)
       text += "  - {a: 0, alpha: 0, d: 0, mass: 1, com: [0, 0, 0], inertia: [0.1, 0.1, 0.1]}\n";
-    const std::string pad = "# " + std::string(97, 'x') + "\n";
-    while (text.size() < 50'000'000) text += pad;
-    write_text(p, text);
+    write_text(p, padded_to_50mb(text));
   });
   return g;
 }
