@@ -1,5 +1,6 @@
 #include "apps/cli_common.hpp"
 
+#include <CLI/CLI.hpp>
 #include <csignal>
 #include <filesystem>
 #include <iostream>
@@ -7,6 +8,10 @@
 #include "util/input_error.hpp"
 
 namespace blocksim::cli {
+
+void add_threads_option(CLI::App& cmd, unsigned& threads) {
+  cmd.add_option("--threads", threads, "Worker threads (default: all cores)")->check(CLI::Range(0u, 1024u));
+}
 
 int guarded(const std::function<int()>& body) {
   try {

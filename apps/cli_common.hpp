@@ -12,6 +12,10 @@
 
 #include "scheduler/diagram.hpp"
 
+namespace CLI {
+class App;
+}  // namespace CLI
+
 namespace blocksim::cli {
 
 // Runs `body`; an InputError is printed as "FILE:LINE:COL: error: …" and gives 2, any other exception
@@ -30,6 +34,10 @@ struct SolverArgs {
   std::string method;
 };
 SolverSpec solver_with(const Diagram& d, const SolverArgs& args);
+
+// --threads N of the commands that run many simulations (tune, sweep, study): worker threads, 0 (the
+// default) for all cores.
+void add_threads_option(CLI::App& cmd, unsigned& threads);
 
 // The folder of the running program ("" if unknown): build/bin of the source tree, whose diagrams/robots
 // holds the robot files a bare name (puma560) falls back on.

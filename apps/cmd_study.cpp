@@ -17,8 +17,7 @@ void add_study_command(CLI::App& app, int& status) {
   cmd->add_option("study", args->study, "Study file (YAML)")->required();
   cmd->add_option("--out", args->out, "Output directory (default out/<study>/)");
   cmd->add_flag("--quick", args->quick, "The short budget of the study's quick section");
-  cmd->add_option("--threads", args->threads, "Worker threads (default: all cores)")
-      ->check(CLI::Range(0u, 1024u));
+  add_threads_option(*cmd, args->threads);
   cmd->add_option("--only", args->only, "Only these controller or yardstick ids (comma-separated)")
       ->delimiter(',');
   cmd->add_flag("-q,--quiet", args->quiet, "No progress and no summary");

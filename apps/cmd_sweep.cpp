@@ -24,8 +24,7 @@ void add_sweep_command(CLI::App& app, int& status) {
   cmd->add_option("--params", args->params_file, "YAML file of fixed NAME: VALUE (e.g. a tuner's best.yaml)");
   cmd->add_option("--set", args->sets, "Fix a parameter: NAME=VALUE or BLOCK.PARAM=VALUE (repeatable)");
   cmd->add_option("--out", args->out, "Output directory (default out/sweep/<spec name>/)");
-  cmd->add_option("--threads", args->threads, "Worker threads (default: all cores)")
-      ->check(CLI::Range(0u, 1024u));
+  add_threads_option(*cmd, args->threads);
   cmd->add_flag("-q,--quiet", args->quiet, "No progress and no summary");
   cmd->callback([args, &status] {
     status = guarded([&] {

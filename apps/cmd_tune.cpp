@@ -25,8 +25,7 @@ void add_tune_command(CLI::App& app, int& status) {
   cmd->add_option("spec", args->spec, "Tune spec (YAML): diagram, tunables, objective, pso")->required();
   cmd->add_option("--out", args->out, "Output directory (default out/tune/<spec name>/)");
   cmd->add_option("--seed", args->seed, "Random seed (overrides pso.seed)");
-  cmd->add_option("--threads", args->threads, "Worker threads (default: all cores)")
-      ->check(CLI::Range(0u, 1024u));
+  add_threads_option(*cmd, args->threads);
   cmd->add_option("--iterations", args->iterations, "Iterations (overrides pso.iterations)")
       ->check(CLI::PositiveNumber);
   cmd->add_option("--particles", args->particles, "Particles (overrides pso.particles)")
