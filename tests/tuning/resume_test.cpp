@@ -105,8 +105,7 @@ TEST(TuneResume, SigintStopsAfterTheCurrentIterationAndResumesExactly) {
 
 TEST(TuneCommand, ConvergencePictureThroughGnuplotOrANoteWithoutIt) {
   TempDir dir;
-  dir.write("pd.yaml", pd_diagram());
-  const std::string spec = dir.write("tune.yaml", pd_spec("pd.yaml", 4, 3));
+  const std::string spec = write_pd_tuning(dir, 4, 3);
   const ProcessResult with = run_blocksim({"tune", spec, "--out", dir.file("with"), "--threads", "1"});
   ASSERT_EQ(with.status, 0) << with.err;
   const std::string png = read_file(dir.file("with/convergence.png"));
@@ -125,8 +124,7 @@ TEST(TuneCommand, ConvergencePictureThroughGnuplotOrANoteWithoutIt) {
 
 TEST(TuneCommand, ExitStatuses) {
   TempDir dir;
-  dir.write("pd.yaml", pd_diagram());
-  const std::string spec = dir.write("tune.yaml", pd_spec("pd.yaml", 4, 3));
+  const std::string spec = write_pd_tuning(dir, 4, 3);
   const std::string out = dir.file("out");
 
   const ProcessResult ok = run_blocksim({"tune", spec, "--out", out, "--threads", "1"});

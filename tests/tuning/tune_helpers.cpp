@@ -87,6 +87,11 @@ std::string pd_spec(const std::string& diagram_file, int particles, int iteratio
          ", seed: " + std::to_string(seed) + "}\n" + extra;
 }
 
+std::string write_pd_tuning(const TempDir& dir, int particles, int iterations, int seed) {
+  dir.write("pd.yaml", pd_diagram());
+  return dir.write("tune.yaml", pd_spec("pd.yaml", particles, iterations, seed));
+}
+
 std::vector<double> csv_column(const std::string& path, const std::string& name) {
   std::istringstream in(read_file(path));
   std::string line;

@@ -30,6 +30,9 @@ std::string nan_region_diagram();
 std::string pd_spec(const std::string& diagram_file, int particles, int iterations, int seed = 3,
                     const std::string& extra = "", const std::string& metric = "ise");
 
+// The PD tuning written into `dir`: pd.yaml (pd_diagram()) and tune.yaml (pd_spec of it); the spec's path.
+std::string write_pd_tuning(const TempDir& dir, int particles, int iterations, int seed = 3);
+
 // The numeric column `name` of a CSV file written by the tuner.
 std::vector<double> csv_column(const std::string& path, const std::string& name);
 

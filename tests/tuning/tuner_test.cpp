@@ -39,8 +39,7 @@ double value_of(const ParameterSet& set, const std::string& target) {
 
 TEST(Tuner, FindsTheKnownOptimumAndBeatsTheHandTunedBaseline) {
   TempDir dir;
-  dir.write("pd.yaml", testing::pd_diagram());
-  const std::string spec = dir.write("tune.yaml", testing::pd_spec("pd.yaml", 20, 30));
+  const std::string spec = testing::write_pd_tuning(dir, 20, 30);
   const TuneOutcome oc = tune_quietly(spec, dir.file("out"), 2);
   ASSERT_FALSE(oc.interrupted);
   EXPECT_EQ(oc.result.iterations, 30u);
@@ -84,8 +83,7 @@ TEST(Tuner, FindsTheKnownOptimumAndBeatsTheHandTunedBaseline) {
 
 TEST(Tuner, OneAndTwoThreadsGiveBitIdenticalResults) {
   TempDir dir;
-  dir.write("pd.yaml", testing::pd_diagram());
-  const std::string spec = dir.write("tune.yaml", testing::pd_spec("pd.yaml", 12, 15, 7));
+  const std::string spec = testing::write_pd_tuning(dir, 12, 15, 7);
   tune_quietly(spec, dir.file("one"), 1);
   tune_quietly(spec, dir.file("two"), 2);
   EXPECT_EQ(read_file(dir.file("one/best.yaml")), read_file(dir.file("two/best.yaml")));
@@ -98,8 +96,7 @@ TEST(Tuner, OneAndTwoThreadsGiveBitIdenticalResults) {
 
 TEST(Tuner, ASeedChangesTheSearchButNotTheAnswerQuality) {
   TempDir dir;
-  dir.write("pd.yaml", testing::pd_diagram());
-  const std::string spec = dir.write("tune.yaml", testing::pd_spec("pd.yaml", 12, 15, 7));
+  const std::string spec = testing::write_pd_tuning(dir, 12, 15, 7);
   std::ostringstream o, e;
   run_tune({.spec = spec, .out = dir.file("seeded"), .seed = 8, .plot = false, .quiet = true}, o, e);
   tune_quietly(spec, dir.file("default"), 1);
@@ -131,8 +128,7 @@ TEST(Tuner, ARegionOfFailingRunsIsCountedAndTheTuningFinishes) {
 
 TEST(Tuner, ResumingAFinishedRunReproducesItsOutputs) {
   TempDir dir;
-  dir.write("pd.yaml", testing::pd_diagram());
-  const std::string spec = dir.write("tune.yaml", testing::pd_spec("pd.yaml", 8, 6));
+  const std::string spec = testing::write_pd_tuning(dir, 8, 6);
   tune_quietly(spec, dir.file("out"), 1);
   const std::string best = read_file(dir.file("out/best.yaml"));
   std::filesystem::remove(dir.file("out/best.yaml"));
@@ -143,8 +139,7 @@ TEST(Tuner, ResumingAFinishedRunReproducesItsOutputs) {
 
 TEST(Tuner, ResumingFromAnotherWorkingDirectoryIsTheSameTuning) {
   TempDir dir;
-  dir.write("pd.yaml", testing::pd_diagram());
-  const std::string spec = dir.write("tune.yaml", testing::pd_spec("pd.yaml", 4, 3));
+  const std::string spec = testing::write_pd_tuning(dir, 4, 3);
   tune_quietly(spec, dir.file("out"), 1);
   const auto here = std::filesystem::current_path();
   std::filesystem::current_path(dir.path());
@@ -156,8 +151,7 @@ TEST(Tuner, ResumingFromAnotherWorkingDirectoryIsTheSameTuning) {
 
 TEST(Tuner, ResumeWithoutACheckpointIsAnInputError) {
   TempDir dir;
-  dir.write("pd.yaml", testing::pd_diagram());
-  const std::string spec = dir.write("tune.yaml", testing::pd_spec("pd.yaml", 4, 2));
+  const std::string spec = testing::write_pd_tuning(dir, 4, 2);
   try {
     tune_quietly(spec, dir.file("out"), 1, true);
     FAIL() << "resumed from nothing";
@@ -170,8 +164,7 @@ TEST(Tuner, ResumeWithoutACheckpointIsAnInputError) {
 
 TEST(Tuner, ACheckpointOfAnotherSpecIsRefused) {
   TempDir dir;
-  dir.write("pd.yaml", testing::pd_diagram());
-  const std::string spec = dir.write("tune.yaml", testing::pd_spec("pd.yaml", 4, 3));
+  const std::string spec = testing::write_pd_tuning(dir, 4, 3);
   tune_quietly(spec, dir.file("out"), 1);
   // Same swarm settings, another objective (a weight): the identity line differs.
   std::string text = testing::pd_spec("pd.yaml", 4, 3);
@@ -193,8 +186,7 @@ TEST(Tuner, ACheckpointOfAnotherSpecIsRefused) {
 
 TEST(Tuner, ACorruptCheckpointIsRefused) {
   TempDir dir;
-  dir.write("pd.yaml", testing::pd_diagram());
-  const std::string spec = dir.write("tune.yaml", testing::pd_spec("pd.yaml", 4, 3));
+  const std::string spec = testing::write_pd_tuning(dir, 4, 3);
   tune_quietly(spec, dir.file("out"), 1);
   const std::string ckpt = checkpoint_path(dir.file("out"));
   const std::string text = read_file(ckpt);
