@@ -26,13 +26,7 @@ std::string first_order_csv(double tau) {
 std::vector<std::vector<std::string>> parse_lines(const std::string& text) {
   std::vector<std::vector<std::string>> rows;
   std::istringstream in(text);
-  for (std::string line; std::getline(in, line);) {
-    std::vector<std::string> cells;
-    std::istringstream ls(line);
-    for (std::string c; std::getline(ls, c, ',');) cells.push_back(c);
-    if (!line.empty() && line.back() == ',') cells.emplace_back();
-    rows.push_back(cells);
-  }
+  for (std::string line; std::getline(in, line);) rows.push_back(csv_fields(line));
   return rows;
 }
 

@@ -81,9 +81,7 @@ void expect_valid_partial_csv(const fs::path& p) {
   int row = 1;
   while (std::getline(in, line)) {
     ++row;
-    std::vector<std::string> cells;
-    std::stringstream ls(line);
-    for (std::string c; std::getline(ls, c, ',');) cells.push_back(c);
+    const std::vector<std::string> cells = testing::csv_fields(line);
     ASSERT_EQ(cells.size(), fields) << p << " row " << row << ": " << line;
     for (const auto& c : cells) {
       char* end = nullptr;

@@ -110,9 +110,7 @@ TEST(Demo, ShortBudgetPipelineProducesEveryOutput) {
   while (std::getline(real_metrics, line)) {
     ++real_rows;
     // The drives apply at most their limit: peak_torque_nm <= tau_limit_nm (columns 8 and 9).
-    std::vector<std::string> cells;
-    std::stringstream cells_in(line);
-    for (std::string cell; std::getline(cells_in, cell, ',');) cells.push_back(cell);
+    const std::vector<std::string> cells = testing::csv_fields(line);
     ASSERT_EQ(cells.size(), 12u) << line;
     EXPECT_LE(std::stod(cells[7]), std::stod(cells[8])) << line;
     // Every achieved MSE lies above the certified lower bound.

@@ -1,6 +1,6 @@
 #pragma once
 // A fresh temporary folder per test, removed afterwards; write() puts a file in it, read_file() reads one
-// back. The one temporary-folder class of the tests.
+// back (csv_fields() splits a line of a CSV file read back). The one temporary-folder class of the tests.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -8,6 +8,7 @@
 #include <random>
 #include <sstream>
 #include <string>
+#include <vector>
 
 namespace blocksim::testing {
 
@@ -58,6 +59,19 @@ inline std::string read_file(const std::filesystem::path& p) {
   std::ostringstream s;
   s << in.rdbuf();
   return s.str();
+}
+
+// The comma-separated fields of one line of a CSV file blocksim wrote (it quotes nothing): "a,,b," gives
+// "a", "", "b", "".
+inline std::vector<std::string> csv_fields(const std::string& line) {
+  std::vector<std::string> out(1);
+  for (char c : line) {
+    if (c == ',')
+      out.emplace_back();
+    else
+      out.back() += c;
+  }
+  return out;
 }
 
 }  // namespace blocksim::testing

@@ -18,6 +18,7 @@
 namespace blocksim::tune {
 namespace {
 
+using testing::csv_fields;
 using testing::TempDir;
 namespace fs = std::filesystem;
 
@@ -320,14 +321,6 @@ TEST(StudyReport, ReferenceTableErrors) {
 }
 
 // ---- one whole study ----
-
-std::vector<std::string> csv_fields(const std::string& line) {
-  std::vector<std::string> out;
-  std::stringstream ss(line);
-  std::string cell;
-  while (std::getline(ss, cell, ',')) out.push_back(cell);
-  return out;
-}
 
 TEST(Study, QuickStudyWritesEveryOutputAndAgreesWithBlocksimMetrics) {
   TempDir dir;
