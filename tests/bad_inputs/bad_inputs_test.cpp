@@ -161,32 +161,31 @@ std::string padded_to_50mb(std::string text) {
 
 std::vector<Entry> generated_entries() {
   std::vector<Entry> g;
-  auto add = [&](Kind kind, std::string rel, std::function<void(const fs::path&)> gen) {
-    g.push_back({kind, std::move(rel), "", "", std::move(gen)});
+  // Each generated file is the text its function returns, written when the test runs.
+  auto add = [&](Kind kind, std::string rel, std::function<std::string()> text) {
+    g.push_back({kind, std::move(rel), "", "", [text](const fs::path& p) { write_text(p, text()); }});
   };
   // A constant of 200000 elements: twice the width limit.
-  add(Kind::Diagram, "huge_width.yaml", [](const fs::path& p) {
+  add(Kind::Diagram, "huge_width.yaml", [] {
     std::string v;
     for (int i = 0; i < 200000; ++i) v += i ? ",0" : "0";
-    write_text(p, "name: huge_width\nblocks:\n  - {name: src, type: constant, params: {value: [" + v +
-                      "]}}\n" + kTail);
+    return "name: huge_width\nblocks:\n  - {name: src, type: constant, params: {value: [" + v + "]}}\n" +
+           kTail;
   });
-  add(Kind::Diagram, "file_50mb.yaml", [](const fs::path& p) {
-    write_text(p, padded_to_50mb("name: big\nblocks:\n  - {name: src, type: constant, params: {value: 1}}\n" +
-                                 kTail));
+  add(Kind::Diagram, "file_50mb.yaml", [] {
+    return padded_to_50mb("name: big\nblocks:\n  - {name: src, type: constant, params: {value: 1}}\n" +
+                          kTail);
   });
-  add(Kind::Diagram, "deep_flow_nesting.yaml",
-      [](const fs::path& p) { write_text(p, deep_flow_nesting("blocks")); });
-  add(Kind::Diagram, "deep_block_nesting.yaml",
-      [](const fs::path& p) { write_text(p, deep_block_nesting("blocks")); });
+  add(Kind::Diagram, "deep_flow_nesting.yaml", [] { return deep_flow_nesting("blocks"); });
+  add(Kind::Diagram, "deep_block_nesting.yaml", [] { return deep_block_nesting("blocks"); });
   // 100000 nested flow maps in a parameter value.
-  add(Kind::Diagram, "deep_param_nesting.yaml", [](const fs::path& p) {
+  add(Kind::Diagram, "deep_param_nesting.yaml", [] {
     std::string s = "name: deep\nblocks:\n  - {name: src, type: constant, params: {value: ";
     for (int i = 0; i < 100000; ++i) s += "{a: ";
-    write_text(p, s + "1\n");
+    return s + "1\n";
   });
   // A chain of 20000 gains written from its end back to its source: width inference must not give up.
-  add(Kind::Diagram, "long_reverse_chain.yaml", [](const fs::path& p) {
+  add(Kind::Diagram, "long_reverse_chain.yaml", [] {
     const int n = 20000;
     std::string s = "name: chain\nsolver: {method: rk4, t_end: 1.0, dt: 0.1}\nblocks:\n";
     s += "  - {name: out, type: terminator}\n";
@@ -196,18 +195,16 @@ std::vector<Entry> generated_entries() {
     s += "connections:\n  - src -> g1\n";
     for (int i = 1; i < n; ++i) s += "  - g" + std::to_string(i) + " -> g" + std::to_string(i + 1) + "\n";
     s += "  - g" + std::to_string(n) + " -> bad\n  - bad -> out\n";
-    write_text(p, s);
+    return s;
   });
   // Robot files: the same nesting and size attacks.
-  add(Kind::Robot, "robots/deep_flow_nesting.yaml",
-      [](const fs::path& p) { write_text(p, deep_flow_nesting("links")); });
-  add(Kind::Robot, "robots/deep_block_nesting.yaml",
-      [](const fs::path& p) { write_text(p, deep_block_nesting("links")); });
-  add(Kind::Robot, "robots/file_50mb.yaml", [](const fs::path& p) {
+  add(Kind::Robot, "robots/deep_flow_nesting.yaml", [] { return deep_flow_nesting("links"); });
+  add(Kind::Robot, "robots/deep_block_nesting.yaml", [] { return deep_block_nesting("links"); });
+  add(Kind::Robot, "robots/file_50mb.yaml", [] {
     std::string text = "name: big\nlinks:\n";
     for (int i = 0; i < 6; ++i)
       text += "  - {a: 0, alpha: 0, d: 0, mass: 1, com: [0, 0, 0], inertia: [0.1, 0.1, 0.1]}\n";
-    write_text(p, padded_to_50mb(text));
+    return padded_to_50mb(text);
   });
   return g;
 }
