@@ -5,6 +5,7 @@
 
 #include <cmath>
 
+#include "tests/support/error_text.hpp"
 #include "util/input_error.hpp"
 
 namespace blocksim::metrics {
@@ -12,12 +13,7 @@ namespace {
 
 // The formatted error for parsing `text` as file "f.csv", or "" if it parses.
 std::string error_of(const std::string& text) {
-  try {
-    parse_csv_table(text, "f.csv");
-  } catch (const InputError& e) {
-    return e.formatted();
-  }
-  return "";
+  return testing::error_text([&] { parse_csv_table(text, "f.csv"); });
 }
 
 TEST(CsvTable, ParsesIntoColumns) {
@@ -90,12 +86,8 @@ TEST(CsvTable, TimeMustNotGoBackwards) {
 }
 
 TEST(CsvTable, MissingFileIsReported) {
-  try {
-    read_csv_table("/nonexistent/x.csv");
-    FAIL();
-  } catch (const InputError& e) {
-    EXPECT_EQ(e.formatted(), "/nonexistent/x.csv: error: cannot open file");
-  }
+  EXPECT_EQ(testing::error_text([] { read_csv_table("/nonexistent/x.csv"); }),
+            "/nonexistent/x.csv: error: cannot open file");
 }
 
 }  // namespace

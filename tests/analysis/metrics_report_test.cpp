@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include "tests/support/error_text.hpp"
 #include "util/input_error.hpp"
 
 namespace blocksim::metrics {
@@ -17,12 +18,7 @@ const char* const kCsv =
     "3,3,1,5,-1\n";
 
 std::string error_of(const Table& t, const ReportOptions& o) {
-  try {
-    build_report(t, o);
-  } catch (const InputError& e) {
-    return e.formatted();
-  }
-  return "";
+  return testing::error_text([&] { build_report(t, o); });
 }
 
 TEST(MetricsReport, PairsColumnsWithTheirRefColumnsByDefault) {

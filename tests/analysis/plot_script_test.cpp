@@ -5,6 +5,7 @@
 
 #include <algorithm>
 
+#include "tests/support/error_text.hpp"
 #include "util/input_error.hpp"
 
 namespace blocksim::metrics {
@@ -29,12 +30,7 @@ const PlotPanel& only(const PlotSpec& s) {
 
 // The InputError make_plot_spec throws, formatted ("" when it makes a spec).
 std::string error_of(const std::vector<PlotInput>& inputs, const PlotOptions& o) {
-  try {
-    make_plot_spec(inputs, o);
-  } catch (const InputError& e) {
-    return e.formatted();
-  }
-  return "";
+  return testing::error_text([&] { make_plot_spec(inputs, o); });
 }
 
 PlotInput joints(const std::string& file, std::vector<std::string> columns = {}) {

@@ -5,6 +5,7 @@
 #include <numbers>
 
 #include "tests/robot/robot_test_helpers.hpp"
+#include "tests/support/error_text.hpp"
 
 namespace blocksim::robot {
 namespace {
@@ -178,12 +179,8 @@ TEST(Loader, LumpedSkipsOnlyTheTriangleCheck) {
 }
 
 TEST(Loader, MissingFile) {
-  try {
-    load_robot("/nonexistent/robot.yaml");
-    FAIL();
-  } catch (const InputError& e) {
-    EXPECT_EQ(e.formatted(), "/nonexistent/robot.yaml: error: cannot open file: No such file or directory");
-  }
+  EXPECT_EQ(blocksim::testing::error_text([] { load_robot("/nonexistent/robot.yaml"); }),
+            "/nonexistent/robot.yaml: error: cannot open file: No such file or directory");
 }
 
 TEST(Loader, ResolveNames) {

@@ -3,6 +3,7 @@
 
 #include "scheduler/diagram.hpp"
 #include "scheduler/simulator.hpp"
+#include "tests/support/error_text.hpp"
 #include "tests/support/temp_dir.hpp"
 
 namespace blocksim {
@@ -14,17 +15,10 @@ using testing::TempDir;
 std::string error_of(const std::string& text, const ParameterSet& set = {}) {
   TempDir dir;
   const std::string path = dir.write("d.yaml", text);
-  try {
+  return dir.relative(testing::error_text([&] {
     auto d = Diagram::load(path, set);
     check_solver(*d, d->solver());
-  } catch (const InputError& e) {
-    std::string s = e.formatted();
-    const auto pos = s.find(path);
-    while (s.find(path) != std::string::npos) s.replace(s.find(path), path.size(), "d.yaml");
-    (void)pos;
-    return s;
-  }
-  return "";
+  }));
 }
 
 const char* kGood = R"(name: ok
@@ -38,7 +32,9 @@ connections:
   - g -> out
 )";
 
-TEST(LoaderErrors, GoodDiagramLoads) { EXPECT_EQ(error_of(kGood), ""); }
+TEST(LoaderErrors, GoodDiagramLoads) {
+  EXPECT_EQ(error_of(kGood), "");
+}
 
 TEST(LoaderErrors, MalformedYamlPointsAtTheLine) {
   const std::string e = error_of("name: x\nblocks: [ {name: a, type: gain\n");
@@ -51,7 +47,9 @@ TEST(LoaderErrors, TabsInIndentation) {
             "d.yaml:3:1: error: tab character in indentation (YAML indents with spaces)");
 }
 
-TEST(LoaderErrors, EmptyFile) { EXPECT_EQ(error_of(""), "d.yaml:1:1: error: the file is empty"); }
+TEST(LoaderErrors, EmptyFile) {
+  EXPECT_EQ(error_of(""), "d.yaml:1:1: error: the file is empty");
+}
 
 TEST(LoaderErrors, DuplicateKey) {
   EXPECT_EQ(error_of("name: x\nname: y\nblocks: []\n"), "d.yaml:2:1: error: duplicate key 'name'");
@@ -67,8 +65,9 @@ TEST(LoaderErrors, UnknownTypeWithSuggestion) {
 blocks:
   - {name: g, type: gian, params: {k: 1}}
 )");
-  EXPECT_EQ(e, "d.yaml:3:21: error: unknown block type 'gian'\nd.yaml:3:21: note: did you mean 'gain'?\n"
-               "d.yaml:3:21: note: `blocksim blocks` lists every block type");
+  EXPECT_EQ(e,
+            "d.yaml:3:21: error: unknown block type 'gian'\nd.yaml:3:21: note: did you mean 'gain'?\n"
+            "d.yaml:3:21: note: `blocksim blocks` lists every block type");
 }
 
 TEST(LoaderErrors, UnknownParameterWithSuggestion) {
@@ -85,7 +84,8 @@ TEST(LoaderErrors, WrongValueType) {
 blocks:
   - {name: s, type: step, params: {time: "soon"}}
 )");
-  EXPECT_EQ(e.substr(0, e.find('\n')), "d.yaml:3:42: error: cannot evaluate 'soon': Unexpected token \"soon\" found at position 0.");
+  EXPECT_EQ(e.substr(0, e.find('\n')),
+            "d.yaml:3:42: error: cannot evaluate 'soon': Unexpected token \"soon\" found at position 0.");
 }
 
 TEST(LoaderErrors, ScalarWhereAMatrixGoesIsShapeChecked) {
@@ -110,7 +110,9 @@ blocks:
   - {name: c, type: constant, params: {value: 1}}
 connections: [c -> f]
 )");
-  EXPECT_NE(e.find("d.yaml:3:5: error: block 'f' of type 'function' needs parameter 'expr'"), std::string::npos) << e;
+  EXPECT_NE(e.find("d.yaml:3:5: error: block 'f' of type 'function' needs parameter 'expr'"),
+            std::string::npos)
+      << e;
 }
 
 TEST(LoaderErrors, UnknownBlockInConnection) {
@@ -152,7 +154,8 @@ blocks:
   - {name: a, type: constant, params: {value: 1}}
   - {name: a, type: terminator}
 )");
-  EXPECT_EQ(e, "d.yaml:4:12: error: duplicate block name 'a'\nd.yaml:4:12: note: first defined at d.yaml:3:5");
+  EXPECT_EQ(e,
+            "d.yaml:4:12: error: duplicate block name 'a'\nd.yaml:4:12: note: first defined at d.yaml:3:5");
 }
 
 TEST(LoaderErrors, WidthMismatchNamesTheBlock) {
@@ -195,12 +198,14 @@ blocks:
   - {name: i, type: integrator, params: {x0: 1}}
   - {name: g, type: gain, params: {k: -1}}
 connections: [i -> g, g -> i]
-)"), "");
+)"),
+            "");
 }
 
 TEST(LoaderErrors, SolverSettings) {
   auto with = [](const std::string& solver) {
-    return error_of("name: x\nsolver: " + solver + "\nblocks:\n  - {name: c, type: constant, params: {value: 1}}\n");
+    return error_of("name: x\nsolver: " + solver +
+                    "\nblocks:\n  - {name: c, type: constant, params: {value: 1}}\n");
   };
   EXPECT_EQ(with("{dt: 0}"), "d.yaml:2:14: error: solver dt must be > 0, got 0");
   EXPECT_EQ(with("{dt: -1}"), "d.yaml:2:14: error: solver dt must be > 0, got -1");
@@ -210,7 +215,8 @@ TEST(LoaderErrors, SolverSettings) {
             "d.yaml:2:26: note: use a larger dt, or the adaptive solver dopri5");
   EXPECT_EQ(with("{method: rk5}").substr(0, 48), "d.yaml:2:18: error: unknown solver method 'rk5'\n");
   EXPECT_EQ(with("{dt: 0.01, log_dt: 0.015}"),
-            "d.yaml:2:28: error: log_dt (0.015) must be a whole multiple of dt (0.01) for the fixed-step solver rk4");
+            "d.yaml:2:28: error: log_dt (0.015) must be a whole multiple of dt (0.01) for the fixed-step "
+            "solver rk4");
 }
 
 TEST(LoaderErrors, DiscretePeriodMustFitTheFixedStep) {
@@ -234,7 +240,9 @@ blocks:
   - {name: t, type: terminator}
 connections: [c -> h, h -> t]
 )");
-  EXPECT_EQ(e, "d.yaml:4:5: error: block 'h' of type 'zero_order_hold' needs a sample_time (its period in seconds)");
+  EXPECT_EQ(
+      e,
+      "d.yaml:4:5: error: block 'h' of type 'zero_order_hold' needs a sample_time (its period in seconds)");
 }
 
 TEST(LoaderErrors, MissingSubsystemFile) {
@@ -257,9 +265,13 @@ blocks:
 TEST(LoaderErrors, UnknownSetTarget) {
   ParameterSet set = ParameterSet::from_set_args({"g.kk=3"});
   const std::string e = error_of(kGood, set);
-  EXPECT_EQ(e, "--set g.kk=3: error: block 'g' of type 'gain' has no parameter 'kk'\n--set g.kk=3: note: did you mean 'k'?");
+  EXPECT_EQ(e,
+            "--set g.kk=3: error: block 'g' of type 'gain' has no parameter 'kk'\n--set g.kk=3: note: did "
+            "you mean 'k'?");
   set = ParameterSet::from_set_args({"gg.k=3"});
-  EXPECT_EQ(error_of(kGood, set), "--set gg.k=3: error: no block named 'gg' in diagram 'ok'\n--set gg.k=3: note: did you mean 'g'?");
+  EXPECT_EQ(
+      error_of(kGood, set),
+      "--set gg.k=3: error: no block named 'gg' in diagram 'ok'\n--set gg.k=3: note: did you mean 'g'?");
 }
 
 TEST(LoaderErrors, UnknownDiagramParameterInExpression) {
@@ -271,7 +283,8 @@ blocks:
   - {name: t, type: terminator}
 connections: [c -> g, g -> t]
 )");
-  EXPECT_EQ(e, "d.yaml:4:39: error: unknown diagram parameter '$mas'\nd.yaml:4:39: note: did you mean '$mass'?");
+  EXPECT_EQ(e,
+            "d.yaml:4:39: error: unknown diagram parameter '$mas'\nd.yaml:4:39: note: did you mean '$mass'?");
 }
 
 TEST(LoaderErrors, UnconnectedOutputIsAWarningNotAnError) {
@@ -282,7 +295,8 @@ blocks:
 )");
   auto d = Diagram::load(path);
   ASSERT_EQ(d->warnings().size(), 1u);
-  EXPECT_NE(d->warnings()[0].find("warning: output 'y' of block 'c' is not connected to anything"), std::string::npos);
+  EXPECT_NE(d->warnings()[0].find("warning: output 'y' of block 'c' is not connected to anything"),
+            std::string::npos);
 }
 
 }  // namespace

@@ -1,6 +1,7 @@
 // Every input error of a tune spec: FILE:LINE:COL, the message, and "did you mean" where a name is close.
 #include <gtest/gtest.h>
 
+#include "tests/support/error_text.hpp"
 #include "tests/tuning/tune_helpers.hpp"
 #include "tuning/evaluator.hpp"
 #include "tuning/spec.hpp"
@@ -17,14 +18,11 @@ std::string error_of(const std::string& spec) {
   TempDir dir;
   dir.write("pd.yaml", testing::pd_diagram());
   const std::string path = dir.write("s.yaml", spec);
-  try {
+  return dir.relative(testing::error_text([&] {
     const Spec s = load_spec(path);
     require_tunables(s);
     Evaluator ev(Diagram::load(s.diagram), s, 1);
-  } catch (const InputError& e) {
-    return dir.relative(e.formatted());
-  }
-  return "";
+  }));
 }
 
 const std::string kTunables =

@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "analysis/reversals.hpp"
+#include "tests/support/error_text.hpp"
 #include "tests/support/run_blocksim.hpp"
 #include "tests/support/temp_dir.hpp"
 #include "tests/tuning/tune_helpers.hpp"
@@ -92,12 +93,7 @@ std::string error_of(const std::string& study) {
   dir.write("tune.yaml", kTune);
   dir.write("sweep.yaml", kSweep);
   const std::string path = dir.write("s.yaml", study);
-  try {
-    load_study(path);
-  } catch (const InputError& e) {
-    return dir.relative(e.formatted());
-  }
-  return "";
+  return dir.relative(testing::error_text([&] { load_study(path); }));
 }
 
 TEST(StudySpec, GoodStudyIsAccepted) {
@@ -432,14 +428,9 @@ TEST(Study, OnlyNamesAKnownId) {
   a.out = dir.file("out");
   a.only = {"pdd"};
   std::ostringstream out, err;
-  try {
-    run_study(a, out, err);
-    FAIL();
-  } catch (const InputError& e) {
-    EXPECT_EQ(e.formatted(),
-              "<command line>: error: --only: the study has no controller or yardstick 'pdd'\n"
-              "<command line>: note: did you mean 'pd'?");
-  }
+  EXPECT_EQ(testing::error_text([&] { run_study(a, out, err); }),
+            "<command line>: error: --only: the study has no controller or yardstick 'pdd'\n"
+            "<command line>: note: did you mean 'pd'?");
 }
 
 }  // namespace

@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include "scheduler/parameter_set.hpp"
+#include "tests/support/error_text.hpp"
 #include "tests/tuning/tune_helpers.hpp"
 #include "tuning/output.hpp"
 #include "tuning/pso/checkpoint.hpp"
@@ -152,14 +153,9 @@ TEST(Tuner, ResumingFromAnotherWorkingDirectoryIsTheSameTuning) {
 TEST(Tuner, ResumeWithoutACheckpointIsAnInputError) {
   TempDir dir;
   const std::string spec = testing::write_pd_tuning(dir, 4, 2);
-  try {
-    tune_quietly(spec, dir.file("out"), 1, true);
-    FAIL() << "resumed from nothing";
-  } catch (const InputError& e) {
-    EXPECT_EQ(e.formatted(), dir.file("out") + "/checkpoint.txt: error: no checkpoint to resume from\n" +
-                                 dir.file("out") +
-                                 "/checkpoint.txt: note: run without --resume to start a new tuning");
-  }
+  EXPECT_EQ(testing::error_text([&] { tune_quietly(spec, dir.file("out"), 1, true); }),
+            dir.file("out") + "/checkpoint.txt: error: no checkpoint to resume from\n" + dir.file("out") +
+                "/checkpoint.txt: note: run without --resume to start a new tuning");
 }
 
 TEST(Tuner, ACheckpointOfAnotherSpecIsRefused) {
