@@ -33,6 +33,11 @@ const std::string kTerms =
     "  terms:\n"
     "    - {metric: ise, scope: scope, columns: [x], ref: [r]}\n";
 
+// The error of a good spec (pd.yaml, kTunables, kTerms) with `more` after it: it starts on line 7.
+std::string error_with(const std::string& more) {
+  return error_of("diagram: pd.yaml\n" + kTunables + kTerms + more);
+}
+
 TEST(TuneSpec, GoodSpecIsAccepted) {
   EXPECT_EQ(error_of("diagram: pd.yaml\n" + kTunables + kTerms), "");
 }
@@ -185,58 +190,57 @@ TEST(TuneSpec, NegativeWeight) {
 
 TEST(TuneSpec, ScenarioMustNotSetATunable) {
   EXPECT_EQ(
-      error_of("diagram: pd.yaml\n" + kTunables + kTerms + "  scenarios: [{set: {kp: 2}}]\n"),
+      error_with("  scenarios: [{set: {kp: 2}}]\n"),
       "s.yaml:7:22: error: scenario sets 'kp', which is tuned; a scenario may only set other parameters");
 }
 
 TEST(TuneSpec, ScenarioNamesAreChecked) {
-  EXPECT_EQ(error_of("diagram: pd.yaml\n" + kTunables + kTerms + "  scenarios: [{}, {set: {kx: 2}}]\n"),
+  EXPECT_EQ(error_with("  scenarios: [{}, {set: {kx: 2}}]\n"),
             "s.yaml:7:26: error: diagram 'pd_mass' has no parameter 'kx'\n"
             "s.yaml:7:26: note: did you mean 'kp'?");
 }
 
 TEST(TuneSpec, UnknownVariantWithSuggestion) {
-  EXPECT_EQ(error_of("diagram: pd.yaml\n" + kTunables + kTerms + "pso: {variant: constriciton}\n"),
+  EXPECT_EQ(error_with("pso: {variant: constriciton}\n"),
             "s.yaml:7:16: error: unknown variant 'constriciton' (inertia or constriction)\n"
             "s.yaml:7:16: note: did you mean 'constriction'?");
 }
 
 TEST(TuneSpec, UnknownPsoKeyWithSuggestion) {
-  EXPECT_EQ(error_of("diagram: pd.yaml\n" + kTunables + kTerms + "pso: {particle: 10}\n"),
+  EXPECT_EQ(error_with("pso: {particle: 10}\n"),
             "s.yaml:7:7: error: unknown key 'particle' in pso\n"
             "s.yaml:7:7: note: did you mean 'particles'?");
 }
 
 TEST(TuneSpec, ParticlesMustBeAWholeNumber) {
-  EXPECT_EQ(error_of("diagram: pd.yaml\n" + kTunables + kTerms + "pso: {particles: 2.5}\n"),
+  EXPECT_EQ(error_with("pso: {particles: 2.5}\n"),
             "s.yaml:7:18: error: particles must be a whole number, got '2.5'");
 }
 
 TEST(TuneSpec, WIsNotForConstriction) {
   EXPECT_EQ(
-      error_of("diagram: pd.yaml\n" + kTunables + kTerms + "pso: {variant: constriction, w: 0.5}\n"),
+      error_with("pso: {variant: constriction, w: 0.5}\n"),
       "s.yaml:7:33: error: w is not used by the constriction variant (its factor chi comes from c1 + c2)");
 }
 
 TEST(TuneSpec, WScheduleNeedsTwoValues) {
-  EXPECT_EQ(error_of("diagram: pd.yaml\n" + kTunables + kTerms + "pso: {w: [0.9, 0.6, 0.4]}\n"),
-            "s.yaml:7:10: error: w is a number or [start, end]");
+  EXPECT_EQ(error_with("pso: {w: [0.9, 0.6, 0.4]}\n"), "s.yaml:7:10: error: w is a number or [start, end]");
 }
 
 TEST(TuneSpec, ConstrictionNeedsPhiAboveFour) {
   EXPECT_EQ(
-      error_of("diagram: pd.yaml\n" + kTunables + kTerms + "pso: {variant: constriction, c1: 1, c2: 1}\n"),
+      error_with("pso: {variant: constriction, c1: 1, c2: 1}\n"),
       "s.yaml:7:6: error: PSO options: the constriction variant needs c1 + c2 > 4 (Clerc-Kennedy; usually "
       "2.05 + 2.05)");
 }
 
 TEST(TuneSpec, RunOverridesAreValidated) {
   EXPECT_EQ(
-      error_of("diagram: pd.yaml\n" + kTunables + kTerms + "run: {dt: 0.003}\n"),
+      error_with("run: {dt: 0.003}\n"),
       "s.yaml:7:6: error: with the run overrides, log_dt (0.01) must be a whole multiple of dt (0.003) for "
       "the fixed-step solver rk4\n"
       "s.yaml:7:6: note: the diagram's setting is at pd.yaml:2:53");
-  EXPECT_EQ(error_of("diagram: pd.yaml\n" + kTunables + kTerms + "run: {method: rk5}\n"),
+  EXPECT_EQ(error_with("run: {method: rk5}\n"),
             "s.yaml:7:15: error: unknown solver method 'rk5' (euler, rk4 or dopri5)\n"
             "s.yaml:7:15: note: did you mean 'rk4'?");
 }
@@ -248,14 +252,13 @@ TEST(TuneSpec, PenaltyMustBePositive) {
 }
 
 TEST(TuneSpec, SweepIsGridOrSamplesNotBoth) {
-  EXPECT_EQ(error_of("diagram: pd.yaml\n" + kTunables + kTerms +
-                     "sweep: {grid: {kp: [1]}, samples: 3, ranges: {kp: [1, 2]}}\n"),
+  EXPECT_EQ(error_with("sweep: {grid: {kp: [1]}, samples: 3, ranges: {kp: [1, 2]}}\n"),
             "s.yaml:7:8: error: a sweep is either a grid or a Monte-Carlo sample (samples, seed, ranges), "
             "not both");
 }
 
 TEST(TuneSpec, SweepRangeNeedsTwoValues) {
-  EXPECT_EQ(error_of("diagram: pd.yaml\n" + kTunables + kTerms + "sweep: {samples: 3, ranges: {kp: [1]}}\n"),
+  EXPECT_EQ(error_with("sweep: {samples: 3, ranges: {kp: [1]}}\n"),
             "s.yaml:7:34: error: the range of 'kp' must be [lo, hi]");
 }
 
