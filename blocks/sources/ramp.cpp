@@ -10,10 +10,7 @@ namespace {
 class Ramp final : public Block {
  public:
   explicit Ramp(const Params& p) {
-    const int n = common_width(p, {"slope", "start", "initial"});
-    slope_ = broadcast(p, "slope", n, "the output width");
-    start_ = broadcast(p, "start", n, "the output width");
-    initial_ = broadcast(p, "initial", n, "the output width");
+    const int n = broadcast_common(p, {{"slope", &slope_}, {"start", &start_}, {"initial", &initial_}});
     add_output("y", n, {"the ramp signal", "widest of slope, start, initial"});
   }
 
@@ -38,20 +35,15 @@ class Ramp final : public Block {
 }  // namespace
 
 BlockInfo ramp_info() {
-  BlockInfo info;
-  info.type = "ramp";
-  info.doc =
-      "Ramp: y = initial for t < start, initial + slope*(t - start) after. Parameters may be lists (one ramp "
-      "per output component). The start time is a solver breakpoint.";
-  info.params = {
-      param("slope", ParamType::Vector, "1", "rate of change after start, per s"),
-      param("start", ParamType::Vector, "0", "time the ramp starts, in s"),
-      param("initial", ParamType::Vector, "0", "output before the start"),
-  };
-  info.sample_time = SampleTime::Continuous;
-  info.example = "{slope: 0.5, start: 1}";
-  info.make = factory<Ramp>;
-  return info;
+  return {.type = "ramp",
+          .doc = R"(Ramp: y = initial for t < start, initial + slope*(t - start) after. Parameters may be
+              lists (one ramp per output component). The start time is a solver breakpoint.)",
+          .params = {param("slope", ParamType::Vector, "1", "rate of change after start, per s"),
+                     param("start", ParamType::Vector, "0", "time the ramp starts, in s"),
+                     param("initial", ParamType::Vector, "0", "output before the start")},
+          .sample_time = SampleTime::Continuous,
+          .example = "{slope: 0.5, start: 1}",
+          .make = factory<Ramp>};
 }
 
 }  // namespace blocksim

@@ -12,11 +12,8 @@ namespace {
 class Sine final : public Block {
  public:
   explicit Sine(const Params& p) {
-    const int n = common_width(p, {"amplitude", "frequency", "phase", "bias"});
-    amplitude_ = broadcast(p, "amplitude", n, "the output width");
-    frequency_ = broadcast(p, "frequency", n, "the output width");
-    phase_ = broadcast(p, "phase", n, "the output width");
-    bias_ = broadcast(p, "bias", n, "the output width");
+    const int n = broadcast_common(
+        p, {{"amplitude", &amplitude_}, {"frequency", &frequency_}, {"phase", &phase_}, {"bias", &bias_}});
     add_output("y", n, {"the sine wave", "widest of the parameters"});
   }
 
@@ -35,21 +32,16 @@ class Sine final : public Block {
 }  // namespace
 
 BlockInfo sine_info() {
-  BlockInfo info;
-  info.type = "sine";
-  info.doc =
-      "Sine wave: y = amplitude*sin(frequency*t + phase) + bias. Parameters may be lists (one wave per "
-      "output component).";
-  info.params = {
-      param("amplitude", ParamType::Vector, "1", "peak deviation from bias"),
-      param("frequency", ParamType::Vector, "1", "angular frequency in rad/s"),
-      param("phase", ParamType::Vector, "0", "phase at t = 0, in rad"),
-      param("bias", ParamType::Vector, "0", "offset added to the wave"),
-  };
-  info.sample_time = SampleTime::Continuous;
-  info.example = "{amplitude: 1, frequency: 0.5}";
-  info.make = factory<Sine>;
-  return info;
+  return {.type = "sine",
+          .doc = R"(Sine wave: y = amplitude*sin(frequency*t + phase) + bias. Parameters may be lists (one
+              wave per output component).)",
+          .params = {param("amplitude", ParamType::Vector, "1", "peak deviation from bias"),
+                     param("frequency", ParamType::Vector, "1", "angular frequency in rad/s"),
+                     param("phase", ParamType::Vector, "0", "phase at t = 0, in rad"),
+                     param("bias", ParamType::Vector, "0", "offset added to the wave")},
+          .sample_time = SampleTime::Continuous,
+          .example = "{amplitude: 1, frequency: 0.5}",
+          .make = factory<Sine>};
 }
 
 }  // namespace blocksim

@@ -10,10 +10,7 @@ namespace {
 class Step final : public Block {
  public:
   explicit Step(const Params& p) {
-    const int n = common_width(p, {"time", "initial", "final"});
-    time_ = broadcast(p, "time", n, "the output width");
-    initial_ = broadcast(p, "initial", n, "the output width");
-    final_ = broadcast(p, "final", n, "the output width");
+    const int n = broadcast_common(p, {{"time", &time_}, {"initial", &initial_}, {"final", &final_}});
     add_output("y", n, {"the step signal", "widest of time, initial, final"});
   }
 
@@ -38,20 +35,16 @@ class Step final : public Block {
 }  // namespace
 
 BlockInfo step_info() {
-  BlockInfo info;
-  info.type = "step";
-  info.doc =
-      "Step: y = initial for t < time, final for t >= time. Any parameter may be a list (one step per output "
-      "component; single numbers are repeated). Each step time is a solver breakpoint, so the edge is exact.";
-  info.params = {
-      param("time", ParamType::Vector, "1", "step time in s"),
-      param("initial", ParamType::Vector, "0", "output before the step"),
-      param("final", ParamType::Vector, "1", "output from the step time on"),
-  };
-  info.sample_time = SampleTime::Continuous;
-  info.example = "{time: 1, final: 2}";
-  info.make = factory<Step>;
-  return info;
+  return {.type = "step",
+          .doc = R"(Step: y = initial for t < time, final for t >= time. Any parameter may be a list (one
+              step per output component; single numbers are repeated). Each step time is a solver
+              breakpoint, so the edge is exact.)",
+          .params = {param("time", ParamType::Vector, "1", "step time in s"),
+                     param("initial", ParamType::Vector, "0", "output before the step"),
+                     param("final", ParamType::Vector, "1", "output from the step time on")},
+          .sample_time = SampleTime::Continuous,
+          .example = "{time: 1, final: 2}",
+          .make = factory<Step>};
 }
 
 }  // namespace blocksim

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 
+#include "tests/support/error_text.hpp"
 #include "util/input_error.hpp"
 
 namespace blocksim::metrics {
@@ -18,19 +19,18 @@ PlotInput table(const std::string& file, const std::string& header, FirstColumn 
 
 PlotLine line(const std::string& file, std::size_t column, const std::string& title, int colour,
               bool dashed = false) {
-  PlotLine l;
-  l.file = file;
-  l.column = column;
-  l.title = title;
-  l.colour = colour;
-  l.dashed = dashed;
-  return l;
+  return {.file = file, .column = column, .title = title, .colour = colour, .dashed = dashed};
 }
 
 // The single panel of a spec (make_plot_spec without --panels or --zoom draws one).
 const PlotPanel& only(const PlotSpec& s) {
   EXPECT_EQ(s.panels.size(), 1u);
   return s.panels.at(0);
+}
+
+// The InputError make_plot_spec throws, formatted ("" when it makes a spec).
+std::string error_of(const std::vector<PlotInput>& inputs, const PlotOptions& o) {
+  return testing::error_text([&] { make_plot_spec(inputs, o); });
 }
 
 PlotInput joints(const std::string& file, std::vector<std::string> columns = {}) {
@@ -120,22 +120,12 @@ TEST(PlotSpec, TimeUnitFromTheHeader) {
 TEST(PlotSpec, Errors) {
   PlotOptions o;
   o.output = "x.jpg";
-  try {
-    make_plot_spec({joints("j.csv")}, o);
-    FAIL();
-  } catch (const InputError& e) {
-    EXPECT_EQ(e.formatted(),
-              "x.jpg: error: unsupported image type '.jpg': the output must end in .png or .svg");
-  }
+  EXPECT_EQ(error_of({joints("j.csv")}, o),
+            "x.jpg: error: unsupported image type '.jpg': the output must end in .png or .svg");
   o.output = "x.png";
   o.columns = {"q2"};
-  try {
-    make_plot_spec({joints("j.csv")}, o);
-    FAIL();
-  } catch (const InputError& e) {
-    EXPECT_EQ(e.formatted(),
-              "j.csv:1:1: error: no column 'q2' in the header\nj.csv:1:1: note: did you mean 'q1'?");
-  }
+  EXPECT_EQ(error_of({joints("j.csv")}, o),
+            "j.csv:1:1: error: no column 'q2' in the header\nj.csv:1:1: note: did you mean 'q1'?");
   o.columns = {};
   EXPECT_THROW(make_plot_spec({table("e.csv", "t")}, o), InputError);
 }
@@ -344,14 +334,9 @@ TEST(PlotSpec, AnyColumnOnTheXAxis) {
   EXPECT_EQ(only(by_mean).lines[0].x_column, 2u);
   EXPECT_NE(gnuplot_script(by_mean).find("using 3:1 with lines"), std::string::npos);
   o.x = "iteraton";
-  try {
-    make_plot_spec({conv}, o);
-    FAIL();
-  } catch (const InputError& e) {
-    EXPECT_EQ(e.formatted(),
-              "tune/convergence.csv:1:1: error: no column 'iteraton' in the header\n"
-              "tune/convergence.csv:1:1: note: did you mean 'iteration'?");
-  }
+  EXPECT_EQ(error_of({conv}, o),
+            "tune/convergence.csv:1:1: error: no column 'iteraton' in the header\n"
+            "tune/convergence.csv:1:1: note: did you mean 'iteration'?");
   o.x = "best";
   o.columns = {"best"};
   EXPECT_THROW(make_plot_spec({conv}, o), InputError);  // the x axis is no line

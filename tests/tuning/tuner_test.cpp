@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include "scheduler/parameter_set.hpp"
+#include "tests/support/error_text.hpp"
 #include "tests/tuning/tune_helpers.hpp"
 #include "tuning/output.hpp"
 #include "tuning/pso/checkpoint.hpp"
@@ -26,15 +27,9 @@ using testing::TempDir;
 
 TuneOutcome tune_quietly(const std::string& spec, const std::string& out, unsigned threads,
                          bool resume = false) {
-  TuneArgs a;
-  a.spec = spec;
-  a.out = out;
-  a.threads = threads;
-  a.quiet = true;
-  a.plot = false;
-  a.resume = resume;
   std::ostringstream o, e;
-  return run_tune(a, o, e);
+  return run_tune(
+      {.spec = spec, .out = out, .threads = threads, .resume = resume, .plot = false, .quiet = true}, o, e);
 }
 
 double value_of(const ParameterSet& set, const std::string& target) {
@@ -45,8 +40,7 @@ double value_of(const ParameterSet& set, const std::string& target) {
 
 TEST(Tuner, FindsTheKnownOptimumAndBeatsTheHandTunedBaseline) {
   TempDir dir;
-  dir.write("pd.yaml", testing::pd_diagram());
-  const std::string spec = dir.write("tune.yaml", testing::pd_spec("pd.yaml", 20, 30));
+  const std::string spec = testing::write_pd_tuning(dir, 20, 30);
   const TuneOutcome oc = tune_quietly(spec, dir.file("out"), 2);
   ASSERT_FALSE(oc.interrupted);
   EXPECT_EQ(oc.result.iterations, 30u);
@@ -90,8 +84,7 @@ TEST(Tuner, FindsTheKnownOptimumAndBeatsTheHandTunedBaseline) {
 
 TEST(Tuner, OneAndTwoThreadsGiveBitIdenticalResults) {
   TempDir dir;
-  dir.write("pd.yaml", testing::pd_diagram());
-  const std::string spec = dir.write("tune.yaml", testing::pd_spec("pd.yaml", 12, 15, 7));
+  const std::string spec = testing::write_pd_tuning(dir, 12, 15, 7);
   tune_quietly(spec, dir.file("one"), 1);
   tune_quietly(spec, dir.file("two"), 2);
   EXPECT_EQ(read_file(dir.file("one/best.yaml")), read_file(dir.file("two/best.yaml")));
@@ -104,16 +97,9 @@ TEST(Tuner, OneAndTwoThreadsGiveBitIdenticalResults) {
 
 TEST(Tuner, ASeedChangesTheSearchButNotTheAnswerQuality) {
   TempDir dir;
-  dir.write("pd.yaml", testing::pd_diagram());
-  const std::string spec = dir.write("tune.yaml", testing::pd_spec("pd.yaml", 12, 15, 7));
-  TuneArgs a;
-  a.spec = spec;
-  a.out = dir.file("seeded");
-  a.seed = 8;
-  a.quiet = true;
-  a.plot = false;
+  const std::string spec = testing::write_pd_tuning(dir, 12, 15, 7);
   std::ostringstream o, e;
-  run_tune(a, o, e);
+  run_tune({.spec = spec, .out = dir.file("seeded"), .seed = 8, .plot = false, .quiet = true}, o, e);
   tune_quietly(spec, dir.file("default"), 1);
   EXPECT_NE(csv_column(dir.file("seeded/convergence.csv"), "mean"),
             csv_column(dir.file("default/convergence.csv"), "mean"));
@@ -143,8 +129,7 @@ TEST(Tuner, ARegionOfFailingRunsIsCountedAndTheTuningFinishes) {
 
 TEST(Tuner, ResumingAFinishedRunReproducesItsOutputs) {
   TempDir dir;
-  dir.write("pd.yaml", testing::pd_diagram());
-  const std::string spec = dir.write("tune.yaml", testing::pd_spec("pd.yaml", 8, 6));
+  const std::string spec = testing::write_pd_tuning(dir, 8, 6);
   tune_quietly(spec, dir.file("out"), 1);
   const std::string best = read_file(dir.file("out/best.yaml"));
   std::filesystem::remove(dir.file("out/best.yaml"));
@@ -155,8 +140,7 @@ TEST(Tuner, ResumingAFinishedRunReproducesItsOutputs) {
 
 TEST(Tuner, ResumingFromAnotherWorkingDirectoryIsTheSameTuning) {
   TempDir dir;
-  dir.write("pd.yaml", testing::pd_diagram());
-  const std::string spec = dir.write("tune.yaml", testing::pd_spec("pd.yaml", 4, 3));
+  const std::string spec = testing::write_pd_tuning(dir, 4, 3);
   tune_quietly(spec, dir.file("out"), 1);
   const auto here = std::filesystem::current_path();
   std::filesystem::current_path(dir.path());
@@ -168,22 +152,15 @@ TEST(Tuner, ResumingFromAnotherWorkingDirectoryIsTheSameTuning) {
 
 TEST(Tuner, ResumeWithoutACheckpointIsAnInputError) {
   TempDir dir;
-  dir.write("pd.yaml", testing::pd_diagram());
-  const std::string spec = dir.write("tune.yaml", testing::pd_spec("pd.yaml", 4, 2));
-  try {
-    tune_quietly(spec, dir.file("out"), 1, true);
-    FAIL() << "resumed from nothing";
-  } catch (const InputError& e) {
-    EXPECT_EQ(e.formatted(), dir.file("out") + "/checkpoint.txt: error: no checkpoint to resume from\n" +
-                                 dir.file("out") +
-                                 "/checkpoint.txt: note: run without --resume to start a new tuning");
-  }
+  const std::string spec = testing::write_pd_tuning(dir, 4, 2);
+  EXPECT_EQ(testing::error_text([&] { tune_quietly(spec, dir.file("out"), 1, true); }),
+            dir.file("out") + "/checkpoint.txt: error: no checkpoint to resume from\n" + dir.file("out") +
+                "/checkpoint.txt: note: run without --resume to start a new tuning");
 }
 
 TEST(Tuner, ACheckpointOfAnotherSpecIsRefused) {
   TempDir dir;
-  dir.write("pd.yaml", testing::pd_diagram());
-  const std::string spec = dir.write("tune.yaml", testing::pd_spec("pd.yaml", 4, 3));
+  const std::string spec = testing::write_pd_tuning(dir, 4, 3);
   tune_quietly(spec, dir.file("out"), 1);
   // Same swarm settings, another objective (a weight): the identity line differs.
   std::string text = testing::pd_spec("pd.yaml", 4, 3);
@@ -205,8 +182,7 @@ TEST(Tuner, ACheckpointOfAnotherSpecIsRefused) {
 
 TEST(Tuner, ACorruptCheckpointIsRefused) {
   TempDir dir;
-  dir.write("pd.yaml", testing::pd_diagram());
-  const std::string spec = dir.write("tune.yaml", testing::pd_spec("pd.yaml", 4, 3));
+  const std::string spec = testing::write_pd_tuning(dir, 4, 3);
   tune_quietly(spec, dir.file("out"), 1);
   const std::string ckpt = checkpoint_path(dir.file("out"));
   const std::string text = read_file(ckpt);
@@ -229,13 +205,8 @@ TEST(Tuner, EarlyStoppingGivesTheSameTuningWithLessSimulation) {
   const std::string on = dir.write("on.yaml", testing::pd_spec("pd.yaml", 12, 15, 7, "", "mse"));
   const std::string off =
       dir.write("off.yaml", testing::pd_spec("pd.yaml", 12, 15, 7, "run: {early_stop: false}\n", "mse"));
-  TuneArgs a;
-  a.spec = on;
-  a.out = dir.file("on");
-  a.threads = 2;
-  a.plot = false;
   std::ostringstream o, e;
-  run_tune(a, o, e);
+  run_tune({.spec = on, .out = dir.file("on"), .threads = 2, .plot = false}, o, e);
   tune_quietly(off, dir.file("off"), 2);
   const auto after_header = [](const std::string& s) { return s.substr(s.find('\n')); };  // names the spec
   EXPECT_EQ(after_header(read_file(dir.file("on/best.yaml"))),
