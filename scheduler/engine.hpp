@@ -45,16 +45,15 @@ class Engine {
   // (a fault, the monitor, the budget); the result says why.
   bool major(double t);
 
-  // Derivatives of the solver-integrated states at (t, x) into dx; `outputs`: compute the continuous
-  // blocks' outputs at (t, x) first (a stage between major steps).
+  // Derivatives of the solver-integrated states at (t, x) into dx; `outputs`: first compute at (t, x) the
+  // outputs those derivatives read (a stage between major steps; stage_order()).
   void eval(double t, const double* x, double* dx, bool outputs) {
     double* cx = c_.x().data();
     const int nx = c_.solver_states();
     if (x != cx) std::copy(x, x + nx, cx);
     if (outputs) {
-      for (size_t b : order_) {
+      for (size_t b : stage_order_) {
         Context::Slot& s = c_.slot(b);
-        if (s.discrete) continue;
         s.io.t = t;
         s.io.t_major = t_;
         c_.block(b).outputs(s.io);
@@ -81,6 +80,7 @@ class Engine {
  private:
   void select_scopes();
   std::vector<size_t> live_order();
+  std::vector<size_t> stage_order() const;
   bool hit(const Context::Slot& s, double t) const {
     return t >= s.offset + static_cast<double>(s.hit) * s.period - tol_;
   }
@@ -93,8 +93,9 @@ class Engine {
   const Diagram& d_;
   const SolverSpec& s_;
   const RunOptions& opt_;
-  std::vector<char> live_;     // per block: runs in this simulation
-  std::vector<size_t> order_;  // execution order of the live blocks
+  std::vector<char> live_;           // per block: runs in this simulation
+  std::vector<size_t> order_;        // execution order of the live blocks
+  std::vector<size_t> stage_order_;  // those a solver stage runs (stage_order())
   std::vector<size_t> stateful_, discrete_;
   std::vector<double> breakpoints_;
   std::vector<std::vector<double>>* work_ = nullptr;

@@ -35,6 +35,7 @@ Engine::Engine(Context& ctx, const SolverSpec& solver, const RunOptions& options
     if (!slot.discrete && slot.io.nx_ > 0) stateful_.push_back(b);
     if (slot.discrete) discrete_.push_back(b);
   }
+  stage_order_ = stage_order();
   if (opt_.record) c_.reserve_log_rows(static_cast<size_t>(std::floor(s_.t_end / log_dt_ + 1e-9)) + 2);
 }
 
@@ -104,6 +105,31 @@ std::vector<size_t> Engine::live_order() {
     if (!live_[b] || (listed[b] && !reads_feedthrough_output(b))) continue;
     listed[b] = 1;
     order.push_back(b);
+  }
+  return order;
+}
+
+// What a solver stage between major steps runs: the continuous blocks with states (their derivatives read
+// their inputs, and may read their own outputs) and, transitively, the continuous blocks whose outputs those
+// read. The others - blocks that feed only scopes, discrete blocks or nothing that integrates - keep the
+// outputs of the last major step, and that is all anything reads of them: scopes and discrete blocks run at
+// major steps only, where every live block runs.
+std::vector<size_t> Engine::stage_order() const {
+  std::vector<char> needed(c_.num_blocks(), 0);
+  std::vector<size_t> stack(stateful_.begin(), stateful_.end());
+  for (size_t b : stateful_) needed[b] = 1;
+  while (!stack.empty()) {
+    const size_t b = stack.back();
+    stack.pop_back();
+    for (const OutputRef& src : d_.compiled(b).sources) {
+      if (!src.valid() || needed[src.block] || c_.slot(src.block).discrete) continue;
+      needed[src.block] = 1;
+      stack.push_back(src.block);
+    }
+  }
+  std::vector<size_t> order;
+  for (size_t b : order_) {
+    if (needed[b]) order.push_back(b);
   }
   return order;
 }
