@@ -42,8 +42,6 @@ std::string expression(const ExprGraph& g, const Node& n) {
       return a() + " / " + b();
     case Op::Neg:
       return "-" + a();
-    case Op::Sqrt:
-      return "std::sqrt(" + a() + ")";
     case Op::Sin:
       return "std::sin(" + a() + ")";
     case Op::Cos:
@@ -68,8 +66,6 @@ int latency(Op op) {
       return 1;
     case Op::Div:
       return 14;
-    case Op::Sqrt:
-      return 18;
     case Op::Sin:
     case Op::Cos:
       return 40;

@@ -1,7 +1,6 @@
 #include "codegen/generator/expr_graph.hpp"
 
 #include <bit>
-#include <cmath>
 
 namespace blocksim::codegen {
 
@@ -69,11 +68,6 @@ int ExprGraph::neg(int a) {
   if (node(a).op == Op::Neg) return node(a).a;
   if (node(a).op == Op::Sub) return sub(node(a).b, node(a).a);
   return intern(Node{Op::Neg, a, -1, -1, 0, {}});
-}
-
-int ExprGraph::sqrt(int a) {
-  if (node(a).op == Op::Const) return constant(std::sqrt(node(a).value));
-  return intern(Node{Op::Sqrt, a, -1, -1, 0, {}});
 }
 
 int ExprGraph::sin(int a) {

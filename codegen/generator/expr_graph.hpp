@@ -18,7 +18,6 @@ enum class Op : std::uint8_t {
   Mul,      // a * b
   Div,      // a / b
   Neg,      // -a
-  Sqrt,     // sqrt(a)
   Sin,      // sin(a)
   Cos,      // cos(a)
   Coulomb,  // a > 0 ? b : a < 0 ? c : 0 (a drive's Coulomb friction; b, c are its two levels)
@@ -40,7 +39,6 @@ class ExprGraph {
   int mul(int a, int b);
   int div(int a, int b);
   int neg(int a);
-  int sqrt(int a);
   int sin(int a);
   int cos(int a);
   int coulomb(int v, int pos, int neg_level);
