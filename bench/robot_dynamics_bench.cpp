@@ -92,6 +92,19 @@ void BM_controller_terms(benchmark::State& state) {
   });
 }
 
+// One solver stage of a closed loop whose model-based controller has the plant's model: the controller's
+// torque for an acceleration v, then the plant's forward dynamics at the same state (generic: rne + fdyn;
+// generated: M v + h with the factors, then the solve from them).
+void BM_controller_and_plant(benchmark::State& state) {
+  VectorJ qdd;
+  over_states(state, [&qdd](const auto& m, auto& ws, const auto& q, const auto& qd, const auto& v) {
+    const VectorJ tau = controller_torque(m, ws, q, qd, v);
+    const bool ok = fdyn(m, ws, q, qd, tau, qdd);
+    benchmark::DoNotOptimize(ok);
+    benchmark::DoNotOptimize(qdd.data());
+  });
+}
+
 void BM_fkine(benchmark::State& state) {
   over_states(state, [](const auto& m, auto&, const auto& q, const auto&, const auto&) {
     Pose T = fkine(m, q);
@@ -106,6 +119,7 @@ BENCHMARK(BM_rne)->Apply(joints_by_path);
 BENCHMARK(BM_inertia)->Apply(joints_by_path);
 BENCHMARK(BM_fdyn)->Apply(joints_by_path);
 BENCHMARK(BM_controller_terms)->Apply(joints_by_path);
+BENCHMARK(BM_controller_and_plant)->Apply(joints_by_path);
 BENCHMARK(BM_fkine)->Apply(joints_by_path);
 
 }  // namespace

@@ -40,6 +40,13 @@ MatrixJ inertia(const RobotModel& model, Workspace& ws, JointIn q);
 // from finite differences of M: for tests and analysis, not for the simulation loop).
 MatrixJ coriolis_matrix(const RobotModel& model, Workspace& ws, JointIn q, JointIn qd);
 
+// The torque a model-based controller applies for the joint acceleration v: tau = M(q) v + C qd + g + F,
+// which is rne(q, qd, v). With generated code (model.generated) it is computed as M v + h, and this thread
+// keeps h and M's factors: fdyn() of the same model at the same (q, qd) - the plant the controller drives,
+// in the same solver stage - then only solves with them, for the same qdd to the bit. The two ways of
+// computing tau agree to rounding; the generic kernels take rne(), the cheaper there.
+VectorJ controller_torque(const RobotModel& model, Workspace& ws, JointIn q, JointIn qd, JointIn v);
+
 // Forward dynamics qdd = M^-1 (tau - C qd - g - F). Returns false, leaving qdd unspecified, when M(q) is not
 // positive definite (a model without inertia about some joint axis).
 bool fdyn(const RobotModel& model, Workspace& ws, JointIn q, JointIn qd, JointIn tau, VectorJ& qdd);

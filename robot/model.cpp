@@ -132,6 +132,7 @@ void finalize(RobotModel& model) {
   }
   model.last_to_tool = last * model.tool;
   model.generated = nullptr;
+  model.generated_key = 0;
 }
 
 RobotModel with_payload(const RobotModel& model, double mass_kg, const Eigen::Vector3d& offset) {

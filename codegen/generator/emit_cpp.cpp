@@ -203,16 +203,16 @@ void emit_body(std::ostream& os, const ExprGraph& g, const std::vector<Assignmen
   emit_trig(os, g, needed, printed);
   for (int i : schedule(g, needed, printed))
     os << "  const double t" << i << " = " << expression(g, g.node(i)) << ";\n";
-  if (!positive.empty()) {
-    os << "  if (";
-    for (size_t k = 0; k < positive.size(); ++k) {
-      const std::string p = operand(g, positive[k].id);
-      os << (k ? " ||\n      " : "") << "!(" << p << " > 0) || !std::isfinite(" << p << ")";
-    }
-    os << ")\n    return false;\n";
-  }
   for (const auto& a : assignments) os << "  " << a.target << " = " << operand(g, a.value.id) << ";\n";
-  if (!positive.empty()) os << "  return true;\n";
+  if (positive.empty()) return;
+  // After the assignments, so that what does not depend on the pivots (a controller's torque) is written
+  // whatever they are.
+  os << "  return ";
+  for (size_t k = 0; k < positive.size(); ++k) {
+    const std::string p = operand(g, positive[k].id);
+    os << (k ? " &&\n         " : "") << "(" << p << " > 0) && std::isfinite(" << p << ")";
+  }
+  os << ";\n";
 }
 
 }  // namespace blocksim::codegen

@@ -16,8 +16,8 @@ struct Assignment {
   Sym value;
 };
 
-// The statements of a function body. With `positive`, the body returns false unless each of those values
-// is > 0 and finite, true after the assignments.
+// The statements of a function body. With `positive`, the body then returns whether each of those values is
+// > 0 and finite (the assignments are made either way).
 void emit_body(std::ostream& os, const ExprGraph& g, const std::vector<Assignment>& assignments,
                const std::vector<Sym>& positive = {});
 

@@ -233,51 +233,109 @@ Sym SymbolicDynamics::tree_sum(std::vector<Sym> terms) {
 
 std::vector<Sym> SymbolicDynamics::fdyn(const std::vector<Sym>& q, const std::vector<Sym>& qd,
                                         const std::vector<Sym>& tau, std::vector<Sym>& pivots) {
+  const Terms t = terms(q, qd);
+  const Factors f = factor(t.M);
+  pivots = f.pivots;
+  return substitute(f, t.h, tau);
+}
+
+SymbolicDynamics::Terms SymbolicDynamics::terms(const std::vector<Sym>& q, const std::vector<Sym>& qd) {
+  Terms t;
+  t.h = rne(q, qd, {}, true, true);  // prepares the joint frames for crba() too
+  t.M = crba();
+  return t;
+}
+
+std::vector<Sym> SymbolicDynamics::applied(const Terms& t, const std::vector<Sym>& v) {
   const auto n = static_cast<size_t>(n_);
-  std::vector<Sym> b = rne(q, qd, {}, true, true);  // prepares the joint frames for crba() too
-  for (size_t i = 0; i < n; ++i) b[i] = tau[i] - b[i];
-  const std::vector<Sym> M = crba();
-  // M = L D L^T (L unit lower triangular) rather than the generic kernel's Cholesky L L^T: no square root on
-  // the serial chain from one column to the next, one reciprocal per column, and the inner sums as balanced
-  // trees. And the joints in reverse, from the tip to the base (the order of Featherstone's LTDL): the
-  // composite-inertia recursion finishes the tip's entries of M first and the base's last, so the
-  // factorization starts while the rest of M is still being computed. Straight-line code is bound by that
-  // chain's latency, not by its operation count, so this is where the time goes. The pivots are those of
-  // this order; all are positive exactly when M is positive definite, in any order. The results differ from
-  // the generic kernel's by rounding only (tests/codegen/generated_dynamics_test.cpp).
-  const auto tip_first = [n](size_t i) { return n - 1 - i; };
+  std::vector<Sym> tau(n);
+  for (size_t i = 0; i < n; ++i) {
+    std::vector<Sym> sum{t.h[i]};
+    for (size_t j = 0; j < n; ++j) sum.push_back(t.M[j * n + i] * v[j]);
+    tau[i] = tree_sum(sum);
+  }
+  return tau;
+}
+
+// M = L D L^T (L unit lower triangular) rather than the generic kernel's Cholesky L L^T: no square root on
+// the serial chain from one column to the next, one reciprocal per column, and the inner sums as balanced
+// trees. And the joints in reverse, from the tip to the base (the order of Featherstone's LTDL): the
+// composite-inertia recursion finishes the tip's entries of M first and the base's last, so the
+// factorization starts while the rest of M is still being computed. Straight-line code is bound by that
+// chain's latency, not by its operation count, so this is where the time goes. The pivots are those of this
+// order; all are positive exactly when M is positive definite, in any order. The results differ from the
+// generic kernel's by rounding only (tests/codegen/generated_dynamics_test.cpp).
+SymbolicDynamics::Factors SymbolicDynamics::factor(const std::vector<Sym>& M) {
+  const auto n = static_cast<size_t>(n_);
   const auto A = [&](size_t r, size_t col) { return M[tip_first(col) * n + tip_first(r)]; };
-  std::vector<Sym> L(n * n), W(n * n), inv(n);  // W(i, j) = L(i, j) D_j, column-major
+  Factors f;
+  f.L.assign(n * n, c(0));
+  f.inv.resize(n);
+  std::vector<Sym> W(n * n);  // W(i, j) = L(i, j) D_j, column-major
   const auto at = [n](std::vector<Sym>& X, size_t r, size_t col) -> Sym& { return X[col * n + r]; };
-  pivots.clear();
   for (size_t j = 0; j < n; ++j) {
-    std::vector<Sym> terms;
-    for (size_t k = 0; k < j; ++k) terms.push_back(at(W, j, k) * at(L, j, k));
-    const Sym d = A(j, j) - tree_sum(terms);
-    pivots.push_back(d);
-    inv[j] = c(1) / d;
+    std::vector<Sym> sum;
+    for (size_t k = 0; k < j; ++k) sum.push_back(at(W, j, k) * at(f.L, j, k));
+    const Sym d = A(j, j) - tree_sum(sum);
+    f.pivots.push_back(d);
+    f.inv[j] = c(1) / d;
     for (size_t i = j + 1; i < n; ++i) {
-      terms.clear();
-      for (size_t k = 0; k < j; ++k) terms.push_back(at(W, i, k) * at(L, j, k));
-      at(W, i, j) = A(i, j) - tree_sum(terms);
-      at(L, i, j) = at(W, i, j) * inv[j];
+      sum.clear();
+      for (size_t k = 0; k < j; ++k) sum.push_back(at(W, i, k) * at(f.L, j, k));
+      at(W, i, j) = A(i, j) - tree_sum(sum);
+      at(f.L, i, j) = at(W, i, j) * f.inv[j];
     }
   }
+  return f;
+}
+
+std::vector<Sym> SymbolicDynamics::substitute(const Factors& f, const std::vector<Sym>& h,
+                                              const std::vector<Sym>& tau) {
+  const auto n = static_cast<size_t>(n_);
+  const auto L = [&](size_t r, size_t col) { return f.L[col * n + r]; };
   std::vector<Sym> x(n);
-  for (size_t i = 0; i < n; ++i) {  // L y = b
-    std::vector<Sym> terms;
-    for (size_t k = 0; k < i; ++k) terms.push_back(at(L, i, k) * x[k]);
-    x[i] = b[tip_first(i)] - tree_sum(terms);
+  for (size_t i = 0; i < n; ++i) {  // L y = b, b = tau - h
+    std::vector<Sym> sum;
+    for (size_t k = 0; k < i; ++k) sum.push_back(L(i, k) * x[k]);
+    x[i] = (tau[tip_first(i)] - h[tip_first(i)]) - tree_sum(sum);
   }
-  for (size_t i = 0; i < n; ++i) x[i] = x[i] * inv[i];  // D z = y
-  for (size_t i = n; i-- > 0;) {                        // L^T x = z
-    std::vector<Sym> terms;
-    for (size_t k = i + 1; k < n; ++k) terms.push_back(at(L, k, i) * x[k]);
-    x[i] = x[i] - tree_sum(terms);
+  for (size_t i = 0; i < n; ++i) x[i] = x[i] * f.inv[i];  // D z = y
+  for (size_t i = n; i-- > 0;) {                          // L^T x = z
+    std::vector<Sym> sum;
+    for (size_t k = i + 1; k < n; ++k) sum.push_back(L(k, i) * x[k]);
+    x[i] = x[i] - tree_sum(sum);
   }
   std::vector<Sym> qdd(n);
   for (size_t i = 0; i < n; ++i) qdd[tip_first(i)] = x[i];
   return qdd;
+}
+
+std::vector<Sym> SymbolicDynamics::flatten(const std::vector<Sym>& h, const Factors& f) const {
+  const auto n = static_cast<size_t>(n_);
+  std::vector<Sym> out = h;
+  for (size_t j = 0; j < n; ++j)
+    for (size_t i = j + 1; i < n; ++i) out.push_back(f.L[j * n + i]);
+  out.insert(out.end(), f.inv.begin(), f.inv.end());
+  return out;
+}
+
+std::vector<Sym> SymbolicDynamics::substitute_from(const std::string& name, const std::vector<Sym>& like,
+                                                   const std::vector<Sym>& tau) {
+  const auto n = static_cast<size_t>(n_);
+  std::vector<Sym> flat;
+  for (size_t i = 0; i < like.size(); ++i) {
+    const Node& node = g_.node(like[i].id);
+    flat.push_back(node.op == Op::Const ? c(node.value)
+                                        : Sym{&g_, g_.input(name + "[" + std::to_string(i) + "]")});
+  }
+  const std::vector<Sym> h(flat.begin(), flat.begin() + static_cast<std::ptrdiff_t>(n));
+  Factors f;
+  f.L.assign(n * n, c(0));
+  size_t k = n;
+  for (size_t j = 0; j < n; ++j)
+    for (size_t i = j + 1; i < n; ++i) f.L[j * n + i] = flat[k++];
+  f.inv.assign(flat.begin() + static_cast<std::ptrdiff_t>(k), flat.end());
+  return substitute(f, h, tau);
 }
 
 SymbolicDynamics::Pose4 SymbolicDynamics::link_transform(const DhRow& l, Sym q) {

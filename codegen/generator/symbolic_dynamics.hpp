@@ -37,9 +37,33 @@ class SymbolicDynamics {
   // M(q), column-major n x n.
   std::vector<Sym> inertia(const std::vector<Sym>& q);
   // qdd = M^-1 (tau - rne(q, qd, 0)) by M = L D L^T; `pivots` receives D, the Cholesky pivots before their
-  // square roots (each must be > 0 and finite, else the model has no forward dynamics at q).
+  // square roots (each must be > 0 and finite, else the model has no forward dynamics at q). It is
+  // terms(), factor() and substitute() below, in one graph.
   std::vector<Sym> fdyn(const std::vector<Sym>& q, const std::vector<Sym>& qd, const std::vector<Sym>& tau,
                         std::vector<Sym>& pivots);
+
+  // fdyn() in parts, for a model-based controller whose plant is the same model: terms() are M(q)
+  // (column-major n x n, motor inertia on the diagonal) and h = rne(q, qd, 0) = C qd + g + F (drive friction
+  // included); applied() the controller's torque M v + h; factor() M's L D L^T (its `pivots` as fdyn's);
+  // substitute() the qdd = M^-1 (tau - h) of those. fdyn() is exactly these in one graph.
+  struct Terms {
+    std::vector<Sym> M, h;
+  };
+  struct Factors {
+    std::vector<Sym> L;            // column-major n x n, joints tip first; strictly below the diagonal only
+    std::vector<Sym> inv, pivots;  // 1 / D_j and D_j
+  };
+  Terms terms(const std::vector<Sym>& q, const std::vector<Sym>& qd);
+  std::vector<Sym> applied(const Terms& t, const std::vector<Sym>& v);
+  Factors factor(const std::vector<Sym>& M);
+  std::vector<Sym> substitute(const Factors& f, const std::vector<Sym>& h, const std::vector<Sym>& tau);
+  // What substitute() reads, as one list: h, L below the diagonal (by columns), 1 / D.
+  std::vector<Sym> flatten(const std::vector<Sym>& h, const Factors& f) const;
+  // substitute() over arguments name[0..] in place of flatten()'s list `like`, but for the entries that are
+  // constants in `like`: those stay that constant. So it folds what fdyn() folds and computes the same
+  // operations on the same values: the same qdd to the bit.
+  std::vector<Sym> substitute_from(const std::string& name, const std::vector<Sym>& like,
+                                   const std::vector<Sym>& tau);
 
   // World <- tool frame at q, column-major 4 x 4, as robot::fkine: base, the DH link transforms in the
   // model's convention (twists, lengths, offsets folded), tool. Base and tool stay reads of the model (a
@@ -78,6 +102,7 @@ class SymbolicDynamics {
   void prepare(const std::vector<Sym>& q);
   std::vector<Sym> crba();
   Sym tree_sum(std::vector<Sym> terms);
+  size_t tip_first(size_t i) const { return static_cast<size_t>(n_) - 1 - i; }
 
   struct DhRow {  // one row of the DH table, folded
     bool revolute = true;

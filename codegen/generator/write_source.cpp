@@ -109,6 +109,27 @@ void write_functions(std::ostream& os, const ModelToGenerate& g) {
     emit_body(os, s.graph(), assign("qdd", qdd), pivots);
     os << "}\n\n";
   }
+  {
+    SymbolicDynamics s(g.model);
+    const auto q = s.arguments("q"), qd = s.arguments("qd"), v = s.arguments("v");
+    const SymbolicDynamics::Terms t = s.terms(q, qd);
+    const SymbolicDynamics::Factors f = s.factor(t.M);
+    std::vector<Assignment> out = assign("tau", s.applied(t, v));
+    for (const Assignment& a : assign("factors", s.flatten(t.h, f))) out.push_back(a);
+    os << "bool " << g.id << "_controller_torque(" << model_arg << ", " << arg << "q, " << arg << "qd, "
+       << arg << "v, double* tau, double* factors) {\n";
+    emit_body(os, s.graph(), out, f.pivots);
+    os << "}\n\n";
+  }
+  {
+    SymbolicDynamics s(g.model);
+    const SymbolicDynamics::Terms t = s.terms(s.arguments("q"), s.arguments("qd"));
+    const auto like = s.flatten(t.h, s.factor(t.M));
+    os << "void " << g.id << "_solve(" << model_arg << ", " << arg << "factors, " << arg
+       << "tau, double* qdd) {\n";
+    emit_body(os, s.graph(), assign("qdd", s.substitute_from("factors", like, s.arguments("tau"))));
+    os << "}\n\n";
+  }
 }
 
 }  // namespace
@@ -128,7 +149,7 @@ void write_source(std::ostream& os, const std::vector<ModelToGenerate>& models) 
   for (const auto& g : models) {
     os << "    {\"" << g.source << "\", " << g.model.n << ", " << g.id << "_matches, " << g.id << "_rne, "
        << g.id << "_gravload, " << g.id << "_nonlinear, " << g.id << "_inertia, " << g.id << "_fdyn, " << g.id
-       << "_fkine},\n";
+       << "_fkine, " << g.id << "_controller_torque, " << g.id << "_solve},\n";
   }
   os << "};\n\n}  // namespace\n\n";
   os << "std::span<const robot::GeneratedDynamics> generated_models() { return kModels; }\n\n";
