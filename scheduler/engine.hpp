@@ -51,6 +51,12 @@ class Engine {
     double* cx = c_.x().data();
     const int nx = c_.solver_states();
     if (x != cx) std::copy(x, x + nx, cx);
+    const double* xdot = eval_here(t, outputs);
+    std::copy(xdot, xdot + nx, dx);
+  }
+  // The same at the state the context holds (x()), returning where the derivatives are: valid until the next
+  // evaluation. For a solver that combines them as they come (rk4), without a copy.
+  const double* eval_here(double t, bool outputs) {
     if (outputs) {
       for (size_t b : stage_order_) {
         Context::Slot& s = c_.slot(b);
@@ -65,8 +71,8 @@ class Engine {
       s.io.t_major = t_;
       c_.block(b).derivatives(s.io);
     }
-    std::copy(c_.xdot().data(), c_.xdot().data() + nx, dx);
     ++result_.evaluations;
+    return c_.xdot().data();
   }
 
   // After each accepted step: the blocks keep their states inside their limits.

@@ -18,20 +18,21 @@ void euler_step(Engine& e, double t0, double h, double* x) {
 }
 
 // x is the context's own state vector (Engine::x()): each stage's state is written straight into it, where
-// eval() reads it, rather than into scratch that eval() would copy in.
+// the evaluation reads it, and each stage's derivatives are used where the evaluation left them, summed as
+// they come: sum = k1, + 2 k2, + 2 k3, then + k4, the additions of k1 + 2 k2 + 2 k3 + k4 in their order.
 void rk4_step(Engine& e, double t0, double h, double* x) {
   const int nx = e.nx();
   auto& w = e.work();
-  double *k1 = w[0].data(), *k2 = w[1].data(), *k3 = w[2].data(), *k4 = w[3].data(), *x0 = w[5].data();
-  e.eval(t0, x, k1, false);
+  double *sum = w[0].data(), *x0 = w[5].data();
+  const double* k = e.eval_here(t0, false);
   std::copy(x, x + nx, x0);
-  for (int i = 0; i < nx; ++i) x[i] = x0[i] + 0.5 * h * k1[i];
-  e.eval(t0 + 0.5 * h, x, k2, true);
-  for (int i = 0; i < nx; ++i) x[i] = x0[i] + 0.5 * h * k2[i];
-  e.eval(t0 + 0.5 * h, x, k3, true);
-  for (int i = 0; i < nx; ++i) x[i] = x0[i] + h * k3[i];
-  e.eval(t0 + h, x, k4, true);
-  for (int i = 0; i < nx; ++i) x[i] = x0[i] + h / 6.0 * (k1[i] + 2 * k2[i] + 2 * k3[i] + k4[i]);
+  for (int i = 0; i < nx; ++i) sum[i] = k[i], x[i] = x0[i] + 0.5 * h * k[i];
+  k = e.eval_here(t0 + 0.5 * h, true);
+  for (int i = 0; i < nx; ++i) sum[i] += 2 * k[i], x[i] = x0[i] + 0.5 * h * k[i];
+  k = e.eval_here(t0 + 0.5 * h, true);
+  for (int i = 0; i < nx; ++i) sum[i] += 2 * k[i], x[i] = x0[i] + h * k[i];
+  k = e.eval_here(t0 + h, true);
+  for (int i = 0; i < nx; ++i) x[i] = x0[i] + h / 6.0 * (sum[i] + k[i]);
 }
 
 // The grid loop both share: step k lands on k·dt unless a breakpoint or a sample hit comes first.
