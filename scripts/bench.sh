@@ -62,7 +62,7 @@ echo "engine / hand-written: the median of 5, each the best of 5 alternating pai
 echo "generic: the robot library's kernels; generated: the dynamics the build compiled from the robot file"
 row "figure" "generic" "generated" "target (generated)"
 row "------" "-------" "---------" "------------------"
-for f in rne inertia fdyn controller_terms fkine; do
+for f in rne inertia fdyn controller_terms controller_and_plant fkine; do
   for n in 3 6; do
     a=$(jbest "$rd" "BM_$f/joints:$n/generated:0" cpu_time min)
     b=$(jbest "$rd" "BM_$f/joints:$n/generated:1" cpu_time min)
