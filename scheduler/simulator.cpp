@@ -113,8 +113,14 @@ std::vector<size_t> Engine::live_order() {
 // their inputs, and may read their own outputs) and, transitively, the continuous blocks whose outputs those
 // read. The others - blocks that feed only scopes, discrete blocks or nothing that integrates - keep the
 // outputs of the last major step, and that is all anything reads of them: scopes and discrete blocks run at
-// major steps only, where every live block runs.
+// major steps only, where every live block runs. Nor do sources whose outputs change only at major steps
+// (constant, step, pulse: SampleTime::Constant and PiecewiseConstant) run there: a stage would compute the
+// values they already hold.
 std::vector<size_t> Engine::stage_order() const {
+  const auto fixed_in_minor_steps = [&](size_t b) {
+    const SampleTime kind = d_.compiled(b).def.info->sample_time;
+    return kind == SampleTime::Constant || kind == SampleTime::PiecewiseConstant;
+  };
   std::vector<char> needed(c_.num_blocks(), 0);
   std::vector<size_t> stack(stateful_.begin(), stateful_.end());
   for (size_t b : stateful_) needed[b] = 1;
@@ -122,7 +128,8 @@ std::vector<size_t> Engine::stage_order() const {
     const size_t b = stack.back();
     stack.pop_back();
     for (const OutputRef& src : d_.compiled(b).sources) {
-      if (!src.valid() || needed[src.block] || c_.slot(src.block).discrete) continue;
+      if (!src.valid() || needed[src.block] || c_.slot(src.block).discrete || fixed_in_minor_steps(src.block))
+        continue;
       needed[src.block] = 1;
       stack.push_back(src.block);
     }

@@ -16,6 +16,8 @@ const char* to_string(SampleTime s) {
       return "discrete (needs sample_time)";
     case SampleTime::Constant:
       return "constant";
+    case SampleTime::PiecewiseConstant:
+      return "piecewise constant (changes only at major steps)";
     case SampleTime::LogTimes:
       return "log times (solver log_dt)";
   }

@@ -20,7 +20,10 @@ enum class SampleTime {
   ContinuousOrDiscrete,  // "continuous (or discrete with sample_time)"
   Discrete,              // "discrete (needs sample_time)"
   Constant,              // "constant"
-  LogTimes,              // "log times (solver log_dt)": a scope
+  // "piecewise constant (changes only at major steps)": a continuous source whose outputs read only t_major
+  // (step, pulse), Simulink's "fixed in minor step": a solver stage keeps its major-step outputs.
+  PiecewiseConstant,
+  LogTimes,  // "log times (solver log_dt)": a scope
 };
 const char* to_string(SampleTime s);
 

@@ -81,7 +81,7 @@ BlockInfo pulse_info() {
                      param("period", ParamType::Real, "1", "period in s (> 0)"),
                      param("duty", ParamType::Real, "0.5", "fraction of each period spent high").within(0, 1),
                      param("delay", ParamType::Real, "0", "time of the first rising edge, in s").at_least(0)},
-          .sample_time = SampleTime::Continuous,
+          .sample_time = SampleTime::PiecewiseConstant,
           .example = "{amplitude: 1, period: 2, duty: 0.25}",
           .make = factory<Pulse>};
 }

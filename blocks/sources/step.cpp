@@ -42,7 +42,7 @@ BlockInfo step_info() {
           .params = {param("time", ParamType::Vector, "1", "step time in s"),
                      param("initial", ParamType::Vector, "0", "output before the step"),
                      param("final", ParamType::Vector, "1", "output from the step time on")},
-          .sample_time = SampleTime::Continuous,
+          .sample_time = SampleTime::PiecewiseConstant,
           .example = "{time: 1, final: 2}",
           .make = factory<Step>};
 }
