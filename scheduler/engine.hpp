@@ -6,6 +6,7 @@
 #include <chrono>
 #include <cmath>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "scheduler/simulator.hpp"
@@ -30,12 +31,20 @@ class Engine {
 
   // k * step, computed as k / N when step is 1/N for a whole N: 1001 / 10000 prints as 0.1001, whereas
   // 1001 * 1e-4 gives 0.10010000000000001. Same grid, readable CSV times.
-  static double grid_time(long long k, double step) {
-    const double inv = 1.0 / step;
-    const double n = std::round(inv);
-    if (n >= 1 && std::abs(inv - n) < 1e-9 * n) return static_cast<double>(k) / n;
-    return static_cast<double>(k) * step;
-  }
+  class Grid {
+   public:
+    explicit Grid(double step) : step_(step) {
+      const double inv = 1.0 / step, n = std::round(inv);
+      if (n >= 1 && std::abs(inv - n) < 1e-9 * n) n_ = n;
+    }
+    double at(long long k) const {
+      return n_ > 0 ? static_cast<double>(k) / n_ : static_cast<double>(k) * step_;
+    }
+
+   private:
+    double step_, n_ = 0;  // n_: N, or 0 when step is not 1/N
+  };
+  static double grid_time(long long k, double step) { return Grid(step).at(k); }
   double next_log_time() const { return grid_time(next_log_, log_dt_); }
 
   // The next time a step must land on after t: a sample hit, a breakpoint, or t_end.
@@ -103,6 +112,7 @@ class Engine {
   std::vector<size_t> order_;        // execution order of the live blocks
   std::vector<size_t> stage_order_;  // those a solver stage runs (stage_order())
   std::vector<size_t> stateful_, discrete_;
+  std::vector<std::pair<size_t, size_t>> scanned_;  // (begin, size) in the signals: the live blocks' outputs
   std::vector<double> breakpoints_;
   std::vector<std::vector<double>>* work_ = nullptr;
   mutable size_t bp_ = 0;

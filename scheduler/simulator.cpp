@@ -36,6 +36,20 @@ Engine::Engine(Context& ctx, const SolverSpec& solver, const RunOptions& options
     if (slot.discrete) discrete_.push_back(b);
   }
   stage_order_ = stage_order();
+  // The NaN scan reads the outputs of live blocks only, as few contiguous runs: the others are never computed
+  // in this run and hold their initial zeros.
+  std::vector<std::pair<size_t, size_t>> outputs;
+  for (size_t b = 0; b < c_.num_blocks(); ++b) {
+    const auto& slot = c_.slot(b);
+    if (live_[b] && slot.out_size > 0) outputs.emplace_back(slot.out_begin, slot.out_size);
+  }
+  std::sort(outputs.begin(), outputs.end());
+  for (const auto& [begin, size] : outputs) {
+    if (!scanned_.empty() && scanned_.back().first + scanned_.back().second == begin)
+      scanned_.back().second += size;
+    else
+      scanned_.emplace_back(begin, size);
+  }
   if (opt_.record) c_.reserve_log_rows(static_cast<size_t>(std::floor(s_.t_end / log_dt_ + 1e-9)) + 2);
 }
 
@@ -211,8 +225,9 @@ bool all_finite(const double* p, size_t n) {
 
 bool Engine::check_finite(double t) {
   // Fast path: everything finite.
-  if (all_finite(c_.x().data(), c_.x().size()) && all_finite(c_.signals().data(), c_.signals().size()))
-    return true;
+  bool finite = all_finite(c_.x().data(), c_.x().size());
+  for (const auto& [begin, size] : scanned_) finite = finite && all_finite(c_.signals().data() + begin, size);
+  if (finite) return true;
   fail_nonfinite(t);
   return false;
 }

@@ -42,9 +42,10 @@ void run_fixed(Engine& e) {
   const double tol = e.tol();
   const int nx = e.nx();
   double* x = e.x();
+  const Engine::Grid steps(s.dt);  // its 1 / dt once, not at every step
   long long k = 0;
   while (e.t() < s.t_end - tol) {
-    const double grid = std::min(Engine::grid_time(k + 1, s.dt), s.t_end);
+    const double grid = std::min(steps.at(k + 1), s.t_end);
     const double t_next = std::min(grid, e.next_hit_after(e.t()));
     const double h = t_next - e.t(), t0 = e.t();
     if (nx > 0) {
