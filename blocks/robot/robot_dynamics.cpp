@@ -72,18 +72,23 @@ class RobotDynamics final : public Block {
   }
 
   // q_enc and tau_applied only when something reads them: this runs at every solver stage, and a closed
-  // loop on exact angles reads neither.
+  // loop on exact angles reads neither. q and qd in loops of their own, which the compiler turns into
+  // two-double stores: the controller reads them right away two at a time, and a pair of single stores
+  // read back as one pair stalls the load until both have retired.
   void outputs(const BlockIo& io) const override {
-    const auto x = io.x();
+    const double* x = io.x().data();
     const auto tau = io.in(0);
-    auto q = io.out(0), qd = io.out(1), q_enc = io.out(2), applied = io.out(3);
-    const bool encoders = io.output_read(2), drives = io.output_read(3);
-    for (int i = 0; i < n_; ++i) {
-      const auto k = static_cast<size_t>(i);
-      q[k] = x[k];
-      qd[k] = x[static_cast<size_t>(n_ + i)];
-      if (encoders) q_enc[k] = robot::encoder_reading(x[k], resolution_(i));
-      if (drives) applied[k] = drive(tau[k], i);
+    double *q = io.out(0).data(), *qd = io.out(1).data();
+    for (int i = 0; i < n_; ++i) q[i] = x[i];
+    for (int i = 0; i < n_; ++i) qd[i] = x[n_ + i];
+    if (io.output_read(2)) {
+      const auto q_enc = io.out(2);
+      for (int i = 0; i < n_; ++i)
+        q_enc[static_cast<size_t>(i)] = robot::encoder_reading(x[i], resolution_(i));
+    }
+    if (io.output_read(3)) {
+      const auto applied = io.out(3);
+      for (int i = 0; i < n_; ++i) applied[static_cast<size_t>(i)] = drive(tau[static_cast<size_t>(i)], i);
     }
   }
 
