@@ -20,8 +20,8 @@ std::string run_time_values(const robot::GeneratedDynamics* code, const robot::R
   };
   for (int k = 0; k < m.n; ++k) {
     const robot::JointFrame& j = m.jf[static_cast<size_t>(k)];
-    const double drive[] = {j.m, j.jm_link, j.b_link, j.tc_pos_link, j.tc_neg_link};
-    put(drive, 5);
+    const double mass_and_drive[] = {j.m, j.jm_link, j.b_link, j.tc_pos_link, j.tc_neg_link};
+    put(mass_and_drive, 5);
     put(j.h.data(), 3);
     put(j.Io.data(), 9);
   }
