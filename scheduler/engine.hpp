@@ -44,8 +44,7 @@ class Engine {
    private:
     double step_, n_ = 0;  // n_: N, or 0 when step is not 1/N
   };
-  static double grid_time(long long k, double step) { return Grid(step).at(k); }
-  double next_log_time() const { return grid_time(next_log_, log_dt_); }
+  double next_log_time() const { return log_grid_.at(next_log_); }
 
   // The next time a step must land on after t: a sample hit, a breakpoint, or t_end.
   double next_hit_after(double t) const;
@@ -117,6 +116,7 @@ class Engine {
   std::vector<std::vector<double>>* work_ = nullptr;
   mutable size_t bp_ = 0;
   double log_dt_ = 0, tol_ = 0, t_ = 0;
+  Grid log_grid_{1.0};  // the log_dt grid (its 1 / log_dt once per run)
   long long next_log_ = 0;
   unsigned budget_check_ = 0;
   bool started_ = false;

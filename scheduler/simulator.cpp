@@ -18,6 +18,7 @@ Engine::Engine(Context& ctx, const SolverSpec& solver, const RunOptions& options
   c_.open_streams(opt_.record ? opt_.stream_dir : std::string());
   order_ = live_order();
   log_dt_ = s_.log_dt > 0 ? s_.log_dt : s_.dt;
+  log_grid_ = Grid(log_dt_);
   double smallest = std::min(s_.dt, log_dt_);
   for (size_t b : order_) {
     if (c_.slot(b).discrete) smallest = std::min(smallest, c_.slot(b).period);
@@ -175,9 +176,9 @@ bool Engine::major(double t) {
     if (changed) major_outputs(t);
   }
   if (!check_finite(t)) return false;
-  if (opt_.record && t >= grid_time(next_log_, log_dt_) - tol_) {
+  if (opt_.record && t >= log_grid_.at(next_log_) - tol_) {
     c_.record(t);
-    while (grid_time(next_log_, log_dt_) <= t + tol_) ++next_log_;
+    while (log_grid_.at(next_log_) <= t + tol_) ++next_log_;
     if (opt_.monitor != nullptr && !opt_.monitor->keep_going(c_, t)) {
       fail("stopped by its monitor at t=" + format_number(t), "");
       result_.stopped = true;
@@ -211,10 +212,10 @@ double Engine::next_hit_after(double t) const {
 
 // ---- faults ----
 namespace {
-// Every major step scans all signals and states, so this is written to vectorise: a double is NaN or Inf
-// exactly when its exponent bits are all ones, and then adding one to the exponent field carries into the
-// sign bit. OR-ing those sums over the array needs no branch and no 64-bit compare (which SSE2, the x86-64
-// baseline, lacks), so the loop runs two doubles at a time; an early exit would stop that.
+// Every major step scans the states and the live blocks' outputs, so this is written to vectorise: a double
+// is NaN or Inf exactly when its exponent bits are all ones, and then adding one to the exponent field
+// carries into the sign bit. OR-ing those sums over the array needs no branch and no 64-bit compare (which
+// SSE2, the x86-64 baseline, lacks), so the loop runs two doubles at a time; an early exit would stop that.
 bool all_finite(const double* p, size_t n) {
   constexpr std::uint64_t kExponent = 0x7ff0000000000000ULL, kExponentOne = 0x0010000000000000ULL;
   std::uint64_t carry = 0;
