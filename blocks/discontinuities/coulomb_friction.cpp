@@ -2,6 +2,8 @@
 // force exactly (up to the static limit), so the mass does not creep.
 #include "blocks/framework/registry.hpp"
 
+#include "blocks/discontinuities/stick_slip.hpp"
+
 #include <algorithm>
 #include <cmath>
 
@@ -9,9 +11,7 @@ namespace blocksim {
 
 namespace {
 
-// Modes of a component, held as doubles. Undecided is the mode before the first major step: it is decided
-// there from v and f, as a fixed-step solver decides it at every major step.
-constexpr double kUndecided = 0, kSlipPositive = 1, kSlipNegative = -1, kStuck = 2;
+using namespace stick_slip;
 
 class CoulombFriction final : public Block {
  public:
@@ -24,9 +24,9 @@ class CoulombFriction final : public Block {
     add_input("v", kInherit, {"velocity of the mass"});
     add_input("f", kInherit, {"the force applied to the mass other than friction", "width of v"});
     add_output("friction", kInherit, {"the friction force on the mass (add it to f)", "width of v"});
-    add_output("stuck", kInherit,
-               {"1 while stuck, else 0: drive the velocity integrator's level reset (x0 0) with it",
-                "width of v"});
+    add_output(
+        "stuck", kInherit,
+        {"1 while stuck, else 0: drive the velocity integrator's level reset (x0 0) with it", "width of v"});
   }
 
   void finalize(std::span<int> in, std::span<const int> out, const Params& p) override {
@@ -37,11 +37,7 @@ class CoulombFriction final : public Block {
     n_ = out[0];
     set_modes(n_);
     std::vector<Crossing> dirs;
-    for (int i = 0; i < n_; ++i) {
-      dirs.push_back(Crossing::Falling);  // v, slipping positive: it comes to zero
-      dirs.push_back(Crossing::Rising);   // v, slipping negative
-      dirs.push_back(Crossing::Rising);   // |f| - fs, stuck: break away
-    }
+    for (int i = 0; i < n_; ++i) dirs.insert(dirs.end(), std::begin(kDirections), std::end(kDirections));
     set_zero_crossings(std::move(dirs));
   }
 
@@ -58,8 +54,9 @@ class CoulombFriction final : public Block {
     auto m = io.mode();
     for (size_t i = 0; i < fr.size(); ++i) {
       double mode = m[i];
-      if (io.major && (!io.locates_events || mode == kUndecided)) mode = m[i] = decide(mode, v[i], f[i]);
-      if (mode == kUndecided) mode = decide(mode, v[i], f[i]);
+      if (io.major && (!io.locates_events || mode == kUndecided))
+        mode = m[i] = decide(mode, v[i], f[i], v_stick_, limits());
+      if (mode == kUndecided) mode = decide(mode, v[i], f[i], v_stick_, limits());
       if (mode == kStuck) {
         fr[i] = -std::clamp(f[i], -fs_, fs_);
         st[i] = 1;
@@ -73,46 +70,28 @@ class CoulombFriction final : public Block {
   void zero_crossings(const BlockIo& io, std::span<double> g) const override {
     const auto v = io.in(0), f = io.in(1);
     const auto m = io.mode();
-    for (size_t i = 0, k = 0; i < v.size(); ++i, k += 3) {
-      const bool on = io.locates_events;
-      g[k] = on && m[i] == kSlipPositive ? v[i] : 1.0;
-      g[k + 1] = on && m[i] == kSlipNegative ? v[i] : -1.0;
-      g[k + 2] = on && m[i] == kStuck ? std::abs(f[i]) - fs_ : -1.0;
-    }
+    for (size_t i = 0, k = 0; i < v.size(); ++i, k += 3)
+      surfaces(io.locates_events, m[i], v[i], f[i], limits(), &g[k]);
   }
 
-  // v reached zero: stick if the static limit holds the applied force, else slip the other way (with
-  // |f| > fs >= fc the mass could not have been slowing down in the direction f pushes). |f| reached fs:
-  // break away in the direction of f.
+  // v reached zero: stick if the static limit holds the applied force, else slip the other way; |f| reached
+  // fs: break away in the direction of f (stick_slip::after).
   bool event(const BlockIo& io, Fired fired) const override {
     if (!io.locates_events) return false;
     const auto f = io.in(1);
     auto m = io.mode();
     bool changed = false;
     for (size_t i = 0, k = 0; i < m.size(); ++i, k += 3) {
-      const bool stopped = (m[i] == kSlipPositive && fired[k] < 0) || (m[i] == kSlipNegative && fired[k + 1] > 0);
-      if (stopped) {
-        m[i] = std::abs(f[i]) <= fs_ ? kStuck : direction_of(f[i]);
-        changed = true;
-      } else if (m[i] == kStuck && fired[k + 2] > 0) {
-        m[i] = direction_of(f[i]);
-        changed = true;
-      }
+      const Change c = change(m[i], fired, k);
+      if (c == Change::None) continue;
+      m[i] = after(c, m[i], f[i], limits());
+      changed = true;
     }
     return changed;
   }
 
  private:
-  static double direction_of(double f) { return f >= 0 ? kSlipPositive : kSlipNegative; }
-
-  // The mode at a major step from v and f and the mode held: moving faster than v_stick slips with v; slower
-  // (or reversed since the last major step) it sticks when |f| <= fs; stuck it breaks away when |f| > fs.
-  double decide(double mode, double v, double f) const {
-    const bool slow = std::abs(v) <= v_stick_ || (mode == kSlipPositive && v <= 0) ||
-                      (mode == kSlipNegative && v >= 0);
-    if (mode == kStuck || slow) return std::abs(f) <= fs_ ? kStuck : direction_of(f);
-    return v > 0 ? kSlipPositive : kSlipNegative;
-  }
+  Limits limits() const { return {-fs_, fs_}; }
 
   double fc_, fs_, viscous_, v_stick_;
   int n_ = 0;
@@ -121,9 +100,8 @@ class CoulombFriction final : public Block {
 }  // namespace
 
 BlockInfo coulomb_friction_info() {
-  return {
-      .type = "coulomb_friction",
-      .doc = R"(Coulomb and viscous friction on a mass, with true sticking (a Karnopp-style model with
+  return {.type = "coulomb_friction",
+          .doc = R"(Coulomb and viscous friction on a mass, with true sticking (a Karnopp-style model with
           modes). Inputs, in order: v (velocity), f (the applied force other than friction); outputs:
           friction (the force friction exerts on the mass: add it to f), stuck (1 while stuck). Elementwise
           over the width of v. Slipping with v > 0 the friction is -fc - viscous*v, with v < 0 it is +fc -
@@ -139,16 +117,17 @@ BlockInfo coulomb_friction_info() {
           = 0, and v = 0 again after each step) until the break-away, so the mass stops where the event put it
           and stays there. Without that wiring the net force is still exactly 0 and the mass creeps at the
           ~1e-13 velocity left at the stop.)",
-      .params = {required_param("fc", ParamType::Real, "Coulomb (kinetic) friction level").at_least(0),
-                 param("fs", ParamType::Real, "", "static friction limit, at least fc (default: fc)").at_least(0),
-                 param("viscous", ParamType::Real, "0", "viscous friction coefficient").at_least(0),
-                 param("v_stick", ParamType::Real, "1e-6",
-                       "speed at or below which a major step may stick (the first mode; every major step "
-                       "under euler and rk4)")
-                     .at_least(0)},
-      .sample_time = SampleTime::Continuous,
-      .example = "{fc: 1, fs: 1.2, viscous: 0.1, v_stick: 1.0e-6}",
-      .make = factory<CoulombFriction>};
+          .params = {required_param("fc", ParamType::Real, "Coulomb (kinetic) friction level").at_least(0),
+                     param("fs", ParamType::Real, "", "static friction limit, at least fc (default: fc)")
+                         .at_least(0),
+                     param("viscous", ParamType::Real, "0", "viscous friction coefficient").at_least(0),
+                     param("v_stick", ParamType::Real, "1e-6",
+                           "speed at or below which a major step may stick (the first mode; every major step "
+                           "under euler and rk4)")
+                         .at_least(0)},
+          .sample_time = SampleTime::Continuous,
+          .example = "{fc: 1, fs: 1.2, viscous: 0.1, v_stick: 1.0e-6}",
+          .make = factory<CoulombFriction>};
 }
 
 }  // namespace blocksim

@@ -1,19 +1,26 @@
 // robot_dynamics: the plant. States q, q̇ of an n-joint chain; q̈ = M(q)⁻¹ (τ_applied + τ_dist − C(q,q̇)q̇ − g(q)
 // − F(q̇)), τ_applied = clamp(τ, −τ_max, τ_max) by the robot file's drive limits (none with ideal: true);
-// q_enc is q as the encoders report it.
+// q_enc is q as the encoders report it. Under a solver that locates events, each drive's friction sticks and
+// slips by the modes of blocks/discontinuities/stick_slip.hpp (see derivatives() and event()).
 #include "blocks/framework/registry.hpp"
 #include "codegen/generated_models.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <iterator>
 #include <limits>
+#include <vector>
 
+#include "blocks/discontinuities/stick_slip.hpp"
 #include "blocks/robot/robot_model_param.hpp"
 #include "robot/robot.hpp"
 
 namespace blocksim {
 
 namespace {
+
+namespace ss = stick_slip;
 
 class RobotDynamics final : public Block {
  public:
@@ -42,6 +49,14 @@ class RobotDynamics final : public Block {
       resolution_(i) = robot::encoder_resolution(link);
       limited_ = limited_ || std::isfinite(link.tau_max);
     }
+    // Stick/slip needs friction to stick with; on the link side a drive holds its joint while the torque
+    // that would move it lies in [|G| tc_neg, |G| tc_pos] (robot::friction's Coulomb levels, no separate
+    // static level in the robot file).
+    stick_ = p.boolean("friction") && p.boolean("stick_slip");
+    for (int i = 0; i < n; ++i) {
+      const robot::JointFrame& j = model_ptr_->jf[static_cast<size_t>(i)];
+      limits_[static_cast<size_t>(i)] = {j.tc_neg_link, j.tc_pos_link};
+    }
     // outputs() reads tau (for tau_applied) but q, qd and q_enc come from the states alone: a controller ->
     // plant -> controller loop is no algebraic loop.
     add_input("tau", n, {"commanded joint torques (N m), clamped by the drives to the file's tau_max", "n"},
@@ -64,11 +79,31 @@ class RobotDynamics final : public Block {
     set_states(2 * n, 0);
   }
 
-  void finalize(std::span<int> in, std::span<const int> /*out*/, const Params& /*p*/) override { in[1] = n_; }
+  void finalize(std::span<int> in, std::span<const int> /*out*/, const Params& /*p*/) override {
+    in[1] = n_;
+    if (!stick_) return;
+    set_modes(n_);
+    std::vector<Crossing> dirs;
+    for (int i = 0; i < n_; ++i)
+      dirs.insert(dirs.end(), std::begin(ss::kDirections), std::end(ss::kDirections));
+    set_zero_crossings(std::move(dirs));
+  }
 
   void initialize(const BlockIo& io) const override {
     auto x = io.x_mut();
     for (int i = 0; i < n_; ++i) x[static_cast<size_t>(i)] = q0_(i), x[static_cast<size_t>(n_ + i)] = qd0_(i);
+    for (double& m : io.mode()) m = ss::kUndecided;
+  }
+
+  // The first major step, with every input known: each joint at rest (qd exactly 0) is a candidate to
+  // stick, the others slip with their rate; settle() decides which candidates friction can hold together.
+  // The outputs do not read the modes, so none changes here.
+  bool start(const BlockIo& io) const override {
+    if (!stick_ || !io.locates_events) return false;
+    Modes mode;
+    current_modes(io, mode);
+    for (int i = 0; i < n_; ++i) io.mode()[static_cast<size_t>(i)] = mode[static_cast<size_t>(i)];
+    return false;
   }
 
   // q_enc and tau_applied only when something reads them: this runs at every solver stage, and a closed
@@ -93,18 +128,11 @@ class RobotDynamics final : public Block {
   }
 
   void derivatives(const BlockIo& io) const override {
+    if (stick_ && io.locates_events) return held_derivatives(io);
     const double* x = io.x().data();
     const Eigen::Map<const Eigen::VectorXd> q(x, n_), qd(x + n_, n_);
     robot::VectorJ tau;
-    if (limited_) {
-      // The drives saturate the command; the disturbance is external and is not limited.
-      tau.resize(n_);
-      const auto cmd = io.in(0), dist = io.in(1);
-      for (int i = 0; i < n_; ++i)
-        tau(i) = drive(cmd[static_cast<size_t>(i)], i) + dist[static_cast<size_t>(i)];
-    } else {
-      tau = io.vin(0) + io.vin(1);
-    }
+    applied(io, tau);
     const bool ok = robot::fdyn(*model_ptr_, ws_, q, qd, tau, qdd_);
     if (!ok) io.fault("the mass matrix is not positive definite");
     auto xdot = io.xdot();
@@ -116,7 +144,234 @@ class RobotDynamics final : public Block {
     }
   }
 
+  // Per joint: the rate reaching zero while slipping positive (falling) or negative (rising), and, stuck,
+  // how far the holding torque is past the drive's limit (rising: break away), in stick_slip's order.
+  void zero_crossings(const BlockIo& io, std::span<double> g) const override {
+    if (!stick_) return;
+    const double* qd = io.x().data() + n_;
+    Modes mode;
+    robot::VectorJ hold = robot::VectorJ::Zero(n_);
+    if (io.locates_events) {
+      current_modes(io, mode);
+      if (any_stuck(mode)) {
+        robot::VectorJ tau, qdd;
+        applied(io, tau);
+        if (!held_dynamics(io.x().data(), tau, mode, qdd, hold))
+          hold.setConstant(std::numeric_limits<double>::quiet_NaN());  // derivatives() reports the fault
+      }
+    }
+    for (int i = 0; i < n_; ++i) {
+      const auto k = static_cast<size_t>(i);
+      ss::surfaces(io.locates_events, io.locates_events ? mode[k] : ss::kUndecided, qd[i], hold(i),
+                   limits_[k], &g[3 * k]);
+    }
+  }
+
+  // A joint whose rate reached zero is at rest: friction holds it if it can. A stuck joint whose holding
+  // torque reached its limit breaks away in the direction of that torque. Which of the joints at rest stay
+  // held is decided together (settle()), and each one held gets a rate of exactly 0, so that its angle stays
+  // where the event put it, to the bit, until it breaks away.
+  bool event(const BlockIo& io, Fired fired) const override {
+    if (!stick_ || !io.locates_events) return false;
+    Modes mode;
+    current_modes(io, mode);
+    robot::VectorJ tau, qdd, hold = robot::VectorJ::Zero(n_);
+    applied(io, tau);
+    if (any_stuck(mode) && !held_dynamics(io.x().data(), tau, mode, qdd, hold)) return false;
+    for (int i = 0; i < n_; ++i) {
+      const auto k = static_cast<size_t>(i);
+      const ss::Change c = ss::change(mode[k], fired, 3 * k);
+      // A joint that stopped is at rest: a candidate to stick, decided with the others below.
+      if (c == ss::Change::Stopped) mode[k] = ss::kStuck;
+      if (c == ss::Change::BrokeAway) mode[k] = ss::after(c, mode[k], hold(i), limits_[k]);
+    }
+    settle(io.x().data(), tau, mode);
+    bool changed = false;
+    auto x = io.x_mut();
+    for (int i = 0; i < n_; ++i) {
+      const auto k = static_cast<size_t>(i);
+      io.mode()[k] = mode[k];
+      if (mode[k] == ss::kStuck && x[static_cast<size_t>(n_ + i)] != 0)
+        x[static_cast<size_t>(n_ + i)] = 0, changed = true;
+    }
+    return changed;
+  }
+
  private:
+  using Modes = std::array<double, robot::kMaxJoints>;
+
+  // The torque the drives apply plus the disturbance: the drives saturate the command; the disturbance is
+  // external and is not limited.
+  void applied(const BlockIo& io, robot::VectorJ& tau) const {
+    if (limited_) {
+      tau.resize(n_);
+      const auto cmd = io.in(0), dist = io.in(1);
+      for (int i = 0; i < n_; ++i)
+        tau(i) = drive(cmd[static_cast<size_t>(i)], i) + dist[static_cast<size_t>(i)];
+    } else {
+      tau = io.vin(0) + io.vin(1);
+    }
+  }
+
+  bool any_stuck(const Modes& mode) const {
+    for (int i = 0; i < n_; ++i)
+      if (mode[static_cast<size_t>(i)] == ss::kStuck) return true;
+    return false;
+  }
+
+  // The Coulomb torque of joint i (link side, on the left of M qdd + h + F = tau) for its slip mode.
+  double coulomb(int i, double mode) const {
+    const ss::Limits& l = limits_[static_cast<size_t>(i)];
+    return mode == ss::kSlipPositive ? l.hi : mode == ss::kSlipNegative ? l.lo : 0.0;
+  }
+
+  // The modes held, with any not decided yet (before the first major step: a harness, a stage before
+  // start()) decided as start() would, without storing them.
+  void current_modes(const BlockIo& io, Modes& mode) const {
+    const auto m = io.mode();
+    bool undecided = false;
+    for (int i = 0; i < n_; ++i) {
+      const auto k = static_cast<size_t>(i);
+      mode[k] = m[k];
+      undecided = undecided || m[k] == ss::kUndecided;
+    }
+    if (!undecided) return;
+    const double* qd = io.x().data() + n_;
+    for (int i = 0; i < n_; ++i) {
+      const auto k = static_cast<size_t>(i);
+      if (mode[k] != ss::kUndecided) continue;
+      mode[k] = ss::resting(ss::kUndecided, qd[i], 0.0) ? ss::kStuck
+                : qd[i] > 0                             ? ss::kSlipPositive
+                                                        : ss::kSlipNegative;
+    }
+    robot::VectorJ tau;
+    applied(io, tau);
+    settle(io.x().data(), tau, mode);
+  }
+
+  // Which of the joints marked stuck friction can hold together. Their holding torques are coupled through
+  // M (a joint held is a constraint on the others' accelerations, and each free joint's acceleration loads
+  // the held ones), so releasing one changes what the others must hold. Releasing every joint past its
+  // limit at once could release one that holds once the worst has gone; so the joint furthest past its
+  // limit is released (slipping in the direction of its holding torque, stick_slip::at_rest) and the rest
+  // are decided again, until every joint left stuck holds. At most n rounds; for one joint this is
+  // stick_slip::at_rest.
+  void settle(const double* x, const robot::VectorJ& tau, Modes& mode) const {
+    robot::VectorJ qdd, hold;
+    for (int round = 0; round < n_ && any_stuck(mode); ++round) {
+      if (!held_dynamics(x, tau, mode, qdd, hold)) return;  // derivatives() reports the fault
+      int worst = -1;
+      double worst_excess = 0;
+      for (int i = 0; i < n_; ++i) {
+        const auto k = static_cast<size_t>(i);
+        if (mode[k] != ss::kStuck) continue;
+        const double e = ss::excess(hold(i), limits_[k]);
+        if (e > worst_excess) worst = i, worst_excess = e;
+      }
+      if (worst < 0) return;
+      const auto w = static_cast<size_t>(worst);
+      mode[w] = ss::at_rest(hold(worst), limits_[w]);
+    }
+  }
+
+  // The dynamics with the stuck joints held: qdd (0 for a stuck joint) and, in hold, the torque friction
+  // exerts to hold each stuck joint (0 for the others). With M qdd + h + F = tau, q and qd split into free
+  // joints F and stuck joints S (qd_S is 0): M_FF qdd_F = (tau - h - F)_F, with h = C qd + g and F the
+  // viscous and mode-given Coulomb friction of the free joints, and hold_S = (tau - h)_S - M_SF qdd_F.
+  // With nothing stuck it is the generated fdyn (its Coulomb term follows the sign of qd; tau is corrected
+  // where the slip mode says otherwise, as inside the step that locates a stop), so the plant keeps its fast
+  // path while every joint moves. Returns false when M is not positive definite.
+  bool held_dynamics(const double* x, const robot::VectorJ& tau, const Modes& mode, robot::VectorJ& qdd,
+                     robot::VectorJ& hold) const {
+    const int n = n_;
+    const Eigen::Map<const Eigen::VectorXd> q(x, n);
+    robot::VectorJ qd = Eigen::Map<const Eigen::VectorXd>(x + n, n);
+    hold.setZero(n);
+    if (!any_stuck(mode)) {
+      robot::VectorJ t = tau;
+      for (int i = 0; i < n; ++i) {
+        const double by_sign = qd(i) > 0   ? coulomb(i, ss::kSlipPositive)
+                               : qd(i) < 0 ? coulomb(i, ss::kSlipNegative)
+                                           : 0.0;
+        const double by_mode = coulomb(i, mode[static_cast<size_t>(i)]);
+        if (by_sign != by_mode) t(i) += by_sign - by_mode;
+      }
+      return robot::fdyn(*model_ptr_, ws_, q, qd, t, qdd);
+    }
+    std::array<int, robot::kMaxJoints> free{};
+    int nf = 0;
+    for (int i = 0; i < n; ++i) {
+      if (mode[static_cast<size_t>(i)] == ss::kStuck)
+        qd(i) = 0;
+      else
+        free[static_cast<size_t>(nf++)] = i;
+    }
+    const robot::MatrixJ M = robot::inertia(*model_ptr_, ws_, q);
+    const robot::VectorJ h = robot::nonlinear(*model_ptr_, ws_, q, qd);
+    robot::VectorJ r(n);
+    for (int i = 0; i < n; ++i) {
+      const double m = mode[static_cast<size_t>(i)];
+      r(i) = tau(i) - h(i) -
+             (m == ss::kStuck ? 0.0 : model_ptr_->jf[static_cast<size_t>(i)].b_link * qd(i) + coulomb(i, m));
+    }
+    // M_FF qdd_F = r_F by Cholesky (M_FF is a principal submatrix of M: positive definite when M is).
+    robot::MatrixJ L(nf, nf);
+    robot::VectorJ y(nf);
+    for (int a = 0; a < nf; ++a) {
+      y(a) = r(free[static_cast<size_t>(a)]);
+      for (int b = 0; b < nf; ++b) L(a, b) = M(free[static_cast<size_t>(a)], free[static_cast<size_t>(b)]);
+    }
+    for (int j = 0; j < nf; ++j) {
+      double d = L(j, j);
+      for (int k = 0; k < j; ++k) d -= L(j, k) * L(j, k);
+      if (!(d > 0)) return false;
+      L(j, j) = std::sqrt(d);
+      for (int i = j + 1; i < nf; ++i) {
+        double s = L(i, j);
+        for (int k = 0; k < j; ++k) s -= L(i, k) * L(j, k);
+        L(i, j) = s / L(j, j);
+      }
+    }
+    for (int i = 0; i < nf; ++i) {
+      for (int k = 0; k < i; ++k) y(i) -= L(i, k) * y(k);
+      y(i) /= L(i, i);
+    }
+    for (int i = nf - 1; i >= 0; --i) {
+      for (int k = i + 1; k < nf; ++k) y(i) -= L(k, i) * y(k);
+      y(i) /= L(i, i);
+    }
+    qdd.setZero(n);
+    for (int a = 0; a < nf; ++a) qdd(free[static_cast<size_t>(a)]) = y(a);
+    for (int s = 0; s < n; ++s) {
+      if (mode[static_cast<size_t>(s)] != ss::kStuck) continue;
+      double v = r(s);
+      for (int a = 0; a < nf; ++a) v -= M(s, free[static_cast<size_t>(a)]) * y(a);
+      hold(s) = v;
+    }
+    return true;
+  }
+
+  // derivatives() under a solver that locates events: a stuck joint neither moves nor accelerates (both of
+  // its derivatives exactly 0, so every solver keeps its q and qd to the bit); the others follow
+  // held_dynamics().
+  void held_derivatives(const BlockIo& io) const {
+    Modes mode;
+    current_modes(io, mode);
+    robot::VectorJ tau, hold;
+    applied(io, tau);
+    const bool ok = held_dynamics(io.x().data(), tau, mode, qdd_, hold);
+    if (!ok) io.fault("the mass matrix is not positive definite");
+    const double* x = io.x().data();
+    auto xdot = io.xdot();
+    for (int i = 0; i < n_; ++i) {
+      const bool stuck = mode[static_cast<size_t>(i)] == ss::kStuck;
+      xdot[static_cast<size_t>(i)] = stuck ? 0.0 : x[n_ + i];
+      xdot[static_cast<size_t>(n_ + i)] = !ok     ? std::numeric_limits<double>::quiet_NaN()
+                                          : stuck ? 0.0
+                                                  : qdd_(i);
+    }
+  }
+
   static int full_joints(const Params& p) { return load_full_robot_model(p, "model")->n; }
 
   robot::VectorJ initial(const Params& p, const std::string& name) const {
@@ -138,6 +393,8 @@ class RobotDynamics final : public Block {
   robot::VectorJ tau_max_;     // per joint, infinity: unlimited
   robot::VectorJ resolution_;  // encoder resolution per joint (rad), 0: exact angle
   bool limited_ = false;       // some joint has a finite tau_max
+  bool stick_ = false;         // friction sticks by modes under a solver that locates events
+  std::array<ss::Limits, robot::kMaxJoints> limits_{};  // per joint: the torques friction holds, link side
   // Scratch for the dynamics: a block instance belongs to one Context, used by one thread at a time, so this
   // is per-run working memory like the Context's own buffers, never shared state between runs.
   mutable robot::Workspace ws_;
@@ -172,6 +429,11 @@ BlockInfo robot_dynamics_info() {
   info.params.push_back(param("q0", ParamType::Vector, "0", "initial joint angles (rad)"));
   info.params.push_back(param("qd0", ParamType::Vector, "0", "initial joint rates (rad/s)"));
   info.params.push_back(param("friction", ParamType::Bool, "true", "include drive friction"));
+  info.params.push_back(
+      param("stick_slip", ParamType::Bool, "true",
+            "under dopri5, bdf and adams: a joint whose rate reaches 0 sticks while its drive's "
+            "Coulomb friction can hold it (located events); false: friction by the sign of "
+            "the rate under every solver"));
   info.params.push_back(param("friction_scale", ParamType::Real, "1",
                               "multiplies the drives' viscous and Coulomb friction (>= 0): a plant "
                               "whose friction differs from the data the controller knows")
