@@ -56,16 +56,26 @@ inline double decide(double mode, double v, double f, double v_stick, Limits l) 
   return v > 0 ? kSlipPositive : kSlipNegative;
 }
 
-// Three surfaces per component, in this order and with these directions (`on`: the solver locates events;
-// otherwise constants that never cross, since modes are decided at major steps instead).
+// Three surfaces per component, in this order and with these directions. A surface that is not watched in
+// the current mode holds a constant that never crosses (as do all three when `on` is false: the solver does
+// not locate events and modes are decided at major steps instead).
 inline constexpr Crossing kDirections[3] = {Crossing::Falling,  // v, slipping positive: it comes to zero
                                             Crossing::Rising,   // v, slipping negative
                                             Crossing::Rising};  // excess(f), stuck: break away
 
-inline void surfaces(bool on, double mode, double v, double f, Limits l, double* g) {
-  g[0] = on && mode == kSlipPositive ? v : 1.0;
-  g[1] = on && mode == kSlipNegative ? v : -1.0;
-  g[2] = on && mode == kStuck ? excess(f, l) : -1.0;
+// The constants of the surfaces not watched. Away from zero (1, -1, -1: on the side the surface comes
+// from) suits a component whose velocity is never exactly 0 as it starts to slip. Zero suits one whose
+// velocity is exactly 0 at a break-away (a plant that held its joint's rate at 0): a crossing needs a
+// value strictly on one side before it, so a surface that starts watching at 0 is not taken for one that
+// crossed, and each mode that stops being watched has just fired or stayed on its own side of zero.
+enum class Idle { AwayFromZero, AtZero };
+
+inline void surfaces(bool on, double mode, double v, double f, Limits l, double* g,
+                     Idle idle = Idle::AwayFromZero) {
+  const double k = idle == Idle::AtZero ? 0.0 : 1.0;
+  g[0] = on && mode == kSlipPositive ? v : k;
+  g[1] = on && mode == kSlipNegative ? v : -k;
+  g[2] = on && mode == kStuck ? excess(f, l) : -k;
 }
 
 // What an event did to a component whose surfaces are fired[k], fired[k + 1], fired[k + 2].

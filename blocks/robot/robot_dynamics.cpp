@@ -149,7 +149,7 @@ class RobotDynamics final : public Block {
   void zero_crossings(const BlockIo& io, std::span<double> g) const override {
     if (!stick_) return;
     const double* qd = io.x().data() + n_;
-    Modes mode;
+    Modes mode{};
     robot::VectorJ hold = robot::VectorJ::Zero(n_);
     if (io.locates_events) {
       current_modes(io, mode);
@@ -162,8 +162,7 @@ class RobotDynamics final : public Block {
     }
     for (int i = 0; i < n_; ++i) {
       const auto k = static_cast<size_t>(i);
-      ss::surfaces(io.locates_events, io.locates_events ? mode[k] : ss::kUndecided, qd[i], hold(i),
-                   limits_[k], &g[3 * k]);
+      ss::surfaces(io.locates_events, mode[k], qd[i], hold(i), limits_[k], &g[3 * k], ss::Idle::AtZero);
     }
   }
 
