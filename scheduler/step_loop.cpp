@@ -1,6 +1,7 @@
 // The step loop every solver runs in, and the events: a solver step toward the next time that must be
 // landed on, the surfaces' signs at its end, the crossing located on the solver's dense output, the left
 // limit logged, the blocks' event handlers, the major step at the right limit, the solver restarted.
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <limits>
@@ -67,6 +68,14 @@ void Engine::surfaces_just_after(double t) {
 }
 
 bool Engine::crossed(const std::vector<double>& before, const std::vector<double>& after) {
+  // No surface moved (the constants of blocks whose modes a fixed-step solver does not use, at every major
+  // step): a value equal to itself crosses nothing, and one compare of the whole is cheaper than a test per
+  // surface and direction.
+  if (fired_.empty()) return false;
+  if (std::memcmp(before.data(), after.data(), sizeof(double) * fired_.size()) == 0) {
+    std::fill(fired_.begin(), fired_.end(), static_cast<signed char>(0));
+    return false;
+  }
   bool any = false;
   for (size_t i = 0; i < fired_.size(); ++i) {
     fired_[i] = crossing(before[i], after[i], zc_dir_[i]);

@@ -2,10 +2,11 @@
 // force exactly (up to the static limit), so the mass does not creep.
 #include "blocks/framework/registry.hpp"
 
-#include "blocks/discontinuities/stick_slip.hpp"
-
 #include <algorithm>
 #include <cmath>
+#include <iterator>
+
+#include "blocks/discontinuities/stick_slip.hpp"
 
 namespace blocksim {
 
@@ -24,9 +25,9 @@ class CoulombFriction final : public Block {
     add_input("v", kInherit, {"velocity of the mass"});
     add_input("f", kInherit, {"the force applied to the mass other than friction", "width of v"});
     add_output("friction", kInherit, {"the friction force on the mass (add it to f)", "width of v"});
-    add_output(
-        "stuck", kInherit,
-        {"1 while stuck, else 0: drive the velocity integrator's level reset (x0 0) with it", "width of v"});
+    add_output("stuck", kInherit,
+               {"1 while stuck, else 0: drive the velocity integrator's level reset (x0 0) with it",
+                "width of v"});
   }
 
   void finalize(std::span<int> in, std::span<const int> out, const Params& p) override {
@@ -100,8 +101,9 @@ class CoulombFriction final : public Block {
 }  // namespace
 
 BlockInfo coulomb_friction_info() {
-  return {.type = "coulomb_friction",
-          .doc = R"(Coulomb and viscous friction on a mass, with true sticking (a Karnopp-style model with
+  return {
+      .type = "coulomb_friction",
+      .doc = R"(Coulomb and viscous friction on a mass, with true sticking (a Karnopp-style model with
           modes). Inputs, in order: v (velocity), f (the applied force other than friction); outputs:
           friction (the force friction exerts on the mass: add it to f), stuck (1 while stuck). Elementwise
           over the width of v. Slipping with v > 0 the friction is -fc - viscous*v, with v < 0 it is +fc -
@@ -117,17 +119,16 @@ BlockInfo coulomb_friction_info() {
           = 0, and v = 0 again after each step) until the break-away, so the mass stops where the event put it
           and stays there. Without that wiring the net force is still exactly 0 and the mass creeps at the
           ~1e-13 velocity left at the stop.)",
-          .params = {required_param("fc", ParamType::Real, "Coulomb (kinetic) friction level").at_least(0),
-                     param("fs", ParamType::Real, "", "static friction limit, at least fc (default: fc)")
-                         .at_least(0),
-                     param("viscous", ParamType::Real, "0", "viscous friction coefficient").at_least(0),
-                     param("v_stick", ParamType::Real, "1e-6",
-                           "speed at or below which a major step may stick (the first mode; every major step "
-                           "under euler and rk4)")
-                         .at_least(0)},
-          .sample_time = SampleTime::Continuous,
-          .example = "{fc: 1, fs: 1.2, viscous: 0.1, v_stick: 1.0e-6}",
-          .make = factory<CoulombFriction>};
+      .params = {required_param("fc", ParamType::Real, "Coulomb (kinetic) friction level").at_least(0),
+                 param("fs", ParamType::Real, "", "static friction limit, at least fc (default: fc)").at_least(0),
+                 param("viscous", ParamType::Real, "0", "viscous friction coefficient").at_least(0),
+                 param("v_stick", ParamType::Real, "1e-6",
+                       "speed at or below which a major step may stick (the first mode; every major step "
+                       "under euler and rk4)")
+                     .at_least(0)},
+      .sample_time = SampleTime::Continuous,
+      .example = "{fc: 1, fs: 1.2, viscous: 0.1, v_stick: 1.0e-6}",
+      .make = factory<CoulombFriction>};
 }
 
 }  // namespace blocksim

@@ -148,21 +148,23 @@ class RobotDynamics final : public Block {
   // how far the holding torque is past the drive's limit (rising: break away), in stick_slip's order.
   void zero_crossings(const BlockIo& io, std::span<double> g) const override {
     if (!stick_) return;
+    if (!io.locates_events) {  // no modes under a fixed-step solver: constants that never cross (idle at 0)
+      std::fill(g.begin(), g.end(), 0.0);
+      return;
+    }
     const double* qd = io.x().data() + n_;
-    Modes mode{};
+    Modes mode;
+    current_modes(io, mode);
     robot::VectorJ hold = robot::VectorJ::Zero(n_);
-    if (io.locates_events) {
-      current_modes(io, mode);
-      if (any_stuck(mode)) {
-        robot::VectorJ tau, qdd;
-        applied(io, tau);
-        if (!held_dynamics(io.x().data(), tau, mode, qdd, hold))
-          hold.setConstant(std::numeric_limits<double>::quiet_NaN());  // derivatives() reports the fault
-      }
+    if (any_stuck(mode)) {
+      robot::VectorJ tau, qdd;
+      applied(io, tau);
+      if (!held_dynamics(io.x().data(), tau, mode, qdd, hold))
+        hold.setConstant(std::numeric_limits<double>::quiet_NaN());  // derivatives() reports the fault
     }
     for (int i = 0; i < n_; ++i) {
       const auto k = static_cast<size_t>(i);
-      ss::surfaces(io.locates_events, mode[k], qd[i], hold(i), limits_[k], &g[3 * k], ss::Idle::AtZero);
+      ss::surfaces(true, mode[k], qd[i], hold(i), limits_[k], &g[3 * k], ss::Idle::AtZero);
     }
   }
 
@@ -413,7 +415,18 @@ BlockInfo robot_dynamics_info() {
           resolution 2 pi / (encoder_counts |G|) where the file gives encoder_counts. ideal: true removes
           both (the paper's idealised arm). q, qd and q_enc are computed from the states alone (no direct
           feedthrough), tau_applied from tau (direct feedthrough), so a controller -> plant -> controller
-          loop is no algebraic loop. A mass matrix that is not positive definite stops the run.)",
+          loop is no algebraic loop. A mass matrix that is not positive definite stops the run. Drive
+          friction F = G^2 B q' + |G| Tc(sign q'), Tc+ for q' > 0 and Tc- for q' < 0. Under euler and rk4 it is
+          that at every evaluation. Under dopri5, bdf and adams (stick_slip: true) each joint slips or sticks by
+          located events: a joint whose rate reaches 0 sticks when the torque that would move it lies in
+          [|G| Tc-, |G| Tc+] and its rate is set to exactly 0, so its angle stays put to the bit (otherwise it
+          slips the other way); while stuck q'' = 0 and the friction is the torque that holds it, solved
+          together for all stuck joints, and its reaching the limit breaks the joint away in its direction.
+          Joints that stop together are decided together (the one furthest past its limit is released first,
+          then the others again); a joint starting at rest is decided at t = 0. Surfaces of joint i (0-based,
+          as --events names them): 3i its rate falling to 0 while slipping +, 3i+1 rising to 0 while slipping
+          -, 3i+2 its holding torque reaching the limit while stuck. stick_slip: false keeps the sign formula
+          under every solver (dopri5 then chatters near q' = 0).)",
       .params = robot_model_params("model", "the robot", true, false),
       .sample_time = SampleTime::Continuous,
       .example = "{model: puma560, joints: 3, payload: 1}",
