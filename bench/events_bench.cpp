@@ -37,18 +37,22 @@ double fiftieth_impact() {
 
 std::string ball(const std::string& method, bool bounces) {
   const std::string reset = bounces ? ", reset: falling, x0_source: external, state_port: true" : "";
-  std::string text = "name: ball\nsolver: {method: " + method + ", t_end: " +
-                     std::to_string(fiftieth_impact() + 1e-3) +
-                     ", log_dt: 0.01, rtol: 1.0e-8, atol: 1.0e-10}\n"
-                     "blocks:\n"
-                     "  - {name: vel, type: integrator, params: {x0: 0" + reset + "}}\n"
-                     "  - {name: pos, type: integrator, params: {x0: 1}}\n"
-                     "  - {name: g, type: constant, params: {value: -9.81}}\n"
-                     "  - {name: bounce, type: gain, params: {k: -0.9}}\n"
-                     "  - {name: scope, type: scope, params: {file: ball.csv, labels: [x, v]}}\n"
-                     "connections:\n  - g -> vel.u\n  - vel.y -> pos.u\n  - pos.y -> scope.u1\n  - vel.y -> scope.u2\n";
-  if (bounces) text += "  - pos.y -> vel.reset\n  - vel.state -> bounce\n  - bounce -> vel.x0\n";
-  else text += "  - vel.y -> bounce\n";
+  std::string text =
+      "name: ball\nsolver: {method: " + method + ", t_end: " + std::to_string(fiftieth_impact() + 1e-3) +
+      ", log_dt: 0.01, rtol: 1.0e-8, atol: 1.0e-10}\n"
+      "blocks:\n"
+      "  - {name: vel, type: integrator, params: {x0: 0" +
+      reset +
+      "}}\n"
+      "  - {name: pos, type: integrator, params: {x0: 1}}\n"
+      "  - {name: g, type: constant, params: {value: -9.81}}\n"
+      "  - {name: bounce, type: gain, params: {k: -0.9}}\n"
+      "  - {name: scope, type: scope, params: {file: ball.csv, labels: [x, v]}}\n"
+      "connections:\n  - g -> vel.u\n  - vel.y -> pos.u\n  - pos.y -> scope.u1\n  - vel.y -> scope.u2\n";
+  if (bounces)
+    text += "  - pos.y -> vel.reset\n  - vel.state -> bounce\n  - bounce -> vel.x0\n";
+  else
+    text += "  - vel.y -> bounce\n";
   return text;
 }
 
@@ -126,9 +130,9 @@ BENCHMARK_CAPTURE(BM_ball, bdf_free_fall, std::string("bdf"), false)->Unit(bench
 BENCHMARK_CAPTURE(BM_real_arm, dopri5_friction_events, std::string(), 10.0)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_real_arm, dopri5_friction_off, std::string(", friction: false"), 10.0)
     ->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(BM_real_arm, dopri5_friction_events_0 .2s, std::string(), 0.2)
+BENCHMARK_CAPTURE(BM_real_arm, dopri5_friction_events_200ms, std::string(), 0.2)
     ->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(BM_real_arm, dopri5_sign_friction_0 .2s, std::string(", stick_slip: false"), 0.2)
+BENCHMARK_CAPTURE(BM_real_arm, dopri5_sign_friction_200ms, std::string(", stick_slip: false"), 0.2)
     ->Unit(benchmark::kMillisecond);
 
 }  // namespace

@@ -103,6 +103,17 @@ for m in dopri5 bdf; do
   row "bouncing ball, 50 impacts, $m (us; free fall $(fmt "$b" 1))" "" "$(fmt "$a" 1)" \
     "(measured: $(fmt "$per" 2) us per event)"
 done
+# The real arm (real_arm/pid.yaml) on dopri5: the plant's friction events against friction off (10 s), and
+# against stick_slip: false, which chatters about zero rate (200 ms only): CPU ms per simulated second.
+for c in friction_events friction_off friction_events_200ms sign_friction_200ms; do
+  a=$(jbest "$ev" "BM_real_arm/dopri5_$c" cpu_time min)
+  s=$(jbest "$ev" "BM_real_arm/dopri5_$c" sim_seconds min)
+  st=$(jbest "$ev" "BM_real_arm/dopri5_$c" steps min)
+  n=$(jbest "$ev" "BM_real_arm/dopri5_$c" events min)
+  per=""
+  [ -n "$a" ] && [ -n "$s" ] && per=$(awk -v a="$a" -v s="$s" 'BEGIN { print a / s }')
+  row "real arm PID, dopri5, $c (ms per simulated s)" "" "$(fmt "$per" 2)" "(steps $st, events $n)"
+done
 # "[ alloc    ] WHAT: N extra allocations over M extra steps (...)": N is what the steps after the first run
 # allocate; WHAT names the diagram (and "streaming its scopes" for the run that writes CSV as it goes).
 while IFS= read -r line; do
