@@ -244,6 +244,7 @@ std::vector<std::unique_ptr<Block>> Diagram::instantiate(const ParameterSet& ext
       }
     }
     blocks[b]->finalize(in, cb.out_w, params[b]);
+    if (cb.discrete) blocks[b]->check_period(cb.period, params[b]);
   }
   return blocks;
 }
@@ -552,6 +553,7 @@ void DiagramCompiler::finalize_widths() {
       }
     }
     blocks_[b]->finalize(in, cb.out_w, params_[b]);
+    if (cb.discrete) blocks_[b]->check_period(cb.period, params_[b]);
     for (int& w : in) {
       if (w <= 0) w = 1;
     }

@@ -162,6 +162,10 @@ class Block {
   // Default: accepts any widths, no states.
   virtual void finalize(std::span<int> in, std::span<const int> out, const Params& p);
 
+  // Compile time and each run, for a block with a sample_time: refuse a period that makes its discrete form
+  // unstable, with p.fail at the parameter to change. Default: any period.
+  virtual void check_period(double /*period*/, const Params& /*p*/) const {}
+
   // Initial states (and initial held outputs of discrete blocks). Default: zeros.
   virtual void initialize(const BlockIo& io) const;
 

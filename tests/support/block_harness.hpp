@@ -32,7 +32,8 @@ struct MadeBlock {
 
 class BlockHarness {
  public:
-  // input_widths: width of each wired input; 0 leaves an optional input unconnected.
+  // input_widths: width of each wired input; 0 leaves an optional input unconnected. period > 0: the block
+  // runs as with that sample_time (BlockIo::period, and Block::check_period as the compiler calls it).
   BlockHarness(MadeBlock made, std::vector<int> input_widths, double period = 0)
       : block_(std::move(made.block)),
         params_(std::move(made.params)),
@@ -44,6 +45,7 @@ class BlockHarness {
     for (int round = 0; round < 4; ++round) block_->infer_widths(in_w_, out_w_);
     for (size_t i = 0; i < ni; ++i) connected_.push_back(in_w_[i] > 0 ? 1 : 0);
     block_->finalize(in_w_, out_w_, params_);
+    if (period > 0) block_->check_period(period, params_);  // as the compiler does for a sampled block
     inputs_.resize(ni);
     for (size_t i = 0; i < ni; ++i) inputs_[i].assign(static_cast<size_t>(in_w_[i]), 0.0);
     outputs_.resize(no);
