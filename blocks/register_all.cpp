@@ -19,7 +19,7 @@ BlockInfo unit_delay_info(), zero_order_hold_info(), discrete_integrator_info(),
     rate_limiter_info(), discrete_derivative_info();
 BlockInfo scope_info(), terminator_info();
 BlockInfo robot_dynamics_info(), robot_fk_info(), robot_ik_info(), robot_inverse_dynamics_info();
-BlockInfo pid_info(), smc_info(), ismc_info(), computed_torque_info();
+BlockInfo pid_info(), pid_controller_info(), smc_info(), ismc_info(), computed_torque_info();
 
 // blocks/structure/register.cpp: subsystem, inport, outport.
 void register_structure_blocks(Registry& r);
@@ -51,7 +51,7 @@ const Registry& builtin_registry() {
           discrete_derivative_info}},
         {"sinks", {scope_info, terminator_info}},
         {"robot", {robot_dynamics_info, robot_fk_info, robot_ik_info, robot_inverse_dynamics_info}},
-        {"control", {pid_info, smc_info, ismc_info, computed_torque_info}},
+        {"control", {pid_info, pid_controller_info, smc_info, ismc_info, computed_torque_info}},
     };
     Registry r;
     for (const Kind& kind : kinds) {
