@@ -42,5 +42,34 @@ TEST(ControllerAllocation, OutputsAndDerivativesDoNotAllocate) {
 #endif
 }
 
+// pid_controller, continuous and discrete (with a period): outputs, derivatives and update per step.
+TEST(ControllerAllocation, PidControllerStepsDoNotAllocate) {
+#if !BLOCKSIM_ALLOCATIONS_COUNTED
+  GTEST_SKIP() << "allocation counting is off under AddressSanitizer";
+#else
+  const char* params =
+      "{p: 2, i: 1, d: 0.1, n: 50, u_min: -1, u_max: 1, anti_windup: back_calculation, "
+      "integrator_method: trapezoidal, filter_method: backward_euler}";
+  for (const double period : {0.0, 1e-3}) {
+    BlockHarness h(make_block("pid_controller", params), {3, 3}, period);
+    h.set_input(0, {0.1, -0.2, 0.3});
+    h.set_input(1, {0.5, 0.0, -0.4});
+    // The harness's zero_crossings() returns a new vector, so the surfaces are computed once, outside the
+    // count; the block's own zero_crossings() only writes into the engine's buffer.
+    double sink = h.zero_crossings(0).at(0);
+    auto calls = [&](double t) {
+      sink += h.outputs(t)[0];
+      for (double v : h.derivatives(t)) sink += v;
+      h.update(t);
+    };
+    calls(0);
+    const ::blocksim::testing::AllocationCounter counter;
+    for (int k = 1; k <= 100; ++k) calls(1e-3 * k);
+    EXPECT_EQ(counter.count(), 0) << "period " << period;
+    EXPECT_TRUE(std::isfinite(sink));
+  }
+#endif
+}
+
 }  // namespace
 }  // namespace blocksim::testing
