@@ -308,7 +308,9 @@ BlockInfo pid_controller_info() {
           T/2 (z + 1)/(z - 1), so the derivative is D N / (1 + N alpha(z)): the integral xi[k] = si[k] +
           beta T w[k], si[k+1] = si[k] + T w[k] (beta 0, 1, 1/2), the derivative fd[k] = N (D v[k] -
           sf[k]) / (1 + gamma N T), sf[k+1] = sf[k] + T fd[k] (gamma likewise). A forward Euler filter needs
-          N T < 2 (refused otherwise). In discrete back-calculation kb (u - u_unsat) enters si[k+1] only,
+          N T < 2 (refused otherwise: take a smaller n or another filter_method), and back-calculation T kb
+          K < 2 (K = 1, or P in the ideal form). In discrete back-calculation kb (u - u_unsat) enters
+          si[k+1] only,
           and clamping is decided on the output that integrating would give. For a robot joint loop
           (ports ref, q -> tau) see pid.)",
       .params =
