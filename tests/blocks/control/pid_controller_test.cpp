@@ -349,7 +349,7 @@ TEST(PidController, RefusesBadChoicesAndLimits) {
   EXPECT_TRUE(refused_with("pid_controller", "{u_min: 2, u_max: 1}", {1, 1}, "'u_min': is above u_max"));
   EXPECT_TRUE(refused_with("pid_controller", "{n: 0}", {1, 1}, "'n': must be > 0"));
   try {
-    make_block("pid_controller", "{anti_windup: clamp}");
+    make_block("pid_controller", "{anti_windup: clampng}");
     FAIL() << "no error";
   } catch (const InputError& e) {
     EXPECT_NE(e.formatted().find("did you mean 'clamping'?"), std::string::npos) << e.formatted();
