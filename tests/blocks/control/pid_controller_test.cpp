@@ -113,7 +113,7 @@ TEST(PidController, FilteredPidOnFirstOrderPlantMatchesClosedForm) {
   }
   EXPECT_LT(worst, 1e-9);
   EXPECT_LT(worst_u, 1e-8);
-  EXPECT_NEAR(loop.y, r, 1e-3);  // integral action: no offset
+  EXPECT_NEAR(ss(0), r, 1e-12);  // integral action: the loop settles with no offset
 }
 
 // At a setpoint step from rest (y = 0, states 0): c = 0 puts the derivative on the measurement alone, so
