@@ -322,6 +322,8 @@ TEST(PidController, RefusesAnUnstableForwardEulerFilter) {
     EXPECT_NE(what.find("N T = 2 >= 2"), std::string::npos) << what;
     EXPECT_NE(what.find("take n < 2/T = 40"), std::string::npos) << what;
     EXPECT_NE(what.find("backward_euler or trapezoidal"), std::string::npos) << what;
+    EXPECT_EQ(e.loc().line, 1);  // at n's value in "{p: 1, d: 0.1, n: 40}"
+    EXPECT_EQ(e.loc().col, 19);
   }
   // Stable: below 2/T, the other filter methods, or no derivative branch at all.
   EXPECT_NO_THROW(BlockHarness(make_block("pid_controller", "{p: 1, d: 0.1, n: 39}"), {1, 1}, 0.05));
