@@ -79,20 +79,26 @@ std::string md_number(double v) {
 std::string format(const Report& report, bool markdown) {
   const bool any_torque = std::any_of(report.rows.begin(), report.rows.end(),
                                       [](const ReportRow& r) { return r.torque.has_value(); });
-  std::vector<std::string> header{"column"};
+  const bool files =
+      std::any_of(report.rows.begin(), report.rows.end(), [](const ReportRow& r) { return !r.file.empty(); });
+  std::vector<std::string> header;
+  if (files) header.emplace_back("file");
+  header.emplace_back("column");
   for (const char* f : kStepFields) header.emplace_back(f);
   if (any_torque)
     for (const char* f : kTorqueFields) header.emplace_back(f);
   std::string out;
   append_row(out, header, markdown);
   if (markdown) {
-    std::vector<std::string> rule{"---"};
-    for (size_t i = 1; i < header.size(); ++i) rule.emplace_back("---:");
+    std::vector<std::string> rule(files ? 2 : 1, "---");
+    for (size_t i = rule.size(); i < header.size(); ++i) rule.emplace_back("---:");
     append_row(out, rule, true);
   }
   auto num = [&](double v) { return markdown ? md_number(v) : format_number(v); };
   for (const ReportRow& row : report.rows) {
-    std::vector<std::string> cells{markdown ? row.column : csv_cell(row.column)};
+    std::vector<std::string> cells;
+    if (files) cells.push_back(markdown ? row.file : csv_cell(row.file));
+    cells.push_back(markdown ? row.column : csv_cell(row.column));
     if (row.step) {
       const StepMetrics& m = *row.step;
       for (double v : {m.overshoot_pct, m.rise_time, m.settling_time, m.steady_state_error, m.final_error,

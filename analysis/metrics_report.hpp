@@ -31,6 +31,7 @@ struct ReportOptions {
 };
 
 struct ReportRow {
+  std::string file;       // the scope file, when a report covers several ("" otherwise: no file column)
   std::string column;     // the header as written
   std::string reference;  // the reference column's header, or the constant as text; "" for torque-only rows
   std::optional<StepMetrics> step;

@@ -61,6 +61,55 @@ void print_one(const BlockInfo& info, bool with_example) {
   if (with_example && !info.example.empty()) std::cout << "  example: " << info.example << "\n";
 }
 
+// The types the flattener resolves rather than the registry (scheduler/flatten.cpp): they build no block of
+// their own. One table for the list and for `blocksim blocks TYPE`.
+struct StructureType {
+  const char* type;
+  const char* doc;
+  std::vector<std::pair<const char*, const char*>> params;
+};
+
+const std::vector<StructureType>& structure_types() {
+  static const std::vector<StructureType> types = {
+      {"subsystem",
+       "Includes another diagram file in place: its blocks are named NAME/block, its inport and outport "
+       "blocks become this block's ports (named as those blocks), and it is flattened before compiling, so a "
+       "loop through it is judged on the real signal path. With enable and/or trigger it is an enabled or "
+       "triggered subsystem (README, \"Enabled and triggered subsystems\").",
+       {{"file", "the diagram file (YAML), relative to this file (required)"},
+        {"parameters",
+         "map NAME: VALUE of the included diagram's parameters (they may use this diagram's $names)"},
+        {"enable", "true: adds a scalar input 'enable'; the subsystem runs while it is > 0 (default false)"},
+        {"trigger", "rising | falling | either: adds an input 'trigger'; the subsystem runs at its edges"},
+        {"while_disabled", "held | reset: the outputs while disabled (default held; with enable: true)"},
+        {"on_enable", "held | reset: the states when enabled again (default held; with enable: true)"}}},
+      {"inport",
+       "An input port of the diagram it is in, which makes that diagram a subsystem: its output is what the "
+       "including diagram wires to the port named as this block.",
+       {{"index", "the port's place among the inports (default: file order, after the indexed ones)"}}},
+      {"outport",
+       "An output port of the diagram it is in: its input is what the including diagram reads from the port "
+       "named as this block.",
+       {{"index", "the port's place among the outports (default: file order, after the indexed ones)"}}},
+  };
+  return types;
+}
+
+const StructureType* find_structure_type(const std::string& type) {
+  for (const auto& t : structure_types()) {
+    if (t.type == type) return &t;
+  }
+  return nullptr;
+}
+
+void print_structure_type(const StructureType& t, bool full) {
+  std::cout << t.type << " (structure)\n  " << t.doc << "\n  parameters:\n";
+  for (const auto& [name, doc] : t.params) std::cout << "    " << name << "  " << doc << "\n";
+  if (full && std::string(t.type) == "subsystem")
+    std::cout
+        << "  example: {name: plant, type: subsystem, params: {file: plant.yaml, parameters: {m: 2}}}\n";
+}
+
 }  // namespace
 
 void add_blocks_command(CLI::App& app, int& status) {
@@ -72,9 +121,15 @@ void add_blocks_command(CLI::App& app, int& status) {
       const Registry& r = builtin_registry();
       if (!type->empty()) {
         const BlockInfo* info = r.find(*type);
+        if (const StructureType* st = info ? nullptr : find_structure_type(*type)) {
+          print_structure_type(*st, /*full=*/true);
+          return 0;
+        }
         if (!info) {
           InputError err({"<command line>", 0, 0}, "unknown block type '" + *type + "'");
-          const std::string guess = closest_match(*type, r.types());
+          std::vector<std::string> known = r.types();
+          for (const auto& t : structure_types()) known.emplace_back(t.type);
+          const std::string guess = closest_match(*type, known);
           if (!guess.empty()) err.add_note("did you mean '" + guess + "'?");
           throw err;
         }
@@ -90,10 +145,11 @@ void add_blocks_command(CLI::App& app, int& status) {
           std::cout << "\n";
         }
       }
-      std::cout << "== structure ==\nsubsystem: params file (YAML diagram, relative to this file), "
-                   "parameters (map)\n"
-                << "inport / outport: the ports of a subsystem file; param index (order); named by the block "
-                   "name\n";
+      std::cout << "== structure ==\n";
+      for (const auto& t : structure_types()) {
+        print_structure_type(t, /*full=*/false);
+        std::cout << "\n";
+      }
       return 0;
     });
   });

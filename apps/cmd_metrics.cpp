@@ -1,5 +1,6 @@
-// `blocksim metrics CSV [--ref VALUE|COLUMN] [--columns a,b] [--band F] [--torque a,b] [--cutoff HZ]
-//  [--format csv|md]`: step-response, error and torque figures of a scope file, one row per column.
+// `blocksim metrics CSV... [--ref VALUE|COLUMN] [--columns a,b] [--band F] [--torque a,b] [--cutoff HZ]
+//  [--format csv|md]`: step-response, error and torque figures of scope files, one row per column (with a
+//  first column `file` when there are several).
 // The definitions live in analysis/step_metrics.hpp and torque_metrics.hpp.
 #include <cstdlib>
 #include <iostream>
@@ -17,7 +18,7 @@ namespace blocksim::cli {
 
 namespace {
 struct MetricsArgs {
-  std::string csv;
+  std::vector<std::string> csv;
   std::string ref;
   std::vector<std::string> columns, torque;
   double band = 0.02;
@@ -27,22 +28,27 @@ struct MetricsArgs {
 
 int run_metrics(const MetricsArgs& a, bool ref_given) {
   try {
-    const metrics::Table table = metrics::read_csv_table(a.csv);
     metrics::ReportOptions o;
     if (ref_given) o.ref = a.ref;
     o.columns = a.columns;
     o.torque = a.torque;
     o.step.band = a.band;
     o.torque_options.cutoff_hz = a.cutoff;
-    const metrics::Report report = metrics::build_report(table, o);
-    if (!report.skipped.empty()) {
-      std::string names;
-      for (const auto& s : report.skipped) names += (names.empty() ? "" : ", ") + s;
-      std::cerr << a.csv << ": note: skipped columns without a reference: " << names
-                << " (pass --ref, or name a reference column '<column>_ref')\n";
+    metrics::Report all;
+    for (const std::string& csv : a.csv) {
+      metrics::Report report = metrics::build_report(metrics::read_csv_table(csv), o);
+      if (!report.skipped.empty()) {
+        std::string names;
+        for (const auto& s : report.skipped) names += (names.empty() ? "" : ", ") + s;
+        std::cerr << csv << ": note: skipped columns without a reference: " << names
+                  << " (pass --ref, or name a reference column '<column>_ref')\n";
+      }
+      for (auto& row : report.rows) {
+        if (a.csv.size() > 1) row.file = csv;
+        all.rows.push_back(std::move(row));
+      }
     }
-    std::cout << (a.format == "md" ? metrics::format_report_markdown(report)
-                                   : metrics::format_report_csv(report));
+    std::cout << (a.format == "md" ? metrics::format_report_markdown(all) : metrics::format_report_csv(all));
     return 0;
   } catch (const InputError& e) {
     std::cerr << e.formatted() << "\n";
@@ -54,8 +60,11 @@ int run_metrics(const MetricsArgs& a, bool ref_given) {
 void add_metrics_command(CLI::App& app, int& status) {
   auto args = std::make_shared<MetricsArgs>();
   CLI::App* cmd = app.add_subcommand(
-      "metrics", "Step-response, tracking-error and torque metrics of a scope CSV file, one row per column");
-  cmd->add_option("csv", args->csv, "Scope CSV file (header t,<label>,...)")->required();
+      "metrics", "Step-response, tracking-error and torque metrics of scope CSV files, one row per column");
+  cmd->add_option(
+         "csv", args->csv,
+         "Scope CSV files (header t,<label>,...); with several, the table's first column names the file")
+      ->required();
   CLI::Option* ref = cmd->add_option(
       "--ref", args->ref,
       "Reference: a number or a column name. Default: each column x against its column x_ref");

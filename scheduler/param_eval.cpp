@@ -32,7 +32,13 @@ Params build_params(const BlockInfo& info, const std::map<std::string, GivenPara
     auto it = given.find(spec.name);
     Value v;
     if (it != given.end()) {
-      v = evaluate(it->second.expr, spec.type, scope);
+      const std::string where = "block '" + block_name + "', parameter '" + spec.name + "'";
+      const bool text = spec.type == ParamType::String || spec.type == ParamType::Path;
+      if (text && it->second.expr.kind == ParamExpr::Kind::List) {
+        throw InputError(it->second.expr.loc, where + ": expected text, got a list",
+                         {"'" + spec.name + "' is one text: " + spec.doc});
+      }
+      v = evaluate(it->second.expr, spec.type, scope, where);
     } else if (!spec.default_yaml.empty()) {
       v = evaluate(parse_param_text(spec.default_yaml, block_loc), spec.type, scope);
     } else if (spec.required) {

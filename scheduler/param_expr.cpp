@@ -199,17 +199,19 @@ Value evaluate_numbers(const ParamExpr& expr, const ScopeValues& scope) {
   return Value::scalar(eval_scalar_text(t, expr.loc, scope), expr.loc);
 }
 
-Value evaluate(const ParamExpr& expr, ParamType type, const ScopeValues& scope) {
+Value evaluate(const ParamExpr& expr, ParamType type, const ScopeValues& scope, const std::string& where) {
+  const std::string prefix = where.empty() ? "" : where + ": ";
   switch (type) {
     case ParamType::String:
     case ParamType::Path:
-      if (expr.kind == ParamExpr::Kind::List) throw InputError(expr.loc, "expected text, got a list");
+      if (expr.kind == ParamExpr::Kind::List)
+        throw InputError(expr.loc, prefix + "expected text, got a list");
       return Value::string(text_of(expr), expr.loc);
     case ParamType::StringList: {
       if (expr.kind != ParamExpr::Kind::List) return Value::strings({text_of(expr)}, expr.loc);
       std::vector<std::string> out;
       for (const auto& i : expr.items) {
-        if (i.kind == ParamExpr::Kind::List) throw InputError(i.loc, "expected a name, got a list");
+        if (i.kind == ParamExpr::Kind::List) throw InputError(i.loc, prefix + "expected a name, got a list");
         out.push_back(text_of(i));
       }
       return Value::strings(std::move(out), expr.loc);

@@ -34,7 +34,9 @@ ParamExpr parse_param_text(const std::string& text, const SourceLoc& loc);
 std::vector<std::string> referenced_parameters(const ParamExpr& expr);
 
 // Evaluates for a parameter of type `type` (Real/Vector/Matrix/... or Matrix for "any numbers").
-Value evaluate(const ParamExpr& expr, ParamType type, const ScopeValues& scope);
+// `where` ("block 'g', parameter 'k'") begins the messages of values of the wrong kind.
+Value evaluate(const ParamExpr& expr, ParamType type, const ScopeValues& scope,
+               const std::string& where = "");
 // Evaluates a number-valued expression (diagram parameters): scalar, vector or matrix.
 Value evaluate_numbers(const ParamExpr& expr, const ScopeValues& scope);
 

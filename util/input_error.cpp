@@ -1,6 +1,7 @@
 #include "util/input_error.hpp"
 
 #include <algorithm>
+#include <cctype>
 
 namespace blocksim {
 
@@ -40,11 +41,21 @@ size_t edit_distance(const std::string& a, const std::string& b) {
 }  // namespace
 
 std::string closest_match(const std::string& word, const std::vector<std::string>& candidates) {
+  // Distances ignore case (`$Kp` finds `$kp`), and among equally close candidates the one that also matches
+  // in case wins (`$ke` finds `$ke` before `$Ke`).
+  const auto lower = [](std::string s) {
+    for (char& ch : s) ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
+    return s;
+  };
+  const std::string folded = lower(word);
   std::string best;
-  size_t best_d = std::max<size_t>(2, word.size() / 3) + 1;
+  size_t best_d = std::max<size_t>(2, word.size() / 3) + 1, best_exact = 0;
   for (const auto& c : candidates) {
-    const size_t d = edit_distance(word, c);
-    if (d < best_d) best_d = d, best = c;
+    const size_t d = edit_distance(folded, lower(c));
+    if (d > best_d) continue;
+    const size_t exact = edit_distance(word, c);
+    if (d < best_d || (d == best_d && !best.empty() && exact < best_exact))
+      best_d = d, best_exact = exact, best = c;
   }
   return best;
 }

@@ -58,7 +58,9 @@ connections: [y -> sq, sq -> y, y -> scope]
 )");
   const ProcessResult r = run({"run", "blow.yaml", "--out", "o"}, dir.path());
   EXPECT_EQ(r.status, 1);
-  EXPECT_EQ(r.err.rfind("error: block 'sq' produced Inf at t=1.0", 0), 0u) << r.err;
+  // y = 1/(1 - t) passes solver.max_magnitude (1e100) within one step of t = 1.
+  EXPECT_EQ(r.err.rfind("error: block 'y' reached ", 0), 0u) << r.err;
+  EXPECT_NE(r.err.find(" at t=1.0"), std::string::npos) << r.err;
   EXPECT_TRUE(std::filesystem::exists(dir.file("o/y.csv.partial")));
   EXPECT_FALSE(std::filesystem::exists(dir.file("o/y.csv")));
 }
@@ -153,6 +155,58 @@ TEST(Cli, GraphRendersSvgThroughDot) {
   ASSERT_EQ(png.status, 0) << png.err;
   EXPECT_EQ(png.err, "");
   EXPECT_EQ(testing::read_file(dir.file("g.png")).substr(0, 8), "\x89PNG\r\n\x1a\n");
+}
+
+TEST(Cli, BlocksDescribesTheStructureTypes) {
+  for (const char* type : {"subsystem", "inport", "outport"}) {
+    const ProcessResult r = run({"blocks", type});
+    EXPECT_EQ(r.status, 0) << type << ": " << r.err;
+    EXPECT_EQ(r.out.rfind(std::string(type) + " (structure)", 0), 0u) << r.out;
+  }
+  const ProcessResult sub = run({"blocks", "subsystem"});
+  for (const char* key : {"file", "parameters", "enable", "trigger", "while_disabled", "on_enable"})
+    EXPECT_NE(sub.out.find("    " + std::string(key) + "  "), std::string::npos) << key << "\n" << sub.out;
+  const ProcessResult typo = run({"blocks", "subsytem"});
+  EXPECT_EQ(typo.status, 2);
+  EXPECT_NE(typo.err.find("did you mean 'subsystem'?"), std::string::npos) << typo.err;
+  const ProcessResult all = run({"blocks"});
+  EXPECT_NE(all.out.find("== structure ==\nsubsystem (structure)"), std::string::npos);
+}
+
+TEST(Cli, MetricsOfSeveralFilesNamesEachFile) {
+  testing::TempDir dir;
+  // A first-order step response sampled at 0.1 s, and one that overshoots: 1 - exp(-t), and a ramp to 1.2
+  // settling back to 1.
+  dir.write("a.csv", "t,x,x_ref\n0,0,1\n1,0.6321205588,1\n2,0.8646647168,1\n3,0.9502129316,1\n4,1,1\n");
+  dir.write("b.csv", "t,x,x_ref\n0,0,1\n1,1.2,1\n2,1,1\n3,1,1\n4,1,1\n");
+  const ProcessResult r = run({"metrics", "a.csv", "b.csv"}, dir.path());
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(r.out.rfind("file,column,overshoot_pct,", 0), 0u) << r.out;
+  EXPECT_NE(r.out.find("\na.csv,x,0,"), std::string::npos) << r.out;
+  const auto b = r.out.find("\nb.csv,x,");
+  ASSERT_NE(b, std::string::npos) << r.out;
+  EXPECT_NEAR(std::stod(r.out.substr(b + 9)), 20.0, 1e-9);  // (1.2 - 1) / 1 = 20 %
+  const ProcessResult one = run({"metrics", "a.csv"}, dir.path());
+  EXPECT_EQ(one.out.rfind("column,overshoot_pct,", 0), 0u) << one.out;
+}
+
+TEST(Cli, ValidatePrintsTheSolverSettingsAndMarksDefaults) {
+  testing::TempDir dir;
+  dir.write("d.yaml", R"(name: d
+solver: {method: rk4, t_end: 2.0, rtol: 1.0e-3}
+blocks:
+  - {name: c, type: constant, params: {value: 1}}
+  - {name: t, type: terminator}
+connections: [c -> t]
+)");
+  const ProcessResult r = run({"validate", "d.yaml"}, dir.path());
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(
+      r.out.find("solver rk4: t_end 2, dt 0.001 (default), log_dt 0.001 (= dt), zeno_events 10 (default), "
+                 "zeno_span 1e-05 (default), max_magnitude 1e+100 (default)"),
+      std::string::npos)
+      << r.out;
+  EXPECT_NE(r.err.find("d.yaml:2:41: warning: solver rk4 ignores rtol"), std::string::npos) << r.err;
 }
 
 }  // namespace
