@@ -14,7 +14,8 @@ int ScopeLog::column(const std::string& label) const {
 Context::Context(std::shared_ptr<const Diagram> diagram, const ParameterSet& params)
     : diagram_(std::move(diagram)) {
   const Diagram& d = *diagram_;
-  blocks_ = d.instantiate(params);
+  std::vector<BlockTiming> timing;
+  blocks_ = d.instantiate(params, &timing);
   const size_t n = blocks_.size();
   slots_.resize(n);
 
@@ -63,8 +64,8 @@ Context::Context(std::shared_ptr<const Diagram> diagram, const ParameterSet& par
     s.out_begin = cb.out_begin;
     s.out_size = cb.out_size;
     s.discrete = cb.discrete;
-    s.period = cb.period;
-    s.offset = cb.offset;
+    s.period = timing[b].period;
+    s.offset = timing[b].offset;
     s.io.period = s.period;
     const int nxb = blk.num_continuous_states();
     size_t& xpos = s.discrete ? xd : xc;

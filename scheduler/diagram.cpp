@@ -9,6 +9,7 @@
 #include <set>
 
 #include "scheduler/flatten.hpp"
+#include "scheduler/solver.hpp"
 #include "util/number_format.hpp"
 
 namespace blocksim {
@@ -165,7 +166,8 @@ std::vector<ScopeValues> Diagram::evaluate_scopes(const ParameterSet& set) const
 }
 
 std::vector<std::unique_ptr<Block>> Diagram::build_blocks(const ParameterSet& set,
-                                                          std::vector<Params>& params) const {
+                                                          std::vector<Params>& params,
+                                                          std::vector<BlockTiming>& timing) const {
   const std::vector<ScopeValues> scopes = evaluate_scopes(set);
   std::vector<std::vector<const Assignment*>> per_block(blocks_.size());
   for (const auto& a : set.items()) {
@@ -179,9 +181,14 @@ std::vector<std::unique_ptr<Block>> Diagram::build_blocks(const ParameterSet& se
   out.reserve(blocks_.size());
   params.clear();
   params.reserve(blocks_.size());
+  timing.assign(blocks_.size(), {});
   for (size_t b = 0; b < blocks_.size(); ++b) {
     const FlatBlock& fb = blocks_[b].def;
     const ScopeValues& scope = scopes[static_cast<size_t>(fb.scope)];
+    if (fb.sample_time) {
+      const SampleTimeSpec st = evaluate_sample_time(*fb.sample_time, scope);
+      timing[b] = {st.period, st.offset};
+    }
     std::map<std::string, GivenParam> given = fb.params;
     for (const Assignment* a : per_block[b]) {
       const ParsedTarget t = parse_target(a->target, a->loc);
@@ -217,12 +224,14 @@ std::vector<std::unique_ptr<Block>> Diagram::build_blocks(const ParameterSet& se
   return out;
 }
 
-std::vector<std::unique_ptr<Block>> Diagram::instantiate(const ParameterSet& extra) const {
+std::vector<std::unique_ptr<Block>> Diagram::instantiate(const ParameterSet& extra,
+                                                         std::vector<BlockTiming>* timing) const {
   ParameterSet set = base_;
   set.append(extra);
   check_targets(extra);
   std::vector<Params> params;
-  auto blocks = build_blocks(set, params);
+  std::vector<BlockTiming> times;
+  auto blocks = build_blocks(set, params, times);
   // The compiled parameters give the compiled widths; only other values can reshape a block.
   const bool may_reshape = !extra.items().empty();
   for (size_t b = 0; b < blocks.size(); ++b) {
@@ -244,7 +253,10 @@ std::vector<std::unique_ptr<Block>> Diagram::instantiate(const ParameterSet& ext
       }
     }
     blocks[b]->finalize(in, cb.out_w, params[b]);
+    if (times[b].period > 0 && blocks[b]->num_continuous_states() > 0)
+      blocks[b]->check_period(times[b].period, params[b]);
   }
+  if (timing != nullptr) *timing = std::move(times);
   return blocks;
 }
 
@@ -264,7 +276,7 @@ class DiagramCompiler {
   void resolve_ports();
   void infer_widths();
   void finalize_widths();
-  void check_atol(size_t b) const;
+  void check_atol(size_t b);
   bool order_blocks();
   void order_with_loops();
   [[noreturn]] void report_algebraic_loop() const;
@@ -315,8 +327,6 @@ DiagramCompiler::DiagramCompiler(FlatDiagram flat, const ParameterSet& base)
     CompiledBlock& cb = rec(b);
     cb.def = std::move(flat.blocks[b]);
     cb.discrete = cb.def.sample_time.has_value();
-    cb.period = cb.discrete ? cb.def.sample_time->period : 0;
-    cb.offset = cb.discrete ? cb.def.sample_time->offset : 0;
   }
 }
 
@@ -331,7 +341,13 @@ std::shared_ptr<const Diagram> DiagramCompiler::compile(const std::string& path,
   if (c.n_ == 0) throw InputError({path, 1, 1}, "the diagram has no blocks");
   c.count_wired_inputs();
   c.d_->check_targets(base);
-  c.blocks_ = c.d_->build_blocks(base, c.params_);
+  std::vector<BlockTiming> timing;
+  c.blocks_ = c.d_->build_blocks(base, c.params_, timing);
+  for (size_t b = 0; b < c.n_; ++b) {  // the compiled sample times, with the base parameters
+    CompiledBlock& cb = c.rec(b);
+    cb.period = timing[b].period, cb.offset = timing[b].offset;
+    if (cb.def.sample_time) cb.def.sample_time->period = cb.period, cb.def.sample_time->offset = cb.offset;
+  }
   c.resolve_ports();
   c.infer_widths();
   c.finalize_widths();
@@ -343,6 +359,7 @@ std::shared_ptr<const Diagram> DiagramCompiler::compile(const std::string& path,
   c.lay_out_scopes();
   c.lay_out_signals();
   c.lay_out_groups();
+  for (std::string& w : solver_warnings(c.d_->solver_)) c.d_->warnings_.push_back(std::move(w));
   return c.d_;
 }
 
@@ -522,12 +539,19 @@ void DiagramCompiler::infer_widths() {
 }
 
 // A block's own `atol` has one value, or one per continuous state.
-void DiagramCompiler::check_atol(size_t b) const {
+void DiagramCompiler::check_atol(size_t b) {
   const FlatBlock& def = rec(b).def;
   const int nx = blocks_[b]->num_continuous_states();
   if (def.atol.empty()) return;
+  const SolverInfo* solver = find_solver(d_->solver_.method);
+  if (solver != nullptr && solver->fixed_step) {
+    d_->warnings_.push_back(to_string(def.atol_loc) + ": warning: solver " + d_->solver_.method +
+                            " ignores the atol of block '" + def.name +
+                            "' (it applies to the variable-step solvers dopri5, bdf and adams)");
+  }
   if (nx == 0)
-    throw InputError(def.atol_loc, block_prefix(def.name) + "atol is given, but the block has no continuous states");
+    throw InputError(def.atol_loc,
+                     block_prefix(def.name) + "atol is given, but the block has no continuous states");
   if (def.atol.size() != 1 && def.atol.size() != static_cast<size_t>(nx)) {
     throw InputError(def.atol_loc, block_prefix(def.name) + "atol has " + std::to_string(def.atol.size()) +
                                        " values; the block has " + std::to_string(nx) +
@@ -552,6 +576,8 @@ void DiagramCompiler::finalize_widths() {
       }
     }
     blocks_[b]->finalize(in, cb.out_w, params_[b]);
+    if (cb.discrete && blocks_[b]->num_continuous_states() > 0)
+      blocks_[b]->check_period(cb.period, params_[b]);
     for (int& w : in) {
       if (w <= 0) w = 1;
     }

@@ -79,6 +79,11 @@ struct ScopeLayout {
   int width = 0;                    // columns after t: the sum of its input widths
 };
 
+// A block's sample time in one run, its sample_time evaluated with that run's parameters (0, 0: none).
+struct BlockTiming {
+  double period = 0, offset = 0;
+};
+
 // One block of the compiled diagram: its definition and everything the compiler decided about it.
 struct CompiledBlock {
   FlatBlock def;
@@ -132,7 +137,9 @@ class Diagram {
   // Builds the block instances of one run: the compiled parameters with `extra` applied on top. With `extra`
   // given, checks that widths are unchanged (a parameter that reshapes a block needs a recompile: --set does
   // that, PSO cannot).
-  std::vector<std::unique_ptr<Block>> instantiate(const ParameterSet& extra = {}) const;
+  // `timing`, when given, receives each block's sample time in this run (sample_time may use parameters).
+  std::vector<std::unique_ptr<Block>> instantiate(const ParameterSet& extra = {},
+                                                  std::vector<BlockTiming>* timing = nullptr) const;
 
   // Checks that every target of `set` names a parameter of this diagram (with "did you mean").
   void check_targets(const ParameterSet& set) const;
@@ -141,9 +148,9 @@ class Diagram {
   friend class DiagramCompiler;
   std::vector<ScopeValues> evaluate_scopes(const ParameterSet& set) const;
   // The block instances of these parameter values, and (in `params`) the Params each was built from, for
-  // its finalize().
-  std::vector<std::unique_ptr<Block>> build_blocks(const ParameterSet& set,
-                                                   std::vector<Params>& params) const;
+  // its finalize(), and (in `timing`) each block's evaluated sample time.
+  std::vector<std::unique_ptr<Block>> build_blocks(const ParameterSet& set, std::vector<Params>& params,
+                                                   std::vector<BlockTiming>& timing) const;
 
   std::string name_, file_;
   SolverSpec solver_;

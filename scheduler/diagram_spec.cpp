@@ -35,7 +35,7 @@ void parse_solver(const YAML::Node& node, const std::string& file, SolverSpec& s
   require_map(node, file, "solver");
   check_keys(node, file,
              {"method", "t_end", "dt", "log_dt", "rtol", "atol", "max_step", "initial_step", "max_order",
-              "event_tol", "zeno_events", "zeno_span"},
+              "event_tol", "zeno_events", "zeno_span", "max_magnitude"},
              "solver");
   s.loc = loc_of(node, file);
   for (const auto& kv : node) {
@@ -56,6 +56,7 @@ void parse_solver(const YAML::Node& node, const std::string& file, SolverSpec& s
     if (key == "initial_step") s.initial_step = v;
     if (key == "event_tol") s.event_tol = v;
     if (key == "zeno_span") s.zeno_span = v;
+    if (key == "max_magnitude") s.max_magnitude = v;
     if (key == "max_order" || key == "zeno_events") {
       if (v != std::floor(v) || !(std::abs(v) < 1e9))
         throw InputError(loc_of(kv.second, file), "solver " + key + " must be a whole number");
@@ -66,7 +67,8 @@ void parse_solver(const YAML::Node& node, const std::string& file, SolverSpec& s
 
 // A block's own absolute tolerance for its continuous states (variable-step solvers): a number, or a list
 // with one per state. The errors name the block: a bare "atol" reads as the solver's.
-std::vector<double> parse_block_atol(const YAML::Node& node, const std::string& file, const std::string& block) {
+std::vector<double> parse_block_atol(const YAML::Node& node, const std::string& file,
+                                     const std::string& block) {
   std::vector<double> atol;
   if (node.IsSequence()) {
     for (const auto& v : node) atol.push_back(yaml_number(v, file, "atol"));
@@ -74,7 +76,8 @@ std::vector<double> parse_block_atol(const YAML::Node& node, const std::string& 
     atol.push_back(yaml_number(node, file, "atol"));
   }
   const std::string prefix = "block '" + block + "': ";
-  if (atol.empty()) throw InputError(loc_of(node, file), prefix + "atol is a number, or a list with one per state");
+  if (atol.empty())
+    throw InputError(loc_of(node, file), prefix + "atol is a number, or a list with one per state");
   for (double v : atol) {
     if (!(v > 0)) throw InputError(loc_of(node, file), prefix + "atol must be > 0, got " + format_number(v));
   }
@@ -88,10 +91,29 @@ SourceLoc field_loc(const SolverSpec& s, const std::string& key) {
 
 }  // namespace
 
+std::vector<std::string> solver_warnings(const SolverSpec& s) {
+  std::vector<std::string> out;
+  const SolverInfo* info = find_solver(s.method);
+  if (info == nullptr) return out;
+  const auto ignored = [&](const std::string& key, const std::string& applies_to) {
+    if (s.locs.count(key) == 0) return;
+    out.push_back(to_string(field_loc(s, key)) + ": warning: solver " + s.method + " ignores " + key +
+                  " (it applies to " + applies_to + ")");
+  };
+  if (info->fixed_step) {
+    for (const char* key : {"rtol", "atol", "max_step", "initial_step", "event_tol"})
+      ignored(key, "the variable-step solvers dopri5, bdf and adams; " + s.method + " takes steps of dt");
+  }
+  return out;
+}
+
 void validate_solver(const SolverSpec& s) {
   require_solver(s.method, field_loc(s, "method"));
   const bool fixed = find_solver(s.method)->fixed_step;
   if (!(s.dt > 0)) throw InputError(field_loc(s, "dt"), "solver dt must be > 0, got " + format_number(s.dt));
+  if (!(s.max_magnitude > 0))
+    throw InputError(field_loc(s, "max_magnitude"),
+                     "solver max_magnitude must be > 0, got " + format_number(s.max_magnitude));
   if (!(s.t_end >= 0))
     throw InputError(field_loc(s, "t_end"), "solver t_end must be >= 0, got " + format_number(s.t_end));
   if (s.log_dt < 0) throw InputError(field_loc(s, "log_dt"), "solver log_dt must be > 0");
@@ -133,7 +155,8 @@ void validate_solver(const SolverSpec& s) {
   if (!(s.zeno_span > 0))
     throw InputError(field_loc(s, "zeno_span"), "zeno_span must be > 0, got " + format_number(s.zeno_span));
   if (s.zeno_events < 1)
-    throw InputError(field_loc(s, "zeno_events"), "zeno_events must be >= 1, got " + std::to_string(s.zeno_events));
+    throw InputError(field_loc(s, "zeno_events"),
+                     "zeno_events must be >= 1, got " + std::to_string(s.zeno_events));
   const int top = s.method == "adams" ? 12 : s.method == "bdf" ? 5 : 0;
   if (s.max_order != 0 && (top == 0 || s.max_order < 1 || s.max_order > top)) {
     throw InputError(field_loc(s, "max_order"),
@@ -141,6 +164,27 @@ void validate_solver(const SolverSpec& s) {
                               : s.method + " max_order must be in 1.." + std::to_string(top) + ", got " +
                                     std::to_string(s.max_order));
   }
+}
+
+SampleTimeSpec evaluate_sample_time(const SampleTimeSpec& given, const ScopeValues& scope) {
+  SampleTimeSpec s = given;
+  const auto one_number = [&](const ParamExpr& e, const char* what) {
+    const Value v = evaluate_numbers(e, scope);
+    if (!v.is_scalar()) throw InputError(e.loc, std::string("sample_time ") + what + " must be one number");
+    return v.numbers(0, 0);
+  };
+  s.period = one_number(s.period_expr, "period");
+  s.offset = one_number(s.offset_expr, "offset");
+  // An expression's value is part of the message: the file shows only its text.
+  const auto value_note = [](const ParamExpr& e, double v) {
+    return e.kind == ParamExpr::Kind::Number ? std::string() : " (it is " + format_number(v) + ")";
+  };
+  if (!(s.period > 0))
+    throw InputError(s.loc, "sample_time period must be > 0" + value_note(s.period_expr, s.period));
+  if (!(s.offset >= 0 && s.offset < s.period))
+    throw InputError(s.loc,
+                     "sample_time offset must be in [0, period)" + value_note(s.offset_expr, s.offset));
+  return s;
 }
 
 DiagramSpec load_diagram_spec(const std::string& path) {
@@ -219,14 +263,16 @@ DiagramSpec load_diagram_spec(const std::string& path) {
       s.loc = loc_of(st, file);
       if (st.IsSequence()) {
         if (st.size() != 2) throw InputError(s.loc, "sample_time is a period, or [period, offset]");
-        s.period = yaml_number(st[0], file, "sample_time period");
-        s.offset = yaml_number(st[1], file, "sample_time offset");
+        s.period_expr = parse_param_expr(st[0], file);
+        s.offset_expr = parse_param_expr(st[1], file);
       } else {
-        s.period = yaml_number(st, file, "sample_time");
+        s.period_expr = parse_param_expr(st, file);
+        s.offset_expr.loc = s.loc;  // 0
       }
-      if (!(s.period > 0)) throw InputError(s.loc, "sample_time period must be > 0");
-      if (s.offset < 0 || s.offset >= s.period)
-        throw InputError(s.loc, "sample_time offset must be in [0, period)");
+      // Numbers are checked here, where the file is read; expressions when they are evaluated.
+      const bool numbers =
+          s.period_expr.kind == ParamExpr::Kind::Number && s.offset_expr.kind == ParamExpr::Kind::Number;
+      if (numbers) s = evaluate_sample_time(s, {});
       spec.sample_time = s;
     }
     if (const YAML::Node atol = b["atol"]) {

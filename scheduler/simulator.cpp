@@ -70,7 +70,8 @@ RunResult Engine::run() {
     solver->add_stats(result_.stats);
   }
   result_.t = t_;
-  result_.stats.solve_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+  result_.stats.solve_seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
   return result_;
 }
 
@@ -216,7 +217,8 @@ void Engine::lay_out_atol() {
     if (given.empty()) continue;
     const Context::Slot& s = c_.slot(b);
     for (int i = 0; i < s.io.nx_; ++i)
-      atol_[s.x_begin + static_cast<size_t>(i)] = given.size() == 1 ? given[0] : given[static_cast<size_t>(i)];
+      atol_[s.x_begin + static_cast<size_t>(i)] =
+          given.size() == 1 ? given[0] : given[static_cast<size_t>(i)];
   }
 }
 
@@ -318,22 +320,21 @@ double Engine::next_hit_after(double t, bool* breakpoint) const {
 
 // ---- faults ----
 namespace {
-// Every major step scans the states and the live blocks' outputs, so this is written to vectorise: a double
-// is NaN or Inf exactly when its exponent bits are all ones, and then adding one to the exponent field
-// carries into the sign bit. OR-ing those sums over the array needs no branch and no 64-bit compare (which
-// SSE2, the x86-64 baseline, lacks), so the loop runs two doubles at a time; an early exit would stop that.
-bool all_finite(const double* p, size_t n) {
-  constexpr std::uint64_t kExponent = 0x7ff0000000000000ULL, kExponentOne = 0x0010000000000000ULL;
-  std::uint64_t carry = 0;
-  for (size_t i = 0; i < n; ++i) carry |= (std::bit_cast<std::uint64_t>(p[i]) & kExponent) + kExponentOne;
-  return (carry >> 63) == 0;
+// Every major step scans the states and the live blocks' outputs, so this is written to vectorise: no early
+// exit, and one comparison that a NaN fails as well as a value past the limit (|NaN| <= limit is false).
+bool all_within(const double* p, size_t n, double limit) {
+  bool ok = true;
+  for (size_t i = 0; i < n; ++i) ok &= std::abs(p[i]) <= limit;
+  return ok;
 }
 }  // namespace
 
 bool Engine::check_finite(double t) {
   // Fast path: everything finite.
-  bool finite = all_finite(c_.x().data(), c_.x().size());
-  for (const auto& [begin, size] : scanned_) finite = finite && all_finite(c_.signals().data() + begin, size);
+  const double limit = s_.max_magnitude;
+  bool finite = all_within(c_.x().data(), c_.x().size(), limit);
+  for (const auto& [begin, size] : scanned_)
+    finite = finite && all_within(c_.signals().data() + begin, size, limit);
   if (finite) return true;
   fail_nonfinite(t);
   return false;
@@ -358,27 +359,42 @@ void Engine::fail_nonfinite(double t) {
   for (size_t b = 0; b < c_.num_blocks(); ++b) {
     const auto& s = c_.slot(b);
     const auto nx = static_cast<size_t>(s.io.nx_);
-    if (!all_finite(s.io.x_, nx)) return fail_block(b, s.io.x_, nx, t, "state");
+    if (!all_within(s.io.x_, nx, s_.max_magnitude)) return fail_block(b, s.io.x_, nx, t, "state");
   }
   for (size_t b : order_) {
     const auto& s = c_.slot(b);
     const double* out = c_.signals().data() + s.out_begin;
-    if (!all_finite(out, s.out_size)) return fail_block(b, out, s.out_size, t, "output");
+    if (!all_within(out, s.out_size, s_.max_magnitude)) return fail_block(b, out, s.out_size, t, "output");
   }
   for (size_t b : stateful_) {
     const auto& s = c_.slot(b);
     const auto nx = static_cast<size_t>(s.io.nx_);
-    if (!all_finite(s.io.xdot_, nx)) return fail_block(b, s.io.xdot_, nx, t, "state derivative");
+    if (!all_within(s.io.xdot_, nx, s_.max_magnitude))
+      return fail_block(b, s.io.xdot_, nx, t, "state derivative");
   }
   fail("the solution became NaN or Inf at t=" + format_number(t), "");
 }
 
 void Engine::fail_block(size_t b, const double* p, size_t n, double t, const char* what) {
-  bool nan = false;
-  for (size_t i = 0; i < n; ++i) nan = nan || std::isnan(p[i]);
+  bool nan = false, inf = false;
+  double past = 0;  // the first finite value past max_magnitude
+  for (size_t i = 0; i < n; ++i) {
+    nan = nan || std::isnan(p[i]);
+    inf = inf || std::isinf(p[i]);
+    if (past == 0 && std::isfinite(p[i]) && std::abs(p[i]) > s_.max_magnitude) past = p[i];
+  }
   const std::string& name = d_.block(b).name;
-  fail("block '" + name + "' produced " + (nan ? "NaN" : "Inf") + " at t=" + format_number(t) + " (in its " +
-           what + ")",
+  if (nan || inf) {
+    fail("block '" + name + "' produced " + (nan ? "NaN" : "Inf") + " at t=" + format_number(t) +
+             " (in its " + what + ")",
+         name);
+    return;
+  }
+  fail("block '" + name + "' reached " + format_number(past) + " at t=" + format_number(t) + " (in its " +
+           what + "), past solver.max_magnitude=" + format_number(s_.max_magnitude) +
+           ": the diagram diverges there (an unstable loop or discretisation, a gain of the wrong sign); "
+           "raise "
+           "max_magnitude if such values are meant",
        name);
 }
 
@@ -407,14 +423,19 @@ bool Engine::budget_exceeded(double t) {
   return false;
 }
 
-void check_solver(const Diagram& diagram, const SolverSpec& solver) {
+namespace {
+// Under a fixed-step solver every sample hit must be a step: each period and offset a multiple of dt.
+// `timing(b)` is block b's sample time in the run being checked.
+template <class Timing>
+void check_sample_grid(const Diagram& diagram, const SolverSpec& solver, Timing timing) {
   validate_solver(solver);
   const SolverInfo* s = find_solver(solver.method);
   if (s == nullptr || !s->fixed_step) return;
   for (size_t b = 0; b < diagram.blocks().size(); ++b) {
     const auto& st = diagram.block(b).sample_time;
     if (!st) continue;
-    for (double v : {st->period, st->offset}) {
+    const BlockTiming run = timing(b);
+    for (double v : {run.period, run.offset}) {
       const double r = v / solver.dt;
       if (std::abs(r - std::round(r)) > 1e-6) {
         throw InputError(st->loc,
@@ -427,9 +448,21 @@ void check_solver(const Diagram& diagram, const SolverSpec& solver) {
     }
   }
 }
+}  // namespace
+
+void check_solver(const Diagram& diagram, const SolverSpec& solver) {
+  check_sample_grid(diagram, solver, [&](size_t b) {
+    const CompiledBlock& cb = diagram.compiled(b);
+    return BlockTiming{cb.period, cb.offset};
+  });
+}
 
 RunResult simulate(Context& ctx, const SolverSpec& solver, const RunOptions& options) {
-  check_solver(ctx.diagram(), solver);
+  // The run's own sample times: its parameters may differ from the compiled ones (sample_time: $Ts).
+  check_sample_grid(ctx.diagram(), solver, [&](size_t b) {
+    const Context::Slot& slot = ctx.slot(b);
+    return BlockTiming{slot.period, slot.offset};
+  });
   const SolverInfo* s = find_solver(solver.method);
   if (s == nullptr) throw std::logic_error("no solver '" + solver.method + "'");  // validate_solver said ok
   Engine engine(ctx, solver, *s, options);

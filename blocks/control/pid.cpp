@@ -7,6 +7,7 @@
 
 #include "blocks/control/joint_controller.hpp"
 #include "blocks/robot/robot_model_param.hpp"
+#include "util/number_format.hpp"
 
 namespace blocksim {
 
@@ -46,6 +47,23 @@ class Pid final : public JointController {
     }
     if (p.has("gravity_model")) model_ = load_robot_model(p, "gravity_model", n_);
     set_states(measured_ ? n_ : 2 * n_, 0);
+  }
+
+  // Run discrete, the filter state advances by forward Euler, xf += T N (e - xf): its pole 1 - T N lies
+  // inside the unit circle only for T N < 2 (and rings below zero from T N > 1).
+  void check_period(double period, const Params& p) const override {
+    if (measured_) return;
+    for (int i = 0; i < n_; ++i) {
+      const double tn = period * nf_[i];
+      if (tn < 2) continue;
+      p.fail("n_filter",
+             "is " + format_number(nf_[i]) + " with sample_time " + format_number(period) +
+                 ": T N = " + format_number(tn) +
+                 " >= 2, and forward Euler makes the derivative filter unstable (its pole 1 - T N = " +
+                 format_number(1 - tn) + " is outside the unit circle); use n_filter < 2/T = " +
+                 format_number(2 / period) + " (below 1/T = " + format_number(1 / period) +
+                 " it does not ring), or a smaller sample_time");
+    }
   }
 
   void outputs(const BlockIo& io) const override {
@@ -116,7 +134,7 @@ BlockInfo pid_info() {
           load g(q) of its own robot model (feed-forward). With tau_max the output is clamped per joint and
           the integral of a saturated joint stops while its error drives it further into the limit
           (clamping anti-windup; anti_windup: false turns it off). Run discrete (sample_time T), the states
-          advance by forward Euler: keep T N < 2.)",
+          advance by forward Euler; T N >= 2 (an unstable filter) is refused.)",
       .params = {required_param("kp", ParamType::Vector,
                                 "proportional gain (N m/rad; one number or one per joint)")
                      .at_least(0),

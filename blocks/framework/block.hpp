@@ -76,9 +76,10 @@ class BlockIo {
   // where it computes with the modes it holds, so that every output is smooth inside a solver step and the
   // engine can locate where the surfaces cross.
   bool major = false;
-  // True for the whole run when its solver locates zero crossings (dopri5, bdf, adams). The fixed-step solvers
-  // (euler, rk4) do not: they look at the surfaces at major steps only, as Simulink's fixed-step solvers do,
-  // and a block whose fixed-step behaviour predates events (the limited integrator) keeps it there.
+  // True for the whole run when its solver locates zero crossings (dopri5, bdf, adams). The fixed-step
+  // solvers (euler, rk4) do not: they look at the surfaces at major steps only, as Simulink's fixed-step
+  // solvers do, and a block whose fixed-step behaviour predates events (the limited integrator) keeps it
+  // there.
   bool locates_events = false;
 
   std::span<const double> in(int i) const { return {in_[i], static_cast<size_t>(in_w_[i])}; }
@@ -161,6 +162,11 @@ class Block {
   // that are expanded to a width known only now; a block need not keep a copy of them.
   // Default: accepts any widths, no states.
   virtual void finalize(std::span<int> in, std::span<const int> out, const Params& p);
+
+  // Compile time and each run, for a block with continuous states given a sample_time (the engine then
+  // advances those states by forward Euler at its hits, x += T x'): refuse a period T that makes that
+  // unstable, with p.fail at the parameter to change. Default: any period.
+  virtual void check_period(double /*period*/, const Params& /*p*/) const {}
 
   // Initial states (and initial held outputs of discrete blocks). Default: zeros.
   virtual void initialize(const BlockIo& io) const;

@@ -5,6 +5,7 @@
 #include "scheduler/simulator.hpp"
 #include "tests/support/error_text.hpp"
 #include "tests/support/temp_dir.hpp"
+#include "util/input_error.hpp"
 
 namespace blocksim {
 namespace {
@@ -297,6 +298,77 @@ blocks:
   ASSERT_EQ(d->warnings().size(), 1u);
   EXPECT_NE(d->warnings()[0].find("warning: output 'y' of block 'c' is not connected to anything"),
             std::string::npos);
+}
+
+TEST(LoaderErrors, SuggestionsIgnoreCaseAndPreferTheSameCase) {
+  const std::string e = error_of(R"(name: x
+parameters: {kp: 1, Ke: 2}
+blocks:
+  - {name: g, type: gain, params: {k: "$Kp"}}
+  - {name: c, type: constant, params: {value: 1}}
+  - {name: t, type: terminator}
+connections: [c -> g, g -> t]
+)");
+  EXPECT_NE(e.find("unknown diagram parameter '$Kp'"), std::string::npos) << e;
+  EXPECT_NE(e.find("note: did you mean '$kp'?"), std::string::npos) << e;
+  // Both at distance 1 when case is ignored; the one that also matches in case wins.
+  EXPECT_EQ(closest_match("gian", {"Gain", "gain"}), "gain");
+  EXPECT_EQ(closest_match("GAIN", {"gain", "rain"}), "gain");
+}
+
+TEST(LoaderErrors, ATextParameterGivenAListNamesTheBlockAndParameter) {
+  const std::string e = error_of(R"(name: x
+blocks:
+  - {name: s, type: sum, params: {signs: [1, -1]}}
+  - {name: c, type: constant, params: {value: 1}}
+  - {name: t, type: terminator}
+connections: [c -> s.u1, c -> s.u2, s -> t]
+)");
+  EXPECT_EQ(e.substr(0, e.find('\n')),
+            "d.yaml:3:42: error: block 's', parameter 'signs': expected text, got a list")
+      << e;
+  EXPECT_NE(e.find("note: 'signs' is one text: "), std::string::npos) << e;
+}
+
+TEST(LoaderErrors, SolverKeysTheMethodIgnoresAreWarnings) {
+  TempDir dir;
+  auto d = Diagram::load(dir.write("d.yaml", R"(name: x
+solver: {method: euler, t_end: 1.0, dt: 0.01, atol: 1.0e-3, event_tol: 1.0e-12}
+blocks:
+  - {name: i, type: integrator, atol: 1.0e-4}
+  - {name: c, type: constant, params: {value: 1}}
+  - {name: t, type: terminator}
+connections: [c -> i, i -> t]
+)"));
+  std::string all;
+  for (const auto& w : d->warnings()) all += dir.relative(w) + "\n";
+  EXPECT_NE(
+      all.find("d.yaml:2:53: warning: solver euler ignores atol (it applies to the variable-step solvers "
+               "dopri5, bdf and adams; euler takes steps of dt)"),
+      std::string::npos)
+      << all;
+  EXPECT_NE(all.find("warning: solver euler ignores event_tol"), std::string::npos) << all;
+  EXPECT_NE(all.find("d.yaml:4:39: warning: solver euler ignores the atol of block 'i'"), std::string::npos)
+      << all;
+  auto v = Diagram::load(dir.write("v.yaml", R"(name: x
+solver: {method: dopri5, t_end: 1.0, atol: 1.0e-3}
+blocks:
+  - {name: c, type: constant, params: {value: 1}}
+  - {name: t, type: terminator}
+connections: [c -> t]
+)"));
+  EXPECT_TRUE(v->warnings().empty());
+}
+
+TEST(LoaderErrors, MaxMagnitudeMustBePositive) {
+  const std::string e = error_of(R"(name: x
+solver: {method: rk4, t_end: 1.0, max_magnitude: 0}
+blocks:
+  - {name: c, type: constant, params: {value: 1}}
+  - {name: t, type: terminator}
+connections: [c -> t]
+)");
+  EXPECT_EQ(e, "d.yaml:2:50: error: solver max_magnitude must be > 0, got 0");
 }
 
 }  // namespace

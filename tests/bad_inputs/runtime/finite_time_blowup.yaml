@@ -1,4 +1,5 @@
-# x' = x^2, x(0) = 1: x = 1/(1 - t) escapes to infinity at t = 1; the integrator state overflows.
+# x' = x^2, x(0) = 1: x = 1/(1 - t) escapes to infinity at t = 1; the integrator state passes
+# solver.max_magnitude (1e100) in the step that crosses t = 1 (rk4 at 0.01 s), before it overflows.
 name: blowup
 solver: {method: rk4, t_end: 2.0, dt: 0.01}
 blocks:

@@ -4,7 +4,10 @@
 
 #include <cmath>
 
+#include "scheduler/context.hpp"
 #include "tests/blocks/control/control_test_helpers.hpp"
+#include "tests/support/error_text.hpp"
+#include "tests/support/run_helpers.hpp"
 #include "util/input_error.hpp"
 
 namespace blocksim::testing {
@@ -232,6 +235,32 @@ TEST(Pid, UnknownGravityModelIsAnInputErrorWithASuggestion) {
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("no robot file 'puma56'"), std::string::npos) << e.what();
   }
+}
+
+// Run discrete, forward Euler gives the filter xf(k+1) = (1 - T N) xf(k) + T N e(k): stable for T N < 2. The
+// compiler refuses T N >= 2 where the diagram is loaded, and a run whose own sample time makes it so.
+TEST(Pid, DiscreteFilterThatForwardEulerMakesUnstableIsRefused) {
+  TempDir dir;
+  const auto diagram = [](const std::string& ts, const std::string& n) {
+    return "name: d\nsolver: {method: rk4, t_end: 1.0, dt: 0.01}\nparameters: {Ts: " + ts +
+           "}\nblocks:\n"
+           "  - {name: ref, type: constant, params: {value: 1.0}}\n"
+           "  - {name: ctrl, type: pid, sample_time: $Ts, params: {kp: 2, kd: 0.1, n_filter: " +
+           n +
+           "}}\n"
+           "  - {name: plant, type: integrator}\n"
+           "connections: [ref -> ctrl.ref, plant -> ctrl.q, ctrl -> plant]\n";
+  };
+  // T N = 0.05 * 100 = 5.
+  const std::string e = dir.relative(error_text([&] { load_text(dir, diagram("0.05", "100")); }));
+  EXPECT_NE(e.find("error: block 'ctrl', parameter 'n_filter': is 100 with sample_time 0.05: T N = 5 >= 2"),
+            std::string::npos)
+      << e;
+  EXPECT_NE(e.find("use n_filter < 2/T = 40"), std::string::npos) << e;
+  // T N = 0.05 * 39 = 1.95 is stable; a run at Ts = 0.1 makes it 3.9.
+  auto d = load_text(dir, diagram("0.05", "39"), {}, "ok.yaml");
+  EXPECT_NO_THROW({ Context ctx(d); });
+  EXPECT_THROW({ Context ctx(d, ParameterSet::from_set_args({"Ts=0.1"})); }, InputError);
 }
 
 }  // namespace
