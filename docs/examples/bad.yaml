@@ -1,0 +1,3 @@
+name: bad
+blocks:
+  - {name: g, type: gian, params: {k: 2}}
