@@ -7,6 +7,7 @@
 // simulation loop: no I/O, no global state, no heap allocation, and they must not change the block itself —
 // everything that changes during a run lives in the Context and is reached through BlockIo.
 #include <Eigen/Dense>
+#include <algorithm>
 #include <cstdint>
 #include <span>
 #include <string>
@@ -76,9 +77,10 @@ class BlockIo {
   // where it computes with the modes it holds, so that every output is smooth inside a solver step and the
   // engine can locate where the surfaces cross.
   bool major = false;
-  // True for the whole run when its solver locates zero crossings (dopri5, bdf, adams). The fixed-step solvers
-  // (euler, rk4) do not: they look at the surfaces at major steps only, as Simulink's fixed-step solvers do,
-  // and a block whose fixed-step behaviour predates events (the limited integrator) keeps it there.
+  // True for the whole run when its solver locates zero crossings (dopri5, bdf, adams). The fixed-step
+  // solvers (euler, rk4) do not: they look at the surfaces at major steps only, as Simulink's fixed-step
+  // solvers do, and a block whose fixed-step behaviour predates events (the limited integrator) keeps it
+  // there.
   bool locates_events = false;
 
   std::span<const double> in(int i) const { return {in_[i], static_cast<size_t>(in_w_[i])}; }
@@ -133,6 +135,38 @@ class BlockIo {
   int nm_ = 0;
   const char** fault_ = nullptr;
   std::uint64_t out_read_ = ~std::uint64_t{0};  // bit i: output i is read (set by the Engine for its run)
+};
+
+// Where Block::partials() writes a block's local partial derivatives: dense column-major matrices, one per
+// pair, in storage the engine sizes once per run from the block's widths (no allocation per call) and zeroes
+// before each call, so a block writes its nonzero entries only. With nx continuous states:
+//   dy_dx(o)       d y_o / d x      width(y_o) x nx
+//   dy_du(o, i)    d y_o / d u_i    width(y_o) x width(u_i)
+//   dxdot_dx()     d xdot / d x     nx x nx
+//   dxdot_du(i)    d xdot / d u_i   nx x width(u_i)
+// The engine reads dy_du(o, i) only where input i and output o are both feedthrough (InputPort::feedthrough,
+// OutputPort::feedthrough): outputs() does not read the other inputs, so those partials are zero.
+class Partials {
+ public:
+  using Matrix = Eigen::Map<Eigen::MatrixXd>;
+  Partials() = default;
+  Partials(std::span<const int> out_w, std::span<const int> in_w, int nx);
+
+  Matrix dy_dx(int o) { return at(static_cast<size_t>(o), out_w_[idx(o)], nx_); }
+  Matrix dy_du(int o, int i) { return at(n_out() + idx(o) * n_in() + idx(i), out_w_[idx(o)], in_w_[idx(i)]); }
+  Matrix dxdot_dx() { return at(n_out() * (1 + n_in()), nx_, nx_); }
+  Matrix dxdot_du(int i) { return at(n_out() * (1 + n_in()) + 1 + idx(i), nx_, in_w_[idx(i)]); }
+  void clear() { std::fill(data_.begin(), data_.end(), 0.0); }
+
+ private:
+  static size_t idx(int i) { return static_cast<size_t>(i); }
+  size_t n_out() const { return out_w_.size(); }
+  size_t n_in() const { return in_w_.size(); }
+  Matrix at(size_t k, int rows, int cols) { return {data_.data() + begin_[k], rows, cols}; }
+  std::vector<int> out_w_, in_w_;
+  int nx_ = 0;
+  std::vector<size_t> begin_;  // where each matrix starts in data_, in the order of the accessors above
+  std::vector<double> data_;
 };
 
 class Block {
@@ -193,6 +227,17 @@ class Block {
   // a state changed, so the solver restarts from it. Default: nothing (modes that follow the inputs are
   // set in outputs() at the major step that follows).
   virtual bool event(const BlockIo& /*io*/, Fired /*fired*/) const { return false; }
+
+  // Jacobians (bdf, adams: README, "Solvers"; docs/ARCHITECTURE.md). Whether partials() gives this block's
+  // local partial derivatives exactly; decided once a block is finalized (it may depend on parameters and
+  // widths). Default: not provided. When a block on a path from a state to a derivative does not provide
+  // them, the solver takes difference quotients of the whole derivative function instead.
+  virtual bool provides_partials() const { return false; }
+  // The partials of what outputs() (with io.major false: the modes held) and derivatives() compute at io.t
+  // from the inputs and states as they are, into `d` (zero on entry). Between the corners the modes mark
+  // they are piecewise constant (a saturation at its limit: 0). Called only when provides_partials(), after
+  // the engine computed every output at this point; no allocation, like outputs().
+  virtual void partials(const BlockIo& /*io*/, Partials& /*d*/) const {}
 
  protected:
   // Each returns the new port's index. Numbered ports (u1, u2, … whose count is a parameter) get the same

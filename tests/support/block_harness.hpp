@@ -3,6 +3,7 @@
 // outputs()/derivatives()/update() by hand, with the same BlockIo the simulator uses.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <initializer_list>
 #include <memory>
 #include <span>
@@ -138,6 +139,40 @@ class BlockHarness {
     set_time(t, -1);
     return block_->start(io_);
   }
+  // The block's partials (Block::partials) at t from the inputs, states and modes as they are, the modes held
+  // as in a solver stage; valid until the next call.
+  Partials& partials(double t) {
+    set_time(t, -1);
+    io_.major = false;
+    partials_ = Partials(out_w_, in_w_, static_cast<int>(x_.size()));
+    block_->partials(io_, partials_);
+    return partials_;
+  }
+  // Central differences, step h, of output o (modes held) and of the derivatives (o = -1) in input i, or in
+  // the states (i = -1): what partials() must give. Inputs and states are left as they were.
+  Eigen::MatrixXd central_difference(int o, int i, double t, double h) {
+    std::vector<double>& v = i < 0 ? x_ : inputs_.at(static_cast<size_t>(i));
+    const auto rows =
+        static_cast<Eigen::Index>(o < 0 ? xdot_.size() : outputs_.at(static_cast<size_t>(o)).size());
+    Eigen::MatrixXd d(rows, static_cast<Eigen::Index>(v.size()));
+    const auto value = [&] {
+      if (o < 0) return Eigen::VectorXd(Eigen::Map<const Eigen::VectorXd>(derivatives(t).data(), rows));
+      outputs(t, -1, false);
+      return Eigen::VectorXd(
+          Eigen::Map<const Eigen::VectorXd>(outputs_[static_cast<size_t>(o)].data(), rows));
+    };
+    for (size_t c = 0; c < v.size(); ++c) {
+      const double keep = v[c];
+      v[c] = keep + h;
+      const Eigen::VectorXd up = value();
+      v[c] = keep - h;
+      const Eigen::VectorXd down = value();
+      v[c] = keep;
+      d.col(static_cast<Eigen::Index>(c)) = (up - down) / (2 * h);
+    }
+    return d;
+  }
+
   std::vector<double> breakpoints(double t_end) const {
     std::vector<double> out;
     block_->breakpoints(t_end, out);
@@ -159,12 +194,48 @@ class BlockHarness {
   std::vector<double*> out_ptr_;
   std::vector<double> x_, xdot_, z_, m_;
   BlockIo io_;
+  Partials partials_;
 };
 
 // The first component of output 0 at each time t (a major step there) is exactly `want`:
 // expect_output_at(h, {{0.0, 0}, {0.5, 2}}).
 inline void expect_output_at(BlockHarness& h, std::initializer_list<std::pair<double, double>> at) {
   for (const auto& [t, want] : at) EXPECT_EQ(h.outputs(t)[0], want) << "at t = " << t;
+}
+
+// Every partial the engine reads (Block::partials: d y / d u only between feedthrough ports) equals the
+// central difference of the block's outputs or derivatives at the inputs and states as set, to `tol`.
+inline void expect_partials_match_central_differences(BlockHarness& h, double t = 0, double step = 1e-6,
+                                                      double tol = 1e-8) {
+  Block& b = h.block();
+  ASSERT_TRUE(b.provides_partials());
+  const auto& outs = b.output_ports();
+  const auto& ins = b.input_ports();
+  const int no = static_cast<int>(outs.size()), ni = static_cast<int>(ins.size());
+  const auto expect_near = [&](const Eigen::MatrixXd& got, const Eigen::MatrixXd& want,
+                               const std::string& what) {
+    ASSERT_EQ(got.rows(), want.rows()) << what;
+    ASSERT_EQ(got.cols(), want.cols()) << what;
+    EXPECT_LE((got - want).cwiseAbs().maxCoeff() / std::max(1.0, want.cwiseAbs().maxCoeff()), tol)
+        << what << ": partials\n"
+        << got << "\ncentral differences\n"
+        << want;
+  };
+  for (int o = 0; o < no; ++o) {
+    if (b.num_continuous_states() > 0)
+      expect_near(Eigen::MatrixXd(h.partials(t).dy_dx(o)), h.central_difference(o, -1, t, step),
+                  "dy" + std::to_string(o) + "/dx");
+    for (int i = 0; i < ni; ++i) {
+      if (!outs[static_cast<size_t>(o)].feedthrough || !ins[static_cast<size_t>(i)].feedthrough) continue;
+      expect_near(Eigen::MatrixXd(h.partials(t).dy_du(o, i)), h.central_difference(o, i, t, step),
+                  "dy" + std::to_string(o) + "/du" + std::to_string(i));
+    }
+  }
+  if (b.num_continuous_states() == 0) return;
+  expect_near(Eigen::MatrixXd(h.partials(t).dxdot_dx()), h.central_difference(-1, -1, t, step), "dxdot/dx");
+  for (int i = 0; i < ni; ++i)
+    expect_near(Eigen::MatrixXd(h.partials(t).dxdot_du(i)), h.central_difference(-1, i, t, step),
+                "dxdot/du" + std::to_string(i));
 }
 
 // Builds a block through the library registry, so tests also exercise the registered factory.
