@@ -29,8 +29,10 @@ ResetKind reset_kind(const Params& p) {
   for (size_t i = 0; i < kinds.size(); ++i) {
     if (s == kinds[i]) return static_cast<ResetKind>(i);
   }
-  InputError err(p.loc("reset"), "block '" + p.block_name() + "', parameter 'reset': must be one of none, "
-                                     "rising, falling, either, level, not '" + s + "'");
+  InputError err(p.loc("reset"), "block '" + p.block_name() +
+                                     "', parameter 'reset': must be one of none, "
+                                     "rising, falling, either, level, not '" +
+                                     s + "'");
   const std::string guess = closest_match(s, kinds);
   if (!guess.empty()) err.add_note("did you mean '" + guess + "'?");
   throw err;
@@ -50,9 +52,13 @@ constexpr double kTiny = std::numeric_limits<double>::min();
 // The edge surface of a reset signal r: r itself, except that r == 0 counts as below zero. Its Rising
 // crossings are then r going from <= 0 to > 0 and its Falling ones r going from > 0 to <= 0 (Simulink's
 // rising and falling resets), in the engine's terms (Rising: from < 0 to >= 0).
-double edge_surface(double r) { return r > 0 ? r : std::min(r, -kTiny); }
+double edge_surface(double r) {
+  return r > 0 ? r : std::min(r, -kTiny);
+}
 // The level surface: above zero exactly while r is nonzero.
-double level_surface(double r) { return r != 0 ? std::abs(r) : -kTiny; }
+double level_surface(double r) {
+  return r != 0 ? std::abs(r) : -kTiny;
+}
 
 // Modes of a component of a limited integrator whose solver locates events.
 constexpr double kFree = 0, kAtUpper = 1, kAtLower = -1;
@@ -70,8 +76,7 @@ class Integrator final : public Block {
               {"the rate of change (no direct feedthrough)", "inherited (or the length of x0/limits)"},
               /*feedthrough=*/false);
     if (reset_ != ResetKind::None) {
-      in_reset_ = add_input("reset",
-                            kInherit,
+      in_reset_ = add_input("reset", kInherit,
                             {"reset signal (no direct feedthrough): the state returns to the initial "
                              "condition at its edges (reset: rising, falling, either) or while it is "
                              "nonzero (level)",
@@ -79,17 +84,16 @@ class Integrator final : public Block {
                             /*feedthrough=*/false);
     }
     if (external_x0_) {
-      in_x0_ = add_input("x0", kInherit,
-                         {"initial condition (no direct feedthrough), read at t = 0 and at each reset",
-                          "1 or width of u"},
-                         /*feedthrough=*/false);
+      in_x0_ = add_input(
+          "x0", kInherit,
+          {"initial condition (no direct feedthrough), read at t = 0 and at each reset", "1 or width of u"},
+          /*feedthrough=*/false);
     }
     add_output("y", n, {"the integral", "width of u"});
     if (state_port_) {
-      out_state_ = add_output("state", n,
-                              {"the state; at a reset (its left limit) the value before the reset",
-                               "width of u"},
-                              /*feedthrough=*/false);
+      out_state_ = add_output(
+          "state", n, {"the state; at a reset (its left limit) the value before the reset", "width of u"},
+          /*feedthrough=*/false);
     }
   }
 
@@ -194,6 +198,25 @@ class Integrator final : public Block {
     }
   }
 
+  // y = clamp(x) has slope 1 on [lower, upper] and 0 outside; xdot = u has slope 0 where the state is held
+  // (at a limit with u pushing outward, or a level reset on). The reset and x0 inputs enter only at resets.
+  bool provides_partials() const override { return true; }
+  void partials(const BlockIo& io, Partials& d) const override {
+    const auto x = io.x();
+    const auto u = io.in(0);
+    auto dy = d.dy_dx(0);
+    auto du = d.dxdot_du(0);
+    for (int i = 0; i < n_; ++i) {
+      const auto k = static_cast<Eigen::Index>(i);
+      const double xi = x[idx(i)], ui = u[idx(i)];
+      dy(k, k) = !limited_ || (xi >= s_.lower(k) && xi <= s_.upper(k)) ? 1.0 : 0.0;
+      const bool held = (reset_ == ResetKind::Level && level_held(io, i)) || (xi >= s_.upper(k) && ui > 0) ||
+                        (xi <= s_.lower(k) && ui < 0);
+      du(k, k) = held ? 0.0 : 1.0;
+    }
+    if (out_state_ >= 0) d.dy_dx(out_state_).setIdentity();
+  }
+
   // Surfaces, in order: one per reset channel; then per component, with limits, x - upper and x - lower
   // while free and u while held. An inactive surface is a constant that never crosses; so are the limit
   // surfaces under a fixed-step solver, which keeps the limits as constrain() has always kept them.
@@ -289,8 +312,8 @@ class Integrator final : public Block {
                    (port == "x0" ? "x0_source: external" : "reset: " + p.string("reset")) + " needs it)");
     }
     if (w != 1 && w != n) {
-      p.fail_block(p.block_prefix() + "input '" + port + "' has width " + std::to_string(w) + " but must be 1 or " +
-                   std::to_string(n) + " (the width of u)");
+      p.fail_block(p.block_prefix() + "input '" + port + "' has width " + std::to_string(w) +
+                   " but must be 1 or " + std::to_string(n) + " (the width of u)");
     }
     return w;
   }

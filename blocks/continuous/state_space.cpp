@@ -64,6 +64,14 @@ class StateSpace final : public Block {
     xdot.noalias() += b_ * io.vin(0);
   }
 
+  bool provides_partials() const override { return true; }
+  void partials(const BlockIo& /*io*/, Partials& d) const override {
+    d.dy_dx(0) = c_;
+    d.dy_du(0, 0) = d_;
+    d.dxdot_dx() = a_;
+    d.dxdot_du(0) = b_;
+  }
+
  private:
   Eigen::MatrixXd a_, b_, c_, d_;
   Eigen::VectorXd x0_;

@@ -72,6 +72,19 @@ class TransferFcn final : public Block {
     xdot[0] = top;
   }
 
+  // The realisation's matrices: y = c'x + d u; x1' = -a'x + u, x(i)' = x(i-1).
+  bool provides_partials() const override { return true; }
+  void partials(const BlockIo& /*io*/, Partials& d) const override {
+    const auto n = r_.a.size();
+    d.dy_dx(0).row(0) = r_.c.transpose();
+    d.dy_du(0, 0)(0, 0) = r_.d;
+    if (n == 0) return;
+    auto a = d.dxdot_dx();
+    a.row(0) = -r_.a.transpose();
+    for (Eigen::Index i = 1; i < n; ++i) a(i, i - 1) = 1;
+    d.dxdot_du(0)(0, 0) = 1;
+  }
+
  private:
   Realisation r_;
 };

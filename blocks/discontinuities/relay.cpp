@@ -51,6 +51,10 @@ class Relay final : public Block {
     }
   }
 
+  // The output is the held mode's value: no input moves it inside a step.
+  bool provides_partials() const override { return true; }
+  void partials(const BlockIo& /*io*/, Partials& /*d*/) const override {}
+
   void zero_crossings(const BlockIo& io, std::span<double> g) const override {
     const auto u = io.in(0);
     const auto m = io.mode();

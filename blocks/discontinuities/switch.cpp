@@ -70,6 +70,23 @@ class Switch final : public Block {
     }
   }
 
+  // The input that passes, by the held mode: 1 from it, 0 from the others (u2 only picks).
+  bool provides_partials() const override { return true; }
+  void partials(const BlockIo& io, Partials& d) const override {
+    const auto u1 = io.in(0), u2 = io.in(1), u3 = io.in(2);
+    const auto m = io.mode();
+    auto d1 = d.dy_du(0, 0), d3 = d.dy_du(0, 2);
+    for (size_t i = 0; i < io.out(0).size(); ++i) {
+      const bool first = m[u2.size() == 1 ? 0 : i] == kU1;
+      const auto row = static_cast<Eigen::Index>(i);
+      if (first) {
+        d1(row, u1.size() == 1 ? 0 : row) = 1;
+      } else {
+        d3(row, u3.size() == 1 ? 0 : row) = 1;
+      }
+    }
+  }
+
   // u2 - threshold per component of u2 (u2 itself for u2~=0).
   void zero_crossings(const BlockIo& io, std::span<double> g) const override {
     const auto u2 = io.in(1);

@@ -37,6 +37,18 @@ class Abs final : public Block {
     for (size_t i = 0; i < u.size(); ++i) y[i] = m[i] * u[i];
   }
 
+  // The held sign where one is held, else the sign outputs() takes now.
+  bool provides_partials() const override { return true; }
+  void partials(const BlockIo& io, Partials& d) const override {
+    const auto m = io.mode();
+    const auto u = io.in(0);
+    auto dy = d.dy_du(0, 0);
+    for (size_t i = 0; i < u.size(); ++i) {
+      const auto k = static_cast<Eigen::Index>(i);
+      dy(k, k) = io.locates_events ? m[i] : (u[i] >= 0 ? 1.0 : -1.0);
+    }
+  }
+
   void zero_crossings(const BlockIo& io, std::span<double> g) const override {
     const auto u = io.in(0);
     std::copy(u.begin(), u.end(), g.begin());

@@ -71,6 +71,16 @@ class Demux final : public Block {
     }
   }
 
+  bool provides_partials() const override { return true; }
+  void partials(const BlockIo& io, Partials& d) const override {
+    Eigen::Index col = 0;
+    for (size_t i = 0; i < widths_.size(); ++i) {
+      const auto w = static_cast<Eigen::Index>(io.out(static_cast<int>(i)).size());
+      d.dy_du(static_cast<int>(i), 0).middleCols(col, w).setIdentity();
+      col += w;
+    }
+  }
+
  private:
   std::vector<int> widths_;
   bool count_mode_ = true;

@@ -56,6 +56,26 @@ class Gain final : public Block {
     }
   }
 
+  bool provides_partials() const override { return true; }
+  void partials(const BlockIo& io, Partials& d) const override {
+    auto dy = d.dy_du(0, 0);
+    switch (mode_) {
+      case Mode::Scalar:
+        dy.diagonal().setConstant(k_(0, 0));
+        break;
+      case Mode::Elementwise:
+        if (io.in(0).size() == 1) {
+          dy.col(0) = k_.col(0);
+        } else {
+          dy.diagonal() = k_.col(0);
+        }
+        break;
+      case Mode::Matrix:
+        dy = k_;
+        break;
+    }
+  }
+
  private:
   Eigen::MatrixXd k_;
   Mode mode_ = Mode::Scalar;

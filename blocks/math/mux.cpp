@@ -46,6 +46,16 @@ class Mux final : public Block {
     }
   }
 
+  bool provides_partials() const override { return true; }
+  void partials(const BlockIo& io, Partials& d) const override {
+    Eigen::Index row = 0;
+    for (size_t i = 0; i < widths_.size(); ++i) {
+      const auto w = static_cast<Eigen::Index>(io.in(static_cast<int>(i)).size());
+      d.dy_du(0, static_cast<int>(i)).middleRows(row, w).setIdentity();
+      row += w;
+    }
+  }
+
  private:
   std::vector<int> widths_;
 };

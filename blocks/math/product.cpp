@@ -35,6 +35,44 @@ class Product final : public ElementwiseBlock {
     }
   }
 
+  // Each factor's partial is the product of the other factors, so that a zero factor gives no 0/0: for
+  // y = p/v the partial in v is -p/v^2 with p the rest. A zero divisor gives Inf, as outputs() does.
+  bool provides_partials() const override { return true; }
+  void partials(const BlockIo& io, Partials& d) const override {
+    if (divide_.size() == 1) {
+      const auto u = io.in(0);
+      auto dy = d.dy_du(0, 0);
+      double all = 1;
+      for (double v : u) all *= v;
+      for (size_t j = 0; j < u.size(); ++j) {
+        double rest = 1;
+        for (size_t k = 0; k < u.size(); ++k) {
+          if (k != j) rest *= u[k];
+        }
+        dy(0, static_cast<Eigen::Index>(j)) = divide_[0] ? -rest / (all * all) : rest;
+      }
+      return;
+    }
+    const size_t n = static_cast<size_t>(io.out(0).size());
+    const auto factor = [&](size_t i, size_t j) {
+      const auto u = io.in(static_cast<int>(i));
+      return u.size() == 1 ? u[0] : u[j];
+    };
+    for (size_t i = 0; i < divide_.size(); ++i) {
+      auto dy = d.dy_du(0, static_cast<int>(i));
+      const bool broadcast = io.in(static_cast<int>(i)).size() == 1;
+      for (size_t j = 0; j < n; ++j) {
+        double rest = 1;
+        for (size_t k = 0; k < divide_.size(); ++k) {
+          if (k != i) rest = divide_[k] ? rest / factor(k, j) : rest * factor(k, j);
+        }
+        const double v = factor(i, j);
+        const auto row = static_cast<Eigen::Index>(j), col = broadcast ? 0 : row;
+        dy(row, col) = divide_[i] ? -rest / (v * v) : rest;
+      }
+    }
+  }
+
  private:
   std::vector<bool> divide_;
 };

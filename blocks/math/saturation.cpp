@@ -54,6 +54,19 @@ class Saturation final : public Block {
     }
   }
 
+  // 1 inside the band, 0 at a limit: from the held mode where one is held, else from where u is now.
+  bool provides_partials() const override { return true; }
+  void partials(const BlockIo& io, Partials& d) const override {
+    const auto u = io.in(0);
+    const auto m = io.mode();
+    auto dy = d.dy_du(0, 0);
+    for (size_t i = 0; i < u.size(); ++i) {
+      const auto k = static_cast<Eigen::Index>(i);
+      const double piece = io.locates_events ? m[i] : band::piece(u[i], lower_(k), upper_(k));
+      dy(k, k) = piece == band::kInside ? 1.0 : 0.0;
+    }
+  }
+
   // Per component i: g[2i] = u - lower, g[2i+1] = u - upper (an absent limit: a constant 1).
   void zero_crossings(const BlockIo& io, std::span<double> g) const override {
     band::surfaces(io.in(0), lower_, upper_, g);

@@ -36,6 +36,22 @@ class Sum final : public ElementwiseBlock {
     }
   }
 
+  bool provides_partials() const override { return true; }
+  void partials(const BlockIo& io, Partials& d) const override {
+    if (sign_.size() == 1) {
+      d.dy_du(0, 0).setConstant(sign_[0]);
+      return;
+    }
+    for (size_t i = 0; i < sign_.size(); ++i) {
+      auto dy = d.dy_du(0, static_cast<int>(i));
+      if (io.in(static_cast<int>(i)).size() == 1) {
+        dy.col(0).setConstant(sign_[i]);  // a broadcast input reaches every component
+      } else {
+        dy.diagonal().setConstant(sign_[i]);
+      }
+    }
+  }
+
  private:
   std::vector<double> sign_;
 };

@@ -15,8 +15,8 @@ namespace blocksim {
 namespace {
 
 using testing::BlockHarness;
-using testing::make_block;
 using testing::expect_input_errors;
+using testing::make_block;
 using testing::refused_with;
 
 TEST(IntegratorBlock, StateStartsAtX0OutputIsStateDerivativeIsInput) {
@@ -216,7 +216,7 @@ TEST(IntegratorBlock, StatePortIsTheStateBeforeTheResetAtItsLeftLimit) {
   const double e = 0.8;
   BlockHarness h(make_block("integrator", "{reset: falling, x0_source: external, state_port: true}"),
                  {1, 1, 1});
-  h.x()[0] = -4;  // falling at 4 m/s as the ball reaches the floor
+  h.x()[0] = -4;                        // falling at 4 m/s as the ball reaches the floor
   h.outputs(1.0, -1, /*major=*/false);  // the left limit
   EXPECT_EQ(h.output(1)[0], -4);
   h.set_input(2, {-e * h.output(1)[0]});  // the gain in the loop, computed at the left limit
@@ -366,7 +366,8 @@ TEST(IntegratorBlock, UnknownResetKindIsRefusedWithTheListAndASuggestion) {
 
 TEST(IntegratorBlock, BadX0SourceAndSideInputWidthsAreRefused) {
   expect_input_errors("integrator", {"{x0_source: extern}", "{reset: 1}", "{state_port: maybe}"});
-  EXPECT_TRUE(refused_with("integrator", "{reset: rising}", {3, 2}, "input 'reset' has width 2 but must be 1 or 3"));
+  EXPECT_TRUE(
+      refused_with("integrator", "{reset: rising}", {3, 2}, "input 'reset' has width 2 but must be 1 or 3"));
   EXPECT_TRUE(refused_with("integrator", "{x0_source: external}", {3, 2},
                            "input 'x0' has width 2 but must be 1 or 3"));
   EXPECT_TRUE(refused_with("integrator", "{reset: level}", {1, 0}, "input 'reset' is not connected"));
@@ -383,6 +384,32 @@ connections: [c -> i.u, i -> t]
 )");
   const std::string e = dir.relative(testing::error_text([&] { Diagram::load(path, {}); }));
   EXPECT_EQ(e, "d.yaml:4:5: error: input 'reset' of block 'i' is not connected");
+}
+
+// Partials: y = x and xdot = u, identities; the state port is x too.
+TEST(IntegratorBlock, PartialsAreIdentities) {
+  BlockHarness h(make_block("integrator", "{x0: [1, 2], state_port: true}"), {2});
+  h.set_input(0, {0.3, -0.7});
+  Partials& d = h.partials(0);
+  EXPECT_EQ(Eigen::MatrixXd(d.dy_dx(0)), Eigen::MatrixXd::Identity(2, 2));
+  EXPECT_EQ(Eigen::MatrixXd(d.dy_dx(1)), Eigen::MatrixXd::Identity(2, 2));
+  EXPECT_EQ(Eigen::MatrixXd(d.dxdot_du(0)), Eigen::MatrixXd::Identity(2, 2));
+  EXPECT_EQ(Eigen::MatrixXd(d.dxdot_dx()), Eigen::MatrixXd::Zero(2, 2));
+  testing::expect_partials_match_central_differences(h);
+}
+
+// A limited integrator held at its upper limit by an input pushing outward: xdot = 0 whatever u does nearby,
+// so d xdot / du = 0 there; the free component and one on the limit with u pulling back in integrate u.
+TEST(IntegratorBlock, PartialsAtALimit) {
+  BlockHarness h(make_block("integrator", "{x0: 0, lower: -1, upper: 1}"), {3});
+  h.set_locates_events(true);
+  h.x() = {1, 0.5, 1};
+  h.set_input(0, {2, 2, -2});
+  Partials& d = h.partials(0);
+  EXPECT_EQ(Eigen::MatrixXd(d.dxdot_du(0)), Eigen::Vector3d(0, 1, 1).asDiagonal().toDenseMatrix());
+  EXPECT_EQ(Eigen::MatrixXd(d.dy_dx(0)), Eigen::MatrixXd::Identity(3, 3));
+  h.x() = {0.2, 0.5, -0.4};  // inside: the output and derivatives are smooth
+  testing::expect_partials_match_central_differences(h);
 }
 
 }  // namespace

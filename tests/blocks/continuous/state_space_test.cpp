@@ -77,5 +77,20 @@ TEST(StateSpaceBlock, BadShapesAreInputErrors) {
   EXPECT_THROW(BlockHarness(make_block("state_space", kOscillator), {2}), InputError);      // u width
 }
 
+// Partials: the four matrices themselves.
+TEST(StateSpaceBlock, PartialsAreTheMatrices) {
+  BlockHarness h(make_block("state_space",
+                            "{A: [[0, 1], [-2, -0.5]], B: [[0, 1], [1, 0]], C: [[1, 3]], D: [[0.5, -1]]}"),
+                 {2});
+  Partials& d = h.partials(0);
+  EXPECT_EQ(Eigen::MatrixXd(d.dxdot_dx()), (Eigen::MatrixXd(2, 2) << 0, 1, -2, -0.5).finished());
+  EXPECT_EQ(Eigen::MatrixXd(d.dxdot_du(0)), (Eigen::MatrixXd(2, 2) << 0, 1, 1, 0).finished());
+  EXPECT_EQ(Eigen::MatrixXd(d.dy_dx(0)), (Eigen::MatrixXd(1, 2) << 1, 3).finished());
+  EXPECT_EQ(Eigen::MatrixXd(d.dy_du(0, 0)), (Eigen::MatrixXd(1, 2) << 0.5, -1).finished());
+  h.x() = {0.4, -1.2};
+  h.set_input(0, {2, 0.1});
+  testing::expect_partials_match_central_differences(h);
+}
+
 }  // namespace
 }  // namespace blocksim

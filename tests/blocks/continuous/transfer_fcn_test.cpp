@@ -107,5 +107,19 @@ TEST(TransferFcnBlock, VectorInputIsAnInputError) {
   EXPECT_THROW(BlockHarness(make_block("transfer_fcn", "{}"), {2}), InputError);
 }
 
+// Partials of the realisation of (2 s^2 + s + 1) / (s^2 + 2 s + 5): a = (2, 5), b0 = 2, so c = (1 - 2*2,
+// 1 - 5*2) = (-3, -9), d = 2; x1' = -2 x1 - 5 x2 + u, x2' = x1.
+TEST(TransferFcnBlock, PartialsAreTheRealisation) {
+  BlockHarness h(make_block("transfer_fcn", "{num: [2, 1, 1], den: [1, 2, 5]}"), {1});
+  Partials& d = h.partials(0);
+  EXPECT_EQ(Eigen::MatrixXd(d.dy_dx(0)), (Eigen::MatrixXd(1, 2) << -3, -9).finished());
+  EXPECT_EQ(Eigen::MatrixXd(d.dy_du(0, 0)), (Eigen::MatrixXd(1, 1) << 2).finished());
+  EXPECT_EQ(Eigen::MatrixXd(d.dxdot_dx()), (Eigen::MatrixXd(2, 2) << -2, -5, 1, 0).finished());
+  EXPECT_EQ(Eigen::MatrixXd(d.dxdot_du(0)), (Eigen::MatrixXd(2, 1) << 1, 0).finished());
+  h.x() = {0.7, -0.2};
+  h.set_input(0, {1.5});
+  testing::expect_partials_match_central_differences(h);
+}
+
 }  // namespace
 }  // namespace blocksim

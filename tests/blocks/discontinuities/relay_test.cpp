@@ -97,5 +97,14 @@ TEST(RelayBlock, RefusesAnOffPointAboveTheOnPoint) {
   EXPECT_EQ(text.rfind("<params of blk>:1:26: error: block 'blk', parameter 'off_point'", 0), 0u) << text;
 }
 
+// Partials: none; the output is the held state's value, whatever u does inside a step.
+TEST(RelayBlock, PartialsAreZero) {
+  BlockHarness h(make_block("relay", kRelay), {2});
+  h.set_input(0, {1, -1});
+  h.outputs(0);
+  EXPECT_EQ(Eigen::MatrixXd(h.partials(0.1).dy_du(0, 0)), Eigen::MatrixXd::Zero(2, 2));
+  testing::expect_partials_match_central_differences(h, 0.1);
+}
+
 }  // namespace
 }  // namespace blocksim

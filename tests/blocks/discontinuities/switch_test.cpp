@@ -80,5 +80,19 @@ TEST(SwitchBlock, RefusedParameters) {
   EXPECT_TRUE(testing::refused_with("switch", "{threshold: [1, 2]}", {3, 3, 3}, "threshold"));
 }
 
+// Partials: 1 from the input the held mode passes (a broadcast one down its single column), 0 from u2.
+TEST(SwitchBlock, PartialsFollowTheHeldChoice) {
+  BlockHarness h(make_block("switch", "{}"), {2, 2, 1});
+  h.set_input(0, {1, 2});
+  h.set_input(1, {1, -1});
+  h.set_input(2, {5});
+  h.outputs(0);  // modes: u1 passes in the first component, u3 in the second
+  Partials& d = h.partials(0.1);
+  EXPECT_EQ(Eigen::MatrixXd(d.dy_du(0, 0)), (Eigen::MatrixXd(2, 2) << 1, 0, 0, 0).finished());
+  EXPECT_EQ(Eigen::MatrixXd(d.dy_du(0, 1)), Eigen::MatrixXd::Zero(2, 2));
+  EXPECT_EQ(Eigen::MatrixXd(d.dy_du(0, 2)), (Eigen::MatrixXd(2, 1) << 0, 1).finished());
+  testing::expect_partials_match_central_differences(h, 0.1);
+}
+
 }  // namespace
 }  // namespace blocksim

@@ -50,5 +50,21 @@ TEST(AbsBlock, LocatingSolverStagesHoldTheMode) {
   EXPECT_EQ(h.modes(), (std::vector<double>{1, -1}));
 }
 
+// Partials: the held sign under a solver that locates the corner (y = mode * u inside a step, even past the
+// corner), the sign of u under a fixed-step one.
+TEST(AbsBlock, PartialsAreTheSign) {
+  BlockHarness h(make_block("abs", "{}"), {2});
+  h.set_locates_events(true);
+  h.set_input(0, {0.5, 2});
+  h.modes() = {-1, 1};
+  EXPECT_EQ(Eigen::MatrixXd(h.partials(0).dy_du(0, 0)), Eigen::Vector2d(-1, 1).asDiagonal().toDenseMatrix());
+  testing::expect_partials_match_central_differences(h);
+  BlockHarness fixed(make_block("abs", "{}"), {2});
+  fixed.set_input(0, {-0.5, 2});
+  EXPECT_EQ(Eigen::MatrixXd(fixed.partials(0).dy_du(0, 0)),
+            Eigen::Vector2d(-1, 1).asDiagonal().toDenseMatrix());
+  testing::expect_partials_match_central_differences(fixed);
+}
+
 }  // namespace
 }  // namespace blocksim

@@ -51,5 +51,15 @@ TEST(DemuxBlock, TwoInheritedWidthsAreAnInputError) {
   EXPECT_THROW(make_block("demux", "{outputs: [-1, -1, 2]}"), InputError);
 }
 
+// Partials: each output's identity at its columns of u.
+TEST(DemuxBlock, PartialsPickEachPiece) {
+  BlockHarness h(make_block("demux", "{outputs: [1, 2]}"), {3});
+  EXPECT_EQ(Eigen::MatrixXd(h.partials(0).dy_du(0, 0)), (Eigen::MatrixXd(1, 3) << 1, 0, 0).finished());
+  EXPECT_EQ(Eigen::MatrixXd(h.partials(0).dy_du(1, 0)),
+            (Eigen::MatrixXd(2, 3) << 0, 1, 0, 0, 0, 1).finished());
+  h.set_input(0, {4, 5, 6});
+  testing::expect_partials_match_central_differences(h);
+}
+
 }  // namespace
 }  // namespace blocksim

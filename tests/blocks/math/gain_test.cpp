@@ -56,5 +56,22 @@ TEST(GainBlock, ElementwiseWidthMismatchIsAnInputError) {
   EXPECT_THROW(BlockHarness(make_block("gain", "{k: [1, 2, 3]}"), {2}), InputError);
 }
 
+// Partials (Block::partials): dy/du is k I, diag(k), a column k for a spread scalar, or K itself.
+TEST(GainBlock, PartialsAreTheGain) {
+  BlockHarness scalar(make_block("gain", "{k: 3}"), {2});
+  EXPECT_EQ(Eigen::MatrixXd(scalar.partials(0).dy_du(0, 0)),
+            (Eigen::MatrixXd(2, 2) << 3, 0, 0, 3).finished());
+  BlockHarness list(make_block("gain", "{k: [1, 2, 3]}"), {3});
+  EXPECT_EQ(Eigen::MatrixXd(list.partials(0).dy_du(0, 0)),
+            Eigen::Vector3d(1, 2, 3).asDiagonal().toDenseMatrix());
+  BlockHarness spread(make_block("gain", "{k: [1, 2, 3]}"), {1});
+  EXPECT_EQ(Eigen::MatrixXd(spread.partials(0).dy_du(0, 0)), Eigen::MatrixXd(Eigen::Vector3d(1, 2, 3)));
+  BlockHarness matrix(make_block("gain", "{k: [[1, 2, 3], [4, 5, 6]]}"), {3});
+  EXPECT_EQ(Eigen::MatrixXd(matrix.partials(0).dy_du(0, 0)),
+            (Eigen::MatrixXd(2, 3) << 1, 2, 3, 4, 5, 6).finished());
+  matrix.set_input(0, {0.3, -1, 2});
+  testing::expect_partials_match_central_differences(matrix);
+}
+
 }  // namespace
 }  // namespace blocksim

@@ -51,5 +51,16 @@ TEST(MuxBlock, BadCountsAreInputErrors) {
   expect_input_errors("mux", {"{inputs: 0}", "{inputs: 1.5}", "{inputs: [2, 0]}"});
 }
 
+// Partials: each input's identity at its rows of y.
+TEST(MuxBlock, PartialsPlaceEachInput) {
+  BlockHarness h(make_block("mux", "{inputs: 2}"), {2, 1});
+  EXPECT_EQ(Eigen::MatrixXd(h.partials(0).dy_du(0, 0)),
+            (Eigen::MatrixXd(3, 2) << 1, 0, 0, 1, 0, 0).finished());
+  EXPECT_EQ(Eigen::MatrixXd(h.partials(0).dy_du(0, 1)), (Eigen::MatrixXd(3, 1) << 0, 0, 1).finished());
+  h.set_input(0, {1, 2});
+  h.set_input(1, {3});
+  testing::expect_partials_match_central_differences(h);
+}
+
 }  // namespace
 }  // namespace blocksim

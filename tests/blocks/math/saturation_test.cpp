@@ -71,5 +71,26 @@ TEST(SaturationBlock, LocatingSolverStagesHoldTheMode) {
   EXPECT_EQ(h.modes(), (std::vector<double>{1, 0}));
 }
 
+// Partials: 1 inside the band, 0 at a limit. Under a solver that locates the corners from the held mode (here
+// the first component is held at its upper limit although u is back inside: the slope is still 0); under a
+// fixed-step one from where u is.
+TEST(SaturationBlock, PartialsFollowTheMode) {
+  BlockHarness h(make_block("saturation", "{lower: -1, upper: 1}"), {3});
+  h.set_locates_events(true);
+  h.set_input(0, {0.5, 2, -3});
+  h.modes() = {1, 1, -1};
+  EXPECT_EQ(Eigen::MatrixXd(h.partials(0).dy_du(0, 0)),
+            Eigen::Vector3d(0, 0, 0).asDiagonal().toDenseMatrix());
+  h.modes() = {0, 1, -1};
+  EXPECT_EQ(Eigen::MatrixXd(h.partials(0).dy_du(0, 0)),
+            Eigen::Vector3d(1, 0, 0).asDiagonal().toDenseMatrix());
+  testing::expect_partials_match_central_differences(h);  // held modes: the output is smooth
+  BlockHarness fixed(make_block("saturation", "{lower: -1, upper: 1}"), {3});
+  fixed.set_input(0, {0.5, 2, -3});
+  EXPECT_EQ(Eigen::MatrixXd(fixed.partials(0).dy_du(0, 0)),
+            Eigen::Vector3d(1, 0, 0).asDiagonal().toDenseMatrix());
+  testing::expect_partials_match_central_differences(fixed);  // away from the corners
+}
+
 }  // namespace
 }  // namespace blocksim

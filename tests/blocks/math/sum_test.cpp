@@ -64,5 +64,18 @@ TEST(SumBlock, BadSignsAreAnInputError) {
   expect_input_errors("sum", {"{signs: '+*'}", "{signs: ''}"});
 }
 
+// Partials: each input's sign, on the diagonal, or down the whole column for a broadcast scalar; the reducing
+// form's sign across its one row.
+TEST(SumBlock, PartialsAreTheSigns) {
+  BlockHarness h(make_block("sum", "{signs: '+-'}"), {3, 1});
+  EXPECT_EQ(Eigen::MatrixXd(h.partials(0).dy_du(0, 0)), Eigen::MatrixXd::Identity(3, 3));
+  EXPECT_EQ(Eigen::MatrixXd(h.partials(0).dy_du(0, 1)), Eigen::MatrixXd::Constant(3, 1, -1));
+  h.set_input(0, {1, 2, 3});
+  h.set_input(1, {0.5});
+  testing::expect_partials_match_central_differences(h);
+  BlockHarness reduce(make_block("sum", "{signs: '-'}"), {3});
+  EXPECT_EQ(Eigen::MatrixXd(reduce.partials(0).dy_du(0, 0)), Eigen::MatrixXd::Constant(1, 3, -1));
+}
+
 }  // namespace
 }  // namespace blocksim
