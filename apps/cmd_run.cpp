@@ -22,11 +22,14 @@ void print_stats(const SolverStats& s, const std::string& method) {
             << "error_test_failures " << s.rejected << "\n"
             << "evaluations " << s.evaluations << "\n"
             << "jacobians " << s.jacobians << "\n"
+            << "dq_evaluations " << s.dq_evaluations << "\n"
             << "nonlinear_iterations " << s.nonlinear_iterations << "\n"
             << "nonlinear_failures " << s.nonlinear_failures << "\n"
             << "zero_crossing_evaluations " << s.zero_crossing_evaluations << "\n"
             << "events " << s.events << "\n"
-            << "solve_seconds " << format_number(s.solve_seconds) << "\n";
+            << "solve_seconds " << format_number(s.solve_seconds) << "\n"
+            << "jacobian " << (s.jacobian.empty() ? "none" : s.jacobian) << "\n";
+  if (!s.jacobian_note.empty()) std::cout << "jacobian_note " << s.jacobian_note << "\n";
 }
 
 // `--events FILE`: t,block,surface,direction, one row per crossing handled, in the order they were.
@@ -59,12 +62,15 @@ void add_run_command(CLI::App& app, int& status) {
   cmd->add_option("--out", *out, "Output directory (default out/<diagram name>/)");
   cmd->add_option("--t-end", solver->t_end, "End time [s]");
   cmd->add_option("--solver", solver->method, solver_names());
-  cmd->add_option("--dt", solver->dt, "Step size [s] (euler, rk4; dopri5: its first step unless initial_step; bdf, adams: only the default log_dt)");
+  cmd->add_option("--dt", solver->dt,
+                  "Step size [s] (euler, rk4; dopri5: its first step unless initial_step; bdf, adams: only "
+                  "the default log_dt)");
   cmd->add_flag("-q,--quiet", *quiet, "Print nothing on success");
   cmd->add_flag("--stats", *stats,
                 "Print the solver's counts (steps, evaluations, Jacobians, Newton iterations, events) and "
                 "the solve's wall time");
-  cmd->add_option("--events", *events, "Write every zero-crossing event to FILE (CSV: t,block,surface,direction)");
+  cmd->add_option("--events", *events,
+                  "Write every zero-crossing event to FILE (CSV: t,block,surface,direction)");
   cmd->callback([=, &status] {
     status = guarded([&] {
       const ParameterSet set = overrides_of(*args);

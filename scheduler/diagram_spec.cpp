@@ -31,11 +31,23 @@ PortRef parse_port_ref(const std::string& text, const SourceLoc& loc) {
   return r;
 }
 
+void require_jacobian(const std::string& v, const SourceLoc& loc) {
+  static const std::vector<std::string> kinds = {"auto", "dq"};
+  if (v == kinds[0] || v == kinds[1]) return;
+  InputError err(loc,
+                 "solver jacobian must be auto (the blocks' partials where they all give them) or dq "
+                 "(difference quotients), not '" +
+                     v + "'");
+  const std::string guess = closest_match(v, kinds);
+  if (!guess.empty()) err.add_note("did you mean '" + guess + "'?");
+  throw err;
+}
+
 void parse_solver(const YAML::Node& node, const std::string& file, SolverSpec& s) {
   require_map(node, file, "solver");
   check_keys(node, file,
              {"method", "t_end", "dt", "log_dt", "rtol", "atol", "max_step", "initial_step", "max_order",
-              "event_tol", "zeno_events", "zeno_span"},
+              "jacobian", "event_tol", "zeno_events", "zeno_span"},
              "solver");
   s.loc = loc_of(node, file);
   for (const auto& kv : node) {
@@ -44,6 +56,11 @@ void parse_solver(const YAML::Node& node, const std::string& file, SolverSpec& s
     if (key == "method") {
       s.method = yaml_string(kv.second, file, "solver method");
       require_solver(s.method, loc_of(kv.second, file));
+      continue;
+    }
+    if (key == "jacobian") {
+      s.jacobian = yaml_string(kv.second, file, "solver jacobian");
+      require_jacobian(s.jacobian, loc_of(kv.second, file));
       continue;
     }
     const double v = yaml_number(kv.second, file, "solver " + key);
@@ -66,7 +83,8 @@ void parse_solver(const YAML::Node& node, const std::string& file, SolverSpec& s
 
 // A block's own absolute tolerance for its continuous states (variable-step solvers): a number, or a list
 // with one per state. The errors name the block: a bare "atol" reads as the solver's.
-std::vector<double> parse_block_atol(const YAML::Node& node, const std::string& file, const std::string& block) {
+std::vector<double> parse_block_atol(const YAML::Node& node, const std::string& file,
+                                     const std::string& block) {
   std::vector<double> atol;
   if (node.IsSequence()) {
     for (const auto& v : node) atol.push_back(yaml_number(v, file, "atol"));
@@ -74,7 +92,8 @@ std::vector<double> parse_block_atol(const YAML::Node& node, const std::string& 
     atol.push_back(yaml_number(node, file, "atol"));
   }
   const std::string prefix = "block '" + block + "': ";
-  if (atol.empty()) throw InputError(loc_of(node, file), prefix + "atol is a number, or a list with one per state");
+  if (atol.empty())
+    throw InputError(loc_of(node, file), prefix + "atol is a number, or a list with one per state");
   for (double v : atol) {
     if (!(v > 0)) throw InputError(loc_of(node, file), prefix + "atol must be > 0, got " + format_number(v));
   }
@@ -121,6 +140,7 @@ void validate_solver(const SolverSpec& s) {
     }
     return;
   }
+  require_jacobian(s.jacobian, field_loc(s, "jacobian"));
   if (!(s.rtol > 0) || !(s.atol > 0))
     throw InputError(field_loc(s, s.rtol > 0 ? "atol" : "rtol"),
                      s.method + " needs rtol > 0 and atol > 0, got rtol=" + format_number(s.rtol) +
@@ -133,7 +153,8 @@ void validate_solver(const SolverSpec& s) {
   if (!(s.zeno_span > 0))
     throw InputError(field_loc(s, "zeno_span"), "zeno_span must be > 0, got " + format_number(s.zeno_span));
   if (s.zeno_events < 1)
-    throw InputError(field_loc(s, "zeno_events"), "zeno_events must be >= 1, got " + std::to_string(s.zeno_events));
+    throw InputError(field_loc(s, "zeno_events"),
+                     "zeno_events must be >= 1, got " + std::to_string(s.zeno_events));
   const int top = s.method == "adams" ? 12 : s.method == "bdf" ? 5 : 0;
   if (s.max_order != 0 && (top == 0 || s.max_order < 1 || s.max_order > top)) {
     throw InputError(field_loc(s, "max_order"),

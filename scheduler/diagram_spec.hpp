@@ -14,13 +14,17 @@ namespace blocksim {
 struct SolverSpec {
   std::string method = "rk4";  // a name in solver_table() (scheduler/solver.hpp)
   double t_end = 10.0;
-  double dt = 1e-3;        // fixed step (euler, rk4); first step of dopri5 unless initial_step is set
-  double log_dt = 0.0;     // 0: same as dt
-  double rtol = 1e-6;      // variable-step solvers
-  double atol = 1e-9;      // variable-step solvers (a block's `atol` overrides it for its states)
-  double max_step = 0;     // variable-step solvers, 0: no limit
-  double initial_step = 0; // variable-step solvers, 0: dopri5 starts at dt, bdf/adams estimate it
-  int max_order = 0;       // bdf (1-5, default 5), adams (1-12, default 12)
+  double dt = 1e-3;         // fixed step (euler, rk4); first step of dopri5 unless initial_step is set
+  double log_dt = 0.0;      // 0: same as dt
+  double rtol = 1e-6;       // variable-step solvers
+  double atol = 1e-9;       // variable-step solvers (a block's `atol` overrides it for its states)
+  double max_step = 0;      // variable-step solvers, 0: no limit
+  double initial_step = 0;  // variable-step solvers, 0: dopri5 starts at dt, bdf/adams estimate it
+  int max_order = 0;        // bdf (1-5, default 5), adams (1-12, default 12)
+  // bdf, adams: "auto" assembles the Newton iteration's Jacobian from the blocks' partials where every block
+  // on a path from a state to a derivative provides them, else takes CVODE's difference quotients; "dq"
+  // always takes the difference quotients.
+  std::string jacobian = "auto";
   double event_tol = 1e-15;  // a crossing is located to within event_tol * max(1, |t|) seconds
   // Zeno behaviour: more than zeno_events events within zeno_span seconds (a cascade at one instant, bounces
   // that come ever faster, chatter: more than 10^6 events per second by default) stop the run.

@@ -80,8 +80,18 @@ class Engine {
   void fail(std::string message, std::string block);
   void fail_nonfinite(double t);
 
+  // ---- the Jacobian from the blocks' partials (scheduler/jacobian.cpp) ----
+  // Whether J = d f / d x of eval's derivative function can be assembled from the blocks' partials in this
+  // run (solver.jacobian auto, and every block on a path from a state to a derivative provides them); if so
+  // it lays out the storage, once, else `why` says why not. Called once, by a solver that uses a Jacobian.
+  bool set_up_jacobian(std::string& why);
+  // J at (t, x), dense column-major with leading dimension nx(), after set_up_jacobian() said yes: computes
+  // the outputs at (t, x) first, as eval does, then the partials forward through the stage order. Counts no
+  // derivative evaluation, allocates nothing.
+  void jacobian(double t, const double* x, double* J);
+
  private:
-  friend void step_loop(Engine& e, Solver& solver);                           // scheduler/step_loop.cpp
+  friend void step_loop(Engine& e, Solver& solver);                                // scheduler/step_loop.cpp
   friend double locate_crossing(Engine& e, Solver& solver, double t0, double t1);  // the same
 
   // ---- enabled and triggered subsystems (scheduler/conditional.cpp); nothing without them ----
@@ -140,7 +150,8 @@ class Engine {
   void surfaces(std::vector<double>& g);  // every surface, from the outputs as they are
   // Outputs of the blocks the surfaces read at (t, x in the context), modes held; then the surfaces.
   void surfaces_at(double t, std::vector<double>& g);
-  // Which surfaces crossed from `before` to `after`, in their directions, into fired_ (+1, -1, 0). True if any.
+  // Which surfaces crossed from `before` to `after`, in their directions, into fired_ (+1, -1, 0). True if
+  // any.
   bool crossed(const std::vector<double>& before, const std::vector<double>& after);
   void surfaces_just_after(double t);
   // The events of fired_ at t: every block's event(), the records, the Zeno count. Returns whether a state
@@ -191,6 +202,19 @@ class Engine {
     double last_run = 0;        // time of its last trigger
     std::vector<size_t> members;
   };
+  // The blocks the Jacobian reads, in stage order (set_up_jacobian). A seed is a block output's d y / d x:
+  // width rows of nx() doubles each, row-major in jac_seed_ at `out_seed`; `in_seed` is where each input's
+  // source seed is, kNoSeed for an input that does not depend on the states.
+  static constexpr size_t kNoSeed = static_cast<size_t>(-1);
+  struct JacobianBlock {
+    size_t block = 0;
+    bool stateful = false;
+    Partials d;
+    std::vector<size_t> out_seed, in_seed;
+  };
+  std::vector<JacobianBlock> jac_blocks_;
+  std::vector<double> jac_seed_, jac_rows_;  // jac_rows_: J row-major, nx() x nx()
+
   std::vector<GroupRun> groups_;
   std::vector<char> block_on_;  // per block: runs now (empty without groups)
   std::vector<int> group_of_;

@@ -51,11 +51,15 @@ struct SolverStats {
   long long rejected = 0;                   // error-test failures
   long long evaluations = 0;                // derivative evaluations (difference-quotient Jacobians included)
   long long jacobians = 0;                  // Jacobian evaluations (bdf, adams)
+  long long dq_evaluations = 0;             // of `evaluations`, those of difference-quotient Jacobians
   long long nonlinear_iterations = 0;       // Newton iterations (bdf, adams)
   long long nonlinear_failures = 0;         // Newton convergence failures (bdf, adams)
   long long zero_crossing_evaluations = 0;  // evaluations of the blocks' surfaces
   long long events = 0;                     // located (or, fixed step, detected) crossings handled
   double solve_seconds = 0;                 // wall time from t = 0 to the end of the run, set-up excluded
+  // bdf, adams: where the Newton iteration's Jacobian came from, "blocks" (the blocks' partials) or
+  // "difference_quotients" (CVODE's, over the derivative function), and for the latter why; empty otherwise.
+  std::string jacobian, jacobian_note;
 };
 
 // One crossing handled in a run (`blocksim run --events FILE`).

@@ -1,7 +1,9 @@
 // bdf and adams: SUNDIALS CVODE (Hindmarsh et al.), one internal step per Solver::step, with the stop time
-// set to what the Engine must land on, Newton iteration with a dense direct linear solver whose Jacobian
-// CVODE builds by difference quotients over the Engine's derivative function (the one every solver calls),
-// and CVODE's own interpolant for event location and log rows.
+// set to what the Engine must land on, Newton iteration with a dense direct linear solver, and CVODE's own
+// interpolant for event location and log rows. The Jacobian is the Engine's, assembled from the blocks'
+// partials, where every block on a path from a state to a derivative provides them (Engine::set_up_jacobian);
+// otherwise CVODE builds it by difference quotients over the Engine's derivative function (the one every
+// solver calls), one evaluation per state.
 #include <cvode/cvode.h>
 #include <nvector/nvector_serial.h>
 #include <sundials/sundials_context.h>
@@ -13,6 +15,7 @@
 #include <cstring>
 #include <limits>
 #include <stdexcept>
+#include <string>
 #include <vector>
 
 #include "scheduler/engine.hpp"
@@ -43,6 +46,8 @@ class Cvode final : public Solver {
     A_ = SUNDenseMatrix(n_, n_, ctx_);
     ls_ = SUNLinSol_Dense(y_, A_, ctx_);
     check(CVodeSetLinearSolver(mem_, ls_, A_), "CVodeSetLinearSolver");
+    block_jacobian_ = e.set_up_jacobian(why_dq_);
+    if (block_jacobian_) check(CVodeSetJacFn(mem_, jac), "CVodeSetJacFn");
     if (s.max_order > 0) check(CVodeSetMaxOrd(mem_, s.max_order), "CVodeSetMaxOrd");
     if (s.max_step > 0) check(CVodeSetMaxStep(mem_, s.max_step), "CVodeSetMaxStep");
     if (s.initial_step > 0) check(CVodeSetInitStep(mem_, s.initial_step), "CVodeSetInitStep");
@@ -101,8 +106,8 @@ class Cvode final : public Solver {
     CVodeGetLastStep(mem_, &h);
     if (std::abs(h) <= 4 * std::numeric_limits<double>::epsilon() * std::max(1.0, std::abs(t))) {
       if (fail_on_nonfinite(t)) return std::numeric_limits<double>::quiet_NaN();
-      e_.fail(std::string(method_ == CV_BDF ? "bdf" : "adams") + ": step size underflow at t=" + format_number(t) +
-                  " (h=" + format_number(h) +
+      e_.fail(std::string(method_ == CV_BDF ? "bdf" : "adams") +
+                  ": step size underflow at t=" + format_number(t) + " (h=" + format_number(h) +
                   "): the solution blows up there (a finite-time singularity), or the diagram is "
                   "discontinuous without a zero crossing to locate it",
               "");
@@ -121,6 +126,9 @@ class Cvode final : public Solver {
   void add_stats(SolverStats& stats) const override {
     add(stats, totals_);
     add(stats, counters());
+    if (n_ == 0) return;
+    stats.jacobian = block_jacobian_ ? "blocks" : "difference_quotients";
+    stats.jacobian_note = why_dq_;
   }
 
  private:
@@ -143,8 +151,23 @@ class Cvode final : public Solver {
     return 0;
   }
 
+  // The Engine's Jacobian into CVODE's dense (column-major, n x n) matrix. A non-finite entry (a product's
+  // zero divisor) is a recoverable failure, as in rhs: CVODE retries with a smaller step.
+  static int jac(sunrealtype t, N_Vector y, N_Vector /*fy*/, SUNMatrix J, void* self, N_Vector /*tmp1*/,
+                 N_Vector /*tmp2*/, N_Vector /*tmp3*/) {
+    auto& c = *static_cast<Cvode*>(self);
+    double* a = SUNDenseMatrix_Data(J);
+    c.e_.jacobian(t, N_VGetArrayPointer(y), a);
+    const auto size = static_cast<size_t>(c.n_) * static_cast<size_t>(c.n_);
+    for (size_t k = 0; k < size; ++k) {
+      if (!std::isfinite(a[k])) return 1;
+    }
+    return 0;
+  }
+
   // CVODE reports its errors here instead of printing them; the Engine's message says what to change.
-  static void on_error(int /*code*/, const char* /*module*/, const char* /*function*/, char* msg, void* self) {
+  static void on_error(int /*code*/, const char* /*module*/, const char* /*function*/, char* msg,
+                       void* self) {
     auto& c = *static_cast<Cvode*>(self);
     std::strncpy(c.message_, msg, sizeof(c.message_) - 1);
     c.message_[sizeof(c.message_) - 1] = '\0';
@@ -172,14 +195,16 @@ class Cvode final : public Solver {
     switch (flag) {
       case CV_CONV_FAILURE:
         what = "the Newton iteration did not converge, even at the smallest step";
-        change = "the diagram is discontinuous there without a zero crossing to locate it, or its "
-                 "derivatives jump; declare the switch as an event (relay, switch, saturation), loosen "
-                 "rtol/atol, or set solver.max_step";
+        change =
+            "the diagram is discontinuous there without a zero crossing to locate it, or its "
+            "derivatives jump; declare the switch as an event (relay, switch, saturation), loosen "
+            "rtol/atol, or set solver.max_step";
         break;
       case CV_ERR_FAILURE:
         what = "the error test failed repeatedly, even at the smallest step";
-        change = "the solution is not smooth there (an unlocated discontinuity, a singularity); check the "
-                 "blocks' inputs near that time, or loosen rtol/atol";
+        change =
+            "the solution is not smooth there (an unlocated discontinuity, a singularity); check the "
+            "blocks' inputs near that time, or loosen rtol/atol";
         break;
       case CV_RHSFUNC_FAIL:
       case CV_REPTD_RHSFUNC_ERR:
@@ -207,6 +232,7 @@ class Cvode final : public Solver {
     long v = 0;
     CVodeGetNumErrTestFails(mem_, &v), now.rejected = v;
     CVodeGetNumJacEvals(mem_, &v), now.jacobians = v;
+    CVodeGetNumLinRhsEvals(mem_, &v), now.dq_evaluations = v;
     CVodeGetNumNonlinSolvIters(mem_, &v), now.nonlinear_iterations = v;
     CVodeGetNumNonlinSolvConvFails(mem_, &v), now.nonlinear_failures = v;
     return now;
@@ -214,12 +240,15 @@ class Cvode final : public Solver {
   static void add(SolverStats& to, const SolverStats& from) {
     to.rejected += from.rejected;
     to.jacobians += from.jacobians;
+    to.dq_evaluations += from.dq_evaluations;
     to.nonlinear_iterations += from.nonlinear_iterations;
     to.nonlinear_failures += from.nonlinear_failures;
   }
 
   void check(int flag, const char* call) const {
-    if (flag < 0) throw std::runtime_error(std::string("CVODE: ") + call + " failed (" + CVodeGetReturnFlagName(flag) + ")");
+    if (flag < 0)
+      throw std::runtime_error(std::string("CVODE: ") + call + " failed (" + CVodeGetReturnFlagName(flag) +
+                               ")");
   }
 
   Engine& e_;
@@ -230,6 +259,8 @@ class Cvode final : public Solver {
   SUNMatrix A_ = nullptr;
   SUNLinearSolver ls_ = nullptr;
   void* mem_ = nullptr;
+  bool block_jacobian_ = false;  // the Engine's Jacobian from the blocks' partials; else difference quotients
+  std::string why_dq_;           // why not the blocks'
   double stop_ = std::numeric_limits<double>::quiet_NaN();
   SolverStats totals_;  // the counters of the runs' earlier stretches, before each CVodeReInit
   char message_[512] = {};

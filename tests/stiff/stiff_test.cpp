@@ -314,6 +314,57 @@ TEST(StiffMotor, FollowsTheExactSolutionWithBdf) {
   EXPECT_LT(motor_run_error(read_text(path)), 100);
 }
 
+// The Jacobian from the blocks' partials (jacobian: auto, the default) against CVODE's difference quotients
+// (jacobian: dq) on the two shipped stiff diagrams built only of blocks that give partials: both runs within
+// the bound above of the closed form, within a few tolerance units of each other, and the blocks' run
+// without the difference quotients' one derivative evaluation per state and Jacobian.
+struct JacobianRuns {
+  RunResult blocks, dq;
+  Vec y_blocks, y_dq;
+};
+
+JacobianRuns run_both(const std::string& rel, const std::function<Vec(const Context&)>& pick) {
+  const auto d = Diagram::load(source_file(rel));
+  JacobianRuns runs;
+  for (const char* how : {"auto", "dq"}) {
+    SolverSpec s = d->solver();
+    s.jacobian = how;
+    Context ctx(d);
+    const RunResult r = simulate(ctx, s);
+    EXPECT_TRUE(r.ok) << r.message;
+    (std::string(how) == "auto" ? runs.blocks : runs.dq) = r;
+    (std::string(how) == "auto" ? runs.y_blocks : runs.y_dq) = pick(ctx);
+  }
+  EXPECT_EQ(runs.blocks.stats.jacobian, "blocks");
+  EXPECT_EQ(runs.dq.stats.jacobian, "difference_quotients");
+  EXPECT_EQ(runs.blocks.stats.dq_evaluations, 0);
+  EXPECT_GT(runs.blocks.stats.jacobians, 0);
+  return runs;
+}
+
+TEST(StiffJacobian, HeatRodBlocksAgreeWithDifferenceQuotients) {
+  const auto r =
+      run_both("diagrams/stiff/heat_rod_50.yaml", [](const Context& c) { return final_row(c, "scope"); });
+  const Vec exact = heat_rod_exact(0.1);
+  EXPECT_LT(weighted_error(r.y_blocks, exact, 1e-8, 1e-10), 100);
+  EXPECT_LT(weighted_error(r.y_dq, exact, 1e-8, 1e-10), 100);
+  EXPECT_LT(weighted_error(r.y_blocks, r.y_dq, 1e-8, 1e-10), 100);
+  EXPECT_EQ(r.dq.stats.dq_evaluations, kRod * r.dq.stats.jacobians);
+  EXPECT_LT(r.blocks.stats.evaluations, r.dq.stats.evaluations);
+}
+
+TEST(StiffJacobian, StiffMotorBlocksAgreeWithDifferenceQuotients) {
+  const auto at_1_5 = [](const Context& c) {
+    const ScopeLog* log = c.log("scope");
+    return Vec{log->at(1500, 1), log->at(1500, 2)};
+  };
+  const auto r = run_both("diagrams/examples/stiff_motor.yaml", at_1_5);
+  EXPECT_LT(weighted_error(r.y_blocks, motor_exact(1.5), 1e-6, 1e-9), 100);
+  EXPECT_LT(weighted_error(r.y_dq, motor_exact(1.5), 1e-6, 1e-9), 100);
+  EXPECT_LT(weighted_error(r.y_blocks, r.y_dq, 1e-6, 1e-9), 100);
+  EXPECT_EQ(r.dq.stats.dq_evaluations, 2 * r.dq.stats.jacobians);
+}
+
 // The Robertson example: y1 + y2 + y3 = 1 holds for the exact solution (the three rates sum to zero), and
 // BDF keeps linear invariants to rounding and the Newton tolerance.
 TEST(RobertsonExample, ConservesMassWithBdf) {
