@@ -1,7 +1,8 @@
 // cvode_plain: the stiff problems of diagrams/stiff/ solved by SUNDIALS CVODE called directly, the baseline
 // that blocksim's `solver: {method: bdf}` is measured against (scripts/stiff_bench.sh). CVODE is set up as a
-// plain C++ user would and as blocksim's bdf does: BDF, Newton iteration, the dense direct linear solver, no
-// Jacobian function (CVODE's difference quotients, one derivative evaluation per state), the scalar
+// plain C++ user would and as blocksim's bdf does under `jacobian: dq`: BDF, Newton iteration, the dense
+// direct linear solver, no Jacobian function (CVODE's difference quotients, one derivative evaluation per
+// state), the scalar
 // tolerances of each diagram, and no other option changed except the step limit (the default 500 ends ROBER
 // early).
 //

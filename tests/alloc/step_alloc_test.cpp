@@ -150,21 +150,22 @@ connections: [x -> s.u1, half -> s.u2, s -> half, s -> s2.u1, f -> s2.u2, s2 -> 
 }
 
 // bdf with the Jacobian from the blocks' partials (scheduler/jacobian.cpp): its seeds, rows and partial
-// matrices are laid out once per run. A stiff pair fed back through a saturation times a sine,
-// max_step bounding the steps so that the longer run has ten times as many.
+// matrices are laid out once per run. A stiff pair driven by a sine and fed back through a saturation times
+// the sine, max_step bounding the steps so that the longer run has ten times as many.
 TEST(StepAllocation, BlockJacobianDoesNotAllocatePerStep) {
   testing::TempDir dir;
   const std::string path = dir.write("stiff.yaml", R"yaml(name: stiff
-solver: {method: bdf, t_end: 1.0, max_step: 0.01}
+solver: {method: bdf, t_end: 1.0, max_step: 0.002}
 blocks:
   - {name: drive, type: sine, params: {frequency: 3}}
-  - {name: x, type: integrator, params: {x0: [0.5, 0.0]}}
+  - {name: x, type: integrator, params: {x0: [0.0, 0.0]}}
   - {name: A, type: gain, params: {k: [[-1000, 1], [1, -2]]}}
   - {name: lim, type: saturation, params: {lower: -0.8, upper: 0.8}}
   - {name: sq, type: product, params: {ops: "**"}}
-  - {name: s, type: sum, params: {signs: "++"}}
+  - {name: s, type: sum, params: {signs: "+++"}}
   - {name: scope, type: scope, params: {labels: [x1, x2]}}
-connections: [x -> A, x -> lim, lim -> sq.u1, drive -> sq.u2, sq -> s.u1, A -> s.u2, s -> x, x -> scope]
+connections: [x -> A, x -> lim, lim -> sq.u1, drive -> sq.u2, sq -> s.u1, A -> s.u2, drive -> s.u3, s -> x,
+              x -> scope]
 )yaml");
   expect_no_per_step_allocation(path);
 }
