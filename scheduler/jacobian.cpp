@@ -67,8 +67,9 @@ bool Engine::set_up_jacobian(std::string& why) {
     const auto& w = d_.compiled(b).out_w;
     for (int wo : w) seed_of[b].push_back(rows), rows += static_cast<size_t>(wo);
   }
-  jac_seed_.assign(rows * nx, 0.0);
-  jac_rows_.assign(nx * nx, 0.0);
+  jac_rows_begin_ = rows;
+  jac_seed_.assign((rows + nx) * nx, 0.0);
+  jac_span_.assign(rows + nx, {nx, 0});
   jac_blocks_.reserve(needed.size());
   for (size_t b : needed) {
     const CompiledBlock& cb = d_.compiled(b);
@@ -81,19 +82,49 @@ bool Engine::set_up_jacobian(std::string& why) {
   return true;
 }
 
-namespace {
-// row += v * from, over n doubles.
-void axpy(double* row, double v, const double* from, size_t n) {
-  for (size_t k = 0; k < n; ++k) row[k] += v * from[k];
-}
-}  // namespace
-
 void Engine::jacobian(double t, const double* x, double* J) {
   const auto nx = static_cast<size_t>(c_.solver_states());
   double* cx = c_.x().data();
   if (x != cx) std::copy(x, x + nx, cx);
   run_outputs(run_stage_, t);
+  // Row k of jac_seed_ is zero outside its span [lo, hi) (rows of the rod's seeds hold one to three
+  // nonzeros): a row is cleared over its span before it is computed again, and adding a row touches only
+  // the other row's span, so the cost follows the seeds' nonzeros rather than nx per row.
   double* seed = jac_seed_.data();
+  const auto clear_row = [&](size_t k) {
+    JacobianSpan& sp = jac_span_[k];
+    if (sp.lo < sp.hi) std::fill(seed + k * nx + sp.lo, seed + k * nx + sp.hi, 0.0);
+    sp = {nx, 0};
+  };
+  const auto add_entry = [&](size_t k, size_t col, double v) {
+    seed[k * nx + col] += v;
+    JacobianSpan& sp = jac_span_[k];
+    sp.lo = std::min(sp.lo, col), sp.hi = std::max(sp.hi, col + 1);
+  };
+  const auto add_row = [&](size_t k, double v, size_t from) {
+    const JacobianSpan f = jac_span_[from];
+    double* row = seed + k * nx;
+    const double* src = seed + from * nx;
+    for (size_t c = f.lo; c < f.hi; ++c) row[c] += v * src[c];
+    JacobianSpan& sp = jac_span_[k];
+    if (f.lo < f.hi) sp.lo = std::min(sp.lo, f.lo), sp.hi = std::max(sp.hi, f.hi);
+  };
+  // The nonzero entries of a partial matrix, as (row, column, value). Most entries are zero (a gain's
+  // partials are a diagonal, a demux's an identity in a wide matrix), so the scan skips four at a time.
+  const auto each_nonzero = [](const Partials::Matrix& m, const auto& f) {
+    const double* a = m.data();
+    const auto rows = static_cast<size_t>(m.rows()), size = rows * static_cast<size_t>(m.cols());
+    size_t k = 0;
+    const auto one = [&](size_t i) {
+      if (a[i] != 0) f(i % rows, i / rows, a[i]);
+    };
+    for (; k + 4 <= size; k += 4) {
+      if ((a[k] != 0) | (a[k + 1] != 0) | (a[k + 2] != 0) | (a[k + 3] != 0)) {
+        for (size_t i = k; i < k + 4; ++i) one(i);
+      }
+    }
+    for (; k < size; ++k) one(k);
+  };
   for (JacobianBlock& jb : jac_blocks_) {
     Context::Slot& s = c_.slot(jb.block);
     s.io.t = t;
@@ -104,53 +135,35 @@ void Engine::jacobian(double t, const double* x, double* J) {
     const auto& outs = blk.output_ports();
     const auto& ins = blk.input_ports();
     for (size_t o = 0; o < outs.size(); ++o) {
-      double* dy = seed + jb.out_seed[o] * nx;
+      const size_t first = jb.out_seed[o];
       const auto rows = static_cast<size_t>(d_.compiled(jb.block).out_w[o]);
-      std::fill(dy, dy + rows * nx, 0.0);
-      const auto p = jb.d.dy_dx(static_cast<int>(o));
-      for (Eigen::Index c = 0; c < p.cols(); ++c) {
-        for (Eigen::Index r = 0; r < p.rows(); ++r)
-          dy[static_cast<size_t>(r) * nx + s.x_begin + static_cast<size_t>(c)] += p(r, c);
-      }
+      for (size_t r = 0; r < rows; ++r) clear_row(first + r);
+      each_nonzero(jb.d.dy_dx(static_cast<int>(o)),
+                   [&](size_t r, size_t c, double v) { add_entry(first + r, s.x_begin + c, v); });
       if (!outs[o].feedthrough) continue;
       for (size_t i = 0; i < ins.size(); ++i) {
         if (!ins[i].feedthrough || jb.in_seed[i] == kNoSeed) continue;
-        const double* du = seed + jb.in_seed[i] * nx;
-        const auto q = jb.d.dy_du(static_cast<int>(o), static_cast<int>(i));
-        for (Eigen::Index c = 0; c < q.cols(); ++c) {
-          for (Eigen::Index r = 0; r < q.rows(); ++r) {
-            if (const double v = q(r, c); v != 0)
-              axpy(dy + static_cast<size_t>(r) * nx, v, du + static_cast<size_t>(c) * nx, nx);
-          }
-        }
+        each_nonzero(jb.d.dy_du(static_cast<int>(o), static_cast<int>(i)),
+                     [&](size_t r, size_t c, double v) { add_row(first + r, v, jb.in_seed[i] + c); });
       }
     }
   }
-  double* rows = jac_rows_.data();
-  std::fill(jac_rows_.begin(), jac_rows_.end(), 0.0);
+  // J's rows follow the seeds in jac_seed_, at jac_rows_begin_ + state.
+  for (size_t r = 0; r < nx; ++r) clear_row(jac_rows_begin_ + r);
   for (JacobianBlock& jb : jac_blocks_) {
     if (!jb.stateful) continue;
-    const Context::Slot& s = c_.slot(jb.block);
-    double* top = rows + s.x_begin * nx;
-    const auto p = jb.d.dxdot_dx();
-    for (Eigen::Index c = 0; c < p.cols(); ++c) {
-      for (Eigen::Index r = 0; r < p.rows(); ++r)
-        top[static_cast<size_t>(r) * nx + s.x_begin + static_cast<size_t>(c)] += p(r, c);
-    }
+    const size_t top = jac_rows_begin_ + c_.slot(jb.block).x_begin, xb = c_.slot(jb.block).x_begin;
+    each_nonzero(jb.d.dxdot_dx(), [&](size_t r, size_t c, double v) { add_entry(top + r, xb + c, v); });
     for (size_t i = 0; i < jb.in_seed.size(); ++i) {
       if (jb.in_seed[i] == kNoSeed) continue;
-      const double* du = seed + jb.in_seed[i] * nx;
-      const auto q = jb.d.dxdot_du(static_cast<int>(i));
-      for (Eigen::Index c = 0; c < q.cols(); ++c) {
-        for (Eigen::Index r = 0; r < q.rows(); ++r) {
-          if (const double v = q(r, c); v != 0)
-            axpy(top + static_cast<size_t>(r) * nx, v, du + static_cast<size_t>(c) * nx, nx);
-        }
-      }
+      each_nonzero(jb.d.dxdot_du(static_cast<int>(i)),
+                   [&](size_t r, size_t c, double v) { add_row(top + r, v, jb.in_seed[i] + c); });
     }
   }
+  std::fill(J, J + nx * nx, 0.0);
   for (size_t r = 0; r < nx; ++r) {
-    for (size_t c = 0; c < nx; ++c) J[c * nx + r] = rows[r * nx + c];
+    const size_t k = jac_rows_begin_ + r;
+    for (size_t c = jac_span_[k].lo; c < jac_span_[k].hi; ++c) J[c * nx + r] = seed[k * nx + c];
   }
 }
 
