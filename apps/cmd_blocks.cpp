@@ -42,6 +42,13 @@ void print_one(const BlockInfo& info, bool with_example) {
     const auto block = info.make(params_from_yaml(info, info.example, "example", example_dir()));
     print_ports("inputs", port_lines(block->input_ports()));
     print_ports("outputs", port_lines(block->output_ports()));
+    // bdf and adams assemble the Jacobian from these where every block on a path from a state to a
+    // derivative gives them (README, "Solvers").
+    const char* partials = block->input_ports().empty()    ? "none needed (no inputs)"
+                           : block->output_ports().empty() ? "none needed (no outputs)"
+                           : block->provides_partials()    ? "yes"
+                                                           : "no (bdf, adams: difference quotients)";
+    std::cout << "  jacobian partials: " << partials << "\n";
   } catch (const InputError& e) {
     // A program moved out of its source tree, run elsewhere, finds no robot file for the example: the
     // catalogue still lists everything else and says why the ports are missing.

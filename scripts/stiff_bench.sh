@@ -5,7 +5,9 @@
 # (bench/scipy_stiff.py) and `blocksim run --stats` with the diagrams' solver bdf. Prints one table (steps,
 # derivative evaluations, solve ms, correct digits) and the targets. Times are the best of REPEAT runs
 # (the machine may be shared); figures are machine-specific: printed, never asserted. Without the bdf solver
-# in BUILD_DIR's blocksim the blocksim rows say so and the table has the other tools only.
+# in BUILD_DIR's blocksim the blocksim rows say so and the table has the other tools only. A last table sets
+# the heated rod and the stiff motor (diagrams/examples/stiff_motor.yaml) on blocksim bdf with the Jacobian
+# from the blocks' partials (solver.jacobian: auto) beside CVODE's difference quotients (jacobian: dq).
 # Usage: scripts/stiff_bench.sh BUILD_DIR [REPEAT]   (REPEAT: blocksim runs, default 5; SCIPY_REPEAT: 3)
 set -u
 cd "$(dirname "$0")/.."
@@ -164,5 +166,42 @@ for p in "${problems[@]}"; do
   trow "$p" "scd: blocksim, fastest scipy, scipy BDF" "$b_scd" \
     ">= $fastest_scd, >= $(field "$s" "$p" BDF scd)"
 done
-echo "raw: $out/{cvode_plain,scipy,blocksim}.txt"
+
+# The Jacobian: the blocks' partials (solver.jacobian: auto, the default where every block on a path gives
+# them) against CVODE's difference quotients (jacobian: dq), on the stiff diagrams built of such blocks. Each
+# row of out/bench/stiff/jacobian.txt: "problem jacobian steps evals dq_evals jacs solve_ms".
+jrow() { printf '%-12s %-22s %7s %8s %9s %6s %10s\n' "$@"; }
+: >"$out/jacobian.txt"
+if [ -z "$bdf_note" ]; then
+  jtmp=$(mktemp -d)
+  for f in diagrams/stiff/heat_rod_50.yaml diagrams/examples/stiff_motor.yaml; do
+    p=$(basename "$f" .yaml)
+    for how in auto dq; do
+      sed "s/^solver: {/solver: {jacobian: $how, /" "$f" >"$jtmp/$p.yaml"
+      best="" line=""
+      for _ in $(seq "$repeat"); do
+        rm -rf "$jtmp/run"
+        if ! "$bin" run "$jtmp/$p.yaml" --stats --out "$jtmp/run" >"$jtmp/stdout" 2>"$jtmp/stderr"; then
+          echo "stiff_bench.sh: blocksim run $f (jacobian: $how) failed: $(cat "$jtmp/stderr")" >&2
+          status=1
+          continue 2
+        fi
+        secs=$(awk '$1 == "solve_seconds" { print $2 }' "$jtmp/stdout")
+        best=$(minof "$best" "$(awk -v s="$secs" 'BEGIN { printf "%.3f", s * 1e3 }')")
+        line=$(awk '{ v[$1] = $2 } END { print v["jacobian"], v["steps"], v["evaluations"], v["dq_evaluations"], v["jacobians"] }' "$jtmp/stdout")
+      done
+      echo "$p $line $best" >>"$out/jacobian.txt"
+    done
+  done
+  rm -rf "$jtmp"
+  echo
+  echo "Jacobian (blocksim bdf): the blocks' partials (jacobian: auto) vs difference quotients (jacobian: dq);"
+  echo "evals: every derivative evaluation, dq evals: those of the difference quotients; solve ms: best of $repeat"
+  jrow problem jacobian steps evals "dq evals" jacs "solve ms"
+  jrow ------- -------- ----- ----- -------- ---- --------
+  while read -r p kind steps evals dq jacs ms; do
+    jrow "$p" "$kind" "$steps" "$evals" "$dq" "$jacs" "$ms"
+  done <"$out/jacobian.txt"
+fi
+echo "raw: $out/{cvode_plain,scipy,blocksim,jacobian}.txt"
 exit $status
