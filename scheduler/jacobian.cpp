@@ -3,8 +3,8 @@
 // dY = dy/dx S + sum_i dy/du_i dU_i (S: the block's states among all of them, dU_i: the seed of what input i
 // reads), then each stateful block's rows of J, dxdot/dx S + sum_i dxdot/du_i dU_i. Outputs read only
 // their feedthrough inputs, so the seeds follow the feedthrough order; the derivatives read any input, so J's
-// rows come after every seed. A partial matrix is mostly zeros (a gain's diagonal, a mux's identity), so each
-// nonzero entry adds one row of nx() doubles: the cost is the partials' nonzeros times nx().
+// rows come after every seed. A partial matrix is mostly zeros (a gain's diagonal, a mux's identity) and so
+// is a seed row: each nonzero partial entry adds one seed row over the span of columns where it is nonzero.
 #include <algorithm>
 
 #include "scheduler/engine.hpp"
