@@ -31,11 +31,23 @@ PortRef parse_port_ref(const std::string& text, const SourceLoc& loc) {
   return r;
 }
 
+void require_jacobian(const std::string& v, const SourceLoc& loc) {
+  static const std::vector<std::string> kinds = {"auto", "dq"};
+  if (v == kinds[0] || v == kinds[1]) return;
+  InputError err(loc,
+                 "solver jacobian must be auto (the blocks' partials where they all give them) or dq "
+                 "(difference quotients), not '" +
+                     v + "'");
+  const std::string guess = closest_match(v, kinds);
+  if (!guess.empty()) err.add_note("did you mean '" + guess + "'?");
+  throw err;
+}
+
 void parse_solver(const YAML::Node& node, const std::string& file, SolverSpec& s) {
   require_map(node, file, "solver");
   check_keys(node, file,
              {"method", "t_end", "dt", "log_dt", "rtol", "atol", "max_step", "initial_step", "max_order",
-              "event_tol", "zeno_events", "zeno_span", "max_magnitude"},
+              "jacobian", "event_tol", "zeno_events", "zeno_span", "max_magnitude"},
              "solver");
   s.loc = loc_of(node, file);
   for (const auto& kv : node) {
@@ -44,6 +56,11 @@ void parse_solver(const YAML::Node& node, const std::string& file, SolverSpec& s
     if (key == "method") {
       s.method = yaml_string(kv.second, file, "solver method");
       require_solver(s.method, loc_of(kv.second, file));
+      continue;
+    }
+    if (key == "jacobian") {
+      s.jacobian = yaml_string(kv.second, file, "solver jacobian");
+      require_jacobian(s.jacobian, loc_of(kv.second, file));
       continue;
     }
     const double v = yaml_number(kv.second, file, "solver " + key);
@@ -104,6 +121,8 @@ std::vector<std::string> solver_warnings(const SolverSpec& s) {
     for (const char* key : {"rtol", "atol", "max_step", "initial_step", "event_tol"})
       ignored(key, "the variable-step solvers dopri5, bdf and adams; " + s.method + " takes steps of dt");
   }
+  if (s.method != "bdf" && s.method != "adams")
+    ignored("jacobian", "bdf and adams, which solve a Newton iteration");
   return out;
 }
 
@@ -143,6 +162,7 @@ void validate_solver(const SolverSpec& s) {
     }
     return;
   }
+  require_jacobian(s.jacobian, field_loc(s, "jacobian"));
   if (!(s.rtol > 0) || !(s.atol > 0))
     throw InputError(field_loc(s, s.rtol > 0 ? "atol" : "rtol"),
                      s.method + " needs rtol > 0 and atol > 0, got rtol=" + format_number(s.rtol) +

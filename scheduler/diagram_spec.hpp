@@ -21,10 +21,14 @@ struct SolverSpec {
   double max_step = 0;      // variable-step solvers, 0: no limit
   double initial_step = 0;  // variable-step solvers, 0: dopri5 starts at dt, bdf/adams estimate it
   int max_order = 0;        // bdf (1-5, default 5), adams (1-12, default 12)
-  double event_tol = 1e-15;
+  // bdf, adams: "auto" assembles the Newton iteration's Jacobian from the blocks' partials where every block
+  // on a path from a state to a derivative provides them, else takes CVODE's difference quotients; "dq"
+  // always takes the difference quotients.
+  std::string jacobian = "auto";
+  double event_tol = 1e-15;  // a crossing is located to within event_tol * max(1, |t|) seconds
   // A state or signal past this magnitude stops the run like a NaN does, naming the block and the time: no
   // physical diagram reaches it, a diverging one does long before it overflows.
-  double max_magnitude = 1e100;  // a crossing is located to within event_tol * max(1, |t|) seconds
+  double max_magnitude = 1e100;
   // Zeno behaviour: more than zeno_events events within zeno_span seconds (a cascade at one instant, bounces
   // that come ever faster, chatter: more than 10^6 events per second by default) stop the run.
   int zeno_events = 10;
