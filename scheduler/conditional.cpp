@@ -69,7 +69,8 @@ void Engine::set_up_groups() {
     group_of_[b] = g;
     if (g >= 0) groups_[static_cast<size_t>(g)].members.push_back(b);
   }
-  all_ = {order_, stage_order_, zc_order_, stateful_, discrete_, run_order_, run_stage_, run_zc_};
+  all_ = {order_,       stage_order_, zc_order_,  stateful_, discrete_,
+          every_major_, run_order_,   run_stage_, run_zc_};
 }
 
 void Engine::start_groups() {
@@ -97,6 +98,7 @@ void Engine::refilter() {
   keep(all_.zc, zc_order_);
   keep(all_.stateful, stateful_);
   keep(all_.discrete, discrete_);
+  keep(all_.every_major, every_major_);
   // The lists as run hold an algebraic loop as one unit (loop_unit_ + k): it runs whenever its lists do.
   const auto keep_units = [&](const std::vector<size_t>& all, std::vector<size_t>& on) {
     on.clear();

@@ -81,7 +81,7 @@ class Engine {
   void fail_nonfinite(double t);
 
  private:
-  friend void step_loop(Engine& e, Solver& solver);                           // scheduler/step_loop.cpp
+  friend void step_loop(Engine& e, Solver& solver);                                // scheduler/step_loop.cpp
   friend double locate_crossing(Engine& e, Solver& solver, double t0, double t1);  // the same
 
   // ---- enabled and triggered subsystems (scheduler/conditional.cpp); nothing without them ----
@@ -140,7 +140,8 @@ class Engine {
   void surfaces(std::vector<double>& g);  // every surface, from the outputs as they are
   // Outputs of the blocks the surfaces read at (t, x in the context), modes held; then the surfaces.
   void surfaces_at(double t, std::vector<double>& g);
-  // Which surfaces crossed from `before` to `after`, in their directions, into fired_ (+1, -1, 0). True if any.
+  // Which surfaces crossed from `before` to `after`, in their directions, into fired_ (+1, -1, 0). True if
+  // any.
   bool crossed(const std::vector<double>& before, const std::vector<double>& after);
   void surfaces_just_after(double t);
   // The events of fired_ at t: every block's event(), the records, the Zeno count. Returns whether a state
@@ -160,6 +161,9 @@ class Engine {
   std::vector<size_t> run_order_, run_stage_, run_zc_;
   size_t loop_unit_ = 0;  // the number of blocks
   std::vector<size_t> stateful_, discrete_;
+  // Blocks with discrete states but no sample time (memory): update() at every major step, after the
+  // sampled blocks' updates. A triggered subsystem's blocks are left out: they update at its edges only.
+  std::vector<size_t> every_major_;
   std::vector<std::pair<size_t, size_t>> scanned_;  // (begin, size) in the signals: the live blocks' outputs
   std::vector<double> breakpoints_;
   std::vector<double> atol_;
@@ -195,7 +199,7 @@ class Engine {
   std::vector<char> block_on_;  // per block: runs now (empty without groups)
   std::vector<int> group_of_;
   struct Lists {
-    std::vector<size_t> order, stage, zc, stateful, discrete, run_order, run_stage, run_zc;
+    std::vector<size_t> order, stage, zc, stateful, discrete, every_major, run_order, run_stage, run_zc;
   } all_;  // the execution lists with every block; order_, stage_order_, … are these filtered
   bool restart_ = false;  // what runs changed at the last major step: the solver's history is void
 };

@@ -36,6 +36,9 @@ Engine::Engine(Context& ctx, const SolverSpec& solver, const SolverInfo& info, c
     if (!live_[b]) continue;
     if (!slot.discrete && slot.io.nx_ > 0) stateful_.push_back(b);
     if (slot.discrete) discrete_.push_back(b);
+    const int g = d_.block(b).group;
+    if (!slot.discrete && slot.io.nz_ > 0 && (g < 0 || !d_.groups()[static_cast<size_t>(g)].trigger))
+      every_major_.push_back(b);
   }
   stage_order_ = reached_from(stateful_, run_stage_);
   lay_out_surfaces();
@@ -70,7 +73,8 @@ RunResult Engine::run() {
     solver->add_stats(result_.stats);
   }
   result_.t = t_;
-  result_.stats.solve_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+  result_.stats.solve_seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
   return result_;
 }
 
@@ -216,7 +220,8 @@ void Engine::lay_out_atol() {
     if (given.empty()) continue;
     const Context::Slot& s = c_.slot(b);
     for (int i = 0; i < s.io.nx_; ++i)
-      atol_[s.x_begin + static_cast<size_t>(i)] = given.size() == 1 ? given[0] : given[static_cast<size_t>(i)];
+      atol_[s.x_begin + static_cast<size_t>(i)] =
+          given.size() == 1 ? given[0] : given[static_cast<size_t>(i)];
   }
 }
 
@@ -288,6 +293,7 @@ bool Engine::major(double t, bool force_row) {
     }
     while (hit(s, t)) ++s.hit;
   }
+  for (size_t b : every_major_) c_.block(b).update(c_.slot(b).io);
   if (!groups_.empty()) finish_triggers();
   return !budget_exceeded(t);
 }

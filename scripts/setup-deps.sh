@@ -2,8 +2,10 @@
 # Installs the Debian packages blocksim needs, and only those that are missing.
 # Silent when everything is present; as root it installs with apt-get, otherwise it says what to run.
 set -euo pipefail
+# python3-numpy and python3-scipy: the reference the discrete LTI blocks' test compares with (scipy.signal).
 packages=(cmake ninja-build ccache g++ clang libeigen3-dev libyaml-cpp-dev libgtest-dev libgmock-dev libbenchmark-dev
-          libcli11-dev libmuparser-dev gnuplot-nox graphviz libopenmpi-dev openmpi-bin libsundials-dev)
+          libcli11-dev libmuparser-dev gnuplot-nox graphviz libopenmpi-dev openmpi-bin libsundials-dev
+          python3-numpy python3-scipy)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

@@ -76,9 +76,10 @@ class BlockIo {
   // where it computes with the modes it holds, so that every output is smooth inside a solver step and the
   // engine can locate where the surfaces cross.
   bool major = false;
-  // True for the whole run when its solver locates zero crossings (dopri5, bdf, adams). The fixed-step solvers
-  // (euler, rk4) do not: they look at the surfaces at major steps only, as Simulink's fixed-step solvers do,
-  // and a block whose fixed-step behaviour predates events (the limited integrator) keeps it there.
+  // True for the whole run when its solver locates zero crossings (dopri5, bdf, adams). The fixed-step
+  // solvers (euler, rk4) do not: they look at the surfaces at major steps only, as Simulink's fixed-step
+  // solvers do, and a block whose fixed-step behaviour predates events (the limited integrator) keeps it
+  // there.
   bool locates_events = false;
 
   std::span<const double> in(int i) const { return {in_[i], static_cast<size_t>(in_w_[i])}; }
@@ -173,7 +174,9 @@ class Block {
 
   virtual void outputs(const BlockIo& io) const = 0;
   virtual void derivatives(const BlockIo& /*io*/) const {}
-  virtual void update(const BlockIo& /*io*/) const {}  // discrete states, at sample hits
+  // Discrete states, at sample hits; a block with discrete states but no sample_time (memory) at every
+  // major step, after the log row and the sampled blocks' updates.
+  virtual void update(const BlockIo& /*io*/) const {}
   // After each accepted step: keep continuous states inside limits (a limited integrator). Default: nothing.
   virtual void constrain(const BlockIo& /*io*/) const {}
   // Times in (0, t_end] where outputs jump (step edges, pulse edges): every solver lands on them.

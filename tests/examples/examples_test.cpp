@@ -8,9 +8,12 @@
 namespace blocksim {
 namespace {
 
-std::string example(const std::string& name) { return std::string(BLOCKSIM_SOURCE_DIR) + "/diagrams/examples/" + name; }
+std::string example(const std::string& name) {
+  return std::string(BLOCKSIM_SOURCE_DIR) + "/diagrams/examples/" + name;
+}
 
-// m x'' + c x' + k x = u(t - 1): the underdamped step response, x = (1/k)(1 - e^(-z w t)(cos wd t + z/sqrt(1-z^2) sin wd t)).
+// m x'' + c x' + k x = u(t - 1): the underdamped step response, x = (1/k)(1 - e^(-z w t)(cos wd t +
+// z/sqrt(1-z^2) sin wd t)).
 TEST(Examples, MassSpringDamperMatchesTheClosedForm) {
   auto d = Diagram::load(example("mass_spring_damper.yaml"));
   Context ctx(d);
@@ -23,7 +26,10 @@ TEST(Examples, MassSpringDamperMatchesTheClosedForm) {
   double worst = 0;
   for (size_t i = 0; i < t.size(); ++i) {
     const double s = t[i] - 1.0;
-    const double exact = s <= 0 ? 0.0 : (1 / k) * (1 - std::exp(-z * wn * s) * (std::cos(wd * s) + z / std::sqrt(1 - z * z) * std::sin(wd * s)));
+    const double exact =
+        s <= 0 ? 0.0
+               : (1 / k) * (1 - std::exp(-z * wn * s) *
+                                    (std::cos(wd * s) + z / std::sqrt(1 - z * z) * std::sin(wd * s)));
     worst = std::max(worst, std::abs(x[i] - exact));
   }
   EXPECT_LT(worst, 1e-7);
@@ -39,7 +45,8 @@ TEST(Examples, VanDerPolPeriodMatchesThePublishedValue) {
   const auto x = testing::column(ctx, "scope", "x");
   std::vector<double> up;  // upward zero crossings, linearly interpolated
   for (size_t i = 1; i < t.size(); ++i) {
-    if (x[i - 1] < 0 && x[i] >= 0) up.push_back(t[i - 1] + (t[i] - t[i - 1]) * (-x[i - 1]) / (x[i] - x[i - 1]));
+    if (x[i - 1] < 0 && x[i] >= 0)
+      up.push_back(t[i - 1] + (t[i] - t[i - 1]) * (-x[i - 1]) / (x[i] - x[i - 1]));
   }
   ASSERT_GE(up.size(), 4u);
   const double period = (up.back() - up[up.size() - 3]) / 2;  // on the limit cycle (late crossings)
@@ -54,6 +61,26 @@ TEST(Examples, MultiratePiReachesTheReference) {
   const auto y = testing::column(ctx, "scope", "y");
   EXPECT_NEAR(y.back(), 1.0, 0.01);
   EXPECT_LT(*std::max_element(y.begin(), y.end()), 1.3);
+}
+
+// The discrete PI as one discrete_transfer_fcn against the loop's recurrence at the hits (in the file).
+TEST(Examples, DiscretePiTransferFunctionFollowsTheSampledRecurrence) {
+  auto d = Diagram::load(example("discrete_pi.yaml"));
+  Context ctx(d);
+  ASSERT_TRUE(simulate(ctx, d->solver()).ok);
+  const auto y = testing::column(ctx, "scope", "y"), u = testing::column(ctx, "scope", "u");
+  ASSERT_EQ(y.size(), 201u);
+  const double kp = 2, ki = 10, tau = 0.2, T = 0.01, r = 1, a = std::exp(-T / tau);
+  double yk = 0, uk = 0, e_prev = 0, worst = 0;
+  for (size_t k = 0; k < y.size(); ++k) {
+    const double ek = r - yk;
+    uk = uk + kp * ek + (ki * T - kp) * e_prev;
+    worst = std::max({worst, std::abs(y[k] - yk), std::abs(u[k] - uk)});
+    e_prev = ek;
+    yk = a * yk + (1 - a) * uk;
+  }
+  EXPECT_LT(worst, 1e-9);
+  EXPECT_NEAR(y.back(), r, 1e-3);  // integral action
 }
 
 }  // namespace
