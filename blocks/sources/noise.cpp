@@ -6,28 +6,16 @@
 #include <cstdint>
 #include <numbers>
 
+#include "blocks/sources/counter_rng.hpp"
+
 namespace blocksim {
 
 namespace {
 
-// splitmix64's output function (Steele, Lea, Flood 2014): a strong 64-bit mixer. Applied to a counter it is a
-// counter-based generator, so the whole stream state is the sample index.
-constexpr uint64_t mix64(uint64_t z) {
-  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ULL;
-  z = (z ^ (z >> 27)) * 0x94D049BB133111EBULL;
-  return z ^ (z >> 31);
-}
-constexpr uint64_t kGolden = 0x9E3779B97F4A7C15ULL;
-
-// A uniform number in (0, 1] from the top 53 bits (never 0, so log() below is finite).
-double uniform(uint64_t bits) {
-  return static_cast<double>((bits >> 11) + 1) * 0x1.0p-53;
-}
-
 class Noise final : public Block {
  public:
   explicit Noise(const Params& p)
-      : variance_(p.vector("variance")), key_(mix64(static_cast<uint64_t>(p.integer("seed")) * kGolden + 1)) {
+      : variance_(p.vector("variance")), key_(rng_key(static_cast<uint64_t>(p.integer("seed")))) {
     if (variance_.size() == 0) p.fail("variance", "needs at least one number");
     add_output("y", static_cast<int>(variance_.size()), {"the noise samples", "length of variance"});
     set_states(0, 1);  // z[0]: index of the current sample (exact as a double up to 2^53 samples)
@@ -45,8 +33,8 @@ class Noise final : public Block {
       // Component j of sample k uses counters 2c and 2c+1 with c = k*n + j: independent streams per
       // component.
       const uint64_t c = sample * n + j;
-      const double u1 = uniform(mix64(key_ + (2 * c) * kGolden));
-      const double u2 = uniform(mix64(key_ + (2 * c + 1) * kGolden));
+      const double u1 = uniform_draw(key_, 2 * c);
+      const double u2 = uniform_draw(key_, 2 * c + 1);
       const double gauss =
           std::sqrt(-2.0 * std::log(u1)) * std::cos(2.0 * std::numbers::pi * u2);  // Box–Muller
       // Simulink's Band-Limited White Noise: variance is the noise power (PSD height), the samples have
