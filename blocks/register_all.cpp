@@ -10,7 +10,7 @@ namespace blocksim {
 BlockInfo constant_info(), step_info(), ramp_info(), sine_info(), pulse_info(), clock_info(), noise_info(),
     piecewise_info(), signal_generator_info(), chirp_info();
 BlockInfo gain_info(), sum_info(), product_info(), mux_info(), demux_info(), saturation_info(), abs_info(),
-    function_info(), quantizer_info(), lookup_1d_info(), min_max_info();
+    function_info(), quantizer_info(), lookup_1d_info(), min_max_info(), lookup_2d_info();
 BlockInfo relay_info(), dead_zone_info(), hit_crossing_info(), sign_info(), switch_info(),
     coulomb_friction_info();
 BlockInfo relational_operator_info(), logical_operator_info();
@@ -42,7 +42,7 @@ const Registry& builtin_registry() {
           signal_generator_info, chirp_info}},
         {"math",
          {gain_info, sum_info, product_info, mux_info, demux_info, saturation_info, abs_info, function_info,
-          quantizer_info, lookup_1d_info, min_max_info}},
+          quantizer_info, lookup_1d_info, min_max_info, lookup_2d_info}},
         {"discontinuities",
          {relay_info, dead_zone_info, hit_crossing_info, sign_info, switch_info, coulomb_friction_info}},
         {"logic", {relational_operator_info, logical_operator_info}},

@@ -1,8 +1,9 @@
 // y = piecewise-linear interpolation of the table (x, y) at u, elementwise; clipped or extrapolated ends.
 #include "blocks/framework/registry.hpp"
 
-#include <algorithm>
 #include <string>
+
+#include "blocks/math/breakpoints.hpp"
 
 namespace blocksim {
 
@@ -10,19 +11,10 @@ namespace {
 
 class Lookup1d final : public Block {
  public:
-  explicit Lookup1d(const Params& p) : x_(p.vector("x")), y_(p.vector("y")) {
-    if (x_.size() < 2) p.fail("x", "needs at least two breakpoints");
+  explicit Lookup1d(const Params& p) : x_(read_breakpoints(p, "x")), y_(p.vector("y")) {
     if (y_.size() != x_.size()) {
       p.fail("y", "has " + std::to_string(y_.size()) + " values but x has " + std::to_string(x_.size()) +
                       " breakpoints (give one value per breakpoint)");
-    }
-    for (Eigen::Index i = 1; i < x_.size(); ++i) {
-      // Strictly: a repeated breakpoint would make the slope of its segment 0/0.
-      if (!(x_(i) > x_(i - 1))) {
-        p.fail("x", "must be strictly increasing (breakpoint " + std::to_string(i + 1) +
-                        " is not above the one "
-                        "before it)");
-      }
     }
     const std::string& e = p.string("extrapolate");
     if (e != "clip" && e != "linear") p.fail("extrapolate", "must be 'clip' or 'linear', not '" + e + "'");
@@ -44,11 +36,9 @@ class Lookup1d final : public Block {
       if (u <= x_(0)) return y_(0);
       if (u >= x_(n - 1)) return y_(n - 1);
     }
-    // Segment [x_j, x_j+1] with x_j <= u < x_j+1; outside the table the end segments are extended (linear).
-    const double* first = x_.data();
-    const auto above = std::upper_bound(first + 1, first + n - 1, u);
-    const Eigen::Index j = (above - first) - 1;
-    const double s = (u - x_(j)) / (x_(j + 1) - x_(j));
+    // Outside the table the end segments are extended (linear).
+    const Eigen::Index j = segment(x_, u);
+    const double s = fraction(x_, j, u);
     return y_(j) + s * (y_(j + 1) - y_(j));
   }
 
