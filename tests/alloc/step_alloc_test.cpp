@@ -149,5 +149,34 @@ connections: [x -> s.u1, half -> s.u2, s -> half, s -> s2.u1, f -> s2.u2, s2 -> 
   expect_no_per_step_allocation(path);
 }
 
+// The linear, memory, lookup and generator blocks in one loop, under dopri5 (a plant with states) with
+// sampled blocks: their outputs and updates work in the Context's buffers only. (The generators' square,
+// sawtooth and random waves are left out: their breakpoints are listed once per run, in a vector that
+// grows with t_end, which this comparison of a short and a long run would count.)
+TEST(StepAllocation, LinearAndGeneratorBlocksDoNotAllocatePerStep) {
+  testing::TempDir dir;
+  const std::string path = dir.write("linear.yaml", R"yaml(name: linear
+solver: {method: dopri5, t_end: 1.0, log_dt: 0.01}
+blocks:
+  - {name: sq, type: signal_generator, params: {waveform: sine, frequency: 3}}
+  - {name: rnd, type: signal_generator, params: {waveform: sine, amplitude: 1.5, frequency: 0.7}}
+  - {name: sweep, type: chirp, params: {f0: 0.5, f1: 5, target_time: 1}}
+  - {name: map, type: lookup_2d, params: {rows: [-1, 0, 1], cols: [-1, 1], table: [[0, 1], [1, 2], [2, 4]]}}
+  - {name: err, type: sum, params: {signs: "++-"}}
+  - {name: ctrl, type: discrete_transfer_fcn, sample_time: 0.01, params: {num: [2, -1.9], den: [1, -1]}}
+  - {name: filt, type: discrete_filter, sample_time: 0.01, params: {num: [0.5, 0.5], den: [1, -0.3]}}
+  - {name: dzp, type: discrete_zero_pole, sample_time: 0.01, params: {zeros: [0.2], poles: [[0.5, 0.3]]}}
+  - {name: dss, type: discrete_state_space, sample_time: 0.01,
+     params: {A: [[0.9, 0.1], [0, 0.8]], B: [[0], [1]], C: [[1, 0]], D: [[0.1]]}}
+  - {name: plant, type: zero_pole, params: {poles: [[-1, 2]], gain: 5}}
+  - {name: mem, type: memory}
+  - {name: scope, type: scope, params: {labels: [y, f, z, s]}}
+connections: [sq -> err.u1, map -> err.u2, mem -> err.u3, rnd -> map.u1, sweep -> map.u2, err -> ctrl,
+              ctrl -> filt, filt -> dzp, dzp -> dss, dss -> plant, plant -> mem, plant -> scope.u1,
+              filt -> scope.u2, dzp -> scope.u3, dss -> scope.u4]
+)yaml");
+  expect_no_per_step_allocation(path);
+}
+
 }  // namespace
 }  // namespace blocksim

@@ -100,6 +100,15 @@ TEST(Cli, ValidateGraphAndBlocks) {
                            "unit_delay",
                            "zero_order_hold",
                            "discrete_integrator",
+                           "discrete_transfer_fcn",
+                           "discrete_filter",
+                           "discrete_state_space",
+                           "discrete_zero_pole",
+                           "memory",
+                           "zero_pole",
+                           "lookup_2d",
+                           "signal_generator",
+                           "chirp",
                            "scope",
                            "terminator"}) {
     EXPECT_NE(r.out.find(std::string("\n") + type + " ("), std::string::npos) << type;
