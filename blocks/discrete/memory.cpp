@@ -50,10 +50,11 @@ BlockInfo memory_info() {
   return {.type = "memory",
           .doc = R"(Memory, as Simulink's: outputs its input from the previous major step, x0 at the first
               (t = 0). No direct feedthrough, so it breaks algebraic loops. "Previous step" is the
-              solver's: under euler and rk4 the input one step dt before (at t - dt); under dopri5, bdf
-              and adams the input at the last accepted step, whose length the solver chooses (and which
-              also ends at log times, sample hits, breakpoints and events, each a major step), so the
-              delay varies with the step size and the tolerances. The output is constant between major
+              solver's last major step: under euler and rk4 one step dt before (less where a step is cut
+              short to land on a sample hit or a breakpoint); under dopri5, bdf and adams the last
+              accepted step, whose length the solver chooses from its tolerances (steps also end at log
+              times, sample hits, breakpoints and events, each a major step), so the delay varies with
+              the step size. The output is constant between major
               steps. With a block-level sample_time it holds the input of the previous hit instead, as
               unit_delay does.)",
           .params = {param("x0", ParamType::Vector, "0", "output until the first major step after t = 0")},
