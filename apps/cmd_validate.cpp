@@ -38,6 +38,7 @@ std::string solver_settings(const SolverSpec& s, bool fixed_step) {
          : cvode            ? "estimated"
                             : num(s.dt),
          cvode ? "default" : "= dt");
+    if (cvode) item("jacobian", s.jacobian, "default");
     if (cvode)
       item("max_order",
            s.max_order > 0     ? std::to_string(s.max_order)

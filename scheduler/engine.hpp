@@ -171,6 +171,9 @@ class Engine {
   std::vector<size_t> run_order_, run_stage_, run_zc_;
   size_t loop_unit_ = 0;  // the number of blocks
   std::vector<size_t> stateful_, discrete_;
+  // Blocks with discrete states but no sample time (memory): update() at every major step, after the
+  // sampled blocks' updates. A triggered subsystem's blocks are left out: they update at its edges only.
+  std::vector<size_t> every_major_;
   std::vector<std::pair<size_t, size_t>> scanned_;  // (begin, size) in the signals: the live blocks' outputs
   std::vector<double> breakpoints_;
   std::vector<double> atol_;
@@ -226,7 +229,7 @@ class Engine {
   std::vector<char> block_on_;  // per block: runs now (empty without groups)
   std::vector<int> group_of_;
   struct Lists {
-    std::vector<size_t> order, stage, zc, stateful, discrete, run_order, run_stage, run_zc;
+    std::vector<size_t> order, stage, zc, stateful, discrete, every_major, run_order, run_stage, run_zc;
   } all_;  // the execution lists with every block; order_, stage_order_, … are these filtered
   bool restart_ = false;  // what runs changed at the last major step: the solver's history is void
 };

@@ -36,6 +36,9 @@ Engine::Engine(Context& ctx, const SolverSpec& solver, const SolverInfo& info, c
     if (!live_[b]) continue;
     if (!slot.discrete && slot.io.nx_ > 0) stateful_.push_back(b);
     if (slot.discrete) discrete_.push_back(b);
+    const int g = d_.block(b).group;
+    if (!slot.discrete && slot.io.nz_ > 0 && (g < 0 || !d_.groups()[static_cast<size_t>(g)].trigger))
+      every_major_.push_back(b);
   }
   stage_order_ = reached_from(stateful_, run_stage_);
   lay_out_surfaces();
@@ -290,6 +293,7 @@ bool Engine::major(double t, bool force_row) {
     }
     while (hit(s, t)) ++s.hit;
   }
+  for (size_t b : every_major_) c_.block(b).update(c_.slot(b).io);
   if (!groups_.empty()) finish_triggers();
   return !budget_exceeded(t);
 }

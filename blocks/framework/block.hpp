@@ -212,7 +212,9 @@ class Block {
 
   virtual void outputs(const BlockIo& io) const = 0;
   virtual void derivatives(const BlockIo& /*io*/) const {}
-  virtual void update(const BlockIo& /*io*/) const {}  // discrete states, at sample hits
+  // Discrete states, at sample hits; a block with discrete states but no sample_time (memory) at every
+  // major step, after the log row and the sampled blocks' updates.
+  virtual void update(const BlockIo& /*io*/) const {}
   // After each accepted step: keep continuous states inside limits (a limited integrator). Default: nothing.
   virtual void constrain(const BlockIo& /*io*/) const {}
   // Times in (0, t_end] where outputs jump (step edges, pulse edges): every solver lands on them.
