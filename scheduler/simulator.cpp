@@ -37,7 +37,11 @@ Engine::Engine(Context& ctx, const SolverSpec& solver, const SolverInfo& info, c
     if (!slot.discrete && slot.io.nx_ > 0) stateful_.push_back(b);
     if (slot.discrete) discrete_.push_back(b);
     const int g = d_.block(b).group;
-    if (!slot.discrete && slot.io.nz_ > 0 && (g < 0 || !d_.groups()[static_cast<size_t>(g)].trigger))
+    // A block with discrete states but neither a sample time nor continuous states (memory) steps them at
+    // every major step; one with continuous states too (pid_controller) keeps its discrete form for when it
+    // is given a sample_time.
+    if (!slot.discrete && slot.io.nz_ > 0 && slot.io.nx_ == 0 &&
+        (g < 0 || !d_.groups()[static_cast<size_t>(g)].trigger))
       every_major_.push_back(b);
   }
   stage_order_ = reached_from(stateful_, run_stage_);

@@ -212,8 +212,8 @@ class Block {
 
   virtual void outputs(const BlockIo& io) const = 0;
   virtual void derivatives(const BlockIo& /*io*/) const {}
-  // Discrete states, at sample hits; a block with discrete states but no sample_time (memory) at every
-  // major step, after the log row and the sampled blocks' updates.
+  // Discrete states, at sample hits; a block with discrete states but neither a sample_time nor continuous
+  // states (memory) at every major step, after the log row and the sampled blocks' updates.
   virtual void update(const BlockIo& /*io*/) const {}
   // After each accepted step: keep continuous states inside limits (a limited integrator). Default: nothing.
   virtual void constrain(const BlockIo& /*io*/) const {}
