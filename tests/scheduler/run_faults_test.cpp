@@ -5,6 +5,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <sstream>
 
 #include "scheduler/scope_writer.hpp"
@@ -23,9 +24,12 @@ TEST(RunFaults, NanStopsTheRunNamingBlockAndTime) {
   TempDir dir;
   auto d = testing::load_text(dir, kBlowUp);
   Context ctx(d);
-  const RunResult r = simulate(ctx, d->solver());
+  // Without a magnitude limit (the largest double), y is still finite when its square overflows: the
+  // function block is the first to produce Inf.
+  SolverSpec solver = d->solver();
+  solver.max_magnitude = std::numeric_limits<double>::max();
+  const RunResult r = simulate(ctx, solver);
   ASSERT_FALSE(r.ok);
-  // y is still finite when its square overflows: the function block is the first to produce Inf.
   EXPECT_EQ(r.block, "sq");
   EXPECT_NE(r.message.find("block 'sq' produced Inf at t="), std::string::npos) << r.message;
   EXPECT_GT(r.t, 0.9);

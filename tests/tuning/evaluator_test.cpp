@@ -136,7 +136,7 @@ TEST(TuneEvaluator, FailedRunsAreFailedEvaluationsAndTheBatchGoesOn) {
   s.ev->evaluate(problem, points, out);
   EXPECT_FALSE(out[0].failed) << out[0].error;
   EXPECT_TRUE(out[1].failed);
-  EXPECT_NE(out[1].error.find("produced Inf"), std::string::npos) << out[1].error;
+  EXPECT_NE(out[1].error.find("past solver.max_magnitude"), std::string::npos) << out[1].error;
   EXPECT_FALSE(out[2].failed);
   EXPECT_TRUE(out[3].failed);
   EXPECT_FALSE(out[4].failed);

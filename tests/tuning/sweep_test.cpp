@@ -128,7 +128,7 @@ TEST(Sweep, FailedAndUndefinedRunsAreRowsWithTheirReason) {
   EXPECT_NE(r2.find(",ok,"), std::string::npos) << r2;
   EXPECT_NEAR(csv_column(dir.file("out/sweep.csv"), "total")[1], 10 * std::log(1.09 / 1.01), 1e-3);
   EXPECT_EQ(r3.rfind("3,300,nan,nan,failed,", 0), 0u) << r3;
-  EXPECT_NE(r3.find("produced Inf"), std::string::npos) << r3;
+  EXPECT_NE(r3.find("past solver.max_magnitude"), std::string::npos) << r3;
 }
 
 TEST(Sweep, NeedsASweepSection) {
