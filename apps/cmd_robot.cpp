@@ -203,7 +203,7 @@ void add_robot_command(CLI::App& app, int& status) {
       ->required();
   cmd->add_option("--q", a->q,
                   "Joint angles v,v,... (rad; pi/2 and 90deg also work) or a configuration name (qn)");
-  cmd->add_option("--qd", a->qd, "Joint velocities v,v,... (default 0)");
+  cmd->add_option("--qd", a->qd, "Joint velocities v,v,... (default 0; coriolis needs them: C(q, 0) 0 is 0)");
   cmd->add_option("--qdd", a->qdd, "Joint accelerations v,v,... (default 0)");
   cmd->add_option("--tau", a->tau, "Joint torques v,v,... for fdyn (default 0)");
   cmd->add_option("--T", a->T, "Target pose for ikine: 16 numbers, row-major (commas or spaces)")
