@@ -142,7 +142,9 @@ TEST(ReadmeExamples, EveryMarkedCommandPrintsWhatTheDocsShow) {
     const std::string where = e.file + ":" + std::to_string(e.line) + ": $ " + e.command;
     bool may_fail = false;
     for (const auto& l : e.shown) may_fail = may_fail || l.find("error:") != std::string::npos;
-    if (!may_fail) EXPECT_EQ(out.status, 0) << where;
+    if (!may_fail) {
+      EXPECT_EQ(out.status, 0) << where;
+    }
     if (e.shown.empty()) continue;
     std::string diff;
     const size_t n = std::max(e.shown.size(), out.lines.size());
