@@ -16,6 +16,51 @@
 
 namespace blocksim::testing {
 
+// A PID block (pid or pid_controller) in a loop with the first-order plant y' = -a y + g u, u its first output,
+// the plant and the controller's states integrated together by classic RK4 at step h. The block reads the
+// setpoint r at input `setpoint` and y at input `measurement`; after each step u is the output at the new
+// point, for the tests that compare it.
+struct PidFirstOrderLoop {
+  BlockHarness pid;
+  int setpoint, measurement;
+  double a, g, y = 0, t = 0, u = 0;
+  PidFirstOrderLoop(const std::string& type, const std::string& params, std::vector<int> input_widths,
+                    int setpoint_, int measurement_, double a_, double g_)
+      : pid(make_block(type, params), std::move(input_widths)),
+        setpoint(setpoint_),
+        measurement(measurement_),
+        a(a_),
+        g(g_) {}
+
+  // dy/dt and the controller's state derivatives at (te, ye, x) for the setpoint r.
+  double eval(double te, double ye, const std::vector<double>& x, double r, std::vector<double>& xdot) {
+    pid.set_input(setpoint, {r});
+    pid.set_input(measurement, {ye});
+    pid.x() = x;
+    const double ue = pid.outputs(te)[0];
+    xdot = pid.derivatives(te);
+    return -a * ye + g * ue;
+  }
+  void step(double h, double r) {
+    const std::vector<double> x0 = pid.x();
+    std::vector<double> k1, k2, k3, k4, xs(x0.size());
+    const double d1 = eval(t, y, x0, r, k1);
+    for (size_t i = 0; i < xs.size(); ++i) xs[i] = x0[i] + 0.5 * h * k1[i];
+    const double d2 = eval(t + h / 2, y + h / 2 * d1, xs, r, k2);
+    for (size_t i = 0; i < xs.size(); ++i) xs[i] = x0[i] + 0.5 * h * k2[i];
+    const double d3 = eval(t + h / 2, y + h / 2 * d2, xs, r, k3);
+    for (size_t i = 0; i < xs.size(); ++i) xs[i] = x0[i] + h * k3[i];
+    const double d4 = eval(t + h, y + h * d3, xs, r, k4);
+    y += h / 6 * (d1 + 2 * d2 + 2 * d3 + d4);
+    for (size_t i = 0; i < xs.size(); ++i) xs[i] = x0[i] + h / 6 * (k1[i] + 2 * k2[i] + 2 * k3[i] + k4[i]);
+    t += h;
+    pid.x() = xs;
+    pid.set_input(setpoint, {r});
+    pid.set_input(measurement, {y});
+    u = pid.outputs(t)[0];
+  }
+};
+
 // One link of length 0.5 m turning about the base z axis, gravity along -y of the base: a pendulum in the
 // x-y plane. By hand (standard DH, frame 1 at the link's far end, com 0.25 m from the joint):
 //   M = Izz + m r^2 + G^2 Jm = 0.05 + 2 * 0.25^2 + 10^2 * 1e-3 = 0.275 kg m^2 (constant),

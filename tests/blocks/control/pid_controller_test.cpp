@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "tests/blocks/control/control_test_helpers.hpp"
 #include "tests/support/block_harness.hpp"
 #include "util/input_error.hpp"
 
@@ -16,41 +17,10 @@ namespace {
 
 constexpr int kSetpoint = 0, kMeasurement = 1;
 
-// The controller in a loop with y' = -a y + g u, the plant and the controller's states integrated together
-// by RK4 at step h. The controller's states are x = [xi, xf].
-struct FirstOrderLoop {
-  BlockHarness pid;
-  double a, g, y = 0, t = 0, u = 0;
+// The controller in a loop with y' = -a y + g u; its states are x = [xi, xf].
+struct FirstOrderLoop : PidFirstOrderLoop {
   FirstOrderLoop(const std::string& params, double a_, double g_)
-      : pid(make_block("pid_controller", params), {1, 1}), a(a_), g(g_) {}
-
-  double eval(double te, double ye, const std::vector<double>& x, double r, std::vector<double>& xdot) {
-    pid.set_input(kSetpoint, {r});
-    pid.set_input(kMeasurement, {ye});
-    pid.x() = x;
-    const double ue = pid.outputs(te)[0];
-    xdot = pid.derivatives(te);
-    return -a * ye + g * ue;
-  }
-  void step(double h, double r) {
-    const std::vector<double> x0 = pid.x();
-    std::vector<double> k1, k2, k3, k4, xs(x0.size());
-    const double d1 = eval(t, y, x0, r, k1);
-    for (size_t i = 0; i < xs.size(); ++i) xs[i] = x0[i] + 0.5 * h * k1[i];
-    const double d2 = eval(t + h / 2, y + h / 2 * d1, xs, r, k2);
-    for (size_t i = 0; i < xs.size(); ++i) xs[i] = x0[i] + 0.5 * h * k2[i];
-    const double d3 = eval(t + h / 2, y + h / 2 * d2, xs, r, k3);
-    for (size_t i = 0; i < xs.size(); ++i) xs[i] = x0[i] + h * k3[i];
-    const double d4 = eval(t + h, y + h * d3, xs, r, k4);
-    y += h / 6 * (d1 + 2 * d2 + 2 * d3 + d4);
-    for (size_t i = 0; i < xs.size(); ++i) xs[i] = x0[i] + h / 6 * (k1[i] + 2 * k2[i] + 2 * k3[i] + k4[i]);
-    t += h;
-    // The output at the new point, for the tests that compare u.
-    pid.x() = xs;
-    pid.set_input(kSetpoint, {r});
-    pid.set_input(kMeasurement, {y});
-    u = pid.outputs(t)[0];
-  }
+      : PidFirstOrderLoop("pid_controller", params, {1, 1}, kSetpoint, kMeasurement, a_, g_) {}
 };
 
 // P only: y' = -a y + g P (r - y): y(t) = y_ss (1 - exp(-(a + g P) t)), y_ss = g P r / (a + g P).

@@ -16,37 +16,10 @@ namespace {
 // Input indices of pid: ref, ref_d, q, qd.
 constexpr int kRef = 0, kQ = 2;
 
-// The PID in a loop with y' = -a y + b u (u = tau), everything integrated together by RK4 at step h.
-struct FirstOrderLoop {
-  BlockHarness pid;
-  double a, b, y = 0, t = 0;
+// The pid (u = tau) in a loop with y' = -a y + b u.
+struct FirstOrderLoop : PidFirstOrderLoop {
   FirstOrderLoop(const std::string& params, double a_, double b_)
-      : pid(make_block("pid", params), {1, 0, 1, 0}), a(a_), b(b_) {}
-
-  // dy/dt and the controller's state derivatives at (t, y, x) for reference r.
-  double eval(double te, double ye, const std::vector<double>& x, double r, std::vector<double>& xdot) {
-    pid.set_input(kRef, {r});
-    pid.set_input(kQ, {ye});
-    pid.x() = x;
-    const double u = pid.outputs(te)[0];
-    xdot = pid.derivatives(te);
-    return -a * ye + b * u;
-  }
-  void step(double h, double r) {
-    const std::vector<double> x0 = pid.x();
-    std::vector<double> k1, k2, k3, k4, xs(x0.size());
-    const double d1 = eval(t, y, x0, r, k1);
-    for (size_t i = 0; i < xs.size(); ++i) xs[i] = x0[i] + 0.5 * h * k1[i];
-    const double d2 = eval(t + h / 2, y + h / 2 * d1, xs, r, k2);
-    for (size_t i = 0; i < xs.size(); ++i) xs[i] = x0[i] + 0.5 * h * k2[i];
-    const double d3 = eval(t + h / 2, y + h / 2 * d2, xs, r, k3);
-    for (size_t i = 0; i < xs.size(); ++i) xs[i] = x0[i] + h * k3[i];
-    const double d4 = eval(t + h, y + h * d3, xs, r, k4);
-    y += h / 6 * (d1 + 2 * d2 + 2 * d3 + d4);
-    for (size_t i = 0; i < xs.size(); ++i) xs[i] = x0[i] + h / 6 * (k1[i] + 2 * k2[i] + 2 * k3[i] + k4[i]);
-    pid.x() = xs;
-    t += h;
-  }
+      : PidFirstOrderLoop("pid", params, {1, 0, 1, 0}, kRef, kQ, a_, b_) {}
 };
 
 // P only: y' = -a y + b Kp (r - y) is first order, y(t) = y_ss (1 - exp(-(a + b Kp) t)),
