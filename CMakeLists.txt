@@ -47,7 +47,8 @@ set(BLOCKSIM_SUNDIALS SUNDIALS::cvode_shared SUNDIALS::nvecserial_shared SUNDIAL
 
 # One library per top-level folder, linked in one direction (docs/ARCHITECTURE.md):
 #   util <- robot <- codegen <- blocks <- scheduler <- tuning -> analysis -> util; apps link them all.
-# Sources are globbed per folder, so that adding a block is adding a file (plus its register.cpp line).
+# Sources are globbed per folder, so that adding a block is adding a file (plus its line in
+# blocks/register_all.cpp).
 function(blocksim_library name dir)
   file(GLOB_RECURSE srcs CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/${dir}/*.cpp)
   list(FILTER srcs EXCLUDE REGEX "/tuning/mpi/")  # its own library below: the only code that sees MPI

@@ -1,5 +1,5 @@
 #pragma once
-// The robots whose dynamics the build compiled (codegen/generate_main.cpp writes them from the shipped robot
+// The robots whose dynamics the build compiled (blocksim_codegen, codegen/generator/main.cpp, writes them from the shipped robot
 // files), and the switch that makes a model use them.
 #include <span>
 

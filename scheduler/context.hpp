@@ -17,7 +17,7 @@ struct ScopeLog {
   std::vector<std::string> labels;  // one per logged column (after t)
   int width = 0;                    // columns after t
   std::vector<double> data;         // row-major: t, values…; capacity reserved for the whole run
-  bool enabled = true;              // record() fills it (the Simulator sets this from RunOptions::scopes)
+  bool enabled = true;              // record() fills it (simulate() sets this from RunOptions::scopes)
   // Set while a run streams this log to its CSV file (RunOptions::stream_dir): record() writes the rows there
   // and `data` stays empty. write_scopes() finishes the file.
   std::unique_ptr<CsvStream> stream;
@@ -41,7 +41,7 @@ class Context {
   // bit-identical runs after a reset.
   void reset();
 
-  // --- used by the Simulator ---
+  // --- used by simulate() and its step loop ---
   struct Slot {
     BlockIo io;
     bool discrete = false;

@@ -357,7 +357,10 @@ class Parser {
 
   [[noreturn]] void choice_error(const YAML::Node& v, const std::string& what, const std::string& got,
                                  const std::vector<std::string>& choices) {
-    InputError err(loc(v), "unknown " + what + " '" + got + "' (" + choices[0] + " or " + choices[1] + ")");
+    std::string listed;
+    for (size_t i = 0; i < choices.size(); ++i)
+      listed += (i == 0 ? "" : i + 1 == choices.size() ? " or " : ", ") + choices[i];
+    InputError err(loc(v), "unknown " + what + " '" + got + "' (" + listed + ")");
     const std::string guess = closest_match(got, choices);
     if (!guess.empty()) err.add_note("did you mean '" + guess + "'?");
     throw err;

@@ -41,7 +41,7 @@ BlockInfo computed_torque_info() {
           model every joint follows e'' + Kd e' + Kp e = 0: Kp = w^2, Kd = 2 w is critically damped, e(t) =
           e0 (1 + w t) exp(-w t) after a step.)",
       .params = robot_model_params("model", "the controller's robot model", /*required=*/true,
-                                   /*with_rigid=*/true),
+                                   /*with_rigid=*/true, RobotModelRole::controller),
       .sample_time = SampleTime::ContinuousOrDiscrete,
       .example = "{model: puma560, joints: 3, kp: 100, kd: 20}",
       .make = factory<ComputedTorque>,

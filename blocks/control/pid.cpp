@@ -157,7 +157,8 @@ BlockInfo pid_info() {
   for (auto& spec : robot_model_params("gravity_model",
                                        "robot file for the gravity feed-forward g(q) "
                                        "(optional; default: none)",
-                                       /*required=*/false, /*with_rigid=*/false)) {
+                                       /*required=*/false, /*with_rigid=*/false,
+                                       RobotModelRole::controller)) {
     info.params.push_back(spec);
   }
   return info;

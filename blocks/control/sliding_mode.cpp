@@ -127,7 +127,7 @@ std::unique_ptr<Block> make_sliding_mode(const Params& p, Surface surface) {
 
 std::vector<ParamSpec> sliding_mode_params() {
   std::vector<ParamSpec> out = robot_model_params("model", "the controller's robot model", /*required=*/true,
-                                                  /*with_rigid=*/true);
+                                                  /*with_rigid=*/true, RobotModelRole::controller);
   out.push_back(
       required_param(
           "lambda", ParamType::Vector,

@@ -1,6 +1,7 @@
 #include "blocks/framework/registry.hpp"
 
 #include <cctype>
+#include <stdexcept>
 
 namespace blocksim {
 
@@ -54,7 +55,13 @@ std::vector<std::string> types_in(const InfoMap& infos) {
 
 }  // namespace
 
+void Registry::refuse_duplicate(const std::string& type) const {
+  if (infos_.count(type) != 0 || structure_.count(type) != 0)
+    throw std::logic_error("block type '" + type + "' is registered twice");
+}
+
 void Registry::add(const std::string& kind, BlockInfo info) {
+  refuse_duplicate(info.type);
   info.kind = kind;
   info.doc = one_paragraph(info.doc);
   const std::string type = info.type;
@@ -62,6 +69,7 @@ void Registry::add(const std::string& kind, BlockInfo info) {
 }
 
 void Registry::add_structure(BlockInfo info) {
+  refuse_duplicate(info.type);
   info.doc = one_paragraph(info.doc);
   const std::string type = info.type;
   structure_[type] = std::move(info);

@@ -62,6 +62,9 @@ std::unique_ptr<Block> factory(const Params& p) {
 
 class Registry {
  public:
+  // Both refuse a type already registered, of either sort (std::logic_error): two blocks of one name would
+  // leave the diagram's meaning to the registration order. builtin_registry() is built at start-up, so a
+  // duplicate stops the program before it reads anything.
   void add(const std::string& kind, BlockInfo info);
   const BlockInfo* find(const std::string& type) const;
   std::vector<std::string> types() const;
@@ -74,6 +77,7 @@ class Registry {
   std::vector<std::string> structure_types() const;
 
  private:
+  void refuse_duplicate(const std::string& type) const;
   std::map<std::string, BlockInfo> infos_;
   std::map<std::string, BlockInfo> structure_;
 };

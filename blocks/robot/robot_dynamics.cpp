@@ -427,17 +427,12 @@ BlockInfo robot_dynamics_info() {
           as --events names them): 3i its rate falling to 0 while slipping +, 3i+1 rising to 0 while slipping
           -, 3i+2 its holding torque reaching the limit while stuck. stick_slip: false keeps the sign formula
           under every solver (dopri5 then chatters near q' = 0).)",
-      .params = robot_model_params("model", "the robot", true, false),
+      .params = robot_model_params("model", "the robot", /*required=*/true, /*with_rigid=*/false,
+                                   RobotModelRole::plant),
       .sample_time = SampleTime::Continuous,
       .example = "{model: puma560, joints: 3, payload: 1}",
       .make = factory<RobotDynamics>,
   };
-  info.params[0].doc =
-      "robot file: a name (puma560) found next to the diagram, in its robots/ or ../robots/ folder or "
-      "in ./diagrams/robots, or a path relative to the diagram";
-  info.params[1].doc = "driven joints n: the robot's first n, the others locked (default: all)";
-  info.params[3].doc = "point mass (kg) carried at the tool frame";
-  info.params[4].doc = "multiplies the link masses and inertias";
   info.params.push_back(param("q0", ParamType::Vector, "0", "initial joint angles (rad)"));
   info.params.push_back(param("qd0", ParamType::Vector, "0", "initial joint rates (rad/s)"));
   info.params.push_back(param("friction", ParamType::Bool, "true", "include drive friction"));

@@ -59,7 +59,8 @@ BlockInfo robot_fk_info() {
           .doc = R"(Forward kinematics: the tool frame of the robot at joint angles q (joints after the
               first n locked).)",
           // model, joints, locked, payload, mass_scale (kinematics ignore the last two)
-          .params = robot_model_params("model", "the robot", /*required=*/true, /*with_rigid=*/false),
+          .params = robot_model_params("model", "the robot", /*required=*/true, /*with_rigid=*/false,
+                                       RobotModelRole::kinematics),
           .sample_time = SampleTime::Inherited,
           .example = "{model: puma560}",
           .make = factory<RobotFk>};
@@ -68,7 +69,8 @@ BlockInfo robot_fk_info() {
 BlockInfo robot_inverse_dynamics_info() {
   return {.type = "robot_inverse_dynamics",
           .doc = "Inverse dynamics by recursive Newton-Euler: tau = M(q) q'' + C(q,q') q' + g(q) + F(q').",
-          .params = robot_model_params("model", "the robot", true, true),
+          .params = robot_model_params("model", "the robot", /*required=*/true, /*with_rigid=*/true,
+                                       RobotModelRole::kinematics),
           .sample_time = SampleTime::Inherited,
           .example = "{model: puma560, joints: 3}",
           .make = factory<RobotInverseDynamics>};

@@ -83,7 +83,8 @@ BlockInfo robot_ik_info() {
           the Robotics Toolbox's ikine6s); other cases use damped least squares from q0. An unreachable
           target stops the run (NaN on q, naming this block).)",
       // model, joints, locked, payload, mass_scale (kinematics ignore the last two)
-      .params = robot_model_params("model", "the robot", /*required=*/true, /*with_rigid=*/false),
+      .params = robot_model_params("model", "the robot", /*required=*/true, /*with_rigid=*/false,
+                                       RobotModelRole::kinematics),
       .sample_time = SampleTime::Inherited,
       .example = "{model: puma560, joints: 3, q0: 0}",
       .make = factory<RobotIk>,

@@ -12,7 +12,11 @@ namespace blocksim {
 namespace fs = std::filesystem;
 
 std::vector<ParamSpec> robot_model_params(const std::string& model_param, const std::string& what,
-                                          bool required, bool with_rigid) {
+                                          bool required, bool with_rigid, RobotModelRole role) {
+  const bool plant = role == RobotModelRole::plant;
+  const std::string in_model = plant                                ? ""
+                               : role == RobotModelRole::controller ? " in the controller's model"
+                                                                    : " in this block's model";
   ParamSpec model = param(model_param, ParamType::String, "",
                           what +
                               ": a path relative to the diagram, or a name (puma560) found next to it or in "
@@ -21,15 +25,20 @@ std::vector<ParamSpec> robot_model_params(const std::string& model_param, const 
   std::vector<ParamSpec> out = {
       model,
       param("joints", ParamType::Integer, "",
-            "controlled joints n: the model's first n (default: the width of the wired inputs)")
+            plant ? "driven joints n: the robot's first n, the others locked (default: all)"
+            : role == RobotModelRole::controller
+                ? "controlled joints n: the model's first n (default: the width of the wired inputs)"
+                : "joints n: the model's first n (default: all, less those `locked` lists)")
           .within(1, robot::kMaxJoints),
       param("locked", ParamType::Vector, "0",
-            "angles (rad) of the joints after the first n, locked in the controller's model (one number for "
-            "all, or one per locked joint)"),
-      param("payload", ParamType::Real, "0", "point mass (kg) at the tool frame that the controller assumes")
+            "angles (rad) of the joints after the first n, locked" + in_model +
+                " (one number for all, or one per locked joint)"),
+      param("payload", ParamType::Real, "0",
+            plant ? "point mass (kg) carried at the tool frame" : "point mass (kg) at the tool frame" + in_model)
           .at_least(0),
       param("mass_scale", ParamType::Real, "1",
-            "multiplies the link masses and inertias of the controller's model (model mismatch studies)")
+            "multiplies the link masses and inertias (not the motors)" + in_model +
+                (plant ? "" : " (model mismatch studies)"))
           .at_least(0),
   };
   if (with_rigid) {
@@ -50,13 +59,12 @@ int robot_model_joints(const Params& p) {
 
 int robot_model_joints_or_all(const Params& p) {
   if (robot_model_joints(p) > 0) return robot_model_joints(p);
-  for (int n = robot::kMaxJoints; n > 1; --n) {
-    try {
-      return load_robot_model(p, "model", n)->n;
-    } catch (const InputError&) {
-    }
-  }
-  return 1;
+  // Loading the file reports what is wrong with it (not found, not a robot) at the parameter.
+  const int all = load_full_robot_model(p, "model")->n;
+  // `locked` with k > 1 angles locks the last k joints; one number applies to however many are locked.
+  const int locked = static_cast<int>(p.vector("locked").size());
+  const int n = locked > 1 ? all - locked : all;
+  return n >= 1 ? n : 1;  // none left: loading the model with one joint says why `locked` does not fit
 }
 
 namespace {

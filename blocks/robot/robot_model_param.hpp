@@ -22,16 +22,21 @@
 
 namespace blocksim {
 
+// Whose model the parameters describe, for their catalogue lines: the plant's (the arm itself), a
+// controller's (what it believes), or a kinematics block's.
+enum class RobotModelRole { plant, controller, kinematics };
+
 // The schema entries above. `model_param` is "model" (required) or "gravity_model" (optional, pid); `what`
 // starts its doc line.
 std::vector<ParamSpec> robot_model_params(const std::string& model_param, const std::string& what,
-                                          bool required, bool with_rigid);
+                                          bool required, bool with_rigid, RobotModelRole role);
 
 // `joints` when given (0 otherwise): lets a block fix its port widths in its constructor.
 int robot_model_joints(const Params& p);
 
-// `joints` when given, else all the robot's joints (the largest n it accepts; 1 when it accepts none, so that
-// loading the model reports why): the width of q for the kinematics blocks (robot_fk, robot_ik, …).
+// `joints` when given, else the robot's joints less those `locked` lists (1 when that leaves none, so that
+// loading the model reports why): the width of q for the kinematics blocks (robot_fk, robot_ik, …). Throws
+// the InputError of a robot file that cannot be loaded.
 int robot_model_joints_or_all(const Params& p);
 
 // The model with n joints, loaded once per diagram through Params::cache() (the key folds in the file's

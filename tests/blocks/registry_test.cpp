@@ -3,6 +3,7 @@
 // types is the registry's own, so a new block is covered the moment it is registered.
 #include <gtest/gtest.h>
 
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -57,6 +58,18 @@ TEST(Registry, EveryTypeBuildsFromItsExampleWithDocumentedPorts) {
     EXPECT_EQ(check_ports("input", block->input_ports()), "");
     EXPECT_EQ(check_ports("output", block->output_ports()), "");
   }
+}
+
+TEST(Registry, RefusesATypeRegisteredTwice) {
+  Registry r;
+  const BlockInfo gain = builtin_registry().all().at("gain");
+  r.add("math", gain);
+  EXPECT_THROW(r.add("math", gain), std::logic_error);
+  EXPECT_THROW(r.add_structure(gain), std::logic_error);
+  const BlockInfo subsystem = *builtin_registry().find_structure("subsystem");
+  r.add_structure(subsystem);
+  EXPECT_THROW(r.add("structure", subsystem), std::logic_error);
+  EXPECT_EQ(r.types(), std::vector<std::string>{"gain"});
 }
 
 TEST(Registry, StructureTypesAreNoBlocks) {

@@ -47,7 +47,9 @@ connections: [r -> h, r -> scope.u1, h -> scope.u2]
   ASSERT_TRUE(simulate(ctx, d->solver()).ok);
   const auto t = testing::column(ctx, "scope", "t");
   const auto h = testing::column(ctx, "scope", "h");
+  ASSERT_EQ(t.size(), 51u);  // every 1 ms from 0 to 0.05: an empty or short log would pass the loop below
   for (size_t k = 0; k < t.size(); ++k) {
+    EXPECT_NEAR(t[k], 0.001 * static_cast<double>(k), 1e-12);
     // hits at 0.002, 0.012, 0.022, …; before the first hit the hold shows its initial 0
     const double last_hit = t[k] < 0.002 - 1e-12 ? 0.0 : 0.002 + 0.01 * std::floor((t[k] - 0.002 + 1e-12) / 0.01);
     EXPECT_NEAR(h[k], last_hit, 1e-12) << "t=" << t[k];

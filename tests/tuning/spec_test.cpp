@@ -202,7 +202,7 @@ TEST(TuneSpec, ScenarioNamesAreChecked) {
 
 TEST(TuneSpec, UnknownVariantWithSuggestion) {
   EXPECT_EQ(error_with("pso: {variant: constriciton}\n"),
-            "s.yaml:7:16: error: unknown variant 'constriciton' (inertia or constriction)\n"
+            "s.yaml:7:16: error: unknown variant 'constriciton' (inertia, constriction or random)\n"
             "s.yaml:7:16: note: did you mean 'constriction'?");
 }
 
