@@ -15,3 +15,6 @@ start=$(date +%s)
 "$build/bin/blocksim" study diagrams/puma560/paper_study.yaml --out "$root/paper" "${quick[@]}"
 "$build/bin/blocksim" study diagrams/puma560/real_arm_study.yaml --out "$root/real_arm" "${quick[@]}"
 echo "make demo: both studies in $(( $(date +%s) - start )) s (after the build)"
+# The README's result tables are those of docs/results/ (scripts/readme_results.py): say whether this run made
+# them (a quick run has another budget, so it cannot).
+if [ "${QUICK:-0}" != 1 ]; then python3 scripts/readme_results.py compare "$root"; fi

@@ -3,8 +3,9 @@
 # (diagrams/puma560/real_arm/{pid,smc,ismc}_tune.yaml) and seeds 1..5, `blocksim tune` with the spec's variant
 # (inertia, the paper's), with `--variant constriction` (c1 = c2 = 2.05) and with `--variant random` (pure random
 # search), all at the same budget. Writes OUT/results.csv (controller,variant,seed,best: the best objective as
-# blocksim wrote it in best.yaml) and OUT/table.md (median, min, max over the seeds: the 3rd, 1st and 5th of the
-# five sorted values, selected, not computed). docs/pso_comparison.md is the write-up.
+# blocksim wrote it in best.yaml) and OUT/pso_comparison.md, the report: when, which commit, the budget, and the
+# median, min and max over the seeds (the 3rd, 1st and 5th of the five sorted values, selected, not computed).
+# It takes about an hour on two cores at the specs' budget / 5, so its report is not shipped: run it.
 #   scripts/pso_comparison.sh BUILD_DIR OUT_DIR [extra blocksim tune options, e.g. --particles 10 --iterations 40]
 # A run whose best.yaml exists is not repeated (rerun the script to continue after an interruption).
 set -euo pipefail
@@ -53,6 +54,20 @@ for c in "${controllers[@]}"; do
 done
 # Median, min and max of the five seeds: the 3rd, 1st and 5th sorted value (a selection, no arithmetic).
 {
+  echo "# Does PSO do the work? Inertia PSO, constriction PSO and random search on the real-arm tunings"
+  echo
+  echo "Written by \`scripts/pso_comparison.sh\`; the run's first lines (when, which commit, the command):"
+  echo
+  sed -n 's/^# /    /p' "$out/log.txt"
+  echo
+  echo "Each real-arm tuning (\`diagrams/puma560/real_arm/{pid,smc,ismc}_tune.yaml\`) with seeds 1-5 and three"
+  echo "variants at the same budget: **inertia**, the specs' own (w 0.9 -> 0.4, c1 = c2 = 2); **constriction**"
+  echo "(Clerc-Kennedy, chi = 0.7298, c1 = c2 = 2.05); **random**, pure random search (every evaluation a fresh"
+  echo "uniform sample of the box, log scale where a tunable has \`scale: log\`). Extra options: ${extra[*]:-none}."
+  echo "The best objective over the seeds (smaller is better; the tuner's objective over its scenarios, not the"
+  echo "report's per-link metrics); median, min and max are the 3rd, 1st and 5th sorted values; per run in"
+  echo "\`results.csv\`."
+  echo
   echo "| controller | variant | median best | min | max |"
   echo "|---|---|---|---|---|"
   for c in "${controllers[@]}"; do
@@ -62,5 +77,5 @@ done
       echo "| $c | $v | $(echo "$sorted" | sed -n 3p) | $(echo "$sorted" | sed -n 1p) | $(echo "$sorted" | sed -n 5p) |"
     done
   done
-} > "$out/table.md"
-cat "$out/table.md"
+} > "$out/pso_comparison.md"
+cat "$out/pso_comparison.md"
