@@ -28,6 +28,8 @@ setup: |
     torque reversals per second (chattering) plus 1e-5 × RMS torque (effort) plus the final error |e(10 s)| plus 5e-4 × the overshoot in %, each the mean over the joints. The rate filter's time constant is tuned with the gains.
     SMC keeps the paper's sign switching (φ = 0): its chattering is what ISMC is compared against.
 links: 3
+# The paper's Tables 2-4 beside ours, though its arm has no drive limits: what the limits cost.
+reference: {file: paper_tables.csv, label: paper, tables: [Table 2, Table 3, Table 4]}
 controllers:
   - {name: PID-PSO,  id: pid,  tune: real_arm/pid_tune.yaml,  diagram: real_arm/pid.yaml,  sweep: real_arm/pid_sweep.yaml}
   - {name: SMC-PSO,  id: smc,  tune: real_arm/smc_tune.yaml,  diagram: real_arm/smc.yaml,  sweep: real_arm/smc_sweep.yaml}
