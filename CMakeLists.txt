@@ -56,7 +56,7 @@ function(blocksim_library name dir)
   target_link_libraries(${name} PUBLIC ${ARGN})
 endfunction()
 
-blocksim_library(blocksim_util util yaml-cpp)                      # input errors, YAML checks, numbers
+blocksim_library(blocksim_util util yaml-cpp)                      # input errors, YAML checks, numbers, CSV
 blocksim_library(blocksim_robot robot blocksim_util Eigen3::Eigen)  # robot models: kinematics, dynamics, files
 # Dynamics compiled from the shipped robot files (codegen/): the build runs its generator over
 # diagrams/robots/*.yaml and compiles the straight-line C++ it writes; models of other robots use the generic
@@ -75,7 +75,7 @@ target_include_directories(blocksim_codegen_models PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(blocksim_codegen_models PUBLIC blocksim_robot)
 blocksim_library(blocksim_blocks blocks blocksim_codegen_models PkgConfig::MUPARSER)  # the block library
 blocksim_library(blocksim_scheduler scheduler blocksim_blocks yaml-cpp PkgConfig::MUPARSER ${BLOCKSIM_SUNDIALS})  # the engine
-blocksim_library(blocksim_analysis analysis blocksim_util)           # CSV tables, metrics, plots
+blocksim_library(blocksim_analysis analysis blocksim_util)           # metrics, FFT, plots of CSV tables
 blocksim_library(blocksim_tuning tuning blocksim_scheduler blocksim_analysis Threads::Threads)  # PSO, tune, sweep
 
 # Eigen and yaml-cpp are parsed once per library instead of once per file.

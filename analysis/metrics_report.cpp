@@ -5,7 +5,7 @@
 #include <cmath>
 #include <cstdio>
 
-#include "analysis/column_name.hpp"
+#include "util/column_name.hpp"
 #include "util/input_error.hpp"
 #include "util/number_format.hpp"
 

@@ -15,7 +15,7 @@
 #include <string>
 #include <vector>
 
-#include "analysis/csv_table.hpp"
+#include "util/csv_table.hpp"
 #include "analysis/step_metrics.hpp"
 #include "analysis/torque_metrics.hpp"
 

@@ -6,7 +6,7 @@
 #include <filesystem>
 #include <set>
 
-#include "analysis/column_name.hpp"
+#include "util/column_name.hpp"
 #include "util/input_error.hpp"
 #include "util/number_format.hpp"
 

@@ -22,7 +22,7 @@
 #include <string>
 #include <vector>
 
-#include "analysis/csv_table.hpp"
+#include "util/csv_table.hpp"
 
 namespace blocksim::metrics {
 

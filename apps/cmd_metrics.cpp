@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "analysis/csv_table.hpp"
+#include "util/csv_table.hpp"
 #include "analysis/metrics_report.hpp"
 #include "apps/commands.hpp"
 #include "util/input_error.hpp"
@@ -36,7 +36,7 @@ int run_metrics(const MetricsArgs& a, bool ref_given) {
     o.torque_options.cutoff_hz = a.cutoff;
     metrics::Report all;
     for (const std::string& csv : a.csv) {
-      metrics::Report report = metrics::build_report(metrics::read_csv_table(csv), o);
+      metrics::Report report = metrics::build_report(read_csv_table(csv), o);
       if (!report.skipped.empty()) {
         std::string names;
         for (const auto& s : report.skipped) names += (names.empty() ? "" : ", ") + s;

@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "analysis/csv_table.hpp"
+#include "util/csv_table.hpp"
 #include "analysis/gnuplot.hpp"
 #include "analysis/plot_script.hpp"
 #include "apps/commands.hpp"
@@ -47,10 +47,10 @@ int run_plot(const PlotArgs& a) {
   metrics::PlotSpec spec;
   try {
     std::vector<metrics::PlotInput> inputs;
-    const auto first = a.options.x.empty() ? metrics::FirstColumn::Time : metrics::FirstColumn::Any;
+    const auto first = a.options.x.empty() ? FirstColumn::Time : FirstColumn::Any;
     for (const auto& arg : a.csv) {
       const auto [file, columns] = split_file_columns(arg);
-      inputs.push_back({metrics::read_csv_table(file, first), columns});
+      inputs.push_back({read_csv_table(file, first), columns});
       if (inputs.back().table.rows == 0) throw InputError({file, 1, 1}, "no data rows to plot");
     }
     spec = metrics::make_plot_spec(inputs, a.options);

@@ -12,7 +12,7 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "analysis/csv_table.hpp"
+#include "util/csv_table.hpp"
 #include "analysis/gnuplot.hpp"
 #include "analysis/metrics_report.hpp"
 #include "analysis/plot_script.hpp"
@@ -143,7 +143,7 @@ std::string objective_text(const Spec& spec) {
 }
 
 // A column of a table, with an error at the study's signal when it is missing.
-std::size_t column_of(const metrics::Table& t, const std::string& name, const SourceLoc& where) {
+std::size_t column_of(const Table& t, const std::string& name, const SourceLoc& where) {
   if (const auto c = t.find(name)) return *c;
   InputError err(where, "'" + t.file + "' has no column '" + name + "'");
   const std::string guess = closest_match(name, t.names);
@@ -153,14 +153,14 @@ std::size_t column_of(const metrics::Table& t, const std::string& name, const So
 
 class Tables {
  public:
-  const metrics::Table& get(const std::string& path) {
+  const Table& get(const std::string& path) {
     auto it = cache_.find(path);
-    if (it == cache_.end()) it = cache_.emplace(path, metrics::read_csv_table(path)).first;
+    if (it == cache_.end()) it = cache_.emplace(path, read_csv_table(path)).first;
     return it->second;
   }
 
  private:
-  std::map<std::string, metrics::Table> cache_;
+  std::map<std::string, Table> cache_;
 };
 
 // Runs a diagram with a parameter file; writes its scopes into `dir`. Throws on a failed run.

@@ -4,7 +4,7 @@
 #include <string>
 #include <string_view>
 
-namespace blocksim::metrics {
+namespace blocksim {
 
 struct ColumnName {
   std::string name;  // the header without its unit, trimmed ("tau1")
@@ -18,4 +18,4 @@ ColumnName split_unit(std::string_view header);
 // The reference column's bare name for a data column: "q1[rad]" -> "q1_ref".
 std::string reference_name_for(std::string_view header);
 
-}  // namespace blocksim::metrics
+}  // namespace blocksim

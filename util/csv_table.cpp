@@ -1,4 +1,4 @@
-#include "analysis/csv_table.hpp"
+#include "util/csv_table.hpp"
 
 #include <charconv>
 #include <cmath>
@@ -6,11 +6,11 @@
 #include <fstream>
 #include <sstream>
 
-#include "analysis/column_name.hpp"
+#include "util/column_name.hpp"
 #include "util/input_error.hpp"
 #include "util/number_format.hpp"
 
-namespace blocksim::metrics {
+namespace blocksim {
 
 namespace {
 
@@ -86,11 +86,63 @@ std::optional<std::size_t> Table::find(std::string_view name) const {
   return std::nullopt;
 }
 
-Table parse_csv_table(std::string_view text, const std::string& file, FirstColumn first) {
+CsvOptions csv_options(FirstColumn first) {
+  CsvOptions o;
+  if (first == FirstColumn::Any) o.time_column.clear(), o.time_first = false;
+  return o;
+}
+
+namespace {
+
+const char* const kScopeHeader = "scope files start with the header `t,<label>,...`";
+
+// A first line of numbers is data without a header, not a header of odd names.
+bool all_numbers(const std::vector<Cell>& cells) {
+  for (const Cell& cell : cells) {
+    const std::string_view s = trim(cell.text);
+    double v = 0;
+    const char* begin = s.data() + (!s.empty() && s.front() == '+' ? 1 : 0);
+    const auto res = std::from_chars(begin, s.data() + s.size(), v);
+    if (s.empty() || res.ec != std::errc() || res.ptr != s.data() + s.size()) return false;
+  }
+  return true;
+}
+
+// Finds the time column of a parsed header, or says why there is none where the header is.
+std::size_t time_column_of(const Table& table, const std::vector<Cell>& cells, const CsvOptions& options) {
+  const SourceLoc header{table.file, table.header_line, 1};
+  if (all_numbers(cells)) {
+    throw InputError(
+        header, "the first line holds numbers, expected a header line naming the columns",
+        {"write a first line such as `" + options.time_column + ",<name>,...` (" + kScopeHeader + ")"});
+  }
+  if (options.time_first) {
+    if (split_unit(table.names[0]).name != options.time_column && table.names[0] != options.time_column)
+      throw InputError(header,
+                       "the first column is '" + table.names[0] + "', expected '" + options.time_column + "'",
+                       {kScopeHeader});
+    return 0;
+  }
+  if (const auto c = table.find(options.time_column)) return *c;
+  InputError err(header, "no time column '" + options.time_column + "' in the header");
+  std::vector<std::string> bare;
+  for (const auto& n : table.names) bare.push_back(split_unit(n).name);
+  const std::string guess = closest_match(options.time_column, bare);
+  if (!guess.empty()) err.add_note("did you mean '" + guess + "'?");
+  std::string all;
+  for (const auto& n : table.names) all += (all.empty() ? "" : ", ") + n;
+  err.add_note("the columns are: " + all);
+  throw err;
+}
+
+}  // namespace
+
+Table parse_csv_table(std::string_view text, const std::string& file, const CsvOptions& options) {
   Table table;
   table.file = file;
   std::vector<double> row_major;
   bool have_header = false;
+  const bool timed = !options.time_column.empty();
   int line_no = 0;
   double last_t = 0;
   size_t pos = 0;
@@ -106,6 +158,7 @@ Table parse_csv_table(std::string_view text, const std::string& file, FirstColum
 
     if (!have_header) {
       have_header = true;
+      table.header_line = line_no;
       for (const Cell& cell : cells) {
         const std::string name(trim(cell.text));
         if (name.empty()) throw InputError({file, line_no, cell.col}, "empty column name in the header");
@@ -117,9 +170,7 @@ Table parse_csv_table(std::string_view text, const std::string& file, FirstColum
         table.names.push_back(name);
         table.header_cols.push_back(cell.col);
       }
-      if (first == FirstColumn::Time && split_unit(table.names[0]).name != "t")
-        throw InputError({file, line_no, 1}, "the first column is '" + table.names[0] + "', expected 't'",
-                         {"scope files start with the header `t,<label>,...`"});
+      if (timed) table.time_index = time_column_of(table, cells, options);
       continue;
     }
 
@@ -131,20 +182,24 @@ Table parse_csv_table(std::string_view text, const std::string& file, FirstColum
     }
     for (size_t c = 0; c < n; ++c) {
       const double v = parse_number(cells[c], file, line_no);
-      if (c == 0 && first == FirstColumn::Time) {
-        if (!std::isfinite(v)) throw InputError({file, line_no, cells[0].col}, "time is not a finite number");
+      if (timed && c == table.time_index) {
+        if (!std::isfinite(v)) throw InputError({file, line_no, cells[c].col}, "time is not a finite number");
         if (table.rows > 0 && v < last_t)
-          throw InputError({file, line_no, cells[0].col}, "time goes backwards: t=" + format_number(v) +
-                                                              " after t=" + format_number(last_t));
+          throw InputError({file, line_no, cells[c].col}, "time goes backwards: t=" + format_number(v) +
+                                                              " after t=" + format_number(last_t) +
+                                                              " (sort the rows by time)");
         last_t = v;
+      } else if (options.finite && !std::isfinite(v)) {
+        throw InputError({file, line_no, cells[c].col},
+                         "'" + std::string(trim(cells[c].text)) +
+                             "' is not a finite number: every cell needs a value (fill the gap, or split "
+                             "the file at it)");
       }
       row_major.push_back(v);
     }
     ++table.rows;
   }
-  if (!have_header)
-    throw InputError({file, 1, 1}, "empty file, expected a header line",
-                     {"scope files start with the header `t,<label>,...`"});
+  if (!have_header) throw InputError({file, 1, 1}, "empty file, expected a header line", {kScopeHeader});
 
   const size_t n = table.names.size();
   table.data.resize(row_major.size());
@@ -153,7 +208,7 @@ Table parse_csv_table(std::string_view text, const std::string& file, FirstColum
   return table;
 }
 
-Table read_csv_table(const std::string& path, FirstColumn first) {
+Table read_csv_table(const std::string& path, const CsvOptions& options) {
   std::error_code ec;
   if (std::filesystem::is_directory(path, ec))
     throw InputError({path, 0, 0}, "is a directory, expected a CSV file");
@@ -161,7 +216,7 @@ Table read_csv_table(const std::string& path, FirstColumn first) {
   if (!in) throw InputError({path, 0, 0}, "cannot open file");
   std::ostringstream buf;
   buf << in.rdbuf();
-  return parse_csv_table(buf.str(), path, first);
+  return parse_csv_table(buf.str(), path, options);
 }
 
-}  // namespace blocksim::metrics
+}  // namespace blocksim

@@ -1,9 +1,9 @@
 // Units in column headers: `name[unit]` and `name (unit)`.
-#include "analysis/column_name.hpp"
+#include "util/column_name.hpp"
 
 #include <gtest/gtest.h>
 
-namespace blocksim::metrics {
+namespace blocksim {
 namespace {
 
 TEST(ColumnName, SplitsBracketAndParenthesisUnits) {
@@ -35,4 +35,4 @@ TEST(ColumnName, ReferenceName) {
 }
 
 }  // namespace
-}  // namespace blocksim::metrics
+}  // namespace blocksim

@@ -1,5 +1,5 @@
 // Reading scope CSV files, and the FILE:LINE:COL of every kind of bad input.
-#include "analysis/csv_table.hpp"
+#include "util/csv_table.hpp"
 
 #include <gtest/gtest.h>
 
@@ -8,7 +8,7 @@
 #include "tests/support/error_text.hpp"
 #include "util/input_error.hpp"
 
-namespace blocksim::metrics {
+namespace blocksim {
 namespace {
 
 // The formatted error for parsing `text` as file "f.csv", or "" if it parses.
@@ -80,9 +80,31 @@ TEST(CsvTable, OtherHeaderProblems) {
 
 TEST(CsvTable, TimeMustNotGoBackwards) {
   EXPECT_EQ(error_of("t,a\n0,1\n0.5,1\n0.25,1\n"),
-            "f.csv:4:1: error: time goes backwards: t=0.25 after t=0.5");
+            "f.csv:4:1: error: time goes backwards: t=0.25 after t=0.5 (sort the rows by time)");
   EXPECT_EQ(error_of("t,a\n0,1\nnan,1\n"), "f.csv:3:1: error: time is not a finite number");
   EXPECT_EQ(error_of("t,a\n0,1\n0,2\n"), "");  // repeated times are allowed
+}
+
+// from_file's reading: time in any named column, no NaN or Inf anywhere.
+TEST(CsvTable, TimeColumnByNameAndFiniteCells) {
+  CsvOptions o;
+  o.time_column = "time", o.time_first = false, o.finite = true;
+  const Table t = parse_csv_table("v,time[s]\n1,0\n2,0.5\n", "f.csv", o);
+  EXPECT_EQ(t.time_index, 1u);
+  EXPECT_EQ(t.time()[1], 0.5);
+  const auto error = [&](const std::string& text) {
+    return testing::error_text([&] { parse_csv_table(text, "f.csv", o); });
+  };
+  EXPECT_EQ(error("v,time\n1,1\n2,0\n"),
+            "f.csv:3:3: error: time goes backwards: t=0 after t=1 (sort the rows by time)");
+  EXPECT_EQ(error("v,time\nnan,1\n").substr(0, 48), "f.csv:2:1: error: 'nan' is not a finite number: ");
+  EXPECT_EQ(error("v,tme\n1,0\n"),
+            "f.csv:1:1: error: no time column 'time' in the header\n"
+            "f.csv:1:1: note: did you mean 'tme'?\n"
+            "f.csv:1:1: note: the columns are: v, tme");
+  EXPECT_EQ(error("0,1\n1,2\n").substr(0, 80),
+            "f.csv:1:1: error: the first line holds numbers, expected a header line naming th");
+  EXPECT_EQ(testing::error_text([] { parse_csv_table("t,a\n0,nan\n", "f.csv"); }), "");  // scopes log NaN
 }
 
 TEST(CsvTable, MissingFileIsReported) {
@@ -91,4 +113,4 @@ TEST(CsvTable, MissingFileIsReported) {
 }
 
 }  // namespace
-}  // namespace blocksim::metrics
+}  // namespace blocksim

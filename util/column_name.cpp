@@ -1,9 +1,9 @@
-#include "analysis/column_name.hpp"
+#include "util/column_name.hpp"
 
 #include <algorithm>
 #include <cctype>
 
-namespace blocksim::metrics {
+namespace blocksim {
 
 namespace {
 std::string_view trim(std::string_view s) {
@@ -40,4 +40,4 @@ std::string reference_name_for(std::string_view header) {
   return split_unit(header).name + "_ref";
 }
 
-}  // namespace blocksim::metrics
+}  // namespace blocksim
