@@ -27,12 +27,13 @@ void print_ports(const char* title, const std::vector<PortLine>& lines) {
   for (const auto& p : lines) std::cout << "    " << p.name << " [" << p.width << "]  " << p.what << "\n";
 }
 
-// Robot names in examples (model: puma560) are looked up as from a diagram in the source tree of
-// build/bin/blocksim, so the catalogue does not depend on the current directory.
+// Files named in examples (model: puma560, a from_file's CSV) are looked up as from a diagram in diagrams/
+// of the source tree of build/bin/blocksim, as tests/blocks/registry_test.cpp builds them, so the catalogue
+// does not depend on the current directory.
 std::string example_dir() {
-  const std::filesystem::path tree = std::filesystem::path(exe_dir()) / ".." / "..";
+  const std::filesystem::path diagrams = std::filesystem::path(exe_dir()) / ".." / ".." / "diagrams";
   std::error_code ec;
-  return std::filesystem::is_directory(tree / "diagrams" / "robots", ec) ? tree.string() : ".";
+  return std::filesystem::is_directory(diagrams / "robots", ec) ? diagrams.string() : ".";
 }
 
 void print_one(const BlockInfo& info, bool with_example) {

@@ -199,5 +199,27 @@ connections: [sq -> err.u1, map -> err.u2, mem -> err.u3, rnd -> map.u1, sweep -
   expect_no_per_step_allocation(path);
 }
 
+// from_file: its CSV is read once, when the diagram loads; outputs() only searches and interpolates. Its rows
+// end before the short run does (hold after them), so both runs list the same breakpoints and the comparison
+// counts the steps alone. Linear interpolation on dopri5 and zoh with a jump on rk4.
+TEST(StepAllocation, FromFileDoesNotAllocatePerStep) {
+  testing::TempDir dir;
+  dir.write("signal.csv", "t,a,b\n0,0,1\n0.25,1,0.5\n0.5,1,-2\n0.5,3,-1\n0.875,-1,0\n");
+  for (const char* solver : {"{method: dopri5, t_end: 1.0, log_dt: 0.01, max_step: 0.01}",
+                             "{method: rk4, t_end: 1.0, dt: 0.01}"}) {
+    SCOPED_TRACE(solver);
+    const std::string path =
+        dir.write("from_file.yaml", std::string("name: from_file\nsolver: ") + solver + R"yaml(
+blocks:
+  - {name: lin, type: from_file, params: {file: signal.csv}}
+  - {name: held, type: from_file, params: {file: signal.csv, columns: [b], interpolation: zoh}}
+  - {name: x, type: integrator, params: {x0: [0, 0]}}
+  - {name: scope, type: scope, params: {labels: [a, b, held], inputs: 2}}
+connections: [lin -> x, x -> scope.u1, held -> scope.u2]
+)yaml");
+    expect_no_per_step_allocation(path);
+  }
+}
+
 }  // namespace
 }  // namespace blocksim
