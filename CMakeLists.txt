@@ -57,7 +57,7 @@ function(blocksim_library name dir)
   target_link_libraries(${name} PUBLIC ${ARGN})
 endfunction()
 
-blocksim_library(blocksim_util util yaml-cpp)                      # input errors, YAML checks, numbers
+blocksim_library(blocksim_util util yaml-cpp)                      # input errors, YAML checks, numbers, CSV
 blocksim_library(blocksim_robot robot blocksim_util Eigen3::Eigen)  # robot models: kinematics, dynamics, files
 # Dynamics compiled from the shipped robot files (codegen/): the build runs its generator over
 # diagrams/robots/*.yaml and compiles the straight-line C++ it writes; models of other robots use the generic
@@ -76,7 +76,7 @@ target_include_directories(blocksim_codegen_models PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(blocksim_codegen_models PUBLIC blocksim_robot)
 blocksim_library(blocksim_blocks blocks blocksim_codegen_models PkgConfig::MUPARSER)  # the block library
 blocksim_library(blocksim_scheduler scheduler blocksim_blocks yaml-cpp PkgConfig::MUPARSER ${BLOCKSIM_SUNDIALS})  # the engine
-blocksim_library(blocksim_analysis analysis blocksim_util)           # CSV tables, metrics, plots
+blocksim_library(blocksim_analysis analysis blocksim_util)           # metrics, FFT, plots of CSV tables
 blocksim_library(blocksim_tuning tuning blocksim_scheduler blocksim_analysis Threads::Threads)  # PSO, tune, sweep
 
 # Eigen and yaml-cpp are parsed once per library instead of once per file.
@@ -141,4 +141,9 @@ if(BLOCKSIM_FUZZ)
   target_link_options(diagram_fuzzer PRIVATE -fsanitize=fuzzer,address,undefined)
   target_link_libraries(diagram_fuzzer PRIVATE blocksim_scheduler)
   target_compile_definitions(diagram_fuzzer PRIVATE BLOCKSIM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+  # The CSV reader alone (scope files, from_file's data): tests/fuzz/csv_fuzzer.cpp.
+  add_executable(csv_fuzzer tests/fuzz/csv_fuzzer.cpp)
+  target_compile_options(csv_fuzzer PRIVATE -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined)
+  target_link_options(csv_fuzzer PRIVATE -fsanitize=fuzzer,address,undefined)
+  target_link_libraries(csv_fuzzer PRIVATE blocksim_util)
 endif()
