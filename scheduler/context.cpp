@@ -81,6 +81,7 @@ Context::Context(std::shared_ptr<const Diagram> diagram, const ParameterSet& par
     s.io.nm_ = blk.num_modes();
     mi += static_cast<size_t>(s.io.nm_);
     s.io.fault_ = &s.fault;  // slots_ is never resized after this loop
+    s.io.fault_value_ = &s.fault_value;
   }
 
   // Scope logs, as the compiler laid them out.
@@ -113,6 +114,7 @@ void Context::reset() {
   for (size_t b = 0; b < blocks_.size(); ++b) {
     slots_[b].hit = 0;
     slots_[b].fault = nullptr;
+    slots_[b].fault_value = 0;
     slots_[b].io.t = slots_[b].io.t_major = 0;
     blocks_[b]->initialize(slots_[b].io);
   }

@@ -50,6 +50,7 @@ class Context {
     size_t x_begin = 0;                  // offset of the block's continuous states in x()
     size_t out_begin = 0, out_size = 0;  // its outputs in signals()
     const char* fault = nullptr;         // set through BlockIo::fault(), cleared by reset()
+    double fault_value = 0;              // the number fault(why, value) gave, written where why has "{}"
   };
   Block& block(size_t b) { return *blocks_[b]; }
   Slot& slot(size_t b) { return slots_[b]; }

@@ -160,7 +160,7 @@ class Engine {
 
   Context& c_;
   const Diagram& d_;
-  const SolverSpec& s_;
+  SolverSpec s_;  // the run's copy: max_step also holds the blocks' limits (Block::max_step)
   const SolverInfo& info_;
   const RunOptions& opt_;
   std::vector<char> live_;           // per block: runs in this simulation

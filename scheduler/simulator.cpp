@@ -24,6 +24,11 @@ Engine::Engine(Context& ctx, const SolverSpec& solver, const SolverInfo& info, c
     if (c_.slot(b).discrete) smallest = std::min(smallest, c_.slot(b).period);
   }
   tol_ = 1e-9 * smallest;
+  // The blocks' own step limits (Block::max_step: a transport delay's delay) join solver.max_step.
+  for (size_t b : order_) {
+    const double limit = c_.block(b).max_step();
+    if (limit > 0) s_.max_step = s_.max_step > 0 ? std::min(s_.max_step, limit) : limit;
+  }
   for (size_t b : order_) c_.block(b).breakpoints(s_.t_end, breakpoints_);
   breakpoints_.erase(std::remove_if(breakpoints_.begin(), breakpoints_.end(),
                                     [&](double t) { return !(t > tol_ && t < s_.t_end - tol_); }),
@@ -361,7 +366,10 @@ void Engine::fail_nonfinite(double t) {
   for (size_t b = 0; b < c_.num_blocks(); ++b) {
     if (const char* why = c_.slot(b).fault) {
       const std::string& name = d_.block(b).name;
-      return fail(block_prefix(name) + why + " at t=" + format_number(t), name);
+      std::string reason = why;
+      if (const size_t at = reason.find("{}"); at != std::string::npos)
+        reason.replace(at, 2, format_number(c_.slot(b).fault_value));
+      return fail(block_prefix(name) + reason + " at t=" + format_number(t), name);
     }
   }
   for (size_t b = 0; b < c_.num_blocks(); ++b) {

@@ -107,6 +107,13 @@ class BlockIo {
   void fault(const char* why) const {
     if (fault_ != nullptr && *fault_ == nullptr) *fault_ = why;
   }
+  // The same with one number the message needs (a buffer size to ask for): the engine writes `value` where
+  // `why` has "{}", so the block still passes only a literal and allocates nothing.
+  void fault(const char* why, double value) const {
+    if (fault_ == nullptr || *fault_ != nullptr) return;
+    *fault_ = why;
+    if (fault_value_ != nullptr) *fault_value_ = value;
+  }
 
   // Eigen views of the same memory.
   Eigen::Map<const Eigen::VectorXd> vin(int i) const { return {in_[i], in_w_[i]}; }
@@ -134,6 +141,7 @@ class BlockIo {
   double* m_ = nullptr;
   int nm_ = 0;
   const char** fault_ = nullptr;
+  double* fault_value_ = nullptr;
   std::uint64_t out_read_ = ~std::uint64_t{0};  // bit i: output i is read (set by the Engine for its run)
 };
 
@@ -219,6 +227,10 @@ class Block {
   virtual void constrain(const BlockIo& /*io*/) const {}
   // Times in (0, t_end] where outputs jump (step edges, pulse edges): every solver lands on them.
   virtual void breakpoints(double /*t_end*/, std::vector<double>& /*times*/) const {}
+  // The longest step a variable-step solver (dopri5, bdf, adams) may take while this block runs, read once
+  // per run after finalize(); the run takes the smallest of these and solver.max_step. 0: no limit. A
+  // transport delay gives its delay, so that no solver stage reads its input beyond the last major step.
+  virtual double max_step() const { return 0; }
 
   // Hybrid blocks (docs/ARCHITECTURE.md, "Events"). The values of the surfaces set_zero_crossings()
   // declared, at io.t from the block's inputs, states and modes: the engine watches their signs between
