@@ -14,7 +14,8 @@ BlockInfo gain_info(), sum_info(), product_info(), mux_info(), demux_info(), sat
 BlockInfo relay_info(), dead_zone_info(), hit_crossing_info(), sign_info(), switch_info(),
     coulomb_friction_info();
 BlockInfo relational_operator_info(), logical_operator_info();
-BlockInfo integrator_info(), transfer_fcn_info(), state_space_info(), derivative_info(), zero_pole_info();
+BlockInfo integrator_info(), transfer_fcn_info(), state_space_info(), derivative_info(), zero_pole_info(),
+    transport_delay_info(), variable_transport_delay_info();
 BlockInfo unit_delay_info(), zero_order_hold_info(), discrete_integrator_info(), delay_info(),
     rate_limiter_info(), discrete_derivative_info(), discrete_transfer_fcn_info(), discrete_filter_info(),
     discrete_state_space_info(), discrete_zero_pole_info(), memory_info();
@@ -47,7 +48,8 @@ const Registry& builtin_registry() {
          {relay_info, dead_zone_info, hit_crossing_info, sign_info, switch_info, coulomb_friction_info}},
         {"logic", {relational_operator_info, logical_operator_info}},
         {"continuous",
-         {integrator_info, transfer_fcn_info, state_space_info, derivative_info, zero_pole_info}},
+         {integrator_info, transfer_fcn_info, state_space_info, derivative_info, zero_pole_info,
+          transport_delay_info, variable_transport_delay_info}},
         {"discrete",
          {unit_delay_info, zero_order_hold_info, discrete_integrator_info, delay_info, rate_limiter_info,
           discrete_derivative_info, discrete_transfer_fcn_info, discrete_filter_info,

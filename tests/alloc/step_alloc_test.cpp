@@ -170,6 +170,30 @@ connections: [x -> A, x -> lim, lim -> sq.u1, drive -> sq.u2, sq -> s.u1, A -> s
   expect_no_per_step_allocation(path);
 }
 
+// The transport delays in feedback loops, under dopri5 and rk4: recording into and reading from their
+// history rings works in the Context's discrete states only. (max_step keeps dopri5's steps even, so that
+// the long run has ten times the steps: they would grow as the variable delay does.)
+TEST(StepAllocation, TransportDelaysDoNotAllocatePerStep) {
+  testing::TempDir dir;
+  for (const char* solver :
+       {"{method: dopri5, t_end: 1.0, max_step: 0.005}", "{method: rk4, t_end: 1.0, dt: 0.001}"}) {
+    const std::string path = dir.write("delays.yaml", std::string(R"yaml(name: delays
+solver: )yaml") + solver + R"yaml(
+blocks:
+  - {name: drive, type: sine, params: {frequency: 3}}
+  - {name: sum, type: sum, params: {signs: "+--"}}
+  - {name: x, type: integrator, params: {x0: [1, 0]}}
+  - {name: dl, type: transport_delay, params: {delay: [0.05, 0.0731], buffer_size: 256}}
+  - {name: tau, type: ramp, params: {slope: 0.01, initial: 0.02}}
+  - {name: vdl, type: variable_transport_delay, params: {max_delay: 0.1, buffer_size: 256}}
+  - {name: scope, type: scope, params: {labels: [x1, x2]}}
+connections: [drive -> sum.u1, dl -> sum.u2, vdl -> sum.u3, sum -> x, x -> dl, x -> vdl.u, tau -> vdl.tau,
+              x -> scope]
+)yaml");
+    expect_no_per_step_allocation(path);
+  }
+}
+
 // The linear, memory, lookup and generator blocks in one loop, under dopri5 (a plant with states) with
 // sampled blocks: their outputs and updates work in the Context's buffers only. (The generators' square,
 // sawtooth and random waves are left out: their breakpoints are listed once per run, in a vector that
