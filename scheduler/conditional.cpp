@@ -69,8 +69,8 @@ void Engine::set_up_groups() {
     group_of_[b] = g;
     if (g >= 0) groups_[static_cast<size_t>(g)].members.push_back(b);
   }
-  all_ = {order_,       stage_order_, zc_order_,  stateful_, discrete_,
-          every_major_, run_order_,   run_stage_, run_zc_};
+  all_ = {order_,       stage_order_, zc_order_, stateful_, discrete_,
+          every_major_, run_order_,   run_stage_, run_zc_,   run_held_};
 }
 
 void Engine::start_groups() {
@@ -108,6 +108,7 @@ void Engine::refilter() {
   keep_units(all_.run_order, run_order_);
   keep_units(all_.run_stage, run_stage_);
   keep_units(all_.run_zc, run_zc_);
+  keep_units(all_.run_held, run_held_);
 }
 
 void Engine::major_groups(double t) {

@@ -129,6 +129,9 @@ class Engine {
     }
   }
   void major_outputs(double t);
+  // A block's outputs, port after port, into `to`; whether they differ from such a copy.
+  void copy_outputs(size_t b, double* to) const;
+  bool outputs_differ(size_t b, const double* from) const;
   // Solves algebraic loop k at t (Diagram::loops()); a failure leaves its outputs NaN, and fail_nonfinite
   // reports it.
   void solve_loop(size_t k, double t, bool major);
@@ -169,6 +172,9 @@ class Engine {
   // The same three orders (order_, stage_order_, zc_order_) as run: an algebraic loop's blocks replaced by
   // one entry loop_unit_ + k for loop k, which solves it. Without loops, the same as the block lists.
   std::vector<size_t> run_order_, run_stage_, run_zc_;
+  // run_order_ without the discrete blocks: what an interpolated log row and an event's left limit compute
+  // between major steps, where a discrete block holds the outputs of its last hit.
+  std::vector<size_t> run_held_;
   size_t loop_unit_ = 0;  // the number of blocks
   std::vector<size_t> stateful_, discrete_;
   // Blocks with discrete states but no sample time (memory): update() at every major step, after the
@@ -229,9 +235,14 @@ class Engine {
   std::vector<char> block_on_;  // per block: runs now (empty without groups)
   std::vector<int> group_of_;
   struct Lists {
-    std::vector<size_t> order, stage, zc, stateful, discrete, every_major, run_order, run_stage, run_zc;
+    std::vector<size_t> order, stage, zc, stateful, discrete, every_major, run_order, run_stage, run_zc,
+        run_held;
   } all_;  // the execution lists with every block; order_, stage_order_, … are these filtered
-  bool restart_ = false;  // what runs changed at the last major step: the solver's history is void
+  // What runs changed at the last major step, or a discrete block's outputs jumped at its hit (under a
+  // multistep solver): the solver's history is void.
+  bool restart_ = false;
+  // A discrete block's outputs before its hit, to see whether they jumped (sized once: the widest block).
+  std::vector<double> held_before_;
 };
 
 }  // namespace blocksim

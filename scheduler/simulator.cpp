@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 
 #include "scheduler/engine.hpp"
 #include "scheduler/solver.hpp"
@@ -50,6 +51,18 @@ Engine::Engine(Context& ctx, const SolverSpec& solver, const SolverInfo& info, c
       every_major_.push_back(b);
   }
   stage_order_ = reached_from(stateful_, run_stage_);
+  size_t widest = 0;
+  for (size_t u : run_order_) {
+    if (u < loop_unit_ && c_.slot(u).discrete) {
+      const Context::Slot& s = c_.slot(u);
+      size_t width = 0;
+      for (size_t i = 0; i < c_.block(u).output_ports().size(); ++i) width += static_cast<size_t>(s.io.out_w_[i]);
+      widest = std::max(widest, width);
+      continue;
+    }
+    run_held_.push_back(u);
+  }
+  held_before_.assign(widest, 0.0);
   lay_out_surfaces();
   lay_out_atol();
   set_up_groups();
@@ -242,12 +255,33 @@ void Engine::major_outputs(double t) {
     }
     Context::Slot& s = c_.slot(b);
     if (s.discrete && !hit(s, t)) continue;
+    // A discrete output that jumps at a hit after t = 0 is a discontinuity in what the continuous blocks
+    // read: a multistep solver's history (CVODE's) no longer fits it and must restart, as at a breakpoint.
+    // (dopri5 and the fixed-step solvers start every step afresh; their restart does nothing.)
+    const bool watch = s.discrete && started_ && !info_.fixed_step;
+    if (watch) copy_outputs(b, held_before_.data());
     s.io.t = t;
     s.io.t_major = t;
     s.io.major = true;
     c_.block(b).outputs(s.io);
     s.io.major = false;
+    if (watch && outputs_differ(b, held_before_.data())) restart_ = true;
   }
+}
+
+void Engine::copy_outputs(size_t b, double* to) const {
+  const BlockIo& io = c_.slot(b).io;
+  for (size_t i = 0; i < c_.block(b).output_ports().size(); ++i) to = std::copy_n(io.out_[i], io.out_w_[i], to);
+}
+
+bool Engine::outputs_differ(size_t b, const double* from) const {
+  const BlockIo& io = c_.slot(b).io;
+  for (size_t i = 0; i < c_.block(b).output_ports().size(); ++i) {
+    const size_t n = static_cast<size_t>(io.out_w_[i]);
+    if (std::memcmp(io.out_[i], from, n * sizeof(double)) != 0) return true;
+    from += n;
+  }
+  return false;
 }
 
 void Engine::solve_loop(size_t k, double t, bool major) {

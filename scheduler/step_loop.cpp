@@ -195,7 +195,7 @@ void step_loop(Engine& e, Solver& solver) {
     while (e.next_log_time() < until - e.tol_) {
       const double tl = e.next_log_time();
       solver.interpolate(tl, e.x());
-      e.run_outputs(e.run_order_, tl);
+      e.run_outputs(e.run_held_, tl);
       if (!e.check_finite(tl) || !e.log_row(tl)) return false;
     }
     std::copy(x_saved, x_saved + nx, e.x());
@@ -238,7 +238,7 @@ void step_loop(Engine& e, Solver& solver) {
           std::copy(x_step, x_step + nx, e.x());
         if (!interpolated_rows(tr)) return;
         e.t_ = tr;
-        e.run_outputs(e.run_order_, tr);  // the left limit
+        e.run_outputs(e.run_held_, tr);  // the left limit
         if (!e.check_finite(tr)) return;
         if (e.opt_.record && !e.log_row(tr)) return;
         std::vector<double>& g_left = e.g_lo_;
