@@ -117,10 +117,10 @@ if(BLOCKSIM_BENCH)
   endif()
 endif()
 
-# libFuzzer target over load + compile of a diagram (tests/fuzz/diagram_fuzzer.cpp), clang only; tests/fuzz/run.sh
-# (`make fuzz`) configures a build with it. The libraries get coverage instrumentation and ASan/UBSan too, so
+# libFuzzer targets over every format the program reads (tests/fuzz/), clang only; tests/fuzz/run.sh
+# (`make fuzz`) configures a build with them. The libraries get coverage instrumentation and ASan/UBSan too, so
 # the fuzzer sees into them and a bug anywhere below the loader is a crash.
-option(BLOCKSIM_FUZZ "Build the libFuzzer diagram fuzzer (needs clang)" OFF)
+option(BLOCKSIM_FUZZ "Build the libFuzzer targets of tests/fuzz/ (needs clang)" OFF)
 if(BLOCKSIM_FUZZ)
   if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
     message(FATAL_ERROR "BLOCKSIM_FUZZ needs clang++ (libFuzzer): configure with -DCMAKE_CXX_COMPILER=clang++")
@@ -135,9 +135,20 @@ if(BLOCKSIM_FUZZ)
     target_compile_options(${exe} PRIVATE ${fuzz_flags})
     target_link_options(${exe} PRIVATE -fsanitize=fuzzer-no-link,address,undefined)
   endforeach()
-  add_executable(diagram_fuzzer tests/fuzz/diagram_fuzzer.cpp)
-  target_compile_options(diagram_fuzzer PRIVATE -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined)
-  target_link_options(diagram_fuzzer PRIVATE -fsanitize=fuzzer,address,undefined)
-  target_link_libraries(diagram_fuzzer PRIVATE blocksim_scheduler)
-  target_compile_definitions(diagram_fuzzer PRIVATE BLOCKSIM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+  # The private folder each target writes its inputs into (tests/fuzz/fuzz_folder.hpp).
+  add_library(blocksim_fuzz_folder STATIC tests/fuzz/fuzz_folder.cpp)
+  target_compile_options(blocksim_fuzz_folder PRIVATE ${fuzz_flags})
+  target_compile_definitions(blocksim_fuzz_folder PRIVATE BLOCKSIM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+  target_link_libraries(blocksim_fuzz_folder PUBLIC blocksim_util)
+  # One target per format: tests/fuzz/NAME.cpp, linked with the library of its loader.
+  foreach(target_lib diagram_fuzzer:blocksim_scheduler tune_spec_fuzzer:blocksim_tuning
+          study_fuzzer:blocksim_tuning robot_file_fuzzer:blocksim_robot csv_fuzzer:blocksim_analysis)
+    string(REPLACE ":" ";" pair ${target_lib})
+    list(GET pair 0 name)
+    list(GET pair 1 lib)
+    add_executable(${name} tests/fuzz/${name}.cpp)
+    target_compile_options(${name} PRIVATE -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined)
+    target_link_options(${name} PRIVATE -fsanitize=fuzzer,address,undefined)
+    target_link_libraries(${name} PRIVATE blocksim_fuzz_folder ${lib})
+  endforeach()
 endif()

@@ -2,7 +2,7 @@
 #   make demo            the main job: blocksim study diagrams/puma560/paper_study.yaml (QUICK=1: --quick)
 #   make test            every test, Release build
 #   make check-sanitize  every test again under AddressSanitizer + UndefinedBehaviorSanitizer
-#   make fuzz            libFuzzer over the diagram loader (FUZZ_SECONDS, default 60)
+#   make fuzz            libFuzzer over every input format (FUZZ_SECONDS, default 60, split among them)
 #   make bench           the benchmarks (builds them into the same Release folder)
 BUILD      ?= build
 ASAN_BUILD ?= build-asan
@@ -50,8 +50,8 @@ format:
 clean:
 	rm -rf $(BUILD) $(ASAN_BUILD)
 
-# libFuzzer over diagram load + compile (tests/fuzz/), clang build in $(FUZZ_BUILD); skipped with a message when
-# clang/libFuzzer is not installed, fails on any crash.
+# libFuzzer over the loaders of every input format (tests/fuzz/run.sh), clang build in $(FUZZ_BUILD); skipped with
+# a message when clang/libFuzzer is not installed, fails on any crash.
 FUZZ_BUILD   ?= build-fuzz-clang
 FUZZ_SECONDS ?= 60
 fuzz: deps

@@ -277,7 +277,12 @@ class Parser {
     if (n["t_end"]) b.t_end = number(n["t_end"], "t_end");
     if (n["dt"]) b.dt = number(n["dt"], "dt");
     if (!(b.t_end > 0)) throw InputError(loc(n["t_end"]), "t_end must be > 0");
-    if (!(b.dt > 0 && b.dt <= b.t_end)) throw InputError(loc(n["dt"]), "dt must be in (0, t_end]");
+    if (!(b.dt > 0 && b.dt <= b.t_end)) {
+      if (n["dt"]) throw InputError(loc(n["dt"]), "dt must be in (0, t_end]");
+      // dt is the default, so t_end is what was written too short (and is there: the default t_end fits).
+      throw InputError(loc(n["t_end"]), "t_end must be at least dt (by default " + format_number(b.dt) +
+                                            "); give lower_bound a smaller dt");
+    }
     if (n["grid"]) b.grid = static_cast<int>(whole(n["grid"], "grid", 2, 1000));
     b.q_lo = numbers(n["q_lo"], "q_lo");
     b.q_hi = numbers(n["q_hi"], "q_hi");

@@ -97,7 +97,7 @@ void expect_valid_partial_csv(const fs::path& p) {
 
 // ---- the corpus ----
 
-enum class Kind { Diagram, Robot, Runtime, Tune };
+enum class Kind { Diagram, Robot, Runtime, Tune, Study };
 
 struct Entry {
   Kind kind;
@@ -117,6 +117,8 @@ const char* kind_dir(Kind k) {
       return "runtime";
     case Kind::Tune:
       return "tune";
+    case Kind::Study:
+      return "study";
   }
   return ".";
 }
@@ -217,7 +219,7 @@ std::string generated_golden_path(const Entry& e) {
 
 std::vector<Entry> corpus() {
   std::vector<Entry> out;
-  for (Kind kind : {Kind::Diagram, Kind::Robot, Kind::Runtime, Kind::Tune}) {
+  for (Kind kind : {Kind::Diagram, Kind::Robot, Kind::Runtime, Kind::Tune, Kind::Study}) {
     const fs::path dir = kCorpus / kind_dir(kind);
     std::error_code ec;
     if (!fs::is_directory(dir, ec)) continue;
@@ -269,6 +271,8 @@ std::vector<std::string> command_for(const Entry& e, const std::string& out_dir)
       return {"run", e.rel, "--out", out_dir};
     case Kind::Tune:
       return {"tune", e.rel, "--out", out_dir};
+    case Kind::Study:
+      return {"study", e.rel, "--out", out_dir};
     case Kind::Diagram:
       return {"validate", e.rel};
   }

@@ -1,0 +1,36 @@
+#pragma once
+// What every libFuzzer target of tests/fuzz/ shares: the loaders read files, not bytes, and resolve the paths
+// inside them (a diagram's subsystem and robot, a tune spec's diagram, a study's tune specs), so each input
+// is written to one file inside a private copy of diagrams/ with tests/fuzz/fixtures/ beside it, where the
+// shipped files' relative paths resolve and the fuzzer gets past the first reference. Also the one rule of
+// every target: InputError is the expected end of bad input; anything else escapes to libFuzzer.
+#include <cstddef>
+#include <cstdint>
+#include <string>
+
+#include "util/input_error.hpp"
+
+namespace blocksim::fuzz {
+
+// Call once from LLVMFuzzerInitialize. Makes the private folder (removed at exit): diagrams/ copied,
+// tests/fuzz/fixtures/ copied into its puma560/, where the input is written as `input_name`, and
+// tests/bad_inputs/sub/ copied to its sub/.
+void make_folder(const std::string& input_name);
+
+// Writes one input over the file of make_folder and returns its path.
+const std::string& write_input(const std::uint8_t* data, std::size_t size);
+
+// Runs `load` on the input; an InputError is swallowed, every other exception (and every crash) is left to
+// libFuzzer, which saves the input.
+template <class Load>
+int load_input(const std::uint8_t* data, std::size_t size, Load&& load) {
+  const std::string& path = write_input(data, size);
+  try {
+    load(path);
+  } catch (const InputError&) {
+    // The expected outcome for almost every input.
+  }
+  return 0;
+}
+
+}  // namespace blocksim::fuzz
