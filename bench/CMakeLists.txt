@@ -27,3 +27,7 @@ if(SUNDIALS_FOUND AND TARGET SUNDIALS::cvode_shared)
 else()
   message(STATUS "SUNDIALS not found (apt-get install libsundials-dev): cvode_plain is not built")
 endif()
+
+# stiff_repeat: blocksim's bdf solves of the stiff diagrams, best of N in one process (scripts/stiff_bench.sh).
+add_executable(stiff_repeat ${CMAKE_CURRENT_SOURCE_DIR}/stiff_repeat.cpp)
+target_link_libraries(stiff_repeat PRIVATE blocksim_tuning)

@@ -133,6 +133,7 @@ class Engine {
   // reports it.
   void solve_loop(size_t k, double t, bool major);
   bool check_finite(double t);
+  bool check_finite_states() const;  // check_finite's scan of the states alone
   void fail_block(size_t b, const double* p, size_t n, double t, const char* what);
   bool budget_exceeded(double t);
   bool log_row(double t);  // one scope row at t and the monitor's look at it; false: the monitor stopped
@@ -232,6 +233,10 @@ class Engine {
     std::vector<size_t> order, stage, zc, stateful, discrete, every_major, run_order, run_stage, run_zc;
   } all_;  // the execution lists with every block; order_, stage_order_, … are these filtered
   bool restart_ = false;  // what runs changed at the last major step: the solver's history is void
+  // Whether a major step that logs no row may leave the outputs out (set_up_lean_majors): nothing reads them
+  // there. Its check then scans the states only.
+  bool lean_majors_ = false;
+  void set_up_lean_majors();
 };
 
 }  // namespace blocksim

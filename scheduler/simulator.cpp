@@ -48,6 +48,7 @@ Engine::Engine(Context& ctx, const SolverSpec& solver, const SolverInfo& info, c
   lay_out_surfaces();
   lay_out_atol();
   set_up_groups();
+  set_up_lean_majors();
   // The NaN scan reads the outputs of live blocks only, as few contiguous runs: the others are never computed
   // in this run and hold their initial zeros.
   std::vector<std::pair<size_t, size_t>> outputs;
@@ -64,6 +65,33 @@ Engine::Engine(Context& ctx, const SolverSpec& solver, const SolverInfo& info, c
   }
   if (opt_.record) c_.reserve_log_rows(static_cast<size_t>(std::floor(s_.t_end / log_dt_ + 1e-9)) + 2);
   if (opt_.record_events) result_.events.reserve(1024);
+}
+
+// A major step's outputs are read by the scope row (at log times), the discrete blocks' updates, the
+// surfaces, the subsystems' control inputs, the modes a block decides there (io.major), an algebraic loop's
+// next initial guess, and the first stage of the next step under rk4, Euler and dopri5. Under CVODE, with
+// none of those in the diagram, every derivative evaluation computes the outputs it reads itself, so at a
+// major step without a row they would be computed for nothing: one more evaluation's worth of work per step
+// (HIRES: 976 steps beside CVODE's 1530 evaluations). The stage blocks must not read a block that runs at
+// major steps only, though: a step or pulse source changes there. Constant sources keep the outputs of the
+// first major step, which is always complete, as is the last. A NaN that only an output shows is still
+// found: the derivatives that read it fail CVODE's next evaluation (scopes' own inputs are checked at rows).
+void Engine::set_up_lean_majors() {
+  lean_majors_ = !info_.reuses_major_outputs && discrete_.empty() && every_major_.empty() &&
+                 zc_blocks_.empty() && groups_.empty() && d_.loops().empty();
+  if (!lean_majors_) return;
+  std::vector<char> stage(c_.num_blocks(), 0);
+  for (size_t b : stage_order_) stage[b] = 1;
+  for (size_t b : order_) {
+    if (c_.slot(b).io.nm_ > 0) lean_majors_ = false;
+  }
+  for (size_t b : stage_order_) {
+    for (const OutputRef& src : d_.compiled(b).sources) {
+      if (src.valid() && !stage[src.block] &&
+          d_.compiled(src.block).def.info->sample_time != SampleTime::Constant)
+        lean_majors_ = false;
+    }
+  }
 }
 
 RunResult Engine::run() {
@@ -262,6 +290,15 @@ void Engine::solve_loop(size_t k, double t, bool major) {
 
 bool Engine::major(double t, bool force_row) {
   t_ = t;
+  const bool row = opt_.record && (force_row || t >= log_grid_.at(next_log_) - tol_);
+  // The last major step is always complete: the run's final outputs stay in the Context.
+  if (lean_majors_ && started_ && !row && t < s_.t_end - tol_) {
+    if (!check_finite_states()) {
+      fail_nonfinite(t);
+      return false;
+    }
+    return !budget_exceeded(t);
+  }
   major_outputs(t);
   if (!groups_.empty()) major_groups(t);
   if (!started_) {  // t = 0: blocks may take their initial states from their inputs (Block::start)
@@ -283,9 +320,7 @@ bool Engine::major(double t, bool force_row) {
     std::swap(g_ref_, g_new_);
   }
   if (!check_finite(t)) return false;
-  if (opt_.record && (force_row || t >= log_grid_.at(next_log_) - tol_)) {
-    if (!log_row(t)) return false;
-  }
+  if (row && !log_row(t)) return false;
   for (size_t b : discrete_) {
     Context::Slot& s = c_.slot(b);
     if (!hit(s, t)) continue;
@@ -337,10 +372,14 @@ bool all_within(const double* p, size_t n, double limit) {
 }
 }  // namespace
 
+bool Engine::check_finite_states() const {
+  return all_within(c_.x().data(), c_.x().size(), s_.max_magnitude);
+}
+
 bool Engine::check_finite(double t) {
   // Fast path: everything finite.
   const double limit = s_.max_magnitude;
-  bool finite = all_within(c_.x().data(), c_.x().size(), limit);
+  bool finite = check_finite_states();
   for (const auto& [begin, size] : scanned_)
     finite = finite && all_within(c_.signals().data() + begin, size, limit);
   if (finite) return true;

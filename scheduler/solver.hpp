@@ -41,6 +41,10 @@ struct SolverInfo {
   const char* method;   // the solver.method name in diagram files, tune specs and --solver
   bool fixed_step;      // steps on the dt grid (sample times must be multiples of dt); no event location
   bool lands_on_logs;   // ends a step on each log time (else log rows come from its dense output)
+  // Its first stage of a step reads the outputs the major step computed (rk4's and Euler's k1, dopri5's
+  // first stage) instead of computing them; false where every derivative evaluation computes the outputs it
+  // reads (CVODE), so that a major step nothing else looks at may leave them out (Engine::lean_majors_).
+  bool reuses_major_outputs;
   const char* summary;  // one line for errors and the docs
   std::unique_ptr<Solver> (*make)(Engine& engine);
 };

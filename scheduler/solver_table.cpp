@@ -7,16 +7,16 @@ namespace blocksim {
 
 std::span<const SolverInfo> solver_table() {
   static constexpr SolverInfo kSolvers[] = {
-      {"euler", true, true, "forward Euler, fixed step dt", make_euler},
-      {"rk4", true, true, "classical Runge-Kutta 4, fixed step dt", make_rk4},
-      {"dopri5", false, true,
+      {"euler", true, true, true, "forward Euler, fixed step dt", make_euler},
+      {"rk4", true, true, true, "classical Runge-Kutta 4, fixed step dt", make_rk4},
+      {"dopri5", false, true, true,
        "Dormand-Prince 5(4), adaptive (rtol, atol), for non-stiff systems; locates zero crossings",
        make_dopri5},
-      {"bdf", false, false,
+      {"bdf", false, false, false,
        "SUNDIALS CVODE BDF, orders 1-5, Newton with a dense direct solver, for stiff systems; locates zero "
        "crossings",
        make_bdf},
-      {"adams", false, false,
+      {"adams", false, false, false,
        "SUNDIALS CVODE Adams-Moulton, orders 1-12, for smooth non-stiff systems at tight tolerances; locates "
        "zero crossings",
        make_adams},

@@ -38,11 +38,16 @@ class Mux final : public Block {
     }
   }
 
+  // A scalar piece (a mux of scalar signals into a state vector: every derivative evaluation of such a
+  // diagram runs this) is one assignment; std::copy would call memmove for each.
   void outputs(const BlockIo& io) const override {
     double* y = io.out(0).data();
     for (size_t i = 0; i < widths_.size(); ++i) {
       const auto u = io.in(static_cast<int>(i));
-      y = std::copy(u.begin(), u.end(), y);
+      if (u.size() == 1)
+        *y++ = u[0];
+      else
+        y = std::copy(u.begin(), u.end(), y);
     }
   }
 
