@@ -85,25 +85,40 @@ if(BLOCKSIM_PCH)
   endforeach()
 endif()
 
+# The command-line program's objects, compiled once: linked into blocksim and, with MPI, blocksim-mpi.
+file(GLOB_RECURSE app_srcs CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/apps/*.cpp)
+add_library(blocksim_app OBJECT ${app_srcs})
+target_link_libraries(blocksim_app PUBLIC blocksim_tuning CLI11::CLI11)
+target_include_directories(blocksim_app PUBLIC ${CMAKE_SOURCE_DIR})
+if(BLOCKSIM_PCH)  # CLI11 is header-only and took a dozen seconds per command file
+  target_precompile_headers(blocksim_app PRIVATE <CLI/CLI.hpp> <Eigen/Dense> <string> <vector>)
+endif()
+
 # MPI ranks for tune and sweep (tuning/mpi/): Open MPI from Debian (libopenmpi-dev). Without it blocksim still
-# builds, and says so when it is started by mpirun or srun.
+# builds, and says so when it is started by mpirun or srun. With it, the MPI code lives in blocksim-mpi, and
+# blocksim, linked without Open MPI's nine shared libraries (about 1.4 ms of every start), hands itself over
+# to blocksim-mpi when a launcher starts it (tuning/mpi/handover.cpp).
 find_package(MPI COMPONENTS CXX)
 if(MPI_CXX_FOUND)
   add_library(blocksim_mpi STATIC ${CMAKE_SOURCE_DIR}/tuning/mpi/cluster.cpp ${CMAKE_SOURCE_DIR}/tuning/mpi/wire.cpp
               ${CMAKE_SOURCE_DIR}/tuning/mpi/launch.cpp)
   target_link_libraries(blocksim_mpi PUBLIC blocksim_tuning PRIVATE MPI::MPI_CXX)
+  add_library(blocksim_launch STATIC ${CMAKE_SOURCE_DIR}/tuning/mpi/handover.cpp
+              ${CMAKE_SOURCE_DIR}/tuning/mpi/launch.cpp)
+  add_executable(blocksim-mpi $<TARGET_OBJECTS:blocksim_app>)
+  target_link_libraries(blocksim-mpi PRIVATE blocksim_mpi blocksim_tuning CLI11::CLI11)
 else()
   message(STATUS "MPI not found (apt-get install libopenmpi-dev): blocksim tune/sweep run in one process only")
-  add_library(blocksim_mpi STATIC ${CMAKE_SOURCE_DIR}/tuning/mpi/no_mpi.cpp ${CMAKE_SOURCE_DIR}/tuning/mpi/launch.cpp)
-  target_link_libraries(blocksim_mpi PUBLIC blocksim_tuning)
+  add_library(blocksim_launch STATIC ${CMAKE_SOURCE_DIR}/tuning/mpi/no_mpi.cpp
+              ${CMAKE_SOURCE_DIR}/tuning/mpi/launch.cpp)
 endif()
-target_include_directories(blocksim_mpi PUBLIC ${CMAKE_SOURCE_DIR})
+target_link_libraries(blocksim_launch PUBLIC blocksim_tuning)
+target_include_directories(blocksim_launch PUBLIC ${CMAKE_SOURCE_DIR})
 
-file(GLOB_RECURSE app_srcs CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/apps/*.cpp)
-add_executable(blocksim ${app_srcs})
-target_link_libraries(blocksim PRIVATE blocksim_mpi blocksim_tuning CLI11::CLI11)
-if(BLOCKSIM_PCH)  # CLI11 is header-only and took a dozen seconds per command file
-  target_precompile_headers(blocksim PRIVATE <CLI/CLI.hpp> <Eigen/Dense> <string> <vector>)
+add_executable(blocksim $<TARGET_OBJECTS:blocksim_app>)
+target_link_libraries(blocksim PRIVATE blocksim_launch blocksim_tuning CLI11::CLI11)
+if(TARGET blocksim-mpi)
+  add_dependencies(blocksim blocksim-mpi)  # whatever runs blocksim under mpirun (tests/mpi) needs it built
 endif()
 
 if(BLOCKSIM_TESTS)

@@ -29,6 +29,7 @@ bool refuse_other_commands_on_ranks(int argc, char** argv) {
 
 int main(int argc, char** argv) {
   if (refuse_other_commands_on_ranks(argc, argv)) return 2;
+  blocksim::mpi::hand_over_if_launched(argv);  // under mpirun/srun: the blocksim with MPI, if this is not it
   CLI::App app{"blocksim — block-diagram simulator (YAML diagrams, PUMA 560 robot blocks, PSO tuning)"};
   app.require_subcommand(1);
   app.set_version_flag("--version", "blocksim 0.1.0");

@@ -556,6 +556,8 @@ bool built_with_mpi() {
   return true;
 }
 
+void hand_over_if_launched(char** /*argv*/) {}  // this is the program with MPI
+
 std::unique_ptr<tune::Cluster> join_if_launched() {
   if (launched_size() == 0) return nullptr;
   return std::make_unique<MpiCluster>();

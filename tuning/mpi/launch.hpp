@@ -21,7 +21,13 @@ unsigned affinity_cores();
 // returned object finalises MPI when it goes (rank 0: after telling the other ranks to stop).
 std::unique_ptr<tune::Cluster> join_if_launched();
 
-// Whether this blocksim was built with MPI.
+// Whether this blocksim was built with MPI (for the program linked without it: whether blocksim-mpi was).
 bool built_with_mpi();
+
+// Started by a launcher, the blocksim of a build with MPI, which is linked without Open MPI's libraries,
+// replaces itself with blocksim-mpi beside it (tuning/mpi/handover.cpp): the same arguments and environment.
+// Returns when there is nothing to hand over to: not started by a launcher, blocksim-mpi itself, a build
+// without MPI, or no blocksim-mpi (join_if_launched then says so).
+void hand_over_if_launched(char** argv);
 
 }  // namespace blocksim::mpi

@@ -10,6 +10,8 @@ bool built_with_mpi() {
   return false;
 }
 
+void hand_over_if_launched(char** /*argv*/) {}  // there is no program with MPI
+
 std::unique_ptr<tune::Cluster> join_if_launched() {
   if (launched_size() == 0) return nullptr;
   throw std::runtime_error(
