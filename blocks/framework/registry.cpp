@@ -1,6 +1,7 @@
 #include "blocks/framework/registry.hpp"
 
-#include <cctype>
+#include <string>
+#include <utility>
 
 namespace blocksim {
 
@@ -34,16 +35,21 @@ const BlockInfo* find_in(const InfoMap& infos, const std::string& type) {
 }
 
 // A doc as its block's .cpp writes it (a raw string over several indented lines, say) as one paragraph.
-std::string one_paragraph(const std::string& text) {
-  std::string out;
-  for (char c : text) {
-    if (!std::isspace(static_cast<unsigned char>(c)))
-      out += c;
-    else if (!out.empty() && out.back() != ' ')
-      out += ' ';
+// In place (the write position never passes the read position), and with the C locale's white space
+// spelled out (the program never sets another), not a call of isspace per character: every start of the
+// program builds the registry, and appending its docs a character at a time cost a quarter of a millisecond.
+std::string one_paragraph(std::string text) {
+  const auto space = [](char c) { return c == ' ' || (c >= '\t' && c <= '\r'); };
+  size_t n = 0;
+  for (const char c : text) {
+    if (!space(c))
+      text[n++] = c;
+    else if (n > 0 && text[n - 1] != ' ')
+      text[n++] = ' ';
   }
-  if (!out.empty() && out.back() == ' ') out.pop_back();
-  return out;
+  if (n > 0 && text[n - 1] == ' ') --n;
+  text.resize(n);
+  return text;
 }
 
 std::vector<std::string> types_in(const InfoMap& infos) {
@@ -56,13 +62,13 @@ std::vector<std::string> types_in(const InfoMap& infos) {
 
 void Registry::add(const std::string& kind, BlockInfo info) {
   info.kind = kind;
-  info.doc = one_paragraph(info.doc);
+  info.doc = one_paragraph(std::move(info.doc));
   const std::string type = info.type;
   infos_[type] = std::move(info);
 }
 
 void Registry::add_structure(BlockInfo info) {
-  info.doc = one_paragraph(info.doc);
+  info.doc = one_paragraph(std::move(info.doc));
   const std::string type = info.type;
   structure_[type] = std::move(info);
 }
