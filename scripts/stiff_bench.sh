@@ -8,13 +8,16 @@
 # in BUILD_DIR's blocksim the blocksim rows say so and the table has the other tools only. A last table sets
 # the heated rod and the stiff motor (diagrams/examples/stiff_motor.yaml) on blocksim bdf with the Jacobian
 # from the blocks' partials (solver.jacobian: auto) beside CVODE's difference quotients (jacobian: dq).
-# Usage: scripts/stiff_bench.sh BUILD_DIR [REPEAT]   (REPEAT: blocksim runs, default 5; SCIPY_REPEAT: 3)
+# blocksim's solve ms is the best of 20 solves in one process (BUILD_DIR/bin/stiff_repeat, bench/stiff_repeat.cpp,
+# as cvode_plain measures CVODE), or without that program the best --stats solve_seconds of the REPEAT runs.
+# Usage: scripts/stiff_bench.sh BUILD_DIR [REPEAT]   (REPEAT: blocksim runs, default 20; SCIPY_REPEAT: 3)
 set -u
 cd "$(dirname "$0")/.."
 build=${1:-build}
-repeat=${2:-5}
+repeat=${2:-20}
 bin=$build/bin/blocksim
 plain=$build/bin/cvode_plain
+repeat_bin=$build/bin/stiff_repeat
 out=out/bench/stiff
 mkdir -p "$out"
 problems=(rober hires vdpol heat_rod_50)
@@ -87,6 +90,9 @@ if [ -z "$bdf_note" ]; then
       fi
       best_proc=$(minof "$best_proc" "$(awk -v a="$t0" -v b="$t1" 'BEGIN { printf "%.1f", (b - a) * 1e3 }')")
     done
+    if [ -x "$repeat_bin" ]; then
+      best_solve=$("$repeat_bin" --repeats 20 "diagrams/stiff/$p.yaml" | awk 'NR == 2 { print $6 }') || status=1
+    fi
     csv=$(find "$tmp/run" -name '*.csv' | head -n 1)
     digits=-
     if [ -n "$py" ] && [ -n "$csv" ]; then
@@ -116,9 +122,12 @@ ratio() {
 }
 row() { printf '%-12s %-16s %7s %8s %10s %6s\n' "$@"; }
 echo
+solve_runs=$repeat
+[ -x "$repeat_bin" ] && solve_runs="20 in one process"
 echo "Stiff solvers ($(uname -n), $(nproc) cores, load $(cut -d' ' -f1-3 /proc/loadavg)); solve ms: best of"
-echo "20 (CVODE), 3 (SciPy), $repeat (blocksim) runs; evaluations: every derivative evaluation, the"
-echo "finite-difference Jacobians' included; scd: correct digits against the reference"
+echo "20 (CVODE), ${SCIPY_REPEAT:-3} (SciPy), $solve_runs (blocksim) runs; whole process: best of $repeat;"
+echo "evaluations: every derivative evaluation, the finite-difference Jacobians' included; scd: correct digits"
+echo "against the reference"
 row problem tool steps evals "solve ms" scd
 row ------- ---- ----- ----- -------- ---
 for p in "${problems[@]}"; do
@@ -162,7 +171,7 @@ for p in "${problems[@]}"; do
   trow "$p" "scipy BDF / blocksim solve" "$(ratio "$(field "$s" "$p" BDF solve_ms)" "$b_ms")x" ">= 50"
   trow "$p" "fastest scipy solve / whole blocksim run process" "$(ratio "$fastest" "$b_proc")x" ">= 2"
   plain_ms=$(field "$out/cvode_plain.txt" "$p" "" solve_ms)
-  trow "$p" "blocksim solve / plain CVODE solve" "$(ratio "$b_ms" "$plain_ms")x" "<= $limit"
+  trow "$p" "blocksim solve / plain CVODE solve" "$(ratio "$b_ms" "$plain_ms")x" "<= $limit (moonshot 1.1)"
   trow "$p" "scd: blocksim, fastest scipy, scipy BDF" "$b_scd" \
     ">= $fastest_scd, >= $(field "$s" "$p" BDF scd)"
 done
