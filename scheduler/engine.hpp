@@ -136,6 +136,7 @@ class Engine {
   // reports it.
   void solve_loop(size_t k, double t, bool major);
   bool check_finite(double t);
+  bool check_finite_states() const;  // check_finite's scan of the states alone
   void fail_block(size_t b, const double* p, size_t n, double t, const char* what);
   bool budget_exceeded(double t);
   bool log_row(double t);  // one scope row at t and the monitor's look at it; false: the monitor stopped
@@ -243,6 +244,10 @@ class Engine {
   bool restart_ = false;
   // A discrete block's outputs before its hit, to see whether they jumped (sized once: the widest block).
   std::vector<double> held_before_;
+  // Whether a major step that logs no row may leave the outputs out (set_up_lean_majors): nothing reads them
+  // there. Its check then scans the states only.
+  bool lean_majors_ = false;
+  void set_up_lean_majors();
 };
 
 }  // namespace blocksim
