@@ -19,8 +19,9 @@ std::vector<ParamSpec> robot_model_params(const std::string& model_param, const 
                                                                     : " in this block's model";
   ParamSpec model = param(model_param, ParamType::String, "",
                           what +
-                              ": a path relative to the diagram, or a name (puma560) found next to it or in "
-                              "robots/ or diagrams/robots/ of its folder or one above");
+                              ": a path relative to the diagram, or a name (puma560) found next to it, in "
+                              "robots/ or diagrams/robots/ of its folder or of one above it, or in "
+                              "./diagrams/robots");
   model.required = required;
   std::vector<ParamSpec> out = {
       model,
