@@ -42,8 +42,27 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(MUPARSER REQUIRED IMPORTED_TARGET muparser)
 # SUNDIALS CVODE (libsundials-dev) for the bdf and adams solvers.
 find_package(SUNDIALS 6 REQUIRED CONFIG)
-set(BLOCKSIM_SUNDIALS SUNDIALS::cvode_shared SUNDIALS::nvecserial_shared SUNDIALS::sunmatrixdense_shared
-    SUNDIALS::sunlinsoldense_shared)
+# yaml-cpp and SUNDIALS are linked from their static archives where they are installed (Debian's -dev
+# packages ship them, built as PIC): each shared library is one more for every start of blocksim to open
+# and map, and one more object that the dynamic linker searches for every symbol of libstdc++ (ROBER's
+# whole run: 33.4 M -> 32.5 M instructions, 0.6 M of them in ld.so). The shared ones otherwise.
+set(BLOCKSIM_SUNDIALS_PARTS cvode nvecserial sunmatrixdense sunlinsoldense)
+set(BLOCKSIM_SUNDIALS)
+foreach(part ${BLOCKSIM_SUNDIALS_PARTS})
+  if(TARGET SUNDIALS::${part}_static)
+    list(APPEND BLOCKSIM_SUNDIALS SUNDIALS::${part}_static)
+  else()
+    list(APPEND BLOCKSIM_SUNDIALS SUNDIALS::${part}_shared)
+  endif()
+endforeach()
+find_library(BLOCKSIM_YAML_CPP_ARCHIVE NAMES libyaml-cpp.a)
+set(BLOCKSIM_YAML_CPP yaml-cpp)
+if(BLOCKSIM_YAML_CPP_ARCHIVE)
+  add_library(blocksim_yaml_cpp INTERFACE)
+  target_link_libraries(blocksim_yaml_cpp INTERFACE ${BLOCKSIM_YAML_CPP_ARCHIVE})
+  target_include_directories(blocksim_yaml_cpp INTERFACE $<TARGET_PROPERTY:yaml-cpp,INTERFACE_INCLUDE_DIRECTORIES>)
+  set(BLOCKSIM_YAML_CPP blocksim_yaml_cpp)
+endif()
 
 # One library per top-level folder, linked in one direction (docs/ARCHITECTURE.md):
 #   util <- robot <- codegen <- blocks <- scheduler <- tuning -> analysis -> util; apps link them all.
@@ -56,7 +75,7 @@ function(blocksim_library name dir)
   target_link_libraries(${name} PUBLIC ${ARGN})
 endfunction()
 
-blocksim_library(blocksim_util util yaml-cpp)                      # input errors, YAML checks, numbers
+blocksim_library(blocksim_util util ${BLOCKSIM_YAML_CPP})  # input errors, YAML checks, numbers
 blocksim_library(blocksim_robot robot blocksim_util Eigen3::Eigen)  # robot models: kinematics, dynamics, files
 # Dynamics compiled from the shipped robot files (codegen/): the build runs its generator over
 # diagrams/robots/*.yaml and compiles the straight-line C++ it writes; models of other robots use the generic
@@ -74,7 +93,7 @@ add_library(blocksim_codegen_models STATIC ${generated_dynamics} ${CMAKE_SOURCE_
 target_include_directories(blocksim_codegen_models PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(blocksim_codegen_models PUBLIC blocksim_robot)
 blocksim_library(blocksim_blocks blocks blocksim_codegen_models PkgConfig::MUPARSER)  # the block library
-blocksim_library(blocksim_scheduler scheduler blocksim_blocks yaml-cpp PkgConfig::MUPARSER ${BLOCKSIM_SUNDIALS})  # the engine
+blocksim_library(blocksim_scheduler scheduler blocksim_blocks ${BLOCKSIM_YAML_CPP} PkgConfig::MUPARSER ${BLOCKSIM_SUNDIALS})  # the engine
 blocksim_library(blocksim_analysis analysis blocksim_util)           # CSV tables, metrics, plots
 blocksim_library(blocksim_tuning tuning blocksim_scheduler blocksim_analysis Threads::Threads)  # PSO, tune, sweep
 

@@ -36,7 +36,7 @@ std::string example_dir() {
 }
 
 void print_one(const BlockInfo& info, bool with_example) {
-  std::cout << info.type << " (" << info.kind << ")\n  " << info.doc << "\n";
+  std::cout << info.type << " (" << info.kind << ")\n  " << one_paragraph(info.doc) << "\n";
   std::cout << "  sample time: " << to_string(info.sample_time) << "\n";
   try {
     const auto block = info.make(params_from_yaml(info, info.example, "example", example_dir()));

@@ -25,19 +25,8 @@ const char* to_string(SampleTime s) {
   return "?";
 }
 
-namespace {
-
-using InfoMap = std::map<std::string, BlockInfo>;
-
-const BlockInfo* find_in(const InfoMap& infos, const std::string& type) {
-  auto it = infos.find(type);
-  return it == infos.end() ? nullptr : &it->second;
-}
-
-// A doc as its block's .cpp writes it (a raw string over several indented lines, say) as one paragraph.
 // In place (the write position never passes the read position), and with the C locale's white space
-// spelled out (the program never sets another), not a call of isspace per character: every start of the
-// program builds the registry, and appending its docs a character at a time cost a quarter of a millisecond.
+// spelled out (the program never sets another), not a call of isspace per character.
 std::string one_paragraph(std::string text) {
   const auto space = [](char c) { return c == ' ' || (c >= '\t' && c <= '\r'); };
   size_t n = 0;
@@ -52,6 +41,15 @@ std::string one_paragraph(std::string text) {
   return text;
 }
 
+namespace {
+
+using InfoMap = std::map<std::string, BlockInfo>;
+
+const BlockInfo* find_in(const InfoMap& infos, const std::string& type) {
+  auto it = infos.find(type);
+  return it == infos.end() ? nullptr : &it->second;
+}
+
 std::vector<std::string> types_in(const InfoMap& infos) {
   std::vector<std::string> out;
   for (const auto& [type, info] : infos) out.push_back(type);
@@ -62,13 +60,11 @@ std::vector<std::string> types_in(const InfoMap& infos) {
 
 void Registry::add(const std::string& kind, BlockInfo info) {
   info.kind = kind;
-  info.doc = one_paragraph(std::move(info.doc));
   const std::string type = info.type;
   infos_[type] = std::move(info);
 }
 
 void Registry::add_structure(BlockInfo info) {
-  info.doc = one_paragraph(std::move(info.doc));
   const std::string type = info.type;
   structure_[type] = std::move(info);
 }

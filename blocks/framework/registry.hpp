@@ -38,8 +38,8 @@ enum class BlockRole { Plain, Scope, Subsystem, Inport, Outport };
 struct BlockInfo {
   std::string type{};  // YAML type name
   std::string kind{};  // sources, math, …: the folder it is registered from (Registry::add sets it)
-  // One paragraph. It may be written as a raw string over several indented lines: the registry folds each
-  // run of white space to one space and trims the ends, so the catalogue prints it as one line.
+  // One paragraph. It may be written as a raw string over several indented lines: the catalogue prints it
+  // through one_paragraph (below), which folds each run of white space to one space and trims the ends.
   std::string doc{};
   std::vector<ParamSpec> params{};
   SampleTime sample_time = SampleTime::Inherited;
@@ -53,6 +53,11 @@ struct BlockInfo {
   bool inputs_from_wiring = false;
   BlockRole role = BlockRole::Plain;
 };
+
+// A BlockInfo::doc as one line: each run of white space one space, the ends trimmed. Done where a doc is
+// shown (`blocksim blocks`), not when the registry is built: every start of the program builds it, and
+// only the catalogue reads the docs.
+std::string one_paragraph(std::string text);
 
 // The usual BlockInfo::make: `.make = factory<Gain>`.
 template <class B>
