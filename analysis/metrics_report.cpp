@@ -6,6 +6,7 @@
 #include <cstdio>
 
 #include "util/column_name.hpp"
+#include "util/csv_table.hpp"
 #include "util/input_error.hpp"
 #include "util/number_format.hpp"
 
@@ -60,13 +61,6 @@ void append_row(std::string& out, const std::vector<std::string>& cells, bool ma
     out += cells[i];
   }
   out += markdown ? " |\n" : "\n";
-}
-
-std::string csv_cell(const std::string& s) {
-  if (s.find_first_of(",\"\n") == std::string::npos) return s;
-  std::string q = "\"";
-  for (char c : s) q += c == '"' ? std::string("\"\"") : std::string(1, c);
-  return q + "\"";
 }
 
 std::string md_number(double v) {

@@ -3,6 +3,7 @@
 #include <filesystem>
 #include <stdexcept>
 
+#include "util/csv_table.hpp"
 #include "util/number_format.hpp"
 
 namespace blocksim {
@@ -29,7 +30,7 @@ void CsvStream::open(const std::string& path, const std::vector<std::string>& la
   buf_.clear();
   buf_.reserve(kBuffer + (labels.size() + 1) * kMaxNumber + 1);
   buf_ = "t";
-  for (const auto& l : labels) buf_.append(",").append(l);
+  for (const auto& l : labels) buf_.append(",").append(csv_cell(l));
   buf_ += '\n';
   write_out();
 }

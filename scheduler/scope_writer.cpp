@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <stdexcept>
 
+#include "util/csv_table.hpp"
 #include "util/number_format.hpp"
 
 namespace blocksim {
@@ -14,7 +15,7 @@ void write_csv(const ScopeLog& log, const std::string& path) {
   std::FILE* f = std::fopen(path.c_str(), "wb");
   if (!f) throw std::runtime_error("cannot write '" + path + "'");
   std::string line = "t";
-  for (const auto& l : log.labels) line.append(",").append(l);
+  for (const auto& l : log.labels) line.append(",").append(csv_cell(l));
   line += '\n';
   const size_t cols = static_cast<size_t>(log.width) + 1;
   bool ok = std::fwrite(line.data(), 1, line.size(), f) == line.size();

@@ -64,16 +64,6 @@ std::string convergence_csv(const std::vector<pso::IterationRecord>& history) {
   return s;
 }
 
-std::string csv_cell(const std::string& text) {
-  if (text.find_first_of(",\"\n\r") == std::string::npos) return text;
-  std::string q = "\"";
-  for (const char c : text) {
-    if (c == '"') q += '"';
-    q += c;
-  }
-  return q + "\"";
-}
-
 std::string plot_convergence(const std::string& csv_path, const std::string& png_path,
                              const std::string& title) {
   metrics::PlotSpec spec;

@@ -24,9 +24,6 @@ std::string best_yaml(const std::vector<std::string>& header, std::span<const st
 // Columns iteration,best,mean,worst,evaluations,failures,seconds.
 std::string convergence_csv(const std::vector<pso::IterationRecord>& history);
 
-// A CSV cell: quoted (with "" for a quote) when it holds a comma, a quote or a line break.
-std::string csv_cell(const std::string& text);
-
 // Draws the best-so-far column of convergence.csv into a PNG through gnuplot (the plot command's script
 // generator). Returns "" on success, else why it was skipped (gnuplot missing or failing).
 std::string plot_convergence(const std::string& csv_path, const std::string& png_path,

@@ -12,6 +12,7 @@
 #include "tuning/output.hpp"
 #include "tuning/progress.hpp"
 #include "tuning/pso/rng.hpp"
+#include "util/csv_table.hpp"
 #include "util/number_format.hpp"
 
 namespace blocksim::tune {

@@ -1,10 +1,10 @@
 #include "util/csv_table.hpp"
 
 #include <charconv>
+#include <cstdint>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
-#include <sstream>
 
 #include "util/column_name.hpp"
 #include "util/input_error.hpp"
@@ -214,9 +214,31 @@ Table read_csv_table(const std::string& path, const CsvOptions& options) {
     throw InputError({path, 0, 0}, "is a directory, expected a CSV file");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError({path, 0, 0}, "cannot open file");
-  std::ostringstream buf;
-  buf << in.rdbuf();
-  return parse_csv_table(buf.str(), path, options);
+  // The table is read whole into memory: a file past this (or a device that never ends, /dev/zero) is
+  // refused rather than read until memory runs out.
+  constexpr std::uintmax_t kMaxBytes = std::uintmax_t{4} << 30;
+  const auto too_large = [&] {
+    return InputError({path, 0, 0}, "is larger than 4 GiB, more than blocksim reads into memory as a table");
+  };
+  const std::uintmax_t size = std::filesystem::file_size(path, ec);
+  if (!ec && size > kMaxBytes) throw too_large();
+  std::string text;
+  char chunk[1 << 16];
+  while (in.read(chunk, sizeof chunk) || in.gcount() > 0) {
+    text.append(chunk, static_cast<size_t>(in.gcount()));
+    if (text.size() > kMaxBytes) throw too_large();
+  }
+  return parse_csv_table(text, path, options);
+}
+
+std::string csv_cell(const std::string& text) {
+  if (text.find_first_of(",\"\n\r") == std::string::npos) return text;
+  std::string q = "\"";
+  for (const char c : text) {
+    if (c == '"') q += '"';
+    q += c;
+  }
+  return q + "\"";
 }
 
 }  // namespace blocksim

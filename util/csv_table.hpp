@@ -42,6 +42,11 @@ struct CsvOptions {
 enum class FirstColumn { Time, Any };
 CsvOptions csv_options(FirstColumn first);
 
+// A cell as CSV writes it: in double quotes (a quote doubled) when it holds a comma, a quote or a line break,
+// otherwise as it is. Every CSV blocksim writes spells its text cells so, and parse_csv_table reads them back
+// (all but a line break, as it reads line by line).
+std::string csv_cell(const std::string& text);
+
 // `file` is only used in error locations. Blank lines are skipped; double-quoted cells are allowed (""
 // escapes a quote).
 Table parse_csv_table(std::string_view text, const std::string& file, const CsvOptions& options);

@@ -52,11 +52,11 @@ CanonicalForm controllable_form(const Eigen::VectorXd& num, const Eigen::VectorX
 
 CanonicalForm realise_descending(const Params& p, const Eigen::VectorXd& num_given,
                                  const Eigen::VectorXd& den_given, const std::string& num_name,
-                                 const std::string& den_name, bool den_leading_zeros_allowed) {
+                                 const std::string& den_name) {
   const Eigen::VectorXd num = strip_leading_zeros(num_given);
   const Eigen::VectorXd den = strip_leading_zeros(den_given);
   if (den.size() == 0) p.fail(den_name, "must not be zero");
-  if (!den_leading_zeros_allowed && den.size() < den_given.size()) {
+  if (den.size() < den_given.size()) {
     p.fail(den_name,
            "has a zero leading coefficient (of the highest power): start it at the highest power "
            "whose coefficient is not zero");
@@ -111,8 +111,7 @@ CanonicalForm zero_pole_form(const Params& p) {
                         std::to_string(poles.size() - 1) +
                         " (the model must be proper: add poles or remove zeros)");
   }
-  return realise_descending(p, p.real("gain") * zeros, poles, "zeros", "poles",
-                            /*den_leading_zeros_allowed=*/false);
+  return realise_descending(p, p.real("gain") * zeros, poles, "zeros", "poles");
 }
 
 void require_siso(const Params& p, int input_width, const std::string& type) {

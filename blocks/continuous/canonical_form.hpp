@@ -38,11 +38,10 @@ CanonicalForm controllable_form(const Eigen::VectorXd& num, const Eigen::VectorX
 
 // num and den as written in the parameters `num_name` and `den_name` (descending powers), checked:
 // den not all zeros, and deg num <= deg den (proper). Leading zeros of num never matter; those of den are
-// dropped when `den_leading_zeros_allowed` (transfer_fcn's rule) and refused otherwise, at the parameter,
-// saying what to write instead.
+// refused, at the parameter, saying what to write instead (dropping them would silently lower the order the
+// user wrote, as Simulink refuses them too).
 CanonicalForm realise_descending(const Params& p, const Eigen::VectorXd& num, const Eigen::VectorXd& den,
-                                 const std::string& num_name, const std::string& den_name,
-                                 bool den_leading_zeros_allowed);
+                                 const std::string& num_name, const std::string& den_name);
 
 // The real coefficients, in descending powers, of the monic polynomial whose roots parameter `name` holds:
 // a plain list gives real roots ([-1, -2]); a list of [re, im] rows gives re + j im and its conjugate for

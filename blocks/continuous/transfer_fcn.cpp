@@ -10,8 +10,7 @@ namespace {
 class TransferFcn final : public CanonicalContinuous {
  public:
   explicit TransferFcn(const Params& p)
-      : CanonicalContinuous(realise_descending(p, p.vector("num"), p.vector("den"), "num", "den",
-                                               /*den_leading_zeros_allowed=*/true),
+      : CanonicalContinuous(realise_descending(p, p.vector("num"), p.vector("den"), "num", "den"),
                             "transfer_fcn") {}
 };
 
@@ -25,7 +24,8 @@ BlockInfo transfer_fcn_info() {
               direct feedthrough only when num and den have the same degree.)",
           .params = {param("num", ParamType::Vector, "1", "numerator coefficients, descending powers of s"),
                      param("den", ParamType::Vector, "[1, 1]",
-                           "denominator coefficients, descending powers of s (degree >= that of num)")},
+                           "denominator coefficients, descending powers of s, the first not 0 "
+                           "(degree >= that of num)")},
           .sample_time = SampleTime::Continuous,
           .example = "{num: 1, den: [1, 2, 1]}",
           .make = factory<TransferFcn>};

@@ -32,7 +32,7 @@ CanonicalForm filter_form(const Params& p) {
   Eigen::VectorXd num_z = Eigen::VectorXd::Zero(n), den_z = Eigen::VectorXd::Zero(n);
   num_z.head(num.size()) = num;
   den_z.head(den.size()) = den;
-  return realise_descending(p, num_z, den_z, "num", "den", /*den_leading_zeros_allowed=*/false);
+  return realise_descending(p, num_z, den_z, "num", "den");
 }
 
 class DiscreteFilter final : public CanonicalDiscrete {

@@ -10,8 +10,7 @@ namespace {
 class DiscreteTransferFcn final : public CanonicalDiscrete {
  public:
   explicit DiscreteTransferFcn(const Params& p)
-      : CanonicalDiscrete(realise_descending(p, p.vector("num"), p.vector("den"), "num", "den",
-                                             /*den_leading_zeros_allowed=*/false),
+      : CanonicalDiscrete(realise_descending(p, p.vector("num"), p.vector("den"), "num", "den"),
                           "discrete_transfer_fcn") {}
 };
 

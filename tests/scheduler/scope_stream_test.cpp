@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "scheduler/scope_writer.hpp"
+#include "util/csv_table.hpp"
 #include "tests/support/run_helpers.hpp"
 
 namespace blocksim {
@@ -85,6 +86,26 @@ TEST(ScopeStream, EveryExampleDiagramStreamsTheSameBytes) {
     ASSERT_TRUE(b.streamed.ok) << name << ": " << b.streamed.message;
     expect_same_files(b);
   }
+}
+
+// A label with a comma or a quote is one quoted header cell, in memory and streamed alike, and the CSV reader
+// (metrics, plot, from_file) takes the label back.
+TEST(ScopeStream, LabelsWithCommasAndQuotesAreQuotedCells) {
+  TempDir dir;
+  const auto d = testing::load_text(dir, R"(name: labels
+solver: {method: rk4, t_end: 0.01, dt: 0.01}
+blocks:
+  - {name: c, type: constant, params: {value: [1, 2]}}
+  - {name: s, type: scope, params: {labels: ["x,y", 'say "hi"']}}
+connections: [c -> s]
+)");
+  const Both b = run_both(d, dir);
+  ASSERT_TRUE(b.streamed.ok) << b.streamed.message;
+  expect_same_files(b);
+  const std::string text = read_file(b.streamed_files.at(0).path);
+  EXPECT_EQ(text.substr(0, text.find('\n')), "t,\"x,y\",\"say \"\"hi\"\"\"");
+  const Table t = read_csv_table(b.streamed_files.at(0).path);
+  EXPECT_EQ(t.names, (std::vector<std::string>{"t", "x,y", "say \"hi\""}));
 }
 
 // At dt = 1e-5 the blow-up at t = 1 comes after 10^5 rows, many buffers' worth.

@@ -4,6 +4,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <string>
+#include <vector>
 
 #include "tests/support/error_text.hpp"
 #include "util/input_error.hpp"
@@ -28,6 +30,20 @@ TEST(CsvTable, ParsesIntoColumns) {
   EXPECT_EQ(t.data.size(), 9u);
   EXPECT_EQ(t.data[3], 1);  // column-major: column 1 starts at index rows
   EXPECT_EQ(t.header_cols[2], 11);
+}
+
+// What the writers put in a cell reads back as the text itself: plain text as it is, text with a comma, a quote
+// or a line break in quotes with the quote doubled.
+TEST(CsvCell, QuotesOnlyWhatNeedsItAndReadsBack) {
+  EXPECT_EQ(csv_cell("q1[rad]"), "q1[rad]");
+  EXPECT_EQ(csv_cell("x,y"), "\"x,y\"");
+  EXPECT_EQ(csv_cell("say \"hi\""), "\"say \"\"hi\"\"\"\"");
+  EXPECT_EQ(csv_cell("two\nlines"), "\"two\nlines\"");
+  const std::vector<std::string> labels = {"t", "x,y", "say \"hi\"", "plain"};
+  std::string header;
+  for (const auto& l : labels) header += (header.empty() ? "" : ",") + csv_cell(l);
+  const Table t = parse_csv_table(header + "\n0,1,2,3\n", "f.csv");
+  EXPECT_EQ(t.names, labels);
 }
 
 TEST(CsvTable, FindsColumnsByHeaderOrBareName) {

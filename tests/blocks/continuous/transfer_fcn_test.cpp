@@ -103,6 +103,17 @@ TEST(TransferFcnBlock, ImproperOrZeroDenominatorIsAnInputError) {
   expect_input_errors("transfer_fcn", {"{num: [1, 0, 0], den: [1, 1]}", "{num: 1, den: [0, 0]}"});
 }
 
+// A zero leading denominator coefficient is refused, as Simulink does, rather than dropped: [0, 1, 2] written
+// for a second-order s^2 + 2 s would otherwise become the first-order s + 2 without a word.
+TEST(TransferFcnBlock, ZeroLeadingDenominatorCoefficientIsAnInputError) {
+  try {
+    BlockHarness(make_block("transfer_fcn", "{num: [1], den: [0, 1, 2]}"), {1});
+    ADD_FAILURE() << "den [0, 1, 2] was accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("zero leading coefficient"), std::string::npos) << e.what();
+  }
+}
+
 TEST(TransferFcnBlock, VectorInputIsAnInputError) {
   EXPECT_THROW(BlockHarness(make_block("transfer_fcn", "{}"), {2}), InputError);
 }
