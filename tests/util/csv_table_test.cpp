@@ -37,7 +37,7 @@ TEST(CsvTable, ParsesIntoColumns) {
 TEST(CsvCell, QuotesOnlyWhatNeedsItAndReadsBack) {
   EXPECT_EQ(csv_cell("q1[rad]"), "q1[rad]");
   EXPECT_EQ(csv_cell("x,y"), "\"x,y\"");
-  EXPECT_EQ(csv_cell("say \"hi\""), "\"say \"\"hi\"\"\"\"");
+  EXPECT_EQ(csv_cell("say \"hi\""), "\"say \"\"hi\"\"\"");
   EXPECT_EQ(csv_cell("two\nlines"), "\"two\nlines\"");
   const std::vector<std::string> labels = {"t", "x,y", "say \"hi\"", "plain"};
   std::string header;
