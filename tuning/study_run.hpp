@@ -3,7 +3,9 @@
 // libraries, without spawning the blocksim program: tune every controller and yardstick (tuner.hpp), run the
 // tuned diagrams (scope CSV in runs/<id>/), sweep them (sweep.hpp, robust/<id>/), measure every link
 // (analysis/: step metrics, peak torque, torque reversals), bound the MSE from below (physical_limit.hpp),
-// draw the figures (gnuplot, Graphviz) and write metrics.csv and report.md (study_report.hpp).
+// draw the figures (gnuplot, Graphviz) and write metrics.csv and report.md (study_report.hpp). Each of those
+// is a phase of tuning/study/phases.hpp over one StudyState (tuning/study/state.hpp); run_study calls them in
+// order.
 #include <iosfwd>
 #include <string>
 #include <vector>

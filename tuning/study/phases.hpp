@@ -1,0 +1,68 @@
+#pragma once
+// The phases of `blocksim study`, in the order run_study (tuning/study_run.cpp) calls them, each a function
+// over the one StudyState (state.hpp) that reads what the earlier phases left there and adds its own part.
+#include <iosfwd>
+#include <string>
+
+#include "tuning/spec.hpp"
+#include "tuning/study/state.hpp"
+
+namespace blocksim::tune {
+
+// ---- open (study_open.cpp) ----
+// The output folder (created), the entries --only keeps (an unknown id is an InputError with "did you
+// mean"), the results' heading fields from the spec, and the reference table when the study names one.
+void open_study(StudyState& s);
+
+// ---- tune and run (study_tune.cpp) ----
+// Tunes an entry into DIR/tune/ID (its summary in DIR/tune_ID.txt) and records its TuneSummary in
+// s.entries[ID] (replacing what was there).
+void tune_entry(StudyState& s, const StudyEntry& e);
+// Runs the entry's diagram with DIR/tune/ID/best.yaml; its scopes go to DIR/runs/ID. Throws on a failed run.
+void run_entry(StudyState& s, const StudyEntry& e);
+// Every controller, then every yardstick: tuned, then run (a failing run stops the study before the next
+// tuning). Sets the results' tune_seconds.
+void tune_and_run(StudyState& s);
+// The objective in words: "1 × mse(resp: x1)", "mean over 2 scenarios of …".
+std::string objective_text(const Spec& spec);
+// Runs a diagram with a parameter file; writes its scopes into `dir`. Throws on a failed run.
+void run_diagram(const std::string& diagram, const std::string& params, const std::string& dir,
+                 std::ostream& err);
+
+// ---- sweep (study_sweep.cpp) ----
+// Sweeps every controller that has a sweep with its tuned parameters into DIR/robust/ID and reads the table
+// back into s.entries[ID].sweep.
+void sweep_all(StudyState& s);
+// A sweep.csv as the report reads it: the spec's axes and terms by name (NaN where a cell is empty or not a
+// number), and each row's status.
+SweepTable read_sweep_csv(const std::string& path, const Spec& spec);
+
+// ---- bound (study_bound.cpp) ----
+// The open-loop yardstick's MSE per link (s.open_loop, the column mse_open_loop_best).
+void bound_open_loop(StudyState& s);
+// The lower bound of the MSE per link (res.lower_bounds) from the study's lower_bound section, with where the
+// runs of every entry went on each joint.
+void bound_lower(StudyState& s);
+
+// ---- measure (study_measure.cpp) ----
+// Per link of a controller's run: step metrics, peak torque, chattering, the limit and bounds beside them
+// (s.entries[ID].links), and DIR/runs/ID/{joint,torque}_metrics.csv and chattering.csv.
+void measure_links(StudyState& s, const StudyEntry& e);
+// The tool position's step metrics (s.entries[ID].cartesian), running the Cartesian diagram when it has one.
+void measure_cartesian(StudyState& s, const StudyEntry& e);
+// Both for every controller; then the results' controllers and yardsticks, in order.
+void measure_all(StudyState& s);
+
+// ---- figures (study_figures.cpp) ----
+// The step, convergence, torque and error figures (res.figures, in that order) and the diagrams
+// (res.diagram_links); what could not be drawn goes to the outcome's warnings.
+void draw_figures(StudyState& s);
+// The smallest 1, 2 or 5 × 10^k at or above v (0 for v <= 0): a round end for a time axis.
+double nice_ceiling(double v);
+
+// ---- report (study_output.cpp) ----
+// DIR/metrics.csv and DIR/report.md (the total time counted up to here), the warnings on s.err and, unless
+// quiet, the summary on `out`.
+void write_outputs(StudyState& s, std::ostream& out);
+
+}  // namespace blocksim::tune

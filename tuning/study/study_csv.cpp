@@ -1,0 +1,134 @@
+// The study's readers of its own CSV files: the reference table (read_reference_csv, study_run.hpp) and a
+// sweep's sweep.csv (read_sweep_csv, phases.hpp).
+#include <cmath>
+#include <cstdlib>
+#include <fstream>
+#include <map>
+#include <stdexcept>
+#include <utility>
+
+#include "tuning/study/phases.hpp"
+#include "util/input_error.hpp"
+
+namespace blocksim::tune {
+
+namespace {
+
+// CSV cells of one line; "..." quoting with "" for a quote. Returns the cells and their 1-based columns.
+std::vector<std::pair<std::string, int>> split_csv_line(const std::string& line) {
+  std::vector<std::pair<std::string, int>> cells;
+  std::size_t i = 0;
+  while (true) {
+    const int col = static_cast<int>(i) + 1;
+    std::string cell;
+    if (i < line.size() && line[i] == '"') {
+      ++i;
+      while (i < line.size()) {
+        if (line[i] == '"' && i + 1 < line.size() && line[i + 1] == '"') {
+          cell += '"', i += 2;
+        } else if (line[i] == '"') {
+          ++i;
+          break;
+        } else {
+          cell += line[i++];
+        }
+      }
+      while (i < line.size() && line[i] != ',') ++i;
+    } else {
+      while (i < line.size() && line[i] != ',') cell += line[i++];
+    }
+    cells.emplace_back(cell, col);
+    if (i >= line.size()) break;
+    ++i;  // the comma
+  }
+  return cells;
+}
+
+std::vector<std::string> read_lines(const std::string& path) {
+  std::ifstream f(path, std::ios::binary);
+  if (!f) throw InputError({path, 0, 0}, "cannot open '" + path + "'");
+  std::vector<std::string> lines;
+  std::string line;
+  while (std::getline(f, line)) {
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    lines.push_back(line);
+  }
+  return lines;
+}
+
+bool parse_double(const std::string& text, double& v) {
+  if (text == "nan" || text == "NaN") {
+    v = std::nan("");
+    return true;
+  }
+  char* end = nullptr;
+  v = std::strtod(text.c_str(), &end);
+  return !text.empty() && end == text.c_str() + text.size();
+}
+
+}  // namespace
+
+SweepTable read_sweep_csv(const std::string& path, const Spec& spec) {
+  SweepTable t;
+  for (const auto& a : spec.sweep.axes) t.axes.push_back(a.name);
+  for (const auto& term : spec.terms) t.terms.push_back(term.name);
+  const auto lines = read_lines(path);
+  if (lines.empty()) throw std::runtime_error(path + ": empty sweep.csv");
+  std::map<std::string, std::size_t> col;
+  const auto header = split_csv_line(lines[0]);
+  for (std::size_t k = 0; k < header.size(); ++k) col[header[k].first] = k;
+  for (std::size_t r = 1; r < lines.size(); ++r) {
+    if (lines[r].empty()) continue;
+    const auto cells = split_csv_line(lines[r]);
+    const auto cell = [&](const std::string& name) {
+      const auto it = col.find(name);
+      return it != col.end() && it->second < cells.size() ? cells[it->second].first : std::string();
+    };
+    SweepRow row;
+    for (const auto& a : t.axes) {
+      double v = std::nan("");
+      parse_double(cell(a), v);
+      row.axes.push_back(v);
+    }
+    for (const auto& name : t.terms) {
+      double v = std::nan("");
+      parse_double(cell(name), v);
+      row.terms[name] = v;
+    }
+    row.status = cell("status");
+    t.rows.push_back(std::move(row));
+  }
+  return t;
+}
+
+std::map<std::pair<std::string, int>, std::map<std::string, double>> read_reference_csv(
+    const std::string& path) {
+  std::map<std::pair<std::string, int>, std::map<std::string, double>> out;
+  const auto lines = read_lines(path);
+  if (lines.empty()) throw InputError({path, 1, 1}, "the reference table is empty");
+  const auto header = split_csv_line(lines[0]);
+  if (header.size() < 2 || header[0].first != "controller" || header[1].first != "link")
+    throw InputError({path, 1, 1}, "a reference table starts with the columns controller,link");
+  for (std::size_t r = 1; r < lines.size(); ++r) {
+    if (lines[r].empty()) continue;
+    const int line = static_cast<int>(r) + 1;
+    const auto cells = split_csv_line(lines[r]);
+    if (cells.size() != header.size())
+      throw InputError({path, line, 1}, "row has " + std::to_string(cells.size()) + " cells, the header " +
+                                            std::to_string(header.size()));
+    double link = 0;
+    if (!parse_double(cells[1].first, link) || link != std::floor(link) || link < 1)
+      throw InputError({path, line, cells[1].second}, "link must be a whole number >= 1");
+    auto& row = out[{cells[0].first, static_cast<int>(link)}];
+    for (std::size_t c = 2; c < cells.size(); ++c) {
+      double v = 0;
+      if (cells[c].first.empty()) continue;
+      if (!parse_double(cells[c].first, v))
+        throw InputError({path, line, cells[c].second}, "'" + cells[c].first + "' is not a number");
+      row[header[c].first] = v;
+    }
+  }
+  return out;
+}
+
+}  // namespace blocksim::tune

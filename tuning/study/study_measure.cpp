@@ -1,0 +1,87 @@
+// The study's measuring phase: each controller's run, link by link (analysis/: step metrics as
+// `blocksim metrics` prints them, peak torque, torque reversals), and the tool's Cartesian position.
+#include <filesystem>
+
+#include "analysis/metrics_report.hpp"
+#include "analysis/reversals.hpp"
+#include "analysis/step_metrics.hpp"
+#include "tuning/output.hpp"
+#include "tuning/study/phases.hpp"
+#include "util/number_format.hpp"
+
+namespace blocksim::tune {
+
+namespace fs = std::filesystem;
+
+void measure_links(StudyState& s, const StudyEntry& e) {
+  const StudySpec& spec = s.spec;
+  const StudyResults& res = s.res();
+  EntryResult& r = s.entries[e.id];
+  metrics::Report joint_report, torque_report;
+  std::string chattering_csv = "column,reversals_per_s\n";
+  for (int i = 1; i <= spec.links; ++i) {
+    LinkResult l;
+    const auto& pt = s.tables.get(s.run_file(e, expand(spec.position.file, i)));
+    column_of(pt, expand(spec.position.column, i), spec.position.loc);
+    column_of(pt, expand(spec.position.reference, i), spec.position.loc);
+    metrics::ReportOptions po;
+    po.columns = {expand(spec.position.column, i)};
+    po.ref = expand(spec.position.reference, i);
+    const metrics::Report rp = metrics::build_report(pt, po);
+    const metrics::StepMetrics& m = *rp.rows.front().step;
+    l.overshoot_pct = m.overshoot_pct, l.rise_time_s = m.rise_time, l.settling_time_s = m.settling_time;
+    l.mse = m.mse, l.final_error = m.final_error;
+    joint_report.rows.push_back(rp.rows.front());
+
+    const auto& tt = s.tables.get(s.run_file(e, expand(spec.torque.file, i)));
+    const std::string tcol = expand(spec.torque.column, i);
+    const std::size_t tc = column_of(tt, tcol, spec.torque.loc);
+    metrics::ReportOptions to;
+    to.torque = {tcol};
+    const metrics::Report rt = metrics::build_report(tt, to);
+    l.peak_torque_nm = rt.rows.front().torque->peak_abs;
+    torque_report.rows.push_back(rt.rows.front());
+    l.chattering = metrics::reversals_per_s(tt.time(), tt.column(tc), spec.chattering_threshold);
+    chattering_csv += tcol + "," + format_number(l.chattering) + "\n";
+
+    const std::size_t k = static_cast<std::size_t>(i - 1);
+    if (res.has_tau_limit) l.tau_limit_nm = spec.torque_limit[k];
+    if (res.has_lower_bound) l.mse_lower_bound = res.lower_bounds[k].lower;
+    if (s.open_loop) l.mse_open_loop_best = (*s.open_loop)[k];
+    r.links.push_back(l);
+  }
+  write_file_atomic(s.run_file(e, "joint_metrics.csv"), metrics::format_report_csv(joint_report));
+  write_file_atomic(s.run_file(e, "torque_metrics.csv"), metrics::format_report_csv(torque_report));
+  write_file_atomic(s.run_file(e, "chattering.csv"), chattering_csv);
+}
+
+void measure_cartesian(StudyState& s, const StudyEntry& e) {
+  if (!s.spec.cartesian) return;
+  const StudyCartesian& c = *s.spec.cartesian;
+  std::string file = s.run_file(e, c.file);
+  if (!c.diagram.empty()) {
+    const std::string cdir = (s.dir / "runs" / e.id / "cartesian").string();
+    run_diagram(expand(c.diagram, 0, e.id), s.best_file(e), cdir, s.err);
+    file = (fs::path(cdir) / c.file).string();
+  }
+  const auto& ct = s.tables.get(file);
+  EntryResult& r = s.entries[e.id];
+  for (std::size_t k = 0; k < c.columns.size(); ++k) {
+    const auto yc = column_of(ct, c.columns[k], c.loc);
+    const auto rc = column_of(ct, c.references[k], c.loc);
+    const metrics::StepMetrics sm = metrics::step_metrics(ct.time(), ct.column(yc), ct.column(rc));
+    r.cartesian.push_back(
+        {c.columns[k], sm.overshoot_pct, sm.rise_time, sm.settling_time, sm.mse, sm.final_error});
+  }
+}
+
+void measure_all(StudyState& s) {
+  for (const auto* e : s.controllers) {
+    measure_links(s, *e);
+    measure_cartesian(s, *e);
+  }
+  for (const auto* e : s.controllers) s.res().controllers.push_back(s.entries[e->id]);
+  for (const auto* e : s.yardsticks) s.res().yardsticks.push_back(s.entries[e->id]);
+}
+
+}  // namespace blocksim::tune
