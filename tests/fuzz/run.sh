@@ -20,7 +20,7 @@ CXX_FUZZ=${CXX_FUZZ:-clang++}
 targets=(
   "diagram_fuzzer     3 diagram.dict   diagrams/**/*.yaml tests/bad_inputs/*.yaml tests/bad_inputs/sub/*.yaml tests/fuzz/fixtures/pd_mass.yaml"
   "tune_spec_fuzzer   3 tune_spec.dict diagrams/**/*_tune.yaml diagrams/**/*_sweep.yaml tests/fuzz/fixtures/*_tune.yaml tests/fuzz/fixtures/*_sweep.yaml tests/bad_inputs/tune/*.yaml"
-  "study_fuzzer       2 study.dict     diagrams/**/*_study.yaml tests/fuzz/fixtures/*_study.yaml tests/bad_inputs/study/*.yaml"
+  "study_fuzzer       2 study.dict     diagrams/**/*_study.yaml tests/fuzz/fixtures/*_study.yaml tests/bad_inputs/study/*.yaml diagrams/**/*_tables.csv tests/fuzz/fixtures/*_reference.csv tests/fuzz/seeds/study/*"
   "robot_file_fuzzer  2 robot.dict     diagrams/robots/*.yaml tests/bad_inputs/robots/*.yaml"
   "csv_fuzzer         2 csv.dict       tests/fuzz/seeds/csv/*.csv diagrams/**/*.csv tests/fuzz/fixtures/*.csv tests/bad_inputs/data/*.csv"
 )

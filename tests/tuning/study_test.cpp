@@ -312,8 +312,21 @@ TEST(StudyReport, ReferenceTableErrors) {
     EXPECT_EQ(e.loc().line, 2);
     EXPECT_EQ(e.loc().col, 6);
   }
-  const auto ok = read_reference_csv(dir.write("ok.csv", "controller,link,mse\nPD,1,0.5\n"));
+  const auto ok = read_reference_csv(dir.write("ok.csv", "controller,link,mse\nPD,1,0.5\nPD,6,0.25\n"));
   EXPECT_EQ(ok.at({"PD", 1}).at("mse"), 0.5);
+  EXPECT_EQ(ok.at({"PD", 6}).at("mse"), 0.25);
+  // A link is a study's: 1 to 6. Beyond int (1e300, inf) the cast to int would be undefined.
+  for (const char* link : {"0", "1.5", "7", "1e300", "inf", "-inf", "nan", ""}) {
+    const std::string file = dir.write("link.csv", std::string("controller,link,mse\nPD,") + link + ",1\n");
+    try {
+      read_reference_csv(file);
+      ADD_FAILURE() << "link " << link << " accepted";
+    } catch (const InputError& e) {
+      EXPECT_EQ(std::string(e.what()), "link must be a whole number from 1 to 6") << link;
+      EXPECT_EQ(e.loc().line, 2) << link;
+      EXPECT_EQ(e.loc().col, 4) << link;
+    }
+  }
 }
 
 // ---- one whole study ----

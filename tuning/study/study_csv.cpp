@@ -117,8 +117,9 @@ std::map<std::pair<std::string, int>, std::map<std::string, double>> read_refere
       throw InputError({path, line, 1}, "row has " + std::to_string(cells.size()) + " cells, the header " +
                                             std::to_string(header.size()));
     double link = 0;
-    if (!parse_double(cells[1].first, link) || link != std::floor(link) || link < 1)
-      throw InputError({path, line, cells[1].second}, "link must be a whole number >= 1");
+    // At most 6, as a study's links: also keeps the cast to int defined (1e300 and inf are whole numbers).
+    if (!parse_double(cells[1].first, link) || link != std::floor(link) || link < 1 || link > 6)
+      throw InputError({path, line, cells[1].second}, "link must be a whole number from 1 to 6");
     auto& row = out[{cells[0].first, static_cast<int>(link)}];
     for (std::size_t c = 2; c < cells.size(); ++c) {
       double v = 0;
