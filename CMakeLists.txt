@@ -141,6 +141,14 @@ if(TARGET blocksim-mpi)
   add_dependencies(blocksim blocksim-mpi)  # whatever runs blocksim under mpirun (tests/mpi) needs it built
 endif()
 
+# bin/bench_report: the benchmark figures' table against bench/targets.yaml (bench/report/, scripts/bench.sh).
+# Built always, as its tests are: it reads the benchmarks' JSON with yaml-cpp and needs no Google Benchmark.
+add_library(blocksim_bench_report STATIC ${CMAKE_SOURCE_DIR}/bench/report/report.cpp)
+target_include_directories(blocksim_bench_report PUBLIC ${CMAKE_SOURCE_DIR})
+target_link_libraries(blocksim_bench_report PUBLIC blocksim_util)
+add_executable(bench_report ${CMAKE_SOURCE_DIR}/bench/report/main.cpp)
+target_link_libraries(bench_report PRIVATE blocksim_bench_report)
+
 if(BLOCKSIM_TESTS)
   enable_testing()
   add_subdirectory(tests)

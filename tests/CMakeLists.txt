@@ -28,6 +28,9 @@ foreach(group ${groups})
         list(APPEND srcs ${CMAKE_CURRENT_SOURCE_DIR}/tuning/tune_helpers.cpp)
       endif()
       add_executable(${name}_tests ${srcs})
+      if(name STREQUAL "bench")  # the benchmark figures' table (bench/report/), built without Google Benchmark
+        target_link_libraries(${name}_tests PRIVATE blocksim_bench_report)
+      endif()
       target_link_libraries(${name}_tests PRIVATE blocksim_test_support blocksim_tuning GTest::gtest GTest::gtest_main)
       target_compile_definitions(${name}_tests PRIVATE
         BLOCKSIM_SOURCE_DIR="${CMAKE_SOURCE_DIR}" BLOCKSIM_BINARY="$<TARGET_FILE:blocksim>")

@@ -1,0 +1,128 @@
+# The published benchmark figures and their targets, in one place. scripts/bench.sh and scripts/mpi_bench.sh
+# run the benchmarks into out/bench/; bin/bench_report (bench/report/) reads this file and those outputs and
+# prints one Markdown table per section, which is the README's performance table.
+#
+# A section: name (for --section), title, the headings of the value and (optional) baseline columns, defaults
+# for its measures, digits, figures. A figure: its text, a value and optionally a baseline (ratio = value /
+# baseline), each a benchmark name or a map of file, benchmark, key, best (the section's defaults fill in the
+# rest); target: "OP NUMBER" on the value or "ratio OP NUMBER" on the ratio (OP: <=, >=, <, >), or a list of
+# them; note: text shown after the target.
+#
+# file: a Google Benchmark JSON file in out/bench/ (bench.sh writes step_alloc.json and mpi_bench.sh
+# mpi_bench.json in the same shape: {"benchmarks": [{"name": ..., KEY: number}, ...]}, one entry per run).
+# best: how the repetitions of a benchmark (--benchmark_repetitions, or the runs of a script) become one
+# figure. Times take the min and rates (real-time factors, evaluations/s) the max: a shared machine's
+# disturbances only ever add time, so the least disturbed run is the one closest to what the code costs.
+# The engine / hand-written ratio takes the median: it is a quotient of two disturbed times, which a
+# disturbance moves either way, so its best would be the luckiest disturbance, not the least disturbed run.
+sections:
+  - name: dynamics
+    title: Robot dynamics per call (CPU ns)
+    value: generated
+    baseline: generic
+    defaults: {file: robot_dynamics_bench.json, key: cpu_time, best: min}
+    digits: 0
+    figures:
+      - {figure: "rne, 3 joints", value: "BM_rne/joints:3/generated:1", baseline: "BM_rne/joints:3/generated:0"}
+      - {figure: "rne, 6 joints", value: "BM_rne/joints:6/generated:1", baseline: "BM_rne/joints:6/generated:0"}
+      - {figure: "inertia, 3 joints", value: "BM_inertia/joints:3/generated:1",
+         baseline: "BM_inertia/joints:3/generated:0"}
+      - {figure: "inertia, 6 joints", value: "BM_inertia/joints:6/generated:1",
+         baseline: "BM_inertia/joints:6/generated:0"}
+      - {figure: "fdyn, 3 joints", value: "BM_fdyn/joints:3/generated:1", baseline: "BM_fdyn/joints:3/generated:0"}
+      - {figure: "fdyn, 6 joints", value: "BM_fdyn/joints:6/generated:1", baseline: "BM_fdyn/joints:6/generated:0",
+         target: "ratio <= 0.3"}
+      - {figure: "controller_terms, 3 joints", value: "BM_controller_terms/joints:3/generated:1",
+         baseline: "BM_controller_terms/joints:3/generated:0"}
+      - {figure: "controller_terms, 6 joints", value: "BM_controller_terms/joints:6/generated:1",
+         baseline: "BM_controller_terms/joints:6/generated:0", target: "ratio <= 0.4"}
+      - {figure: "controller_and_plant, 3 joints", value: "BM_controller_and_plant/joints:3/generated:1",
+         baseline: "BM_controller_and_plant/joints:3/generated:0"}
+      - {figure: "controller_and_plant, 6 joints", value: "BM_controller_and_plant/joints:6/generated:1",
+         baseline: "BM_controller_and_plant/joints:6/generated:0"}
+      - {figure: "fkine, 3 joints", value: "BM_fkine/joints:3/generated:1", baseline: "BM_fkine/joints:3/generated:0"}
+      - {figure: "fkine, 6 joints", value: "BM_fkine/joints:6/generated:1", baseline: "BM_fkine/joints:6/generated:0"}
+
+  - name: simulations
+    title: Simulations (engine_overhead_bench; real-time factors in x)
+    value: generated
+    baseline: generic
+    defaults: {file: engine_overhead_bench.json, key: rtf, best: max}
+    digits: 0
+    figures:
+      # Each repetition is itself the best of 5 alternating pairs of runs (bench/engine_overhead_bench.cpp).
+      - figure: "engine / hand-written, ISMC 6-joint rk4 1 ms 10 s"
+        value: {benchmark: "BM_engine_over_hand/generated:1/iterations:1", key: ratio, best: median}
+        target: "<= 1.1"
+        digits: 3
+      - figure: "engine / hand-written, generic kernels"
+        value: {benchmark: "BM_engine_over_hand/generated:0/iterations:1", key: ratio, best: median}
+        digits: 3
+      - {figure: "hand-written loop, ISMC 6-joint", value: "BM_hand_ismc_6dof/generated:1",
+         baseline: "BM_hand_ismc_6dof/generated:0", note: reference}
+      - {figure: "ismc_6dof_sampled.yaml, 1 kHz", value: "BM_engine/ismc_6dof_sampled/generated:1",
+         baseline: "BM_engine/ismc_6dof_sampled/generated:0", target: ">= 1000"}
+      - {figure: "ismc_6dof.yaml", value: "BM_engine/ismc_6dof/generated:1",
+         baseline: "BM_engine/ismc_6dof/generated:0", target: ">= 500"}
+      - {figure: "pid.yaml, 3-link", value: "BM_engine/pid_3link/generated:1",
+         baseline: "BM_engine/pid_3link/generated:0", target: ">= 2000"}
+      - {figure: "smc.yaml, 3-link", value: "BM_engine/smc_3link/generated:1",
+         baseline: "BM_engine/smc_3link/generated:0", target: ">= 2000"}
+      - {figure: "ismc.yaml, 3-link", value: "BM_engine/ismc_3link/generated:1",
+         baseline: "BM_engine/ismc_3link/generated:0", target: ">= 2000"}
+
+  # Targets: 2.5 x what the same tuning managed before the generated dynamics (52.9 / 93.5 evaluations/s).
+  - name: tuning
+    title: Tuning throughput (tune_throughput_bench, ismc_tune.yaml; evaluations/s)
+    value: evaluations/s
+    baseline: 1 thread
+    defaults: {file: tune_throughput_bench.json, key: items_per_second, best: max}
+    digits: 1
+    figures:
+      - {figure: "1 thread", value: "evaluations/puma_ismc/1/real_time", target: ">= 132", note: "2.5 x 52.9"}
+      - {figure: "2 threads", value: "evaluations/puma_ismc/2/real_time", baseline: "evaluations/puma_ismc/1/real_time",
+         target: [">= 234", "ratio >= 1.8"], note: "234 = 2.5 x 93.5"}
+
+  # The bouncing ball to just past its 50th impact against its free fall over the same time; the real arm
+  # (real_arm/pid.yaml) with the plant's friction events against friction off (10 s), and stick_slip: false,
+  # which chatters about zero rate, against the events (200 ms).
+  - name: events
+    title: Events (events_bench, dopri5 unless said; CPU time)
+    value: with events
+    baseline: without events
+    defaults: {file: events_bench.json, key: cpu_time, best: min}
+    digits: 1
+    figures:
+      - {figure: "bouncing ball, 50 impacts, dopri5 (us; without: free fall)", value: "BM_ball/dopri5_events",
+         baseline: "BM_ball/dopri5_free_fall"}
+      - {figure: "bouncing ball, 50 impacts, bdf (us; without: free fall)", value: "BM_ball/bdf_events",
+         baseline: "BM_ball/bdf_free_fall"}
+      - {figure: "real arm PID, 10 s (ms; without: friction off)", value: "BM_real_arm/dopri5_friction_events",
+         baseline: "BM_real_arm/dopri5_friction_off"}
+      - {figure: "real arm PID, 200 ms, stick_slip false (ms; without: the friction events)",
+         value: "BM_real_arm/dopri5_sign_friction_200ms", baseline: "BM_real_arm/dopri5_friction_events_200ms"}
+
+  # step_alloc.json: bench.sh's record of alloc_tests --gtest_filter='StepAllocation.*' ("[ alloc ] ..." lines).
+  - name: allocations
+    title: Heap allocations in the steps after the first (alloc_tests, StepAllocation)
+    value: allocations
+    defaults: {file: step_alloc.json, key: allocations, best: max}
+    digits: 0
+    figures:
+      - {figure: "ismc.yaml", value: "ismc.yaml", target: "<= 0"}
+      - {figure: "ismc_6dof.yaml", value: "ismc_6dof.yaml", target: "<= 0"}
+      - {figure: "ismc.yaml streaming its scopes", value: "ismc.yaml streaming its scopes", target: "<= 0"}
+
+  # mpi_bench.json: scripts/mpi_bench.sh's runs of a real `blocksim tune` (its summary line's evaluations/s),
+  # one entry per run.
+  - name: mpi
+    title: MPI tuning throughput (scripts/mpi_bench.sh; evaluations/s)
+    value: evaluations/s
+    baseline: 1 process x 1 thread
+    defaults: {file: mpi_bench.json, key: evaluations_per_s, best: max}
+    digits: 1
+    figures:
+      - {figure: "1 process x 1 thread", value: "1 process x 1 thread"}
+      - {figure: "1 process x 2 threads", value: "1 process x 2 threads", baseline: "1 process x 1 thread"}
+      - {figure: "mpirun -np 2, 1 thread per rank", value: "mpirun -np 2, 1 thread per rank",
+         baseline: "1 process x 1 thread", target: "ratio >= 1.8"}
