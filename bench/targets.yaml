@@ -126,3 +126,116 @@ sections:
       - {figure: "1 process x 2 threads", value: "1 process x 2 threads", baseline: "1 process x 1 thread"}
       - {figure: "mpirun -np 2, 1 thread per rank", value: "mpirun -np 2, 1 thread per rank",
          baseline: "1 process x 1 thread", target: "ratio >= 1.8"}
+
+  # scripts/stiff_bench.sh's tables in out/bench/stiff/ (a header line, then rows; "-": not measured): CVODE
+  # called directly (bench/cvode_plain.cpp), SciPy's solve_ivp (bench/scipy_stiff.py) and blocksim's bdf
+  # (blocksim.txt: solve_ms, the best of 20 solves in one process; process_ms, the best whole `blocksim run`).
+  # Each tool's solve_ms is already its best of several runs; a measure over several rows (where: the problem
+  # only, so all of SciPy's methods) takes the fastest. scd: correct digits, the least over the states.
+  - name: stiff
+    title: Stiff solvers (scripts/stiff_bench.sh; solve ms, correct digits)
+    value: value
+    baseline: against
+    defaults: {key: solve_ms, best: min}
+    digits: 2
+    figures:
+      - figure: "ROBER: blocksim bdf against plain CVODE"
+        value: {file: stiff/blocksim.txt, where: {problem: rober}}
+        baseline: {file: stiff/cvode_plain.txt, where: {problem: rober}}
+        target: "ratio <= 1.3"
+        note: moonshot 1.1
+      - figure: "ROBER: fastest SciPy against blocksim bdf"
+        value: {file: stiff/scipy.txt, where: {problem: rober}}
+        baseline: {file: stiff/blocksim.txt, where: {problem: rober}}
+        target: "ratio >= 5"
+      - figure: "ROBER: SciPy BDF against blocksim bdf"
+        value: {file: stiff/scipy.txt, where: {problem: rober, method: BDF}}
+        baseline: {file: stiff/blocksim.txt, where: {problem: rober}}
+        target: "ratio >= 50"
+      - figure: "ROBER: fastest SciPy against the whole blocksim run process"
+        value: {file: stiff/scipy.txt, where: {problem: rober}}
+        baseline: {file: stiff/blocksim.txt, where: {problem: rober}, key: process_ms}
+        target: "ratio >= 2"
+      - figure: "ROBER: correct digits, blocksim bdf against SciPy LSODA"
+        value: {file: stiff/blocksim.txt, where: {problem: rober}, key: scd}
+        baseline: {file: stiff/scipy.txt, where: {problem: rober, method: LSODA}, key: scd}
+        target: "ratio >= 1"
+      - figure: "ROBER: correct digits, blocksim bdf against SciPy BDF"
+        value: {file: stiff/blocksim.txt, where: {problem: rober}, key: scd}
+        baseline: {file: stiff/scipy.txt, where: {problem: rober, method: BDF}, key: scd}
+        target: "ratio >= 1"
+      - figure: "HIRES: blocksim bdf against plain CVODE"
+        value: {file: stiff/blocksim.txt, where: {problem: hires}}
+        baseline: {file: stiff/cvode_plain.txt, where: {problem: hires}}
+        target: "ratio <= 1.3"
+        note: moonshot 1.1
+      - figure: "HIRES: fastest SciPy against blocksim bdf"
+        value: {file: stiff/scipy.txt, where: {problem: hires}}
+        baseline: {file: stiff/blocksim.txt, where: {problem: hires}}
+        target: "ratio >= 5"
+      - figure: "HIRES: SciPy BDF against blocksim bdf"
+        value: {file: stiff/scipy.txt, where: {problem: hires, method: BDF}}
+        baseline: {file: stiff/blocksim.txt, where: {problem: hires}}
+        target: "ratio >= 50"
+      - figure: "HIRES: fastest SciPy against the whole blocksim run process"
+        value: {file: stiff/scipy.txt, where: {problem: hires}}
+        baseline: {file: stiff/blocksim.txt, where: {problem: hires}, key: process_ms}
+        target: "ratio >= 2"
+      - figure: "HIRES: correct digits, blocksim bdf against SciPy LSODA"
+        value: {file: stiff/blocksim.txt, where: {problem: hires}, key: scd}
+        baseline: {file: stiff/scipy.txt, where: {problem: hires, method: LSODA}, key: scd}
+        target: "ratio >= 1"
+      - figure: "HIRES: correct digits, blocksim bdf against SciPy BDF"
+        value: {file: stiff/blocksim.txt, where: {problem: hires}, key: scd}
+        baseline: {file: stiff/scipy.txt, where: {problem: hires, method: BDF}, key: scd}
+        target: "ratio >= 1"
+      - figure: "VDPOL: blocksim bdf against plain CVODE"
+        value: {file: stiff/blocksim.txt, where: {problem: vdpol}}
+        baseline: {file: stiff/cvode_plain.txt, where: {problem: vdpol}}
+        target: "ratio <= 1.3"
+        note: moonshot 1.1
+      - figure: "VDPOL: fastest SciPy against blocksim bdf"
+        value: {file: stiff/scipy.txt, where: {problem: vdpol}}
+        baseline: {file: stiff/blocksim.txt, where: {problem: vdpol}}
+        target: "ratio >= 5"
+      - figure: "VDPOL: SciPy BDF against blocksim bdf"
+        value: {file: stiff/scipy.txt, where: {problem: vdpol, method: BDF}}
+        baseline: {file: stiff/blocksim.txt, where: {problem: vdpol}}
+        target: "ratio >= 50"
+      - figure: "VDPOL: fastest SciPy against the whole blocksim run process"
+        value: {file: stiff/scipy.txt, where: {problem: vdpol}}
+        baseline: {file: stiff/blocksim.txt, where: {problem: vdpol}, key: process_ms}
+        target: "ratio >= 2"
+      - figure: "VDPOL: correct digits, blocksim bdf against SciPy LSODA"
+        value: {file: stiff/blocksim.txt, where: {problem: vdpol}, key: scd}
+        baseline: {file: stiff/scipy.txt, where: {problem: vdpol, method: LSODA}, key: scd}
+        target: "ratio >= 1"
+      - figure: "VDPOL: correct digits, blocksim bdf against SciPy BDF"
+        value: {file: stiff/blocksim.txt, where: {problem: vdpol}, key: scd}
+        baseline: {file: stiff/scipy.txt, where: {problem: vdpol, method: BDF}, key: scd}
+        target: "ratio >= 1"
+      - figure: "heat rod: blocksim bdf against plain CVODE"
+        value: {file: stiff/blocksim.txt, where: {problem: heat_rod_50}}
+        baseline: {file: stiff/cvode_plain.txt, where: {problem: heat_rod_50}}
+        target: "ratio <= 1.2"
+        note: moonshot 1.1
+      - figure: "heat rod: fastest SciPy against blocksim bdf"
+        value: {file: stiff/scipy.txt, where: {problem: heat_rod_50}}
+        baseline: {file: stiff/blocksim.txt, where: {problem: heat_rod_50}}
+        target: "ratio >= 5"
+      - figure: "heat rod: SciPy BDF against blocksim bdf"
+        value: {file: stiff/scipy.txt, where: {problem: heat_rod_50, method: BDF}}
+        baseline: {file: stiff/blocksim.txt, where: {problem: heat_rod_50}}
+        target: "ratio >= 50"
+      # The issue's target for the whole process is on the other three problems.
+      - figure: "heat rod: fastest SciPy against the whole blocksim run process"
+        value: {file: stiff/scipy.txt, where: {problem: heat_rod_50}}
+        baseline: {file: stiff/blocksim.txt, where: {problem: heat_rod_50}, key: process_ms}
+      - figure: "heat rod: correct digits, blocksim bdf against SciPy LSODA"
+        value: {file: stiff/blocksim.txt, where: {problem: heat_rod_50}, key: scd}
+        baseline: {file: stiff/scipy.txt, where: {problem: heat_rod_50, method: LSODA}, key: scd}
+        target: "ratio >= 1"
+      - figure: "heat rod: correct digits, blocksim bdf against SciPy BDF"
+        value: {file: stiff/blocksim.txt, where: {problem: heat_rod_50}, key: scd}
+        baseline: {file: stiff/scipy.txt, where: {problem: heat_rod_50, method: BDF}, key: scd}
+        target: "ratio >= 1"

@@ -56,7 +56,7 @@ BENCH_TABLE=0 scripts/mpi_bench.sh "$build" || status=1
 # Stiff problems: blocksim's bdf against CVODE called directly and SciPy (skipped rows, saying so, without
 # the bdf solver, cvode_plain or SciPy).
 echo
-scripts/stiff_bench.sh "$build" || status=1
+BENCH_TABLE=0 scripts/stiff_bench.sh "$build" || status=1
 
 # The figures against their targets: bench_report reads out/bench/*.json against bench/targets.yaml (which
 # figure is which benchmark's which number, the statistic over the repetitions, the target). Its output is

@@ -55,7 +55,8 @@ else
   : >"$out/scipy.txt"
 fi
 
-# blocksim: every row of out/bench/stiff/blocksim.txt is "problem steps evals jacs solve_ms process_ms scd".
+# blocksim: out/bench/stiff/blocksim.txt has the header "problem steps evals jacs solve_ms process_ms scd" and
+# a row per problem (empty when blocksim has no bdf).
 echo "== blocksim run --stats (solver bdf)"
 : >"$out/blocksim.txt"
 bdf_note=""
@@ -70,6 +71,7 @@ elif probe=$("$bin" validate diagrams/stiff/rober.yaml 2>&1); [ $? -ne 0 ]; then
   fi
 fi
 if [ -z "$bdf_note" ]; then
+  echo "problem steps evals jacs solve_ms process_ms scd" >"$out/blocksim.txt"
   tmp=$(mktemp -d)
   trap 'rm -rf "$tmp"' EXIT
   for p in "${problems[@]}"; do
@@ -113,12 +115,8 @@ field() {
     NR == 1 { for (i = 1; i <= NF; ++i) h[$i] = i; next }
     $1 == p && (m == "" || $2 == m) && (c in h) { print $(h[c]); exit }' "$file"
 }
-bfield() {  # blocksim.txt has no header: problem steps evals jacs solve_ms process_ms scd
+bfield() {  # blocksim.txt: problem steps evals jacs solve_ms process_ms scd (its header matches no problem)
   awk -v p="$1" -v i="$2" '$1 == p { print $i; exit }' "$out/blocksim.txt"
-}
-ratio() {
-  [ -n "$1" ] && [ -n "$2" ] && [ "$1" != "-" ] && [ "$2" != "-" ] &&
-    awk -v a="$1" -v b="$2" 'BEGIN { printf "%.2f", a / b }'
 }
 row() { printf '%-12s %-16s %7s %8s %10s %6s\n' "$@"; }
 echo
@@ -150,31 +148,19 @@ for p in "${problems[@]}"; do
   fi
 done
 
-echo
-echo "Targets (blocksim bdf, solve against solve):"
-[ -n "$bdf_note" ] && echo "  not measured: $bdf_note"
-trow() { printf '  %-12s %-52s %10s   %s\n' "$@"; }
-for p in "${problems[@]}"; do
-  [ -s "$out/blocksim.txt" ] || break
-  s=$out/scipy.txt
-  fastest="" fastest_m="" fastest_scd=""
-  for m in BDF Radau LSODA; do
-    v=$(field "$s" "$p" $m solve_ms)
-    if [ -n "$v" ] && { [ -z "$fastest" ] || awk -v a="$v" -v b="$fastest" 'BEGIN { exit !(a < b) }'; }; then
-      fastest=$v fastest_m=$m fastest_scd=$(field "$s" "$p" $m scd)
-    fi
-  done
-  b_ms=$(bfield "$p" 5) b_proc=$(bfield "$p" 6) b_scd=$(bfield "$p" 7)
-  limit=1.3
-  [ "$p" = heat_rod_50 ] && limit=1.2
-  trow "$p" "fastest scipy ($fastest_m) / blocksim solve" "$(ratio "$fastest" "$b_ms")x" ">= 5"
-  trow "$p" "scipy BDF / blocksim solve" "$(ratio "$(field "$s" "$p" BDF solve_ms)" "$b_ms")x" ">= 50"
-  trow "$p" "fastest scipy solve / whole blocksim run process" "$(ratio "$fastest" "$b_proc")x" ">= 2"
-  plain_ms=$(field "$out/cvode_plain.txt" "$p" "" solve_ms)
-  trow "$p" "blocksim solve / plain CVODE solve" "$(ratio "$b_ms" "$plain_ms")x" "<= $limit (moonshot 1.1)"
-  trow "$p" "scd: blocksim, fastest scipy, scipy BDF" "$b_scd" \
-    ">= $fastest_scd, >= $(field "$s" "$p" BDF scd)"
-done
+# The targets (blocksim bdf, solve against solve): bin/bench_report over these tables against section stiff
+# of bench/targets.yaml (BENCH_TABLE=0: not printed, as scripts/bench.sh prints every table at its end).
+if [ "${BENCH_TABLE:-1}" != 0 ]; then
+  echo
+  echo "Targets (blocksim bdf, solve against solve):"
+  [ -n "$bdf_note" ] && echo "  not measured: $bdf_note"
+  if [ -x "$build/bin/bench_report" ]; then
+    "$build/bin/bench_report" --dir out/bench --section stiff || status=1
+  else
+    echo "stiff_bench.sh: $build/bin/bench_report not built" >&2
+    status=1
+  fi
+fi
 
 # The Jacobian: the blocks' partials (solver.jacobian: auto, the default where every block on a path gives
 # them) against CVODE's difference quotients (jacobian: dq), on the stiff diagrams built of such blocks. Each

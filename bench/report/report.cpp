@@ -1,8 +1,10 @@
 #include "bench/report/report.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
 #include <map>
 #include <ostream>
 #include <sstream>
@@ -29,13 +31,20 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// One number of one benchmark: `key` of every repetition of `benchmark` in `file`, reduced by `best`.
+// One figure of the outputs: `key` of every repetition of `benchmark` in `file` (a Google Benchmark JSON
+// file), or of every row of `file` (a text table: FILE.txt) whose columns have the values of `where`, reduced
+// by `best`.
 struct Measure {
-  std::string file;       // relative to the outputs' folder
-  std::string benchmark;  // the entry's "name"
-  std::string key;        // cpu_time, rtf, items_per_second, a counter
+  std::string file;                                        // relative to the outputs' folder
+  std::string benchmark;                                   // the entry's "name"
+  std::vector<std::pair<std::string, std::string>> where;  // column, value
+  std::string key;  // cpu_time, rtf, items_per_second, a counter; a text table's column
   Best best = Best::Min;
 };
+
+bool is_text_table(const std::string& file) {
+  return file.ends_with(".txt");
+}
 
 struct Target {
   bool on_ratio = false;  // the ratio value / baseline, else the value
@@ -71,15 +80,20 @@ Measure parse_measure(const YAML::Node& node, const std::string& file, Measure m
   if (node.IsScalar()) {
     m.benchmark = yaml_string(node, file, "a benchmark name");
   } else {
-    check_keys(node, file, {"file", "benchmark", "key", "best"}, "a measure");
+    check_keys(node, file, {"file", "benchmark", "where", "key", "best"}, "a measure");
     if (node["file"]) m.file = yaml_string(node["file"], file, "file");
     if (node["benchmark"]) m.benchmark = yaml_string(node["benchmark"], file, "benchmark");
+    if (const YAML::Node w = node["where"]) {
+      require_map(w, file, "where");
+      for (const auto& kv : w) m.where.emplace_back(kv.first.Scalar(), yaml_string(kv.second, file, "where"));
+    }
     if (node["key"]) m.key = yaml_string(node["key"], file, "key");
     if (node["best"]) m.best = parse_best(node["best"], file);
   }
-  if (m.file.empty() || m.benchmark.empty() || m.key.empty()) {
+  if (m.file.empty() || m.key.empty() || (is_text_table(m.file) ? m.where.empty() : m.benchmark.empty())) {
     throw InputError(loc_of(node, file),
-                     "a measure needs a file, a benchmark and a key (here or in the section's defaults)");
+                     "a measure needs a file, a key and a benchmark (a .txt table: where) (here "
+                     "or in the section's defaults)");
   }
   return m;
 }
@@ -183,6 +197,7 @@ class Outputs {
   explicit Outputs(std::string dir) : dir_(std::move(dir)) {}
 
   std::optional<double> get(const Measure& m) {
+    if (is_text_table(m.file)) return get_from_table(m);
     const YAML::Node* list = load(m.file);
     if (list == nullptr) return std::nullopt;
     const std::string path = path_of(m.file);
@@ -203,6 +218,67 @@ class Outputs {
   }
 
  private:
+  // A table as the stiff comparisons' tools print it (bench/cvode_plain.cpp, bench/scipy_stiff.py): a header
+  // line of column names, then rows of cells separated by blanks. Lenient, as those are printed tables: a
+  // row without the key's column or with no number there ("-": not measured) is left out.
+  struct TextTable {
+    std::vector<std::string> header;
+    std::vector<std::vector<std::string>> rows;
+  };
+
+  std::optional<double> get_from_table(const Measure& m) {
+    const TextTable* t = load_table(m.file);
+    if (t == nullptr) return std::nullopt;
+    auto column = [&](const std::string& name) -> std::optional<std::size_t> {
+      const auto it = std::find(t->header.begin(), t->header.end(), name);
+      if (it == t->header.end()) return std::nullopt;
+      return static_cast<std::size_t>(it - t->header.begin());
+    };
+    const std::optional<std::size_t> key = column(m.key);
+    if (!key) return std::nullopt;
+    std::vector<std::pair<std::size_t, std::string>> where;
+    for (const auto& [name, value] : m.where) {
+      const std::optional<std::size_t> c = column(name);
+      if (!c) return std::nullopt;
+      where.emplace_back(*c, value);
+    }
+    std::vector<double> values;
+    for (const auto& row : t->rows) {
+      const bool match = std::all_of(where.begin(), where.end(), [&](const auto& w) {
+        return w.first < row.size() && row[w.first] == w.second;
+      });
+      if (!match || *key >= row.size()) continue;
+      char* end = nullptr;
+      const double v = std::strtod(row[*key].c_str(), &end);
+      if (end != row[*key].c_str() && *end == '\0' && std::isfinite(v)) values.push_back(v);
+    }
+    if (values.empty()) return std::nullopt;
+    return best_of(std::move(values), m.best);
+  }
+
+  const TextTable* load_table(const std::string& file) {
+    auto it = tables_.find(file);
+    if (it == tables_.end()) {
+      std::optional<TextTable> table;
+      if (std::ifstream in(path_of(file)); in) {
+        table.emplace();
+        for (std::string line; std::getline(in, line);) {
+          std::istringstream cells(line);
+          std::vector<std::string> row;
+          for (std::string c; cells >> c;) row.push_back(c);
+          if (row.empty()) continue;
+          if (table->header.empty()) {
+            table->header = std::move(row);
+          } else {
+            table->rows.push_back(std::move(row));
+          }
+        }
+      }
+      it = tables_.emplace(file, std::move(table)).first;
+    }
+    return it->second ? &*it->second : nullptr;
+  }
+
   std::string path_of(const std::string& file) const { return (fs::path(dir_) / file).string(); }
 
   const YAML::Node* load(const std::string& file) {
@@ -231,6 +307,7 @@ class Outputs {
 
   std::string dir_;
   std::map<std::string, std::optional<YAML::Node>> files_;
+  std::map<std::string, std::optional<TextTable>> tables_;
 };
 
 constexpr const char* kNotRun = "not run";

@@ -173,6 +173,43 @@ TEST(BenchReport, ProgramUsageAndUnknownSection) {
       "<command line>: error: no section 'dym' in targets.yaml\n<command line>: note: did you mean 'dyn'?\n");
 }
 
+// The stiff comparisons' printed tables (header, rows of blank-separated cells): rows picked by their
+// columns, several rows pooled by the statistic, "-" and a missing column or row "not run".
+TEST(BenchReport, TextTables) {
+  TempDir dir;
+  dir.write("scipy.txt",
+            "problem method steps solve_ms scd\n"
+            "rober   BDF    100   300      5.71\n"
+            "rober   LSODA  90    36       -\n"
+            "hires   BDF    80    190      7.11\n");
+  dir.write("mine.txt", "problem solve_ms\nrober 3\n");
+  dir.write("targets.yaml", R"(sections:
+  - name: stiff
+    baseline: against
+    defaults: {key: solve_ms}
+    digits: 1
+    figures:
+      - {figure: fastest, value: {file: scipy.txt, where: {problem: rober}}, baseline: {file: mine.txt, where: {problem: rober}},
+         target: "ratio >= 10"}
+      - {figure: bdf, value: {file: scipy.txt, where: {problem: rober, method: BDF}, best: max}}
+      - {figure: dash, value: {file: scipy.txt, where: {problem: rober, method: LSODA}, key: scd}}
+      - {figure: no row, value: {file: scipy.txt, where: {problem: vdpol}}}
+      - {figure: no column, value: {file: scipy.txt, where: {problem: rober}, key: nlu}}
+      - {figure: no file, value: {file: absent.txt, where: {problem: rober}}}
+)");
+  EXPECT_EQ(rendered(dir),
+            "**stiff**\n"
+            "\n"
+            "| figure | value | against | ratio | target | met |\n"
+            "|---|---:|---:|---:|---|---|\n"
+            "| fastest | 36.0 | 3.0 | 12.00 | ratio >= 10 | yes |\n"
+            "| bdf | 300.0 | | | | |\n"
+            "| dash | not run | | | | |\n"
+            "| no row | not run | | | | |\n"
+            "| no column | not run | | | | |\n"
+            "| no file | not run | | | | |\n");
+}
+
 // The README's performance table is the program's output over the recorded inputs it names, never retyped.
 TEST(BenchReport, ReadmeTableIsTheRecordedReport) {
   std::ifstream in(std::string(BLOCKSIM_SOURCE_DIR) + "/README.md");
