@@ -92,8 +92,8 @@ Measure parse_measure(const YAML::Node& node, const std::string& file, Measure m
   }
   if (m.file.empty() || m.key.empty() || (is_text_table(m.file) ? m.where.empty() : m.benchmark.empty())) {
     throw InputError(loc_of(node, file),
-                     "a measure needs a file, a key and a benchmark (a .txt table: where) (here "
-                     "or in the section's defaults)");
+                     "a measure needs a file, a key and a benchmark name (a .txt table: a 'where'), "
+                     "here or in the section's defaults");
   }
   return m;
 }
@@ -190,8 +190,8 @@ std::vector<Section> parse_targets(const std::string& file) {
   return out;
 }
 
-// The benchmark outputs, each read once: a file that does not exist is absent (its rows are "not run"); one
-// that exists must be a Google Benchmark JSON object with a list "benchmarks" of maps with a "name".
+// The benchmark outputs, each read once: a file that does not exist or is empty is absent (its rows are "not
+// run"); any other must be a Google Benchmark JSON object with a list "benchmarks" of maps with a "name".
 class Outputs {
  public:
   explicit Outputs(std::string dir) : dir_(std::move(dir)) {}
@@ -287,7 +287,9 @@ class Outputs {
       const std::string path = path_of(file);
       std::optional<YAML::Node> list;
       std::error_code ec;
-      if (fs::exists(path, ec)) {
+      // An empty file is a program that ran no benchmark (Google Benchmark leaves its --benchmark_out empty
+      // when --benchmark_filter matches none): "not run" as well.
+      if (fs::exists(path, ec) && fs::file_size(path, ec) > 0) {
         const YAML::Node root = load_yaml_file(path, "a benchmark output");
         const YAML::Node b = root.IsMap() ? root["benchmarks"] : YAML::Node();
         if (!b || !b.IsSequence()) {
@@ -360,7 +362,7 @@ std::string render_report(const std::string& targets, const std::string& dir,
       std::optional<double> baseline;
       if (f.baseline) baseline = outputs.get(*f.baseline);
       std::optional<double> ratio;
-      if (value && baseline && *baseline != 0) ratio = *value / *baseline;
+      if (value && baseline && *baseline != 0) ratio = *value / *baseline;  // 0: no ratio ("not run")
       std::vector<std::string> cells{f.name, cell(value, f.digits)};
       if (with_baseline) {
         if (f.baseline) {

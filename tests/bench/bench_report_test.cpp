@@ -102,6 +102,17 @@ TEST(BenchReport, RowsRatiosTargetsAndNotRun) {
             "| no file | not run | >= 1 | not run |\n");
 }
 
+// Google Benchmark leaves --benchmark_out empty when --benchmark_filter matches nothing: not run, no error.
+TEST(BenchReport, EmptyOutputIsNotRun) {
+  TempDir dir;
+  dir.write("dyn.json", "");
+  dir.write("targets.yaml", kTargets);
+  const std::string out = rendered(dir, {"dyn"});
+  EXPECT_NE(out.find("| f, best | not run | not run | not run | ratio <= 0.35 | not run |\n"),
+            std::string::npos)
+      << out;
+}
+
 TEST(BenchReport, RatioTargetMetAndOneSection) {
   TempDir dir;
   dir.write("dyn.json", kDynamics);
