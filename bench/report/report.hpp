@@ -2,9 +2,9 @@
 // The benchmark figures' table (bin/bench_report): reads the targets file (bench/targets.yaml: which figure
 // is which benchmark's which number, and its target) and the benchmark outputs it names (Google Benchmark
 // JSON in out/bench/, and files of the same shape that scripts/bench.sh and scripts/mpi_bench.sh write for
-// the allocation counts and the MPI tunings), and prints one Markdown table per section: figure, value,
-// baseline, ratio, target, met. A missing file, benchmark or counter makes that row "not run"; a malformed
-// file or targets file is an InputError (FILE:LINE:COL).
+// the allocation counts and the MPI tunings; the stiff comparisons' printed tables, FILE.txt), and prints one
+// Markdown table per section: figure, value, baseline, ratio, target, met. A missing file, benchmark or
+// counter makes that row "not run"; a malformed file or targets file is an InputError (FILE:LINE:COL).
 #include <iosfwd>
 #include <optional>
 #include <string>
