@@ -55,6 +55,9 @@ foreach(part ${BLOCKSIM_SUNDIALS_PARTS})
     list(APPEND BLOCKSIM_SUNDIALS SUNDIALS::${part}_shared)
   endif()
 endforeach()
+# FFTW (libfftw3-dev) for the torque metrics' power spectra, from its static archive where installed, as above.
+find_path(BLOCKSIM_FFTW_INCLUDE fftw3.h REQUIRED)
+find_library(BLOCKSIM_FFTW NAMES libfftw3.a fftw3 REQUIRED)
 find_library(BLOCKSIM_YAML_CPP_ARCHIVE NAMES libyaml-cpp.a)
 set(BLOCKSIM_YAML_CPP yaml-cpp)
 if(BLOCKSIM_YAML_CPP_ARCHIVE)
@@ -95,7 +98,8 @@ target_include_directories(blocksim_codegen_models PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(blocksim_codegen_models PUBLIC blocksim_robot)
 blocksim_library(blocksim_blocks blocks blocksim_codegen_models PkgConfig::MUPARSER)  # the block library
 blocksim_library(blocksim_scheduler scheduler blocksim_blocks ${BLOCKSIM_YAML_CPP} PkgConfig::MUPARSER ${BLOCKSIM_SUNDIALS})  # the engine
-blocksim_library(blocksim_analysis analysis blocksim_util)           # metrics, FFT, plots of CSV tables
+blocksim_library(blocksim_analysis analysis blocksim_util ${BLOCKSIM_FFTW})  # metrics, FFT, plots of CSV tables
+target_include_directories(blocksim_analysis PRIVATE ${BLOCKSIM_FFTW_INCLUDE})
 blocksim_library(blocksim_tuning tuning blocksim_scheduler blocksim_analysis Threads::Threads)  # PSO, tune, sweep
 
 # Eigen and yaml-cpp are parsed once per library instead of once per file.

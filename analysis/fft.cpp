@@ -1,11 +1,32 @@
 #include "analysis/fft.hpp"
 
-#include <cmath>
-#include <numbers>
+#include <fftw3.h>
+
+#include <limits>
+#include <mutex>
 #include <stdexcept>
-#include <utility>
+#include <vector>
 
 namespace blocksim::metrics {
+
+namespace {
+
+// FFTW's planner (and plan destruction) touch its global state; fftw_execute_dft_r2c on an existing plan
+// does not.
+std::mutex& planner_mutex() {
+  static std::mutex m;
+  return m;
+}
+
+}  // namespace
+
+struct RealFft::Plan {
+  fftw_plan plan = nullptr;
+  ~Plan() {
+    const std::lock_guard lock(planner_mutex());
+    fftw_destroy_plan(plan);
+  }
+};
 
 std::size_t next_pow2(std::size_t n) {
   std::size_t p = 1;
@@ -13,39 +34,36 @@ std::size_t next_pow2(std::size_t n) {
   return p;
 }
 
-void FftPlan::reset(std::size_t n) {
+RealFft::RealFft(std::size_t n) { reset(n); }
+RealFft::~RealFft() = default;
+RealFft::RealFft(RealFft&&) noexcept = default;
+RealFft& RealFft::operator=(RealFft&&) noexcept = default;
+
+void RealFft::reset(std::size_t n) {
   if (n == n_) return;
-  if (n != 0 && (n & (n - 1)) != 0) throw std::invalid_argument("FftPlan: size must be a power of two");
+  plan_.reset();
   n_ = n;
-  twiddle_.resize(n / 2);
-  for (std::size_t k = 0; k < n / 2; ++k) {
-    const double a = -2 * std::numbers::pi * static_cast<double>(k) / static_cast<double>(n);
-    twiddle_[k] = {std::cos(a), std::sin(a)};
-  }
+  if (n == 0) return;
+  if (n > static_cast<std::size_t>(std::numeric_limits<int>::max()))
+    throw std::invalid_argument("RealFft: more values than FFTW transforms");
+  // FFTW_ESTIMATE plans without trial transforms, reading the arrays only for where they are: two distinct
+  // ones make an out-of-place plan, as forward() runs it. FFTW_UNALIGNED lets forward() take any caller's
+  // arrays, not only ones aligned as these.
+  std::vector<double> in(n);
+  std::vector<std::complex<double>> out(n / 2 + 1);
+  auto plan = std::make_unique<Plan>();
+  const std::lock_guard lock(planner_mutex());
+  plan->plan = fftw_plan_dft_r2c_1d(static_cast<int>(n), in.data(), reinterpret_cast<fftw_complex*>(out.data()),
+                                    FFTW_ESTIMATE | FFTW_UNALIGNED);
+  if (plan->plan == nullptr) throw std::runtime_error("FFTW could not plan a transform of this size");
+  plan_ = std::move(plan);
 }
 
-void FftPlan::forward(std::span<std::complex<double>> x) const {
-  if (x.size() != n_) throw std::invalid_argument("FftPlan::forward: data size differs from the plan");
-  const std::size_t n = n_;
-  // Bit-reversal permutation.
-  for (std::size_t i = 1, j = 0; i < n; ++i) {
-    std::size_t bit = n >> 1;
-    for (; j & bit; bit >>= 1) j ^= bit;
-    j ^= bit;
-    if (i < j) std::swap(x[i], x[j]);
-  }
-  // Butterflies: stage with blocks of `len`, twiddle stride n/len.
-  for (std::size_t len = 2; len <= n; len <<= 1) {
-    const std::size_t half = len / 2, stride = n / len;
-    for (std::size_t start = 0; start < n; start += len) {
-      for (std::size_t j = 0; j < half; ++j) {
-        const std::complex<double> u = x[start + j];
-        const std::complex<double> v = x[start + j + half] * twiddle_[j * stride];
-        x[start + j] = u + v;
-        x[start + j + half] = u - v;
-      }
-    }
-  }
+void RealFft::forward(std::span<const double> x, std::span<std::complex<double>> X) const {
+  if (x.size() != n_ || X.size() != n_ / 2 + 1 || n_ == 0)
+    throw std::invalid_argument("RealFft::forward: data sizes differ from the plan's");
+  // FFTW's r2c never writes its input; std::complex<double> is layout-compatible with fftw_complex.
+  fftw_execute_dft_r2c(plan_->plan, const_cast<double*>(x.data()), reinterpret_cast<fftw_complex*>(X.data()));
 }
 
 }  // namespace blocksim::metrics

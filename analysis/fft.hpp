@@ -1,31 +1,39 @@
 #pragma once
-// In-place iterative radix-2 FFT (Cooley–Tukey, decimation in time). Eigen's core has no FFT and the
-// chattering index needs only power spectra of a few thousand samples, so a small self-contained one is
-// enough.
+// The discrete Fourier transform of real samples, by FFTW (Debian's libfftw3-dev): the torque metrics need
+// power spectra of a few thousand samples per run, and a tuning computes thousands of them on many threads.
 #include <complex>
 #include <cstddef>
+#include <memory>
 #include <span>
-#include <vector>
 
 namespace blocksim::metrics {
 
 // Smallest power of two >= n (1 for n = 0).
 std::size_t next_pow2(std::size_t n);
 
-// Precomputed twiddles for one transform size, reused across calls so repeated transforms do not allocate.
-class FftPlan {
+// An FFTW plan for the forward transform of n real values, X_k = Σ x_j exp(−2πi jk/n) for k = 0 … n/2 (the
+// other half is the complex conjugate of these). Made once per size and kept, so repeated transforms of one
+// size plan nothing and allocate nothing. Any n >= 1. Planning is serialised across threads (FFTW's planner is
+// not thread-safe); executing a plan is not, so plans on many threads transform at once.
+class RealFft {
  public:
-  explicit FftPlan(std::size_t n = 0) { reset(n); }
-  // n must be a power of two; recomputes only when n changes.
+  explicit RealFft(std::size_t n = 0);
+  ~RealFft();
+  RealFft(RealFft&&) noexcept;
+  RealFft& operator=(RealFft&&) noexcept;
+  RealFft(const RealFft&) = delete;
+  RealFft& operator=(const RealFft&) = delete;
+
+  // Plans for n values; replans only when n changes.
   void reset(std::size_t n);
   std::size_t size() const { return n_; }
-  // Forward DFT X_k = Σ x_j exp(−2πi jk/N) of data.size() == size() values, in place.
-  void forward(std::span<std::complex<double>> data) const;
+  // x: size() values; X: size() / 2 + 1 values. Throws std::invalid_argument on other sizes.
+  void forward(std::span<const double> x, std::span<std::complex<double>> X) const;
 
  private:
+  struct Plan;
   std::size_t n_ = 0;
-  std::vector<std::complex<double>>
-      twiddle_;  // exp(−2πi k/N), k < N/2, computed directly (no recurrence drift)
+  std::unique_ptr<Plan> plan_;
 };
 
 }  // namespace blocksim::metrics

@@ -47,21 +47,24 @@ double hf_power_share(std::span<const double> x, double sample_rate_hz, double c
 
   const size_t m = next_pow2(n);
   work.plan.reset(m);
-  work.spectrum.assign(m, {0.0, 0.0});
+  work.padded.assign(m, 0.0);
   double residual = 0;
   for (size_t j = 0; j < n; ++j) {
     const double v = x[j] - mean - slope * (static_cast<double>(j) - jm);
-    work.spectrum[j] = {v, 0.0};
+    work.padded[j] = v;
     residual += v * v;
   }
   // What is left of a straight line is rounding noise, whose spectrum means nothing.
   if (residual <= 1e-20 * energy || residual == 0) return 0;
 
-  work.plan.forward(work.spectrum);
+  work.spectrum.resize(m / 2 + 1);
+  work.plan.forward(work.padded, work.spectrum);
+  // The bins k and m - k of a real signal have the same power: each bin strictly between 0 and m/2 counts
+  // twice, for itself and its mirror, at the frequency k fs / m of both.
   double total = 0, high = 0;
-  for (size_t k = 0; k < m; ++k) {
-    const double p = std::norm(work.spectrum[k]);
-    const double f = static_cast<double>(std::min(k, m - k)) * sample_rate_hz / static_cast<double>(m);
+  for (size_t k = 0; k <= m / 2; ++k) {
+    const double p = (k == 0 || 2 * k == m ? 1.0 : 2.0) * std::norm(work.spectrum[k]);
+    const double f = static_cast<double>(k) * sample_rate_hz / static_cast<double>(m);
     total += p;
     if (f > cutoff_hz) high += p;
   }

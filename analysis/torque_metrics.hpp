@@ -4,12 +4,11 @@
 // - total_variation_per_s: Σ|τ_i − τ_{i−1}| / (t_end − t0). A chattering sign-switching controller scores
 //   high; a smooth one scores about (range of τ)/duration.
 // - hf_power_share: the fraction of the power of the detrended signal above `cutoff_hz`. The signal is taken
-// on
-//   its own uniform grid (or linearly resampled onto one with the same number of points when the log times
-//   are not uniform), its least-squares straight line removed (so a drift does not look like a jump at the
-//   periodic wrap-around), zero-padded to a power of two and transformed (rectangular window). Share =
-//   Σ|X_k|² over bins with |f_k| > cutoff / Σ|X_k|² over all bins. 0 when the detrended signal is zero (a
-//   straight line) or the cut-off is at or above the Nyquist frequency.
+//   on its own uniform grid (or linearly resampled onto one with the same number of points when the log
+//   times are not uniform), its least-squares straight line removed (so a drift does not look like a jump at
+//   the periodic wrap-around), zero-padded to a power of two and transformed (rectangular window; FFTW, see
+//   analysis/fft.hpp). Share = Σ|X_k|² over bins with |f_k| > cutoff / Σ|X_k|² over all bins. 0 when the
+//   detrended signal is zero (a straight line) or the cut-off is at or above the Nyquist frequency.
 #include <complex>
 #include <span>
 #include <vector>
@@ -33,9 +32,10 @@ struct TorqueMetrics {
 // Buffers reused between calls: after the first call of a given length, no allocation.
 class TorqueWorkspace {
  public:
-  std::vector<double> samples;
+  std::vector<double> samples;  // resampled onto a uniform grid
+  std::vector<double> padded;   // detrended, zero-padded to a power of two
   std::vector<std::complex<double>> spectrum;
-  FftPlan plan;
+  RealFft plan;
 };
 
 // t and tau have the same length >= 2, t does not decrease; throws std::invalid_argument otherwise.

@@ -4,7 +4,7 @@
 set -euo pipefail
 # python3-numpy and python3-scipy: the reference the discrete LTI blocks' test compares with (scipy.signal).
 packages=(cmake ninja-build ccache g++ clang libeigen3-dev libyaml-cpp-dev libgtest-dev libgmock-dev libbenchmark-dev
-          libcli11-dev libmuparser-dev gnuplot-nox graphviz libopenmpi-dev openmpi-bin libsundials-dev
+          libcli11-dev libmuparser-dev gnuplot-nox graphviz libopenmpi-dev openmpi-bin libsundials-dev libfftw3-dev
           python3-numpy python3-scipy)
 missing=()
 for p in "${packages[@]}"; do

@@ -4,7 +4,30 @@
 #include <cmath>
 #include <limits>
 
+#include "blocks/framework/block.hpp"
+#include "blocks/framework/params.hpp"
+
 namespace blocksim {
+
+void require_history_fits(const Params& p, int buffer_size, int width) {
+  constexpr double kMaxStored = 1e7;
+  if (static_cast<double>(buffer_size) * (1.0 + width) > kMaxStored)
+    p.fail("buffer_size", "times the signal width plus one is more than 1e7 stored values");
+}
+
+double delayed_output(const HistoryBuffer& history, const BlockIo& io, const HistoryBuffer::Reading& r, int i,
+                      double initial, double span) {
+  switch (r.where) {
+    case HistoryBuffer::Where::Before:  // not running then (a subsystem enabled later)
+      return initial;
+    case HistoryBuffer::Where::Lost:
+      io.fault(kHistoryLost, history.points_needed(io.z(), span));
+      return std::numeric_limits<double>::quiet_NaN();
+    case HistoryBuffer::Where::Recorded:
+      break;
+  }
+  return history.value(io.z(), r, i);
+}
 
 void HistoryBuffer::clear(std::span<double> z) const {
   std::fill(z.begin(), z.end(), 0.0);

@@ -9,6 +9,9 @@
 
 namespace blocksim {
 
+class BlockIo;
+class Params;
+
 // Layout of the discrete state z (size() doubles): z[0] the slot the next point goes to, z[1] how many points
 // are kept, z[2] 1 once a point was overwritten (0 before), then `capacity` slots of 1 + width doubles each:
 // t, u_1 … u_width. Counters as doubles in z, so that a reset Context (Block::initialize) restarts the ring;
@@ -76,5 +79,16 @@ double history_time_tolerance(double t, double delay);
 // the number of points needed).
 inline constexpr const char* kHistoryLost =
     "needs its input from longer ago than its buffer keeps (raise buffer_size to at least {})";
+
+// Refuses, at the parameter buffer_size, a history of more than 1e7 doubles: a history that long is almost
+// surely a unit mistake (a delay in ms written as s, a buffer size in bytes) and would make the Context
+// itself a memory problem.
+void require_history_fits(const Params& p, int buffer_size, int width);
+
+// Element i of a delayed output from the reading r of the history z: `initial` before anything was recorded,
+// the recorded value inside the history, and NaN with the kHistoryLost fault (the points needed to span
+// `span` seconds) when the point was overwritten.
+double delayed_output(const HistoryBuffer& history, const BlockIo& io, const HistoryBuffer::Reading& r, int i,
+                      double initial, double span);
 
 }  // namespace blocksim

@@ -4,7 +4,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
 #include <string>
 #include <vector>
 
@@ -14,10 +13,6 @@
 namespace blocksim {
 
 namespace {
-
-// A history longer than this is almost surely a unit mistake (a delay in ms written as s, a buffer size in
-// bytes) and would make the Context itself a memory problem.
-constexpr double kMaxStored = 1e7;
 
 // Discrete state: the history ring (HistoryBuffer). With no sample_time and no continuous states, the
 // engine calls update() at every major step, after every block's outputs: the point recorded at t_k is the
@@ -35,8 +30,7 @@ class TransportDelay final : public Block {
   void finalize(std::span<int> in, std::span<const int> out, const Params& p) override {
     const int n = out[0];
     require_input_width(p, in[0], n, "delay and initial_output have " + std::to_string(n) + " components");
-    if (static_cast<double>(buffer_size_) * (1.0 + n) > kMaxStored)
-      p.fail("buffer_size", "times the signal width plus one is more than 1e7 stored values");
+    require_history_fits(p, buffer_size_, n);
     delay_ = broadcast(p, "delay", n, "the signal width");
     initial_ = broadcast(p, "initial_output", n, "the signal width");
     history_ = HistoryBuffer(buffer_size_, n);
@@ -67,18 +61,7 @@ class TransportDelay final : public Block {
         continue;
       }
       if (i == 0 || tau != delay_(i - 1)) r = history_.find(z, s, tol, interpolate_, io.t_major < io.t);
-      switch (r.where) {
-        case HistoryBuffer::Where::Before:  // not running then (a subsystem enabled later)
-          y[static_cast<size_t>(i)] = initial_(i);
-          break;
-        case HistoryBuffer::Where::Lost:
-          io.fault(kHistoryLost, history_.points_needed(z, delay_.maxCoeff()));
-          y[static_cast<size_t>(i)] = std::numeric_limits<double>::quiet_NaN();
-          break;
-        case HistoryBuffer::Where::Recorded:
-          y[static_cast<size_t>(i)] = history_.value(z, r, i);
-          break;
-      }
+      y[static_cast<size_t>(i)] = delayed_output(history_, io, r, i, initial_(i), delay_.maxCoeff());
     }
   }
 

@@ -5,7 +5,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
 #include <string>
 
 #include "blocks/continuous/history_buffer.hpp"
@@ -14,9 +13,6 @@
 namespace blocksim {
 
 namespace {
-
-// As transport_delay's: more is almost surely a unit mistake.
-constexpr double kMaxStored = 1e7;
 
 // Discrete state: the history ring (HistoryBuffer), recorded at every major step as transport_delay's.
 class VariableTransportDelay final : public Block {
@@ -47,8 +43,7 @@ class VariableTransportDelay final : public Block {
       p.fail_block(p.block_prefix() + "input tau has width " + std::to_string(in[1]) +
                    " but must be 1 or the width of u (" + std::to_string(n) + ")");
     }
-    if (static_cast<double>(buffer_size_) * (1.0 + n) > kMaxStored)
-      p.fail("buffer_size", "times the signal width plus one is more than 1e7 stored values");
+    require_history_fits(p, buffer_size_, n);
     initial_ = broadcast(p, "initial_output", n, "the signal width");
     history_ = HistoryBuffer(buffer_size_, n);
     set_states(0, static_cast<int>(history_.size()));
@@ -76,18 +71,7 @@ class VariableTransportDelay final : public Block {
         continue;
       }
       const HistoryBuffer::Reading r = history_.find(z, s, tol, interpolate_, io.t_major < io.t);
-      switch (r.where) {
-        case HistoryBuffer::Where::Before:
-          y[static_cast<size_t>(i)] = initial_(i);
-          break;
-        case HistoryBuffer::Where::Lost:
-          io.fault(kHistoryLost, history_.points_needed(z, tau));
-          y[static_cast<size_t>(i)] = std::numeric_limits<double>::quiet_NaN();
-          break;
-        case HistoryBuffer::Where::Recorded:
-          y[static_cast<size_t>(i)] = history_.value(z, r, i);
-          break;
-      }
+      y[static_cast<size_t>(i)] = delayed_output(history_, io, r, i, initial_(i), tau);
     }
   }
 

@@ -5,24 +5,13 @@
 // Built and run by tests/fuzz/run.sh (`make fuzz`).
 #include <cstddef>
 #include <cstdint>
-#include <functional>
 #include <string_view>
 
 #include "analysis/metrics_report.hpp"
+#include "tests/fuzz/fuzz_folder.hpp"
 #include "util/csv_table.hpp"
-#include "util/input_error.hpp"
 
-namespace {
-
-void expecting_input_errors(const std::function<void()>& read) {
-  try {
-    read();
-  } catch (const blocksim::InputError&) {
-    // The expected outcome for most inputs.
-  }
-}
-
-}  // namespace
+using blocksim::fuzz::expecting_input_errors;
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   const std::string_view text(reinterpret_cast<const char*>(data), size);

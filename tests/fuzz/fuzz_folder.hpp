@@ -20,16 +20,22 @@ void make_folder(const std::string& input_name);
 // Writes one input over the file of make_folder and returns its path.
 const std::string& write_input(const std::uint8_t* data, std::size_t size);
 
-// Runs `load` on the input; an InputError is swallowed, every other exception (and every crash) is left to
-// libFuzzer, which saves the input.
-template <class Load>
-int load_input(const std::uint8_t* data, std::size_t size, Load&& load) {
-  const std::string& path = write_input(data, size);
+// Runs `read`; an InputError is swallowed, every other exception (and every crash) is left to libFuzzer,
+// which saves the input.
+template <class Read>
+void expecting_input_errors(Read&& read) {
   try {
-    load(path);
+    read();
   } catch (const InputError&) {
     // The expected outcome for almost every input.
   }
+}
+
+// Runs `load` on the input written to the file of make_folder, expecting input errors.
+template <class Load>
+int load_input(const std::uint8_t* data, std::size_t size, Load&& load) {
+  const std::string& path = write_input(data, size);
+  expecting_input_errors([&] { load(path); });
   return 0;
 }
 

@@ -6,6 +6,7 @@
 #include <memory>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include "scheduler/context.hpp"
 #include "scheduler/simulator.hpp"
@@ -27,6 +28,23 @@ inline std::vector<double> column(const Context& ctx, const std::string& scope, 
   if (c < 0) throw std::logic_error("no column " + label);
   std::vector<double> out;
   for (size_t r = 0; r < log->rows(); ++r) out.push_back(log->at(r, c));
+  return out;
+}
+
+// Runs the diagram `text` with its own solver and returns the columns `labels` of scope `scope` ("t": the
+// time), in that order. A run that does not succeed fails the test and gives empty columns.
+inline std::vector<std::vector<double>> run_and_read(const std::string& text, const std::string& scope,
+                                                     const std::vector<std::string>& labels) {
+  const TempDir dir;
+  const auto d = load_text(dir, text);
+  Context ctx(d);
+  const RunResult r = simulate(ctx, d->solver());
+  if (!r.ok) {
+    ADD_FAILURE() << r.message;
+    return std::vector<std::vector<double>>(labels.size());
+  }
+  std::vector<std::vector<double>> out;
+  for (const std::string& label : labels) out.push_back(column(ctx, scope, label));
   return out;
 }
 

@@ -85,8 +85,7 @@ TEST(TransportDelayBlock, RefusesBadParameters) {
 // The loop x' = sin(3 t) - d, d = delay(x): no algebraic loop (the delay has no feedthrough). Under rk4 at
 // dt = 0.01 a delay of 30 steps reads x at the major step 30 steps before, to the bit, and 0.25 before.
 TEST(TransportDelayBlock, UnderRk4AWholeNumberOfStepsIsTheShiftedInputToTheBit) {
-  testing::TempDir dir;
-  auto d = testing::load_text(dir, R"(name: td
+  const auto c = testing::run_and_read(R"(name: td
 solver: {method: rk4, t_end: 2.0, dt: 0.01}
 blocks:
   - {name: drive, type: sine, params: {frequency: 3}}
@@ -95,12 +94,8 @@ blocks:
   - {name: dl, type: transport_delay, params: {delay: 0.3, initial_output: 0.25}}
   - {name: scope, type: scope, params: {file: y.csv, labels: [x, d]}}
 connections: [drive -> sum.u1, dl -> sum.u2, sum -> x, x -> dl, x -> scope.u1, dl -> scope.u2]
-)");
-  Context ctx(d);
-  const RunResult r = simulate(ctx, d->solver());
-  ASSERT_TRUE(r.ok) << r.message;
-  const auto t = testing::column(ctx, "scope", "t"), x = testing::column(ctx, "scope", "x"),
-             y = testing::column(ctx, "scope", "d");
+)", "scope", {"t", "x", "d"});
+  const auto& t = c[0], &x = c[1], &y = c[2];
   ASSERT_EQ(t.size(), 201u);
   for (size_t k = 0; k < t.size(); ++k) {
     if (k < 30) {
@@ -117,19 +112,15 @@ connections: [drive -> sum.u1, dl -> sum.u2, sum -> x, x -> dl, x -> scope.u1, d
 // interval h = 0.05 (the delay's own step limit, 0.237, is longer) and the delay interpolates linearly
 // between points h apart: |y - sin(t - 0.237)| <= h^2/8 max|u''| = 0.05^2 / 8 = 3.1e-4 with u'' = -sin.
 TEST(TransportDelayBlock, ASineUnderDopri5IsWithinTheLinearInterpolationBound) {
-  testing::TempDir dir;
-  auto d = testing::load_text(dir, R"(name: td
+  const auto c = testing::run_and_read(R"(name: td
 solver: {method: dopri5, t_end: 10.0, log_dt: 0.05}
 blocks:
   - {name: u, type: sine}
   - {name: dl, type: transport_delay, params: {delay: 0.237, initial_output: 2}}
   - {name: scope, type: scope, params: {file: y.csv, labels: [y]}}
 connections: [u -> dl, dl -> scope]
-)");
-  Context ctx(d);
-  const RunResult r = simulate(ctx, d->solver());
-  ASSERT_TRUE(r.ok) << r.message;
-  const auto t = testing::column(ctx, "scope", "t"), y = testing::column(ctx, "scope", "y");
+)", "scope", {"t", "y"});
+  const auto& t = c[0], &y = c[1];
   ASSERT_EQ(t.size(), 201u);
   const double h = 0.05, bound = h * h / 8;
   double worst = 0;

@@ -59,8 +59,7 @@ TEST(VariableTransportDelayBlock, OneDelayPerElementOrOneForAll) {
 // dt = 0.01: y = sin(t - tau(t)) once t - tau(t) >= 0 (t >= 0.125), initial_output before. The history is
 // the sine at the major steps, so the error is linear interpolation's, h^2/8 = 1.25e-5 at most.
 TEST(VariableTransportDelayBlock, ARampDelayReadsTheInputAtTMinusTauOfT) {
-  testing::TempDir dir;
-  auto d = testing::load_text(dir, R"(name: vtd
+  const auto c = testing::run_and_read(R"(name: vtd
 solver: {method: rk4, t_end: 3.0, dt: 0.01}
 blocks:
   - {name: u, type: sine}
@@ -68,12 +67,8 @@ blocks:
   - {name: dl, type: variable_transport_delay, params: {max_delay: 0.4, initial_output: -2}}
   - {name: scope, type: scope, params: {file: y.csv, labels: [y, tau]}}
 connections: [u -> dl.u, tau -> dl.tau, dl -> scope.u1, tau -> scope.u2]
-)");
-  Context ctx(d);
-  const RunResult r = simulate(ctx, d->solver());
-  ASSERT_TRUE(r.ok) << r.message;
-  const auto t = testing::column(ctx, "scope", "t"), y = testing::column(ctx, "scope", "y"),
-             tau = testing::column(ctx, "scope", "tau");
+)", "scope", {"t", "y", "tau"});
+  const auto& t = c[0], &y = c[1], &tau = c[2];
   ASSERT_EQ(t.size(), 301u);
   double worst = 0;
   for (size_t k = 0; k < t.size(); ++k) {
