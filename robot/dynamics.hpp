@@ -3,9 +3,10 @@
 // inertias G^2 Jm on its diagonal and F is the viscous + Coulomb friction of the drives (both part of the
 // model; rigid_only() removes them). Recursive Newton-Euler for inverse dynamics, composite rigid bodies for
 // M, and M + Cholesky for forward dynamics, all over fixed-size types in joint frames: no heap allocation,
-// one sin/cos per joint per call.
-#include <array>
-
+// one sin/cos per joint per call. The algorithms are the templates of robot/kernels/, over doubles here; the
+// code generator (codegen/generator/) runs the same templates over symbols, and dynamics_jacobian.hpp over
+// dual numbers.
+#include "robot/kernels/joint_frames.hpp"
 #include "robot/model.hpp"
 
 namespace blocksim::robot {
@@ -13,15 +14,8 @@ namespace blocksim::robot {
 // Per-thread scratch (Pinocchio's Data). Construct once (any model up to kMaxJoints), reuse for every call;
 // never share one between threads. Its contents are internal.
 struct Workspace {
-  std::array<double, kMaxJoints> ct{}, st{};    // cos/sin of the joint rotation about z
-  std::array<Eigen::Vector3d, kMaxJoints> p{};  // joint frame origin in the previous joint frame
-  std::array<Eigen::Vector3d, kMaxJoints> w{}, dw{}, acc{}, f{}, nn{};
-  std::array<double, kMaxJoints> mc{};           // composite masses (CRBA)
-  std::array<Eigen::Vector3d, kMaxJoints> hc{};  // composite first moments
-  std::array<std::array<double, 6>, kMaxJoints>
-      Ic{};   // composite inertias about the origin (xx yy zz xy yz xz)
-  MatrixJ M;  // inertia matrix / its Cholesky factor (fdyn)
-  VectorJ tmp;
+  kernels::State<double> k;  // the joint frames and the recursions' scratch (robot/kernels/)
+  MatrixJ M;                 // inertia matrix / its Cholesky factor (fdyn)
 };
 
 // Full inverse dynamics: tau = M qdd + C qd + g + F(qd).

@@ -4,6 +4,8 @@
 #include <numbers>
 #include <stdexcept>
 
+#include "robot/kernels/dh.hpp"
+
 namespace blocksim::robot {
 
 namespace {
@@ -66,24 +68,9 @@ double encoder_resolution(const Link& link) {
 
 Pose link_transform(const RobotModel& model, int i, double q) {
   const Link& l = model.links[static_cast<size_t>(i)];
-  const bool revolute = l.type == JointType::Revolute;
-  const double theta = revolute ? q + l.offset : l.theta;
-  const double d = revolute ? l.d : q + l.offset;
-  const double ct = std::cos(theta), st = std::sin(theta), ca = std::cos(l.alpha), sa = std::sin(l.alpha);
   Pose A;
-  if (model.convention == Convention::Standard) {
-    // Rz(theta) Tz(d) Tx(a) Rx(alpha)
-    A << ct, -st * ca, st * sa, l.a * ct,  //
-        st, ct * ca, -ct * sa, l.a * st,   //
-        0, sa, ca, d,                      //
-        0, 0, 0, 1;
-  } else {
-    // Rx(alpha) Tx(a) Rz(theta) Tz(d)
-    A << ct, -st, 0, l.a,                //
-        st * ca, ct * ca, -sa, -sa * d,  //
-        st * sa, ct * sa, ca, ca * d,    //
-        0, 0, 0, 1;
-  }
+  kernels::dh_transform(model.convention == Convention::Standard, l.type == JointType::Revolute, l.a,
+                        std::cos(l.alpha), std::sin(l.alpha), l.d, l.theta, l.offset, q, A.data());
   return A;
 }
 

@@ -11,6 +11,7 @@
 //   bool ok = fdyn(puma, ws, q, qd, tau, qdd);     // false if M is not positive definite
 //   const RobotModel arm3 = reduced(puma, 3, VectorJ::Zero(3));   // first three joints, wrist locked at 0
 #include "robot/dynamics.hpp"
+#include "robot/dynamics_jacobian.hpp"
 #include "robot/ik.hpp"
 #include "robot/kinematics.hpp"
 #include "robot/loader.hpp"

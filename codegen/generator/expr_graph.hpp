@@ -79,5 +79,20 @@ inline Sym& operator+=(Sym& x, Sym y) {
 inline Sym& operator-=(Sym& x, Sym y) {
   return x = x - y;
 }
+// What the robot kernels (robot/kernels/) ask of a scalar beyond arithmetic, found by argument-dependent
+// lookup: trigonometry, constants, and a drive's Coulomb friction as one node (its sign test happens when
+// the generated code runs).
+inline Sym cos(Sym x) {
+  return {x.g, x.g->cos(x.id)};
+}
+inline Sym sin(Sym x) {
+  return {x.g, x.g->sin(x.id)};
+}
+inline Sym constant_like(Sym like, double v) {
+  return {like.g, like.g->constant(v)};
+}
+inline void add_coulomb(Sym& t, Sym v, Sym pos, Sym neg) {
+  t = t + Sym{t.g, t.g->coulomb(v.id, pos.id, neg.id)};
+}
 
 }  // namespace blocksim::codegen

@@ -2,6 +2,10 @@
 
 #include <cmath>
 
+#include "robot/kernels/crba.hpp"
+#include "robot/kernels/dh.hpp"
+#include "robot/kernels/rne.hpp"
+
 namespace blocksim::codegen {
 
 namespace {
@@ -35,12 +39,12 @@ SymbolicDynamics::SymbolicDynamics(const robot::RobotModel& model)
            field(jf(k, "h[2]"), j.h.z(), zeroable)};
     for (int r = 0; r < 3; ++r)
       for (int s = 0; s < 3; ++s)
-        f.Io[r][s] =
+        f.Io.e[r][s] =
             field(jf(k, "Io(" + std::to_string(r) + ", " + std::to_string(s) + ")"), j.Io(r, s), zeroable);
-    f.jm = field(jf(k, "jm_link"), j.jm_link, false);
-    f.b = field(jf(k, "b_link"), j.b_link, false);
-    f.tc_pos = field(jf(k, "tc_pos_link"), j.tc_pos_link, false);
-    f.tc_neg = field(jf(k, "tc_neg_link"), j.tc_neg_link, false);
+    f.jm_link = field(jf(k, "jm_link"), j.jm_link, false);
+    f.b_link = field(jf(k, "b_link"), j.b_link, false);
+    f.tc_pos_link = field(jf(k, "tc_pos_link"), j.tc_pos_link, false);
+    f.tc_neg_link = field(jf(k, "tc_neg_link"), j.tc_neg_link, false);
     jf_.push_back(f);
   }
 }
@@ -59,87 +63,22 @@ std::vector<Sym> SymbolicDynamics::arguments(const std::string& name) {
   return out;
 }
 
-SymbolicDynamics::V3 SymbolicDynamics::rot(const Frame& j, Sym ct, Sym st, const V3& v) {
-  const Sym u0 = ct * v.x - st * v.y, u1 = st * v.x + ct * v.y;
-  return {u0, j.ca * u1 - j.sa * v.z, j.sa * u1 + j.ca * v.z};
-}
-
-SymbolicDynamics::V3 SymbolicDynamics::rot_t(const Frame& j, Sym ct, Sym st, const V3& v) {
-  const Sym u1 = j.ca * v.y + j.sa * v.z, u2 = -j.sa * v.y + j.ca * v.z;
-  return {ct * v.x + st * u1, -st * v.x + ct * u1, u2};
-}
-
+// The robot library's kernels, run over symbols on the folded frames.
 void SymbolicDynamics::prepare(const std::vector<Sym>& q) {
-  ct_.assign(static_cast<size_t>(n_), c(1));
-  st_.assign(static_cast<size_t>(n_), c(0));
-  p_.assign(static_cast<size_t>(n_), V3{c(0), c(0), c(0)});
-  for (int i = 0; i < n_; ++i) {
-    const auto k = static_cast<size_t>(i);
-    const Frame& j = jf_[k];
-    Sym d = j.fixed;
-    if (j.revolute) {
-      const Sym th = q[k] + j.offset;
-      ct_[k] = {&g_, g_.cos(th.id)};
-      st_[k] = {&g_, g_.sin(th.id)};
-    } else {
-      ct_[k] = j.cf, st_[k] = j.sf;
-      d = q[k] + j.offset;
-    }
-    p_[k] = {j.a, -j.sa * d, j.ca * d};
-  }
+  robot::kernels::prepare(jf_.data(), n_, q.data(), k_);
 }
 
 std::vector<Sym> SymbolicDynamics::rne(const std::vector<Sym>& q, const std::vector<Sym>& qd,
                                        const std::vector<Sym>& qdd, bool gravity, bool drive) {
   prepare(q);
-  const Sym zero = c(0);
-  const V3 z3{zero, zero, zero};
-  V3 w = z3, dw = z3, acc = gravity ? V3{-gravity0_.x, -gravity0_.y, -gravity0_.z} : z3;
-  std::vector<V3> f(static_cast<size_t>(n_)), nn(static_cast<size_t>(n_));
-  for (int i = 0; i < n_; ++i) {
-    const auto k = static_cast<size_t>(i);
-    const Frame& j = jf_[k];
-    const Sym ct = ct_[k], st = st_[k];
-    const V3& p = p_[k];
-    const Sym v = qd.empty() ? zero : qd[k], a = qdd.empty() ? zero : qdd[k];
-    const V3 acc_prev = add(add(acc, cross(dw, p)), cross(w, cross(w, p)));
-    acc = rot_t(j, ct, st, acc_prev);
-    const V3 wp = rot_t(j, ct, st, w);
-    const V3 dwp = rot_t(j, ct, st, dw);
-    if (j.revolute) {
-      w = {wp.x, wp.y, wp.z + v};
-      dw = {dwp.x + v * wp.y, dwp.y - v * wp.x, dwp.z + a};
-    } else {
-      w = wp, dw = dwp;
-      acc = add(acc, V3{c(2) * v * w.y, -c(2) * v * w.x, a});
-    }
-    const V3& h = j.h;
-    f[k] = add(add(scale(j.m, acc), cross(dw, h)), cross(w, cross(w, h)));
-    const auto Io_times = [&](const V3& u) {
-      return V3{j.Io[0][0] * u.x + j.Io[0][1] * u.y + j.Io[0][2] * u.z,
-                j.Io[1][0] * u.x + j.Io[1][1] * u.y + j.Io[1][2] * u.z,
-                j.Io[2][0] * u.x + j.Io[2][1] * u.y + j.Io[2][2] * u.z};
-    };
-    nn[k] = add(add(Io_times(dw), cross(w, Io_times(w))), cross(h, acc));
-  }
+  const Sym* v = qd.empty() ? nullptr : qd.data();
+  const Sym* a = qdd.empty() ? nullptr : qdd.data();
   std::vector<Sym> tau(static_cast<size_t>(n_));
-  for (int i = n_ - 1; i >= 0; --i) {
-    const auto k = static_cast<size_t>(i);
-    if (i + 1 < n_) {
-      const Frame& jc = jf_[k + 1];
-      const V3 fc = rot(jc, ct_[k + 1], st_[k + 1], f[k + 1]);
-      f[k] = add(f[k], fc);
-      nn[k] = add(nn[k], add(rot(jc, ct_[k + 1], st_[k + 1], nn[k + 1]), cross(p_[k + 1], fc)));
-    }
-    const Frame& j = jf_[k];
-    Sym t = j.revolute ? nn[k].z : f[k].z;
-    if (drive) {
-      const Sym v = qd.empty() ? zero : qd[k], a = qdd.empty() ? zero : qdd[k];
-      t += j.jm * a + j.b * v;
-      t = t + Sym{&g_, g_.coulomb(v.id, j.tc_pos.id, j.tc_neg.id)};
-    }
-    tau[k] = t;
-  }
+  using robot::kernels::rne;
+  if (gravity && drive) rne<true, true>(jf_.data(), n_, k_, gravity0_, v, a, tau.data());
+  if (gravity && !drive) rne<true, false>(jf_.data(), n_, k_, gravity0_, v, a, tau.data());
+  if (!gravity && drive) rne<false, true>(jf_.data(), n_, k_, gravity0_, v, a, tau.data());
+  if (!gravity && !drive) rne<false, false>(jf_.data(), n_, k_, gravity0_, v, a, tau.data());
   return tau;
 }
 
@@ -149,72 +88,14 @@ std::vector<Sym> SymbolicDynamics::inertia(const std::vector<Sym>& q) {
 }
 
 std::vector<Sym> SymbolicDynamics::crba() {
-  using Sym6 = std::array<Sym, 6>;  // symmetric 3x3 as (xx, yy, zz, xy, yz, xz), as the generic kernel
   const auto n = static_cast<size_t>(n_);
-  std::vector<Sym> mc(n);
-  std::vector<V3> hc(n);
-  std::vector<Sym6> Ic(n);
-  for (size_t k = 0; k < n; ++k) {
-    const Frame& j = jf_[k];
-    mc[k] = j.m, hc[k] = j.h;
-    Ic[k] = {j.Io[0][0], j.Io[1][1], j.Io[2][2], j.Io[0][1], j.Io[1][2], j.Io[0][2]};
-  }
-  const auto congruence = [&](const Frame& j, Sym cz, Sym sz, const Sym6& S) -> Sym6 {
-    const Sym cc = cz * cz, ss = sz * sz, cs = cz * sz, two = c(2);
-    const Sym xx = cc * S[0] - two * cs * S[3] + ss * S[1];
-    const Sym yy = ss * S[0] + two * cs * S[3] + cc * S[1];
-    const Sym xy = cs * (S[0] - S[1]) + (cc - ss) * S[3];
-    const Sym xz = cz * S[5] - sz * S[4];
-    const Sym yz = sz * S[5] + cz * S[4];
-    const Sym zz = S[2];
-    const Sym ca = j.ca, sa = j.sa, c2 = ca * ca, s2 = sa * sa, csa = ca * sa;
-    return {xx,
-            c2 * yy - two * csa * yz + s2 * zz,
-            s2 * yy + two * csa * yz + c2 * zz,
-            ca * xy - sa * xz,
-            csa * (yy - zz) + (c2 - s2) * yz,
-            sa * xy + ca * xz};
-  };
-  for (size_t k = n - 1; k >= 1; --k) {
-    const Frame& j = jf_[k];
-    const V3& p = p_[k];
-    const Sym mass = mc[k], two = c(2);
-    const V3 h = rot(j, ct_[k], st_[k], hc[k]);
-    const Sym6 I = congruence(j, ct_[k], st_[k], Ic[k]);
-    const V3 qv = add(h, scale(c(0.5) * mass, p));
-    const Sym diag = two * dot(p, h) + mass * dot(p, p);
-    Sym6& P = Ic[k - 1];
-    P[0] += I[0] + diag - two * p.x * qv.x;
-    P[1] += I[1] + diag - two * p.y * qv.y;
-    P[2] += I[2] + diag - two * p.z * qv.z;
-    P[3] += I[3] - p.x * qv.y - qv.x * p.y;
-    P[4] += I[4] - p.y * qv.z - qv.y * p.z;
-    P[5] += I[5] - p.x * qv.z - qv.x * p.z;
-    mc[k - 1] += mass;
-    hc[k - 1] = add(hc[k - 1], add(h, scale(mass, p)));
-  }
   std::vector<Sym> M(n * n);
-  const auto at = [&](size_t r, size_t col) -> Sym& { return M[col * n + r]; };
-  for (size_t k = 0; k < n; ++k) {
-    const V3& h = hc[k];
-    const Sym6& I = Ic[k];
-    const Sym zero = c(0);
-    V3 nn, f;
-    if (jf_[k].revolute) {
-      nn = {I[5], I[4], I[2]}, f = {-h.y, h.x, zero};
-      at(k, k) = nn.z + jf_[k].jm;
-    } else {
-      nn = {h.y, -h.x, zero}, f = {zero, zero, mc[k]};
-      at(k, k) = f.z + jf_[k].jm;
-    }
-    for (size_t jj = k; jj > 0; --jj) {
-      const Frame& jc = jf_[jj];
-      f = rot(jc, ct_[jj], st_[jj], f);
-      nn = add(rot(jc, ct_[jj], st_[jj], nn), cross(p_[jj], f));
-      const Sym mij = jf_[jj - 1].revolute ? nn.z : f.z;
-      at(k, jj - 1) = mij, at(jj - 1, k) = mij;
-    }
-  }
+  struct ColumnMajor {
+    std::vector<Sym>& M;
+    size_t n;
+    Sym& operator()(int r, int col) { return M[static_cast<size_t>(col) * n + static_cast<size_t>(r)]; }
+  } at{M, n};
+  robot::kernels::crba(jf_.data(), n_, k_, at);
   return M;
 }
 
@@ -338,20 +219,6 @@ std::vector<Sym> SymbolicDynamics::substitute_from(const std::string& name, cons
   return substitute(f, h, tau);
 }
 
-SymbolicDynamics::Pose4 SymbolicDynamics::link_transform(const DhRow& l, Sym q) {
-  const Sym theta = l.revolute ? q + l.offset : l.theta;
-  const Sym d = l.revolute ? l.d : q + l.offset;
-  const Sym ct{&g_, g_.cos(theta.id)}, st{&g_, g_.sin(theta.id)}, ca = l.ca, sa = l.sa;
-  const Sym zero = c(0), one = c(1);
-  if (standard_) {  // Rz(theta) Tz(d) Tx(a) Rx(alpha), as robot::link_transform (columns here)
-    return {ct,      st,       zero, zero, -st * ca, ct * ca,  sa, zero,
-            st * sa, -ct * sa, ca,   zero, l.a * ct, l.a * st, d,  one};
-  }
-  // Rx(alpha) Tx(a) Rz(theta) Tz(d)
-  return {ct,   st * ca, st * sa, zero, -st, ct * ca, ct * sa, zero,
-          zero, -sa,     ca,      zero, l.a, -sa * d, ca * d,  one};
-}
-
 SymbolicDynamics::Pose4 SymbolicDynamics::product(const Pose4& A, const Pose4& B) {
   Pose4 C;
   for (int col = 0; col < 4; ++col)
@@ -376,8 +243,13 @@ SymbolicDynamics::Pose4 SymbolicDynamics::pose_field(const std::string& name) {
 
 std::vector<Sym> SymbolicDynamics::fkine(const std::vector<Sym>& q) {
   Pose4 T = pose_field("m.base");
-  for (int i = 0; i < n_; ++i)
-    T = product(T, link_transform(dh_[static_cast<size_t>(i)], q[static_cast<size_t>(i)]));
+  for (int i = 0; i < n_; ++i) {
+    const DhRow& l = dh_[static_cast<size_t>(i)];
+    Pose4 A;
+    robot::kernels::dh_transform(standard_, l.revolute, l.a, l.ca, l.sa, l.d, l.theta, l.offset,
+                                 q[static_cast<size_t>(i)], A.data());
+    T = product(T, A);
+  }
   T = product(T, pose_field("m.tool"));
   return {T.begin(), T.end()};
 }

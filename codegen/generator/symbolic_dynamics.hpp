@@ -1,20 +1,26 @@
 #pragma once
-// The generic kernels of robot/dynamics.cpp run once over symbols instead of numbers, for one robot model.
-// What is fixed by the robot's geometry is folded into the code: the twists (cos/sin of alpha, snapped to
-// 0 and +-1 where they are that to 1e-12), link lengths and offsets, the joint types, gravity. What a
-// variant of the same robot may change (masses, centres, inertias, drives: payload, mass_scale, locked
-// wrist, friction) stays a read of the model at run time, except the inertial terms that are zero in the
-// model the code is generated from: those are assumed zero, and `assumptions()` lists them, so that the
-// code is used only for models where they are (codegen/generated_models.hpp, use_generated_dynamics).
+// The robot library's kernels (robot/kernels/: joint frames, RNE, CRBA, the DH link transform), the very
+// templates the generic double path of robot/dynamics.cpp runs, instantiated once over symbols instead of
+// numbers, for one robot model. What is fixed by the robot's geometry is folded into the code: the twists
+// (cos/sin of alpha, snapped to 0 and +-1 where they are that to 1e-12), link lengths and offsets, the joint
+// types, gravity. What a variant of the same robot may change (masses, centres, inertias, drives: payload,
+// mass_scale, locked wrist, friction) stays a read of the model at run time, except the inertial terms that
+// are zero in the model the code is generated from: those are assumed zero, and `assumptions()` lists them,
+// so that the code is used only for models where they are (codegen/generated_models.hpp,
+// use_generated_dynamics).
 //
-// The arithmetic is the generic kernels', operation for operation and in the same order (but for fdyn's
-// factorization, see fdyn()), so generated and generic results agree to rounding
-// (tests/codegen/generated_dynamics_test.cpp).
+// What is the generator's own: those folded frames and model reads, fdyn's factorization (L D L^T, tip
+// first, balanced sums: see factor()), the pose products of fkine(), and the graph, scheduling and printing.
+// The arithmetic is otherwise the generic kernels', operation for operation and in the same order, so
+// generated and generic results agree to rounding (tests/codegen/generated_dynamics_test.cpp): the folds are
+// exact, but the snapped twists, fdyn's factorization and the double path's 3x3 products (Eigen's order of
+// sums, robot/kernels/vec3.hpp) round differently.
 #include <array>
 #include <string>
 #include <vector>
 
 #include "codegen/generator/expr_graph.hpp"
+#include "robot/kernels/joint_frames.hpp"
 #include "robot/model.hpp"
 
 namespace blocksim::codegen {
@@ -74,16 +80,20 @@ class SymbolicDynamics {
   const std::vector<std::string>& assumptions() const { return zero_; }
 
  private:
-  struct V3 {
-    Sym x, y, z;
+  using V3 = robot::kernels::Vec3<Sym>;
+  struct Mat3 {
+    Sym e[3][3];
+    const Sym& operator()(int r, int c) const { return e[r][c]; }
   };
-  struct Frame {  // one joint frame: constants folded, inertial data as reads of the model
+  // One joint frame as the kernels read robot::JointFrame: constants folded, inertial data as reads of the
+  // model.
+  struct Frame {
     bool revolute = true;
     Sym ca, sa, a, fixed, cf, sf, offset;
     Sym m;
     V3 h;
-    Sym Io[3][3];
-    Sym jm, b, tc_pos, tc_neg;
+    Mat3 Io;
+    Sym jm_link, b_link, tc_pos_link, tc_neg_link;
   };
 
   Sym c(double v) { return {&g_, g_.constant(v)}; }
@@ -91,14 +101,6 @@ class SymbolicDynamics {
     return c(std::abs(v) <= kSnap ? 0.0 : std::abs(std::abs(v) - 1) <= kSnap ? (v > 0 ? 1.0 : -1.0) : v);
   }
   Sym field(const std::string& name, double value, bool may_be_zeroed);
-  V3 add(const V3& u, const V3& v) { return {u.x + v.x, u.y + v.y, u.z + v.z}; }
-  V3 scale(Sym s, const V3& v) { return {s * v.x, s * v.y, s * v.z}; }
-  V3 cross(const V3& u, const V3& v) {
-    return {u.y * v.z - u.z * v.y, u.z * v.x - u.x * v.z, u.x * v.y - u.y * v.x};
-  }
-  Sym dot(const V3& u, const V3& v) { return u.x * v.x + u.y * v.y + u.z * v.z; }
-  V3 rot(const Frame& j, Sym ct, Sym st, const V3& v);
-  V3 rot_t(const Frame& j, Sym ct, Sym st, const V3& v);
   void prepare(const std::vector<Sym>& q);
   std::vector<Sym> crba();
   Sym tree_sum(std::vector<Sym> terms);
@@ -109,7 +111,6 @@ class SymbolicDynamics {
     Sym a, ca, sa, d, theta, offset;
   };
   using Pose4 = std::array<Sym, 16>;  // column-major
-  Pose4 link_transform(const DhRow& l, Sym q);
   Pose4 product(const Pose4& A, const Pose4& B);
   Pose4 pose_field(const std::string& name);
 
@@ -120,9 +121,9 @@ class SymbolicDynamics {
   V3 gravity0_;
   std::vector<Frame> jf_;
   std::vector<std::string> zero_;
-  // prepare(): cos/sin of each joint angle and each joint frame's origin in the previous one.
-  std::vector<Sym> ct_, st_;
-  std::vector<V3> p_;
+  // prepare(): cos/sin of each joint angle and each joint frame's origin in the previous one; the kernels'
+  // scratch.
+  robot::kernels::State<Sym> k_;
 };
 
 }  // namespace blocksim::codegen

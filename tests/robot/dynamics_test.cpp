@@ -10,8 +10,7 @@ namespace {
 using testing::random_q;
 
 std::vector<const RobotModel*> models() {
-  static const RobotModel arm3 = reduced(testing::puma560(), 3, VectorJ::Zero(3));
-  return {&testing::puma560(), &testing::puma560_paper(), &arm3};
+  return testing::dynamics_models();
 }
 
 TEST(Dynamics, InertiaSymmetricPositiveDefinite) {
