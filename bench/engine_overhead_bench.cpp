@@ -63,9 +63,9 @@ struct EngineRun {
 //   s = de + 2 L e + L^2 xi, xi' = e, xi(0) = -(de + 2 L e) / L^2 = 2 / L (start_on_surface),
 //   tau = M^(q)(-2 L de - L^2 e) + C^ qd + g^ + F^(qd) - K sat(s / phi) (the controller's model is the arm's
 //   own: robot::controller_torque, as the block), plant qdd = fdyn(the same model, tau), which with
-//   generated dynamics reuses the controller's factors, as in the engine. The diagram's forward kinematics
-//   (plant/fk -> tool, a terminator) feeds nothing observable, so the engine does not run it, and a
-//   hand-written loop would not either.
+//   generated dynamics reuses the controller's factors through one memo, as the engine's Context does. The
+//   diagram's forward kinematics (plant/fk -> tool, a terminator) feeds nothing observable, so the engine
+//   does not run it, and a hand-written loop would not either.
 class HandLoop {
  public:
   static constexpr int n = 6;
@@ -109,14 +109,15 @@ class HandLoop {
     VectorJ e = q.array() - 1.0;                     // step final value 1, active from t = 0
     const VectorJ s = qd + 2 * L * e + L * L * xi;
     const VectorJ v = -2 * L * qd - L * L * e;
-    VectorJ tau = robot::controller_torque(ctrl_, ws_ctrl_, q, qd, v);
+    VectorJ tau = robot::controller_torque(ctrl_, ws_ctrl_, q, qd, v, &memo_);
     for (int i = 0; i < n; ++i) tau[i] -= K * std::clamp(s[i] / phi, -1.0, 1.0);
-    robot::fdyn(plant_, ws_plant_, q, qd, tau, qdd_);
+    robot::fdyn(plant_, ws_plant_, q, qd, tau, qdd_, &memo_);
     for (int i = 0; i < n; ++i) xdot[i] = e[i], xdot[n + i] = qd[i], xdot[2 * n + i] = qdd_[i];
   }
 
   robot::RobotModel plant_, ctrl_;
   robot::Workspace ws_plant_, ws_ctrl_;
+  robot::FactorsMemo memo_;
   VectorJ qdd_ = VectorJ::Zero(n);
   double q1_final_ = 0;
 };

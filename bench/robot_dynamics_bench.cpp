@@ -97,9 +97,10 @@ void BM_controller_terms(benchmark::State& state) {
 // generated: M v + h with the factors, then the solve from them).
 void BM_controller_and_plant(benchmark::State& state) {
   VectorJ qdd;
-  over_states(state, [&qdd](const auto& m, auto& ws, const auto& q, const auto& qd, const auto& v) {
-    const VectorJ tau = controller_torque(m, ws, q, qd, v);
-    const bool ok = fdyn(m, ws, q, qd, tau, qdd);
+  FactorsMemo memo;
+  over_states(state, [&qdd, &memo](const auto& m, auto& ws, const auto& q, const auto& qd, const auto& v) {
+    const VectorJ tau = controller_torque(m, ws, q, qd, v, &memo);
+    const bool ok = fdyn(m, ws, q, qd, tau, qdd, &memo);
     benchmark::DoNotOptimize(ok);
     benchmark::DoNotOptimize(qdd.data());
   });

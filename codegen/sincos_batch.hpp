@@ -2,9 +2,9 @@
 // sin and cos of all the joint angles at once, for the generated dynamics (codegen/generator/emit_cpp.cpp
 // prints one call at the top of each function). Two things make it cheaper than a std::sin and a std::cos per
 // angle, and neither changes a bit of the result:
-// - Repeats are looked up: a closed loop evaluates the controller's model and the plant's at the same joint
-//   angles in every solver stage, so the last batch of each size is kept per thread and reused when the
-//   angles are the same to the bit.
+// - Repeats are looked up: the controller's model and the plant's see the same angles in each solver stage,
+//   so the last batch of each size is kept per thread for angles the same to the bit. Only this pure
+//   function's own results: a hit gives the bits a miss computes, whatever ran before (no hidden state).
 // - Two angles share each pass through the arithmetic (a 128-bit vector: SSE2 on x86-64, which every
 //   x86-64 has), with no library call.
 //
@@ -94,7 +94,7 @@ struct Batch {
 template <int N>
 inline void sincos_batch(const double (&x)[N], double (&s)[N], double (&c)[N]) {
   using sincos_detail::Pair;
-  thread_local sincos_detail::Batch<N> last{};
+  thread_local sincos_detail::Batch<N> last{};  // sound as a thread_local: a pure memo (see the top)
   if (last.filled && std::memcmp(x, last.x, sizeof x) == 0) {
     std::memcpy(s, last.s, sizeof s);
     std::memcpy(c, last.c, sizeof c);

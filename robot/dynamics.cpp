@@ -273,45 +273,14 @@ MatrixJ inertia(const RobotModel& model, Workspace& ws, JointIn q) {
   return ws.M;
 }
 
-namespace {
-
-// What controller_torque() last computed with generated code on this thread, for which model (its
-// generated_key) and state: h(q, qd) and M(q)'s factors. A model-based controller and the plant it drives
-// evaluate the same model at the same state in every solver stage where the controller is continuous (and
-// at each sample hit of a sampled one): the plant's forward dynamics then solves with these instead of
-// computing them again. A cache of a pure function, keyed to the bit: a hit gives the very result a miss
-// would (GeneratedDynamics::solve), so no result depends on what ran before. Thread-local, which the
-// engine's rule makes enough: a Context runs on one thread at a time, and the controller's call precedes
-// the plant's within it.
-struct FactorsMemo {
-  unsigned key = 0;  // 0: holds nothing
-  int n = 0;
-  bool positive_definite = false;
-  std::array<double, kMaxJoints> q{}, qd{};
-  std::array<double, GeneratedDynamics::kFactors> factors{};
-
-  // The same values to the bit (-0 is not +0; NaN is itself), in a loop: for at most 6 joints a library
-  // memcmp costs more than it compares.
-  bool holds(const RobotModel& model, JointIn q_now, JointIn qd_now) const {
-    if (key == 0 || key != model.generated_key || n != model.n) return false;
-    std::uint64_t differ = 0;
-    for (int i = 0; i < n; ++i) {
-      const auto k = static_cast<size_t>(i);
-      differ |= (std::bit_cast<std::uint64_t>(q[k]) ^ std::bit_cast<std::uint64_t>(q_now[i])) |
-                (std::bit_cast<std::uint64_t>(qd[k]) ^ std::bit_cast<std::uint64_t>(qd_now[i]));
-    }
-    return differ == 0;
-  }
-};
-thread_local FactorsMemo memo;
-
-}  // namespace
-
-VectorJ controller_torque(const RobotModel& model, Workspace& ws, JointIn q, JointIn qd, JointIn v) {
+// The memo (robot/factors_memo.hpp) is the caller's: nothing is kept here between calls.
+VectorJ controller_torque(const RobotModel& model, Workspace& ws, JointIn q, JointIn qd, JointIn v,
+                          FactorsMemo* memo) {
   if (model.generated == nullptr) return rne(model, ws, q, qd, v);
   const int n = model.n;
   VectorJ tau(n);
-  FactorsMemo& m = memo;
+  FactorsMemo scratch;
+  FactorsMemo& m = memo != nullptr ? *memo : scratch;
   m.key = 0;  // while it is being written
   m.positive_definite =
       model.generated->controller_torque(model, q.data(), qd.data(), v.data(), tau.data(), m.factors.data());
@@ -321,14 +290,20 @@ VectorJ controller_torque(const RobotModel& model, Workspace& ws, JointIn q, Joi
   return tau;
 }
 
-bool fdyn(const RobotModel& model, Workspace& ws, JointIn q, JointIn qd, JointIn tau, VectorJ& qdd) {
+bool fdyn(const RobotModel& model, Workspace& ws, JointIn q, JointIn qd, JointIn tau, VectorJ& qdd,
+          FactorsMemo* memo) {
   const int n = model.n;
   qdd.resize(n);
   if (model.generated != nullptr) {
-    if (!memo.holds(model, q, qd))
+    if (memo == nullptr) return model.generated->fdyn(model, q.data(), qd.data(), tau.data(), qdd.data());
+    memo->taken = memo->holds(model.generated_key, n, q, qd);
+    if (!memo->taken) {
+      ++memo->misses;
       return model.generated->fdyn(model, q.data(), qd.data(), tau.data(), qdd.data());
-    model.generated->solve(model, memo.factors.data(), tau.data(), qdd.data());
-    return memo.positive_definite;
+    }
+    ++memo->reuses;
+    model.generated->solve(model, memo->factors.data(), tau.data(), qdd.data());
+    return memo->positive_definite;
   }
   prepare(model, ws, q);
   rne_prepared<true, true>(model, ws, qd.data(), nullptr, qdd.data());  // C qd + g + F

@@ -6,6 +6,7 @@
 // one sin/cos per joint per call.
 #include <array>
 
+#include "robot/factors_memo.hpp"
 #include "robot/model.hpp"
 
 namespace blocksim::robot {
@@ -41,15 +42,20 @@ MatrixJ inertia(const RobotModel& model, Workspace& ws, JointIn q);
 MatrixJ coriolis_matrix(const RobotModel& model, Workspace& ws, JointIn q, JointIn qd);
 
 // The torque a model-based controller applies for the joint acceleration v: tau = M(q) v + C qd + g + F,
-// which is rne(q, qd, v). With generated code (model.generated) it is computed as M v + h, and this thread
-// keeps h and M's factors: fdyn() of the same model at the same (q, qd) - the plant the controller drives,
-// in the same solver stage - then only solves with them, for the same qdd to the bit. The two ways of
-// computing tau agree to rounding; the generic kernels take rne(), the cheaper there.
-VectorJ controller_torque(const RobotModel& model, Workspace& ws, JointIn q, JointIn qd, JointIn v);
+// which is rne(q, qd, v). With generated code (model.generated) it is computed as M v + h, and h and M's
+// factors are left in `memo` (robot/factors_memo.hpp; null: kept nowhere): fdyn() of the same model at the
+// same (q, qd) with that memo - the plant the controller drives, in the same solver stage - then only solves
+// with them, for the same qdd to the bit. The two ways of computing tau agree to rounding; the generic
+// kernels take rne(), the cheaper there, and leave the memo alone.
+VectorJ controller_torque(const RobotModel& model, Workspace& ws, JointIn q, JointIn qd, JointIn v,
+                          FactorsMemo* memo);
 
 // Forward dynamics qdd = M^-1 (tau - C qd - g - F). Returns false, leaving qdd unspecified, when M(q) is not
-// positive definite (a model without inertia about some joint axis).
-bool fdyn(const RobotModel& model, Workspace& ws, JointIn q, JointIn qd, JointIn tau, VectorJ& qdd);
+// positive definite (a model without inertia about some joint axis). With generated code and a memo that
+// holds this model's factors at this (q, qd) to the bit (controller_torque), it solves with those: the same
+// qdd, whichever call came first; the memo counts the reuses and misses. Null: no reuse.
+bool fdyn(const RobotModel& model, Workspace& ws, JointIn q, JointIn qd, JointIn tau, VectorJ& qdd,
+          FactorsMemo* memo = nullptr);
 
 // Kinetic energy 0.5 qd' M qd and potential energy -sum m_i g . p_ci (zero at the base), for energy checks.
 double kinetic_energy(const RobotModel& model, Workspace& ws, JointIn q, JointIn qd);

@@ -24,7 +24,7 @@ struct GeneratedDynamics {
   // controller_torque() writes the controller's tau = M(q) v + h (h = C qd + g + F) and, into `factors`
   // (kFactors doubles), what fdyn at the same (q, qd) needs besides tau: h and M's L D L^T factors; it
   // returns whether M is positive definite, as fdyn would. solve() is then that fdyn, the same qdd to the
-  // bit (robot/dynamics.cpp keeps the factors between the two calls).
+  // bit (the caller keeps the factors between the two calls: robot/factors_memo.hpp).
   static constexpr int kFactors = kMaxJoints * (kMaxJoints + 3) / 2;
   bool (*controller_torque)(const RobotModel& m, const double* q, const double* qd, const double* v,
                             double* tau, double* factors);

@@ -98,7 +98,7 @@ struct RobotModel {
   const GeneratedDynamics* generated = nullptr;
   // With `generated`: one number per distinct set of the values that code reads (the joint frames'
   // inertial and drive data), the same for two models exactly when those are the same to the bit, so a
-  // result computed for one is valid for the other (robot/dynamics.cpp, controller_torque). 0 otherwise.
+  // result computed for one is valid for the other (robot/factors_memo.hpp). 0 otherwise.
   unsigned generated_key = 0;
 
   const VectorJ* config(const std::string& config_name) const;  // nullptr when absent

@@ -82,6 +82,7 @@ Context::Context(std::shared_ptr<const Diagram> diagram, const ParameterSet& par
     mi += static_cast<size_t>(s.io.nm_);
     s.io.fault_ = &s.fault;  // slots_ is never resized after this loop
     s.io.fault_value_ = &s.fault_value;
+    s.io.memo_ = &memo_;  // the Context is neither copied nor moved
   }
 
   // Scope logs, as the compiler laid them out.
@@ -106,6 +107,7 @@ Context::Context(std::shared_ptr<const Diagram> diagram, const ParameterSet& par
 }
 
 void Context::reset() {
+  memo_.clear();
   std::fill(signals_.begin(), signals_.end(), 0.0);
   std::fill(x_.begin(), x_.end(), 0.0);
   std::fill(xdot_.begin(), xdot_.end(), 0.0);

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "robot/factors_memo.hpp"
 #include "scheduler/diagram.hpp"
 #include "scheduler/scope_stream.hpp"
 
@@ -76,6 +77,10 @@ class Context {
   std::vector<std::vector<double>>& work(size_t vectors);
   // The Newton solver of each of the diagram's algebraic loops (Diagram::loops()).
   LoopSolver& loop(size_t k) { return loops_[k]; }
+  // What a model-based controller leaves for the plant it drives (robot/factors_memo.hpp): the one memo of
+  // this run, which every block reaches through BlockIo::dynamics_memo(); reset() clears it.
+  robot::FactorsMemo& dynamics_memo() { return memo_; }
+  const robot::FactorsMemo& dynamics_memo() const { return memo_; }
 
  private:
   std::shared_ptr<const Diagram> diagram_;
@@ -91,6 +96,7 @@ class Context {
   std::vector<ScopeLog> logs_;
   std::vector<std::vector<double>> work_;
   std::vector<LoopSolver> loops_;
+  robot::FactorsMemo memo_;
 };
 
 }  // namespace blocksim

@@ -3,9 +3,9 @@
 // apply a desired joint acceleration v through the model's inverse dynamics,
 //   tau = M^(q) v + C^(q, qd) qd + g^(q) + F^(qd)
 // (robot::controller_torque: one recursive Newton-Euler pass on the generic kernels; M^ and C^ qd + g^ + F^
-// with generated dynamics, which the plant's forward dynamics can reuse). F^ is the drive friction of the
-// controller's model, zero with rigid: true or a robot file without friction; docs/CONTROLLERS.md's "M^ v +
-// C^ qd + g^" is the rigid case.
+// with generated dynamics, which the plant's forward dynamics can reuse through the run's memo). F^ is the
+// drive friction of the controller's model, zero with rigid: true or a robot file without friction;
+// docs/CONTROLLERS.md's "M^ v + C^ qd + g^" is the rigid case.
 #include <memory>
 
 #include "blocks/control/joint_controller.hpp"
@@ -21,10 +21,10 @@ class ModelBasedController : public JointController {
   void load_model(const Params& p) { model_ = load_robot_model(p, "model", n_); }
 
   // Inverse dynamics of the controller's model at the measured state (q, qd) for acceleration v
-  // (robot::controller_torque: with generated dynamics, M v + h, whose M and h the plant's forward dynamics
-  // reuses when it is the same model at the same state).
+  // (robot::controller_torque: with generated dynamics, M v + h, whose M and h it leaves in the run's
+  // memo, io.dynamics_memo(), for the plant's forward dynamics when it is the same model at the same state).
   robot::VectorJ inverse_dynamics(const BlockIo& io, const robot::VectorJ& v) const {
-    return robot::controller_torque(*model_, ws_, io.vin(in_q), io.vin(in_qd), v);
+    return robot::controller_torque(*model_, ws_, io.vin(in_q), io.vin(in_qd), v, io.dynamics_memo());
   }
 
   std::shared_ptr<const robot::RobotModel> model_;

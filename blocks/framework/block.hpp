@@ -16,6 +16,9 @@
 namespace blocksim {
 
 class Params;
+namespace robot {
+struct FactorsMemo;
+}
 
 inline constexpr int kInherit = 0;  // width decided at compile time from what is wired
 
@@ -115,6 +118,12 @@ class BlockIo {
     if (fault_value_ != nullptr) *fault_value_ = value;
   }
 
+  // The Context's memo of a model-based controller's dynamics (robot/factors_memo.hpp), shared by every
+  // block of the run, for the controller to fill (robot::controller_torque) and the plant to solve with
+  // (robot::fdyn). Which of the two runs first changes no bit of either, only whether work is saved. Null
+  // outside a Context (a block harness without one): no reuse.
+  robot::FactorsMemo* dynamics_memo() const { return memo_; }
+
   // Eigen views of the same memory.
   Eigen::Map<const Eigen::VectorXd> vin(int i) const { return {in_[i], in_w_[i]}; }
   Eigen::Map<Eigen::VectorXd> vout(int i) const { return {out_[i], out_w_[i]}; }
@@ -142,6 +151,7 @@ class BlockIo {
   int nm_ = 0;
   const char** fault_ = nullptr;
   double* fault_value_ = nullptr;
+  robot::FactorsMemo* memo_ = nullptr;
   std::uint64_t out_read_ = ~std::uint64_t{0};  // bit i: output i is read (set by the Engine for its run)
 };
 

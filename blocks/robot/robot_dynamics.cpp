@@ -133,7 +133,7 @@ class RobotDynamics final : public Block {
     const Eigen::Map<const Eigen::VectorXd> q(x, n_), qd(x + n_, n_);
     robot::VectorJ tau;
     applied(io, tau);
-    const bool ok = robot::fdyn(*model_ptr_, ws_, q, qd, tau, qdd_);
+    const bool ok = robot::fdyn(*model_ptr_, ws_, q, qd, tau, qdd_, io.dynamics_memo());
     if (!ok) io.fault("the mass matrix is not positive definite");
     auto xdot = io.xdot();
     for (int i = 0; i < n_; ++i) {
@@ -281,9 +281,10 @@ class RobotDynamics final : public Block {
   // viscous and mode-given Coulomb friction of the free joints, and hold_S = (tau - h)_S - M_SF qdd_F.
   // With nothing stuck it is the generated fdyn (its Coulomb term follows the sign of qd; tau is corrected
   // where the slip mode says otherwise, as inside the step that locates a stop), so the plant keeps its fast
-  // path while every joint moves. Returns false when M is not positive definite.
+  // path while every joint moves (solving with the controller's factors in `memo`, the run's, when they
+  // are this model's at this state). Returns false when M is not positive definite.
   bool held_dynamics(const double* x, const robot::VectorJ& tau, const Modes& mode, robot::VectorJ& qdd,
-                     robot::VectorJ& hold) const {
+                     robot::VectorJ& hold, robot::FactorsMemo* memo = nullptr) const {
     const int n = n_;
     const Eigen::Map<const Eigen::VectorXd> q(x, n);
     robot::VectorJ qd = Eigen::Map<const Eigen::VectorXd>(x + n, n);
@@ -297,7 +298,7 @@ class RobotDynamics final : public Block {
         const double by_mode = coulomb(i, mode[static_cast<size_t>(i)]);
         if (by_sign != by_mode) t(i) += by_sign - by_mode;
       }
-      return robot::fdyn(*model_ptr_, ws_, q, qd, t, qdd);
+      return robot::fdyn(*model_ptr_, ws_, q, qd, t, qdd, memo);
     }
     std::array<int, robot::kMaxJoints> free{};
     int nf = 0;
@@ -360,7 +361,7 @@ class RobotDynamics final : public Block {
     current_modes(io, mode);
     robot::VectorJ tau, hold;
     applied(io, tau);
-    const bool ok = held_dynamics(io.x().data(), tau, mode, qdd_, hold);
+    const bool ok = held_dynamics(io.x().data(), tau, mode, qdd_, hold, io.dynamics_memo());
     if (!ok) io.fault("the mass matrix is not positive definite");
     const double* x = io.x().data();
     auto xdot = io.xdot();

@@ -1,7 +1,8 @@
 // The split of the compiled forward dynamics for a model-based controller and its plant
 // (GeneratedDynamics::controller_torque and solve, robot::controller_torque): the controller's torque is
 // M v + h, equal to the generic inverse dynamics to rounding; solve() from its factors is fdyn to the bit;
-// and robot::fdyn reuses a controller's factors only for the same model values at the same state.
+// and robot::fdyn reuses a controller's factors, through the memo both are given, only for the same model
+// values at the same state, whichever of the two calls comes first.
 #include <gtest/gtest.h>
 
 #include <cstring>
@@ -92,32 +93,78 @@ TEST(ControllerFactors, ModelsWithTheSameValuesShareAKeyAndOthersDoNot) {
 TEST(ControllerFactors, ThePlantReusesThemOnlyForTheSameValuesAtTheSameState) {
   std::mt19937 rng(3);
   robot::Workspace ws;
+  robot::FactorsMemo memo;
   const RobotModel controller = generated(robot::load_robot(kPuma));
   const RobotModel plant = generated(robot::load_robot(kPuma));  // another object, the same values
   const RobotModel heavier = generated(robot::with_payload(robot::load_robot(kPuma), 5.0));
   const RobotModel heavier_generic = robot::with_payload(robot::load_robot(kPuma), 5.0);
   for (int s = 0; s < 200; ++s) {
     const VectorJ q = uniform(rng, 6, -3, 3), qd = uniform(rng, 6, -2, 2), v = uniform(rng, 6, -5, 5);
-    const VectorJ tau = robot::controller_torque(controller, ws, q, qd, v);
+    const VectorJ tau = robot::controller_torque(controller, ws, q, qd, v, &memo);
     VectorJ reused, fresh;
-    ASSERT_TRUE(robot::fdyn(plant, ws, q, qd, tau, reused));
+    ASSERT_TRUE(robot::fdyn(plant, ws, q, qd, tau, reused, &memo));
+    EXPECT_TRUE(memo.taken);
     // A model with other values at the same state must not take them: its own forward dynamics.
     VectorJ other, other_reference;
-    ASSERT_TRUE(robot::fdyn(heavier, ws, q, qd, tau, other));
+    ASSERT_TRUE(robot::fdyn(heavier, ws, q, qd, tau, other, &memo));
+    EXPECT_FALSE(memo.taken);
     ASSERT_TRUE(robot::fdyn(heavier_generic, ws, q, qd, tau, other_reference));
     EXPECT_LE((other - other_reference).cwiseAbs().maxCoeff(), 1e-9 * other_reference.cwiseAbs().maxCoeff());
     // Nor the same model one ulp away.
     VectorJ q_next = q, moved, moved_generic;
     q_next[2] = std::nextafter(q[2], 10.0);
-    ASSERT_TRUE(robot::fdyn(plant, ws, q_next, qd, tau, moved));
+    ASSERT_TRUE(robot::fdyn(plant, ws, q_next, qd, tau, moved, &memo));
+    EXPECT_FALSE(memo.taken);
     const RobotModel plant_generic = robot::load_robot(kPuma);
     ASSERT_TRUE(robot::fdyn(plant_generic, ws, q_next, qd, tau, moved_generic));
     EXPECT_LE((moved - moved_generic).cwiseAbs().maxCoeff(), 1e-9 * moved_generic.cwiseAbs().maxCoeff());
     // The reused result is the one computed from scratch (after the controller's factors are replaced).
-    robot::controller_torque(controller, ws, q_next, qd, v);
-    ASSERT_TRUE(robot::fdyn(plant, ws, q, qd, tau, fresh));
+    robot::controller_torque(controller, ws, q_next, qd, v, &memo);
+    ASSERT_TRUE(robot::fdyn(plant, ws, q, qd, tau, fresh, &memo));
+    EXPECT_FALSE(memo.taken);
     ASSERT_TRUE(same_bits(reused, fresh)) << "state " << s;
   }
+  EXPECT_EQ(memo.reuses, 200U);
+  EXPECT_EQ(memo.misses, 3U * 200U);
+}
+
+// The controller's call and the plant's in either order on one memo: the same torque and the same qdd to
+// the bit; only the controller-first order reuses the factors. Without a memo nothing is kept anywhere: a
+// controller's call leaves nothing for a later fdyn.
+TEST(ControllerFactors, EitherOrderGivesTheSameBitsAndOnlyControllerFirstReuses) {
+  std::mt19937 rng(5);
+  robot::Workspace ws;
+  const RobotModel controller = generated(robot::load_robot(kPuma));
+  const RobotModel plant = generated(robot::load_robot(kPuma));
+  robot::FactorsMemo memo;
+  for (int s = 0; s < 100; ++s) {
+    const VectorJ q = uniform(rng, 6, -3, 3), qd = uniform(rng, 6, -2, 2), v = uniform(rng, 6, -5, 5);
+    // Controller, then plant.
+    const VectorJ tau = robot::controller_torque(controller, ws, q, qd, v, &memo);
+    VectorJ after;
+    ASSERT_TRUE(robot::fdyn(plant, ws, q, qd, tau, after, &memo));
+    EXPECT_TRUE(memo.taken);
+    // Plant, then controller, at the next state (the memo holds this one's factors).
+    const VectorJ q2 = uniform(rng, 6, -3, 3), qd2 = uniform(rng, 6, -2, 2);
+    VectorJ before, reference;
+    ASSERT_TRUE(robot::fdyn(plant, ws, q2, qd2, tau, before, &memo));
+    EXPECT_FALSE(memo.taken);
+    const VectorJ tau2 = robot::controller_torque(controller, ws, q2, qd2, v, &memo);
+    ASSERT_TRUE(robot::fdyn(plant, ws, q2, qd2, tau, reference, &memo));  // now reused
+    EXPECT_TRUE(memo.taken);
+    ASSERT_TRUE(same_bits(before, reference)) << "state " << s;
+    ASSERT_TRUE(same_bits(tau2, robot::controller_torque(controller, ws, q2, qd2, v, nullptr)));
+    // Without a memo: the plant's own forward dynamics, the same bits as the reused result.
+    VectorJ alone;
+    robot::controller_torque(controller, ws, q, qd, v, nullptr);
+    ASSERT_TRUE(robot::fdyn(plant, ws, q, qd, tau, alone));
+    ASSERT_TRUE(same_bits(after, alone)) << "state " << s;
+  }
+  EXPECT_EQ(memo.reuses, 200U);
+  EXPECT_EQ(memo.misses, 100U);
+  memo.clear();
+  EXPECT_EQ(memo.key, 0U);
+  EXPECT_EQ(memo.reuses + memo.misses, 0U);
 }
 
 TEST(ControllerFactors, NoForwardDynamicsWithoutInertiaOnTheReusedPathEither) {
@@ -128,9 +175,11 @@ TEST(ControllerFactors, NoForwardDynamicsWithoutInertiaOnTheReusedPathEither) {
   const RobotModel m = generated(robot::make_variant(robot::load_robot(kPuma), v));
   robot::Workspace ws;
   const VectorJ z = VectorJ::Zero(6);
-  robot::controller_torque(m, ws, z, z, z);
+  robot::FactorsMemo memo;
+  robot::controller_torque(m, ws, z, z, z, &memo);
   VectorJ qdd;
-  EXPECT_FALSE(robot::fdyn(m, ws, z, z, z, qdd));
+  EXPECT_FALSE(robot::fdyn(m, ws, z, z, z, qdd, &memo));
+  EXPECT_TRUE(memo.taken);
 }
 
 }  // namespace

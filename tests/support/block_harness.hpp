@@ -92,6 +92,9 @@ class BlockHarness {
   std::vector<double>& modes() { return m_; }
   // As under a variable-step solver (true) or a fixed-step one (false, the default): BlockIo::locates_events.
   void set_locates_events(bool on) { io_.locates_events = on; }
+  // The memo BlockIo::dynamics_memo() hands the block, as a Context hands one to all its blocks; none by
+  // default. Two harnesses given one memo share it as a controller and its plant do in a run.
+  void set_dynamics_memo(robot::FactorsMemo* memo) { io_.memo_ = memo; }
 
   // t_major defaults to t. A major step by default: io.major is true (a block with modes decides them);
   // major = false computes as a solver stage does, with the modes held.
