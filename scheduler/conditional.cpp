@@ -93,9 +93,14 @@ void Engine::refilter() {
     for (size_t b : all)
       if (block_on_[b]) on.push_back(b);
   };
-  keep(all_.order, order_);
-  keep(all_.stage, stage_order_);
-  keep(all_.zc, zc_order_);
+  const auto keep_entries = [&](const std::vector<OrderEntry>& all, std::vector<OrderEntry>& on) {
+    on.clear();
+    for (const OrderEntry& e : all)
+      if (block_on_[e.block]) on.push_back(e);
+  };
+  keep_entries(all_.order, order_);
+  keep_entries(all_.stage, stage_order_);
+  keep_entries(all_.zc, zc_order_);
   keep(all_.stateful, stateful_);
   keep(all_.discrete, discrete_);
   keep(all_.every_major, every_major_);

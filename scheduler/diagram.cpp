@@ -294,9 +294,14 @@ class DiagramCompiler {
   size_t resolve_port(const FlatEndpoint& ep, bool input) const;
   std::vector<int> gather_input_widths(size_t b) const;
   // Does a feedthrough input wired from `s` wait only for the early node of s's block (s is a state output
-  // of a block that is computed twice)?
+  // of a block with an EarlyOutputs entry)?
   bool reads_early(const OutputRef& s) const {
     return early_[s.block] && !blocks_[s.block]->output_ports()[s.port].feedthrough;
+  }
+  // The order's entry of an ordering node: n + b is block b's early node.
+  OrderEntry entry(size_t node) const {
+    if (node >= n_) return {node - n_, Phase::EarlyOutputs};
+    return {node, early_[node] ? Phase::LateOutputs : Phase::Outputs};
   }
 
   std::shared_ptr<Diagram> d_;
@@ -624,7 +629,9 @@ void DiagramCompiler::lay_out_groups() {
 // Execution order: topological over direct-feedthrough edges; a cycle is an algebraic loop. A block with
 // feedthrough inputs and outputs that read only its states (OutputPort::feedthrough false) gets a second,
 // early node n + b with no inputs: readers of those outputs wait for it, not for the block's own inputs.
-// Returns false when some blocks could not be placed (an algebraic loop).
+// The early node is the block's EarlyOutputs entry, its own node then its LateOutputs one (Phase); every
+// other block's node is its Outputs entry. Returns false when some blocks could not be placed (an
+// algebraic loop).
 bool DiagramCompiler::order_blocks() {
   const size_t n = n_;
   early_.assign(n, 0);
@@ -658,12 +665,12 @@ bool DiagramCompiler::order_blocks() {
   for (size_t node = 0; node < 2 * n; ++node) {
     if (indeg_[node] == 0) ready.push(node);
   }
-  std::vector<size_t> order;
+  std::vector<OrderEntry> order;
   size_t placed = 0;
   while (!ready.empty()) {
     const size_t node = ready.top();
     ready.pop();
-    order.push_back(node % n);
+    order.push_back(entry(node));
     if (node < n) ++placed;
     for (size_t s : succ[node]) {
       if (--indeg_[s] == 0) ready.push(s);
@@ -772,7 +779,7 @@ void DiagramCompiler::order_with_loops() {
   for (size_t node = 0; node < 2 * n; ++node) {
     if (exists(node) && unit[node] == node && deg[node] == 0) ready.push(node);
   }
-  std::vector<size_t> order;
+  std::vector<OrderEntry> order;
   const auto release = [&](size_t node) {
     for (size_t s : succ_[node]) {
       if (unit[s] != unit[node] && --deg[unit[s]] == 0) ready.push(unit[s]);
@@ -785,12 +792,12 @@ void DiagramCompiler::order_with_loops() {
     if (loop_of[node] >= 0) {
       AlgebraicLoop& loop = d_->loops_[static_cast<size_t>(loop_of[node])];
       loop.position = order.size();
-      for (size_t b : loop.blocks) order.push_back(b);
+      for (size_t b : loop.blocks) order.push_back(entry(b));
       for (size_t b : loop.blocks) release(b);
       placed += loop.blocks.size();
       continue;
     }
-    order.push_back(node % n);
+    order.push_back(entry(node));
     if (node < n) ++placed;
     release(node);
   }

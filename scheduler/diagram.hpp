@@ -99,6 +99,22 @@ struct CompiledBlock {
   std::optional<ScopeLayout> scope;  // a scope block's log
 };
 
+// What one entry of the execution order calls. Most blocks have one entry, Outputs. A block with outputs
+// that read only its states and with feedthrough inputs (the plant) has two: EarlyOutputs, before anything
+// that reads those outputs, and LateOutputs after its feedthrough inputs. What a block must do in each is
+// stated once, at OutputPort::feedthrough (blocks/framework/block.hpp); the compiler (order_blocks) decides
+// the entries, and the engine and its Jacobian read them as they are.
+enum class Phase : unsigned char {
+  Outputs,       // outputs(), once the block's feedthrough inputs are ready
+  EarlyOutputs,  // outputs() before its feedthrough inputs are ready, for the outputs that read its states
+  LateOutputs,   // outputs() again once they are ready, for those that read them (after its EarlyOutputs)
+};
+struct OrderEntry {
+  size_t block = 0;
+  Phase phase = Phase::Outputs;
+  bool operator==(const OrderEntry&) const = default;
+};
+
 class Diagram {
  public:
   // Loads, flattens and compiles a diagram file. `base` replaces parameters before compiling (--set); it may
@@ -114,10 +130,10 @@ class Diagram {
   const CompiledBlock& compiled(size_t b) const { return blocks_[b]; }
   const FlatBlock& block(size_t b) const { return blocks_[b].def; }
   int find_block(const std::string& name) const;  // -1 if none
-  // The order in which outputs are computed. A block whose state outputs others read before its feedthrough
-  // inputs are ready (a plant that reports the torque its drives applied) is in it twice.
-  // With `algebraic_loops: solve`, each loop's blocks are consecutive in it (AlgebraicLoop::position).
-  const std::vector<size_t>& order() const { return order_; }
+  // The order in which outputs are computed: each entry a block and its Phase (the plant's EarlyOutputs and
+  // LateOutputs entries around the controller that reads its q and drives its tau). With `algebraic_loops:
+  // solve`, each loop's blocks are consecutive in it (AlgebraicLoop::position).
+  const std::vector<OrderEntry>& order() const { return order_; }
   // The enabled and triggered subsystems, parents before their children; empty for most diagrams.
   const std::vector<ExecGroup>& groups() const { return groups_; }
   const std::vector<AlgebraicLoop>& loops() const { return loops_; }
@@ -156,7 +172,7 @@ class Diagram {
   SolverSpec solver_;
   std::vector<ParamScope> scopes_;
   std::vector<CompiledBlock> blocks_;
-  std::vector<size_t> order_;
+  std::vector<OrderEntry> order_;
   std::vector<ExecGroup> groups_;
   bool solve_loops_ = false;
   std::vector<AlgebraicLoop> loops_;

@@ -106,9 +106,9 @@ class Engine {
   void refilter();         // the execution lists from all_, without the blocks that do not run
 
   void select_scopes();
-  std::vector<size_t> live_order();
-  // The blocks `roots` read, in execution order; in `units` the same as run_outputs takes them.
-  std::vector<size_t> reached_from(std::vector<size_t> roots, std::vector<size_t>& units) const;
+  std::vector<OrderEntry> live_order();
+  // The entries of the blocks `roots` read, in execution order; in `units` as run_outputs takes them.
+  std::vector<OrderEntry> reached_from(std::vector<size_t> roots, std::vector<size_t>& units) const;
   void lay_out_surfaces();
   void lay_out_atol();
   bool hit(const Context::Slot& s, double t) const {
@@ -167,11 +167,12 @@ class Engine {
   SolverSpec s_;  // the run's copy: max_step also holds the blocks' limits (Block::max_step)
   const SolverInfo& info_;
   const RunOptions& opt_;
-  std::vector<char> live_;           // per block: runs in this simulation
-  std::vector<size_t> order_;        // execution order of the live blocks
-  std::vector<size_t> stage_order_;  // those a solver stage runs
-  // The same three orders (order_, stage_order_, zc_order_) as run: an algebraic loop's blocks replaced by
-  // one entry loop_unit_ + k for loop k, which solves it. Without loops, the same as the block lists.
+  std::vector<char> live_;               // per block: runs in this simulation
+  std::vector<OrderEntry> order_;        // execution order of the live blocks (Diagram::order())
+  std::vector<OrderEntry> stage_order_;  // those a solver stage runs
+  // The same three orders (order_, stage_order_, zc_order_) as run, one outputs() call per entry: an
+  // algebraic loop's blocks replaced by one entry loop_unit_ + k for loop k, which solves it. Without loops,
+  // the blocks of the entries.
   std::vector<size_t> run_order_, run_stage_, run_zc_;
   // run_order_ without the discrete blocks: what an interpolated log row and an event's left limit compute
   // between major steps, where a discrete block holds the outputs of its last hit.
@@ -197,7 +198,7 @@ class Engine {
   // Zero-crossing surfaces: zc_blocks_[k] owns surfaces [zc_begin_[k], zc_begin_[k + 1]).
   std::vector<size_t> zc_blocks_, zc_begin_;
   std::vector<Crossing> zc_dir_;
-  std::vector<size_t> zc_order_;  // what computing the surfaces runs: their blocks and continuous sources
+  std::vector<OrderEntry> zc_order_;  // what computing the surfaces runs: their blocks, continuous sources
   std::vector<double> g_ref_, g_new_, g_mid_, g_lo_;
   double g_ref_t_ = 0;  // the time g_ref_ belongs to (a little after an event: surfaces_just_after)
   std::vector<signed char> fired_;
@@ -236,8 +237,8 @@ class Engine {
   std::vector<char> block_on_;  // per block: runs now (empty without groups)
   std::vector<int> group_of_;
   struct Lists {
-    std::vector<size_t> order, stage, zc, stateful, discrete, every_major, run_order, run_stage, run_zc,
-        run_held;
+    std::vector<OrderEntry> order, stage, zc;
+    std::vector<size_t> stateful, discrete, every_major, run_order, run_stage, run_zc, run_held;
   } all_;  // the execution lists with every block; order_, stage_order_, … are these filtered
   // What runs changed at the last major step, or a discrete block's outputs jumped at its hit (under a
   // multistep solver): the solver's history is void.

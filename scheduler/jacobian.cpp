@@ -34,9 +34,9 @@ bool Engine::set_up_jacobian(std::string& why) {
   // output). Sources, and blocks that read only them, the blocks a stage does not run (discrete ones,
   // constant sources) and whatever reads states only through non-feedthrough inputs without states of its own
   // contribute nothing.
-  std::vector<char> dep(n, 0), seen(n, 0);
+  std::vector<char> dep(n, 0);
   std::vector<size_t> needed;
-  for (size_t b : stage_order_) {
+  for (const auto& [b, phase] : stage_order_) {
     const Context::Slot& s = c_.slot(b);
     const Block& blk = c_.block(b);
     bool d = !s.discrete && s.io.nx_ > 0;
@@ -51,13 +51,12 @@ bool Engine::set_up_jacobian(std::string& why) {
       why = "block '" + name + "' (" + d_.compiled(b).def.info->type + ") gives no partials";
       return false;
     }
-    // A block listed twice (its state outputs early, the rest after its inputs) would need its seeds in two
-    // places; no block that provides partials has that shape today.
-    if (seen[b]) {
+    // A block with an EarlyOutputs and a LateOutputs entry (Phase) would need its seeds in two places; no
+    // block that provides partials has that shape today.
+    if (phase == Phase::LateOutputs) {
       why = "block '" + name + "' computes its outputs in two passes";
       return false;
     }
-    seen[b] = 1;
     dep[b] = 1;
     needed.push_back(b);
   }

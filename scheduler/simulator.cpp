@@ -21,16 +21,16 @@ Engine::Engine(Context& ctx, const SolverSpec& solver, const SolverInfo& info, c
   log_dt_ = s_.log_dt > 0 ? s_.log_dt : s_.dt;
   log_grid_ = Grid(log_dt_);
   double smallest = std::min(s_.dt, log_dt_);
-  for (size_t b : order_) {
-    if (c_.slot(b).discrete) smallest = std::min(smallest, c_.slot(b).period);
+  for (const OrderEntry& e : order_) {
+    if (c_.slot(e.block).discrete) smallest = std::min(smallest, c_.slot(e.block).period);
   }
   tol_ = 1e-9 * smallest;
   // The blocks' own step limits (Block::max_step: a transport delay's delay) join solver.max_step.
-  for (size_t b : order_) {
-    const double limit = c_.block(b).max_step();
+  for (const OrderEntry& e : order_) {
+    const double limit = c_.block(e.block).max_step();
     if (limit > 0) s_.max_step = s_.max_step > 0 ? std::min(s_.max_step, limit) : limit;
   }
-  for (size_t b : order_) c_.block(b).breakpoints(s_.t_end, breakpoints_);
+  for (const OrderEntry& e : order_) c_.block(e.block).breakpoints(s_.t_end, breakpoints_);
   breakpoints_.erase(std::remove_if(breakpoints_.begin(), breakpoints_.end(),
                                     [&](double t) { return !(t > tol_ && t < s_.t_end - tol_); }),
                      breakpoints_.end());
@@ -99,12 +99,12 @@ void Engine::set_up_lean_majors() {
                  zc_blocks_.empty() && groups_.empty() && d_.loops().empty();
   if (!lean_majors_) return;
   std::vector<char> stage(c_.num_blocks(), 0);
-  for (size_t b : stage_order_) stage[b] = 1;
-  for (size_t b : order_) {
-    if (c_.slot(b).io.nm_ > 0) lean_majors_ = false;
+  for (const OrderEntry& e : stage_order_) stage[e.block] = 1;
+  for (const OrderEntry& e : order_) {
+    if (c_.slot(e.block).io.nm_ > 0) lean_majors_ = false;
   }
-  for (size_t b : stage_order_) {
-    for (const OutputRef& src : d_.compiled(b).sources) {
+  for (const OrderEntry& e : stage_order_) {
+    for (const OutputRef& src : d_.compiled(e.block).sources) {
       if (src.valid() && !stage[src.block] &&
           d_.compiled(src.block).def.info->sample_time != SampleTime::Constant)
         lean_majors_ = false;
@@ -140,7 +140,7 @@ void Engine::select_scopes() {
 // The execution order without the blocks nothing observable depends on: live are the blocks with states
 // (their derivatives and updates read their inputs) or zero-crossing surfaces (their events are observable),
 // the scopes being recorded, and everything they read from, transitively.
-std::vector<size_t> Engine::live_order() {
+std::vector<OrderEntry> Engine::live_order() {
   const size_t n = c_.num_blocks();
   live_.assign(n, 0);
   std::vector<size_t> stack;
@@ -169,9 +169,8 @@ std::vector<size_t> Engine::live_order() {
       if (src.valid() && src.port < 64) c_.slot(src.block).io.out_read_ |= std::uint64_t{1} << src.port;
     }
   }
-  // A block listed twice (order_blocks in diagram.cpp: an early entry for the outputs that read only its
-  // states, then the full one after its feedthrough inputs) needs the second call only when something reads
-  // one of its feedthrough outputs; otherwise that call would only recompute the state outputs.
+  // A LateOutputs entry (Phase) runs only when something reads one of the block's feedthrough outputs;
+  // otherwise it would only compute the state outputs of its EarlyOutputs entry again.
   const auto reads_feedthrough_output = [&](size_t b) {
     const auto& outs = c_.block(b).output_ports();
     for (size_t i = 0; i < outs.size(); ++i) {
@@ -179,30 +178,29 @@ std::vector<size_t> Engine::live_order() {
     }
     return false;
   };
-  std::vector<char> listed(n, 0);
-  std::vector<size_t> order;
+  std::vector<OrderEntry> order;
   loop_unit_ = n;
   run_order_.clear();
   const auto& loops = d_.loops();
   size_t next_loop = 0;  // loops are in order of their position
-  const std::vector<size_t>& all = d_.order();
+  const std::vector<OrderEntry>& all = d_.order();
   for (size_t p = 0; p < all.size(); ++p) {
     if (next_loop < loops.size() && loops[next_loop].position == p) {
-      // A loop is one unit, live as a whole: its blocks read one another.
+      // A loop is one unit, live as a whole: its blocks read one another. Its entries are its blocks.
       const AlgebraicLoop& loop = loops[next_loop];
       if (live_[loop.blocks.front()]) {
         run_order_.push_back(loop_unit_ + next_loop);
-        for (size_t b : loop.blocks) listed[b] = 1, order.push_back(b);
+        order.insert(order.end(), all.begin() + static_cast<std::ptrdiff_t>(p),
+                     all.begin() + static_cast<std::ptrdiff_t>(p + loop.blocks.size()));
       }
       p += loop.blocks.size() - 1;
       ++next_loop;
       continue;
     }
-    const size_t b = all[p];
-    if (!live_[b] || (listed[b] && !reads_feedthrough_output(b))) continue;
-    listed[b] = 1;
-    order.push_back(b);
-    run_order_.push_back(b);
+    const OrderEntry& e = all[p];
+    if (!live_[e.block] || (e.phase == Phase::LateOutputs && !reads_feedthrough_output(e.block))) continue;
+    order.push_back(e);
+    run_order_.push_back(e.block);
   }
   return order;
 }
@@ -215,7 +213,7 @@ std::vector<size_t> Engine::live_order() {
 // only, where every live block runs. Nor do sources whose outputs change only at major steps (constant,
 // step, pulse: SampleTime::Constant and PiecewiseConstant) run there: a stage would compute the values they
 // already hold.
-std::vector<size_t> Engine::reached_from(std::vector<size_t> roots, std::vector<size_t>& units) const {
+std::vector<OrderEntry> Engine::reached_from(std::vector<size_t> roots, std::vector<size_t>& units) const {
   const auto fixed_in_minor_steps = [&](size_t b) {
     const SampleTime kind = d_.compiled(b).def.info->sample_time;
     return kind == SampleTime::Constant || kind == SampleTime::PiecewiseConstant;
@@ -233,9 +231,9 @@ std::vector<size_t> Engine::reached_from(std::vector<size_t> roots, std::vector<
       stack.push_back(src.block);
     }
   }
-  std::vector<size_t> order;
-  for (size_t b : order_) {
-    if (needed[b]) order.push_back(b);
+  std::vector<OrderEntry> order;
+  for (const OrderEntry& e : order_) {
+    if (needed[e.block]) order.push_back(e);
   }
   units.clear();
   for (size_t u : run_order_) {
@@ -247,10 +245,10 @@ std::vector<size_t> Engine::reached_from(std::vector<size_t> roots, std::vector<
 
 // The surfaces of the live blocks, laid out once per run; the blocks whose outputs they read.
 void Engine::lay_out_surfaces() {
-  for (size_t b : order_) {
+  for (const auto& [b, phase] : order_) {
     const Block& blk = c_.block(b);
     if (blk.num_zero_crossings() == 0 || c_.slot(b).discrete) continue;
-    if (std::find(zc_blocks_.begin(), zc_blocks_.end(), b) != zc_blocks_.end()) continue;  // listed twice
+    if (phase == Phase::LateOutputs) continue;  // the block's EarlyOutputs entry came first
     zc_blocks_.push_back(b);
     zc_begin_.push_back(zc_dir_.size());
     for (Crossing dir : blk.crossing_directions()) zc_dir_.push_back(dir);
@@ -343,7 +341,9 @@ bool Engine::major(double t, bool force_row) {
   if (!started_) {  // t = 0: blocks may take their initial states from their inputs (Block::start)
     started_ = true;
     bool changed = false;
-    for (size_t b : order_) changed = c_.block(b).start(c_.slot(b).io) || changed;
+    for (const OrderEntry& e : order_) {  // once per block: not again at a LateOutputs entry
+      if (e.phase != Phase::LateOutputs) changed = c_.block(e.block).start(c_.slot(e.block).io) || changed;
+    }
     if (changed) major_outputs(t);
     surfaces(g_ref_);
   } else if (info_.fixed_step && !zc_blocks_.empty()) {
@@ -450,10 +450,11 @@ void Engine::fail_nonfinite(double t) {
     const auto nx = static_cast<size_t>(s.io.nx_);
     if (!all_within(s.io.x_, nx, s_.max_magnitude)) return fail_block(b, s.io.x_, nx, t, "state");
   }
-  for (size_t b : order_) {
-    const auto& s = c_.slot(b);
+  for (const OrderEntry& e : order_) {
+    const auto& s = c_.slot(e.block);
     const double* out = c_.signals().data() + s.out_begin;
-    if (!all_within(out, s.out_size, s_.max_magnitude)) return fail_block(b, out, s.out_size, t, "output");
+    if (!all_within(out, s.out_size, s_.max_magnitude))
+      return fail_block(e.block, out, s.out_size, t, "output");
   }
   for (size_t b : stateful_) {
     const auto& s = c_.slot(b);

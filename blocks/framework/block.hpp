@@ -47,10 +47,10 @@ struct OutputPort {
   std::string name;
   int width = kInherit;
   PortDoc doc;
-  // Does this output read the block's feedthrough inputs? false for an output computed from states alone (a
-  // plant's q), so that a loop through it is no algebraic loop even when another output of the same block
-  // passes an input through (the torque a plant's drives applied). Such a block is computed twice per
-  // evaluation: early for its state outputs, and again once its feedthrough inputs are ready.
+  // Does this output read the block's feedthrough inputs? false: from states alone (a plant's q), so a loop
+  // through it is no algebraic loop. A block with such outputs and feedthrough inputs has two entries in the
+  // order (Phase, scheduler/diagram.hpp): outputs() early, which must write these, then after its inputs for
+  // the others, left out when nothing reads those; so derivatives() must not read a feedthrough output.
   bool feedthrough = true;
 };
 
@@ -90,9 +90,9 @@ class BlockIo {
   std::span<double> out(int i) const { return {out_[i], static_cast<size_t>(out_w_[i])}; }
   // Whether anything in this run reads output i: an input of a block that runs, or a scope being recorded.
   // outputs() may skip an output nothing reads (its values are then left as they were). Always true outside
-  // a simulation, and for i >= 64. (A block with outputs that read only its states and feedthrough inputs is
-  // called twice per evaluation, the second time after its inputs; the engine leaves that call out when
-  // nothing reads a feedthrough output, so derivatives() must not read those.)
+  // a simulation, and for i >= 64. A block with outputs that read only its states and feedthrough inputs
+  // gets two outputs() calls per evaluation, the second left out when nothing reads a feedthrough output:
+  // the contract at OutputPort::feedthrough says what each call must write and what derivatives() may read.
   bool output_read(int i) const { return i >= 64 || ((out_read_ >> i) & 1U) != 0; }
   bool connected(int i) const { return in_connected_[i] != 0; }
   std::span<const double> x() const { return {x_, static_cast<size_t>(nx_)}; }  // continuous state

@@ -48,14 +48,22 @@ TEST(StateOutputLoop, ControllerLoopThroughThePlantCompiles) {
   auto d = testing::load_text(dir, kLoop);
   const int arm = d->find_block("arm"), ctrl = d->find_block("ctrl");
   ASSERT_GE(arm, 0);
-  // The plant is in the order twice: early for q, qd (before the controller), then for tau_applied (after).
+  // The order says what runs: the plant's EarlyOutputs entry (q, qd) before the controller, its LateOutputs
+  // entry (tau_applied) after it; every other block has one entry, Outputs.
   const auto& order = d->order();
-  ASSERT_EQ(std::count(order.begin(), order.end(), arm), 2);
-  const auto first_arm = std::find(order.begin(), order.end(), arm);
-  const auto at_ctrl = std::find(order.begin(), order.end(), ctrl);
-  const auto last_arm = std::find(first_arm + 1, order.end(), arm);
-  EXPECT_LT(first_arm, at_ctrl);
-  EXPECT_LT(at_ctrl, last_arm);
+  const auto at = [&](int b, Phase phase) {
+    return std::find(order.begin(), order.end(), OrderEntry{static_cast<size_t>(b), phase});
+  };
+  ASSERT_NE(at(arm, Phase::EarlyOutputs), order.end());
+  ASSERT_NE(at(arm, Phase::LateOutputs), order.end());
+  EXPECT_EQ(at(arm, Phase::Outputs), order.end());
+  EXPECT_LT(at(arm, Phase::EarlyOutputs), at(ctrl, Phase::Outputs));
+  EXPECT_LT(at(ctrl, Phase::Outputs), at(arm, Phase::LateOutputs));
+  ASSERT_EQ(order.size(), static_cast<size_t>(d->num_blocks()) + 1);
+  for (int b = 0; b < d->num_blocks(); ++b) {
+    if (b == arm) continue;
+    EXPECT_NE(at(b, Phase::Outputs), order.end()) << d->block(static_cast<size_t>(b)).name;
+  }
   EXPECT_TRUE(d->warnings().empty());
 }
 
@@ -80,8 +88,8 @@ TEST(StateOutputLoop, AppliedTorqueIsTheClampedCommandAtTheSameTime) {
   EXPECT_NEAR(q[10], 0.5 * 2 / 0.275 * 0.01, 1e-9);
 }
 
-// Outputs nothing reads are not computed (BlockIo::output_read), and the plant's second call in the order,
-// which exists for tau_applied, is left out when nothing reads tau_applied: the run is the same to the bit.
+// Outputs nothing reads are not computed (BlockIo::output_read), and the plant's LateOutputs entry, which
+// exists for tau_applied, is left out when nothing reads tau_applied: the run is the same to the bit.
 TEST(StateOutputLoop, OutputsNothingReadsAreLeftOutWithTheSameResult) {
   TempDir dir;
   dir.write("robots/flat_link.yaml", kLink);
