@@ -16,6 +16,9 @@
 namespace blocksim {
 
 class Params;
+namespace robot {
+struct FactorsMemo;
+}
 
 inline constexpr int kInherit = 0;  // width decided at compile time from what is wired
 
@@ -44,10 +47,10 @@ struct OutputPort {
   std::string name;
   int width = kInherit;
   PortDoc doc;
-  // Does this output read the block's feedthrough inputs? false for an output computed from states alone (a
-  // plant's q), so that a loop through it is no algebraic loop even when another output of the same block
-  // passes an input through (the torque a plant's drives applied). Such a block is computed twice per
-  // evaluation: early for its state outputs, and again once its feedthrough inputs are ready.
+  // Does this output read the block's feedthrough inputs? false: from states alone (a plant's q), so a loop
+  // through it is no algebraic loop. A block with such outputs and feedthrough inputs has two entries in the
+  // order (Phase, scheduler/diagram.hpp): outputs() early, which must write these, then after its inputs for
+  // the others, left out when nothing reads those; so derivatives() must not read a feedthrough output.
   bool feedthrough = true;
 };
 
@@ -87,9 +90,9 @@ class BlockIo {
   std::span<double> out(int i) const { return {out_[i], static_cast<size_t>(out_w_[i])}; }
   // Whether anything in this run reads output i: an input of a block that runs, or a scope being recorded.
   // outputs() may skip an output nothing reads (its values are then left as they were). Always true outside
-  // a simulation, and for i >= 64. (A block with outputs that read only its states and feedthrough inputs is
-  // called twice per evaluation, the second time after its inputs; the engine leaves that call out when
-  // nothing reads a feedthrough output, so derivatives() must not read those.)
+  // a simulation, and for i >= 64. A block with outputs that read only its states and feedthrough inputs
+  // gets two outputs() calls per evaluation, the second left out when nothing reads a feedthrough output:
+  // the contract at OutputPort::feedthrough says what each call must write and what derivatives() may read.
   bool output_read(int i) const { return i >= 64 || ((out_read_ >> i) & 1U) != 0; }
   bool connected(int i) const { return in_connected_[i] != 0; }
   std::span<const double> x() const { return {x_, static_cast<size_t>(nx_)}; }  // continuous state
@@ -114,6 +117,12 @@ class BlockIo {
     *fault_ = why;
     if (fault_value_ != nullptr) *fault_value_ = value;
   }
+
+  // The Context's memo of a model-based controller's dynamics (robot/factors_memo.hpp), shared by every
+  // block of the run, for the controller to fill (robot::controller_torque) and the plant to solve with
+  // (robot::fdyn). Which of the two runs first changes no bit of either, only whether work is saved. Null
+  // outside a Context (a block harness without one): no reuse.
+  robot::FactorsMemo* dynamics_memo() const { return memo_; }
 
   // Eigen views of the same memory.
   Eigen::Map<const Eigen::VectorXd> vin(int i) const { return {in_[i], in_w_[i]}; }
@@ -142,6 +151,7 @@ class BlockIo {
   int nm_ = 0;
   const char** fault_ = nullptr;
   double* fault_value_ = nullptr;
+  robot::FactorsMemo* memo_ = nullptr;
   std::uint64_t out_read_ = ~std::uint64_t{0};  // bit i: output i is read (set by the Engine for its run)
 };
 
