@@ -23,7 +23,7 @@ void remove_root() {
 
 }  // namespace
 
-void make_folder(const std::string& input_name) {
+const std::string& make_folder(const std::string& input_name) {
   // One folder per process: parallel fuzzers (-jobs, other engineers' runs) never share an input file.
   std::string tmpl = (fs::temp_directory_path() / "blocksim_fuzz_XXXXXX").string();
   if (!mkdtemp(tmpl.data())) {
@@ -38,6 +38,7 @@ void make_folder(const std::string& input_name) {
   // The bad-input corpus's tune specs and studies (seeds) name ../sub/tune_target.yaml and the like.
   fs::copy(source / "tests" / "bad_inputs" / "sub", g_root / "sub", fs::copy_options::recursive);
   g_input = (g_root / "puma560" / input_name).string();
+  return g_input;
 }
 
 const std::string& write_input(const std::uint8_t* data, std::size_t size) {

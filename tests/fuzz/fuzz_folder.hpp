@@ -14,8 +14,8 @@ namespace blocksim::fuzz {
 
 // Call once from LLVMFuzzerInitialize. Makes the private folder (removed at exit): diagrams/ copied,
 // tests/fuzz/fixtures/ copied into its puma560/, where the input is written as `input_name`, and
-// tests/bad_inputs/sub/ copied to its sub/.
-void make_folder(const std::string& input_name);
+// tests/bad_inputs/sub/ copied to its sub/. Returns the input's path (the fixtures are beside it).
+const std::string& make_folder(const std::string& input_name);
 
 // Writes one input over the file of make_folder and returns its path.
 const std::string& write_input(const std::uint8_t* data, std::size_t size);

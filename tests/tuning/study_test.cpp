@@ -12,6 +12,7 @@
 #include "tests/support/temp_dir.hpp"
 #include "tests/tuning/tune_helpers.hpp"
 #include "tuning/evaluator.hpp"
+#include "tuning/study/phases.hpp"
 #include "tuning/study_report.hpp"
 #include "tuning/study_run.hpp"
 #include "tuning/study_spec.hpp"
@@ -327,6 +328,44 @@ TEST(StudyReport, ReferenceTableErrors) {
       EXPECT_EQ(e.loc().col, 4) << link;
     }
   }
+}
+
+// A sweep.csv as the study reads it back (read_sweep_csv): its errors are FILE:LINE:COL like every reader's.
+// An empty file was a plain runtime error ("FILE: empty sweep.csv"), with no location, which the fuzzer
+// counts as a defect.
+TEST(StudyReport, SweepTableErrors) {
+  TempDir dir;
+  dir.write("pd.yaml", kDiagram);
+  const Spec spec = load_spec(dir.write("s.yaml", R"(diagram: pd.yaml
+objective: {terms: [{name: mse, metric: mse, scope: resp, columns: [x1], ref: [x1_ref]}]}
+sweep: {grid: {m: [1, 2], kd: [0.5, 1]}}
+)"));
+  const auto error = [&](const std::string& text) {
+    const std::string file = dir.write("sweep.csv", text);
+    return testing::error_text([&] { read_sweep_csv(file, spec); });
+  };
+  const std::string f = dir.file("sweep.csv");
+  EXPECT_EQ(error(""), f + ":1:1: error: sweep.csv is empty: no header line\n" + f +
+                           ":1:1: note: it is written by `blocksim sweep`; run the sweep again");
+  EXPECT_EQ(
+      error("run,m,mse,total,status,error\n"),
+      f + ":1:1: error: the header has no column 'kd'\n" + f +
+          ":1:1: note: a sweep.csv of this spec has the columns run, its axes, its terms, total, status, "
+          "error");
+  EXPECT_EQ(error("run,m,kd,mse,total,status,error\n1,1,0.5,0.2,0.2,ok,\n2,2,x,0.3,0.3,ok,\n"),
+            f + ":3:5: error: 'x' is not a number (column 'kd')");
+  // An error message with line breaks is one quoted cell (csv_cell), not several rows; empty cells are NaN.
+  const SweepTable t = read_sweep_csv(
+      dir.write("sweep.csv",
+                "run,m,kd,mse,total,status,error\r\n1,1,0.5,,nan,failed,\"a\nb, \"\"c\"\"\"\r\n"
+                "\n2,2,1,0.25,0.25,ok,\n"),
+      spec);
+  ASSERT_EQ(t.rows.size(), 2u);
+  EXPECT_EQ(t.rows[0].axes, (std::vector<double>{1, 0.5}));
+  EXPECT_TRUE(std::isnan(t.rows[0].terms.at("mse")));
+  EXPECT_EQ(t.rows[0].status, "failed");
+  EXPECT_EQ(t.rows[1].terms.at("mse"), 0.25);
+  EXPECT_EQ(t.rows[1].status, "ok");
 }
 
 // ---- one whole study ----

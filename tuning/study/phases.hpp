@@ -33,8 +33,9 @@ void run_diagram(const std::string& diagram, const std::string& params, const st
 // Sweeps every controller that has a sweep with its tuned parameters into DIR/robust/ID and reads the table
 // back into s.entries[ID].sweep.
 void sweep_all(StudyState& s);
-// A sweep.csv as the report reads it: the spec's axes and terms by name (NaN where a cell is empty or not a
-// number), and each row's status.
+// A sweep.csv as the report reads it: the spec's axes and terms by name (NaN where a cell is empty), and each
+// row's status. An empty file, a header without one of those columns, or a cell of them that is not a number
+// is an InputError at FILE:LINE:COL.
 SweepTable read_sweep_csv(const std::string& path, const Spec& spec);
 
 // ---- bound (study_bound.cpp) ----

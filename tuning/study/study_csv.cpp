@@ -4,7 +4,6 @@
 #include <cstdlib>
 #include <fstream>
 #include <map>
-#include <stdexcept>
 #include <utility>
 
 #include "tuning/study/phases.hpp"
@@ -56,6 +55,34 @@ std::vector<std::string> read_lines(const std::string& path) {
   return lines;
 }
 
+// The records of a CSV file with the line each starts on: a quoted cell may hold line breaks (csv_cell quotes
+// a sweep's error messages, which can have notes on further lines), so records are split at line breaks
+// outside quotes only. A "\r" before a break is dropped.
+std::vector<std::pair<std::string, int>> read_records(const std::string& path) {
+  std::ifstream f(path, std::ios::binary);
+  if (!f) throw InputError({path, 0, 0}, "cannot open '" + path + "'");
+  std::vector<std::pair<std::string, int>> records;
+  std::string record;
+  bool quoted = false;
+  int line = 1, start = 1;
+  for (char c; f.get(c);) {
+    if (c == '"') quoted = !quoted;
+    if (c == '\n') {
+      ++line;
+      if (!quoted) {
+        if (!record.empty() && record.back() == '\r') record.pop_back();
+        records.emplace_back(std::move(record), start);
+        record.clear();
+        start = line;
+        continue;
+      }
+    }
+    record += c;
+  }
+  if (!record.empty()) records.emplace_back(std::move(record), start);
+  return records;
+}
+
 bool parse_double(const std::string& text, double& v) {
   if (text == "nan" || text == "NaN") {
     v = std::nan("");
@@ -72,30 +99,41 @@ SweepTable read_sweep_csv(const std::string& path, const Spec& spec) {
   SweepTable t;
   for (const auto& a : spec.sweep.axes) t.axes.push_back(a.name);
   for (const auto& term : spec.terms) t.terms.push_back(term.name);
-  const auto lines = read_lines(path);
-  if (lines.empty()) throw std::runtime_error(path + ": empty sweep.csv");
+  const auto records = read_records(path);
+  if (records.empty())
+    throw InputError({path, 1, 1}, "sweep.csv is empty: no header line",
+                     {"it is written by `blocksim sweep`; run the sweep again"});
   std::map<std::string, std::size_t> col;
-  const auto header = split_csv_line(lines[0]);
+  const auto header = split_csv_line(records[0].first);
   for (std::size_t k = 0; k < header.size(); ++k) col[header[k].first] = k;
-  for (std::size_t r = 1; r < lines.size(); ++r) {
-    if (lines[r].empty()) continue;
-    const auto cells = split_csv_line(lines[r]);
-    const auto cell = [&](const std::string& name) {
-      const auto it = col.find(name);
-      return it != col.end() && it->second < cells.size() ? cells[it->second].first : std::string();
+  // Every axis and term of the spec, and the status, has its column (run_sweep writes them all).
+  std::vector<std::string> needed = t.axes;
+  needed.insert(needed.end(), t.terms.begin(), t.terms.end());
+  needed.push_back("status");
+  for (const auto& name : needed)
+    if (!col.count(name))
+      throw InputError(
+          {path, records[0].second, 1}, "the header has no column '" + name + "'",
+          {"a sweep.csv of this spec has the columns run, its axes, its terms, total, status, error"});
+  for (std::size_t r = 1; r < records.size(); ++r) {
+    const std::string& text = records[r].first;
+    const int line = records[r].second;
+    if (text.empty()) continue;
+    const auto cells = split_csv_line(text);
+    // A number cell: empty (or missing) is NaN; anything else must be a number.
+    const auto number = [&](const std::string& name) {
+      const std::size_t k = col.at(name);
+      double v = std::nan("");
+      if (k < cells.size() && !cells[k].first.empty() && !parse_double(cells[k].first, v))
+        throw InputError({path, line, cells[k].second},
+                         "'" + cells[k].first + "' is not a number (column '" + name + "')");
+      return v;
     };
     SweepRow row;
-    for (const auto& a : t.axes) {
-      double v = std::nan("");
-      parse_double(cell(a), v);
-      row.axes.push_back(v);
-    }
-    for (const auto& name : t.terms) {
-      double v = std::nan("");
-      parse_double(cell(name), v);
-      row.terms[name] = v;
-    }
-    row.status = cell("status");
+    for (const auto& a : t.axes) row.axes.push_back(number(a));
+    for (const auto& name : t.terms) row.terms[name] = number(name);
+    const std::size_t s = col.at("status");
+    row.status = s < cells.size() ? cells[s].first : std::string();
     t.rows.push_back(std::move(row));
   }
   return t;
