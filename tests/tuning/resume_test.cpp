@@ -5,6 +5,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <filesystem>
 #include <fstream>
@@ -154,6 +155,24 @@ TEST(TuneCommand, ExitStatuses) {
   EXPECT_EQ(corrupt.status, 2);
   EXPECT_EQ(corrupt.err.rfind("error: cannot resume: " + out + "/checkpoint.txt:", 0), 0u) << corrupt.err;
   EXPECT_EQ(read_file(out + "/checkpoint.txt"), "blocksim-pso-checkpoint 1\nfingerprint 12\n");
+
+  // A checkpoint whose iteration count is past the run's (here a huge one, which the reader used to reserve
+  // that much history for, and ended in std::length_error): exit 2 at its line, the checkpoint left alone.
+  run_blocksim({"tune", spec, "--out", out, "--threads", "1", "-q"});
+  std::string text = read_file(out + "/checkpoint.txt");
+  const auto at = text.find("state iteration 3\n");
+  ASSERT_NE(at, std::string::npos) << text;
+  text.replace(at, 17, "state iteration 18446744073709551615");
+  std::ofstream(out + "/checkpoint.txt", std::ios::trunc) << text;
+  const ProcessResult past = run_blocksim({"tune", spec, "--out", out, "--resume"});
+  EXPECT_EQ(past.status, 2);
+  const auto line = 1 + std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(at), '\n');
+  EXPECT_EQ(past.err.rfind("error: cannot resume: " + out + "/checkpoint.txt:" + std::to_string(line) +
+                               ": iteration 18446744073709551615 is past the run's 3 iterations\n",
+                           0),
+            0u)
+      << past.err;
+  EXPECT_EQ(read_file(out + "/checkpoint.txt"), text);
 
   // A checkpoint of other settings: exit 2 naming what differs.
   run_blocksim({"tune", spec, "--out", out, "--threads", "1", "-q"});

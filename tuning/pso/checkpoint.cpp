@@ -1,6 +1,7 @@
 #include "tuning/pso/checkpoint.hpp"
 
 #include <charconv>
+#include <cmath>
 #include <fstream>
 #include <initializer_list>
 #include <istream>
@@ -109,6 +110,13 @@ class Reader {
   void numbers(std::string_view key, std::size_t count, double* out) {
     const auto w = expect(key, count);
     for (std::size_t k = 0; k < count; ++k) out[k] = number(w[k + 1]);
+  }
+  // Positions and velocities: a swarm only ever holds finite ones (it starts in the box and clamps each
+  // move).
+  void finite_numbers(std::string_view key, std::size_t count, double* out) {
+    numbers(key, count, out);
+    for (std::size_t k = 0; k < count; ++k)
+      if (!std::isfinite(out[k])) fail("'" + std::string(key) + "' values must be finite");
   }
   std::size_t scalar(std::string_view state_key) {
     const auto w = expect("state", 2);
@@ -248,12 +256,19 @@ State read_checkpoint(std::istream& in, const Problem& problem, const Options& o
   const std::size_t dim = problem.dimension(), n = options.particles;
   State st;
   st.iteration = r.scalar("iteration");
+  // Also bounds the history read below (a huge count would be a huge allocation).
+  if (st.iteration > options.iterations)
+    r.fail("iteration " + std::to_string(st.iteration) + " is past the run's " +
+           std::to_string(options.iterations) + " iterations");
   st.evaluations = r.scalar("evaluations");
   st.failures = r.scalar("failures");
   st.seconds = r.real("seconds");
+  if (!(st.seconds >= 0.0) || !std::isfinite(st.seconds)) r.fail("seconds must be a finite number >= 0");
+  // Values: +inf until a particle is evaluated; never NaN (a NaN objective never becomes a best).
   st.gbest_value = r.real("gbest_value");
+  if (std::isnan(st.gbest_value)) r.fail("gbest_value must not be nan");
   st.gbest.resize(dim);
-  r.numbers("gbest", dim, st.gbest.data());
+  r.finite_numbers("gbest", dim, st.gbest.data());
   st.x.resize(n * dim);
   st.v.resize(n * dim);
   st.pbest.resize(n * dim);
@@ -263,9 +278,10 @@ State read_checkpoint(std::istream& in, const Problem& problem, const Options& o
     const auto head = r.expect("particle", 2);
     if (r.integer(head[1]) != i) r.fail("expected particle " + std::to_string(i));
     st.pbest_value[i] = r.number(head[2]);
-    r.numbers("x", dim, &st.x[i * dim]);
-    r.numbers("v", dim, &st.v[i * dim]);
-    r.numbers("p", dim, &st.pbest[i * dim]);
+    if (std::isnan(st.pbest_value[i])) r.fail("a particle's best value must not be nan");
+    r.finite_numbers("x", dim, &st.x[i * dim]);
+    r.finite_numbers("v", dim, &st.v[i * dim]);
+    r.finite_numbers("p", dim, &st.pbest[i * dim]);
     const auto w = r.expect("rng", 4);
     Xoshiro256ss::State s{};
     for (std::size_t k = 0; k < 4; ++k) s[k] = r.integer(w[k + 1], 16);

@@ -2,6 +2,7 @@
 // is refused with the differing field named, damaged files are refused, and writing is atomic.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -170,6 +171,47 @@ TEST_F(CheckpointTest, DamagedFilesAreRefused) {
   write(file, mangled);
   EXPECT_THROW(Swarm::resume(p, o, file), CheckpointError);
   EXPECT_THROW(Swarm::resume(p, o, dir_ / "missing.ckpt"), CheckpointError);
+}
+
+// Found while writing the checkpoint fuzz target (tests/fuzz/): the reader took any iteration count, and
+// reserved that much history before reading it (a huge allocation, or std::length_error past the vector's
+// maximum), and positions no swarm holds. Each is refused as FILE:LINE: naming the line.
+TEST_F(CheckpointTest, StatesNoSwarmHoldsAreRefusedAtTheirLine) {
+  const Problem p = awkward_problem();
+  const Options o = awkward_options();
+  Swarm s(p, o);
+  ParallelEvaluator ev(1);
+  s.step(ev);
+  const fs::path file = dir_ / "c.ckpt";
+  s.save(file);
+  const std::string text = slurp(file);
+  // Replaces the first line that starts with `key` by `line` and expects the error at that line.
+  const auto refused = [&](const std::string& key, const std::string& line, const std::string& message) {
+    const auto at = text.find("\n" + key) + 1;
+    ASSERT_NE(at, 0u) << key;
+    std::string edited = text;
+    edited.replace(at, text.find('\n', at) - at, line);
+    write(file, edited);
+    const auto line_no = 1 + std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(at), '\n');
+    try {
+      Swarm::resume(p, o, file);
+      ADD_FAILURE() << line << " accepted";
+    } catch (const CheckpointError& e) {
+      EXPECT_EQ(std::string(e.what()), file.string() + ":" + std::to_string(line_no) + ": " + message)
+          << line;
+    }
+  };
+  refused("state iteration ", "state iteration 18446744073709551615",
+          "iteration 18446744073709551615 is past the run's 40 iterations");
+  refused("state iteration ", "state iteration 41", "iteration 41 is past the run's 40 iterations");
+  refused("state seconds ", "state seconds -1", "seconds must be a finite number >= 0");
+  refused("state seconds ", "state seconds inf", "seconds must be a finite number >= 0");
+  refused("state gbest_value ", "state gbest_value nan", "gbest_value must not be nan");
+  refused("gbest ", "gbest 1 1 1 inf 1", "'gbest' values must be finite");
+  refused("particle 0 ", "particle 0 nan", "a particle's best value must not be nan");
+  refused("x ", "x nan 1 1 1 1", "'x' values must be finite");
+  refused("v ", "v 0 0 inf 0 0", "'v' values must be finite");
+  refused("p ", "p 1 1 1 1 -inf", "'p' values must be finite");
 }
 
 TEST_F(CheckpointTest, SaveReplacesAtomicallyAndLeavesNoTemporary) {
