@@ -185,7 +185,8 @@ if(BLOCKSIM_FUZZ)
   target_link_libraries(blocksim_fuzz_folder PUBLIC blocksim_util)
   # One target per format: tests/fuzz/NAME.cpp, linked with the library of its loader.
   foreach(target_lib diagram_fuzzer:blocksim_scheduler tune_spec_fuzzer:blocksim_tuning
-          study_fuzzer:blocksim_tuning robot_file_fuzzer:blocksim_robot csv_fuzzer:blocksim_analysis)
+          study_fuzzer:blocksim_tuning robot_file_fuzzer:blocksim_robot csv_fuzzer:blocksim_analysis
+          params_fuzzer:blocksim_scheduler checkpoint_fuzzer:blocksim_tuning)
     string(REPLACE ":" ";" pair ${target_lib})
     list(GET pair 0 name)
     list(GET pair 1 lib)

@@ -15,14 +15,17 @@ CXX_FUZZ=${CXX_FUZZ:-clang++}
 
 # The targets: name, share of the time, dictionary (under tests/fuzz/), seed files (globs, ** spans folders).
 # The shares are weights: a target gets SECONDS * share / (sum of shares). Diagrams and tune specs get more,
-# as they reach the most code (a spec loads its diagram and builds its Contexts). Adding a target is one line
-# here and one in CMakeLists.txt (BLOCKSIM_FUZZ).
+# as they reach the most code (a spec loads its diagram and builds its Contexts); a parameter file is applied
+# to two diagrams (2), a checkpoint is one small line format (1). The shares sum to 15, so the default 60 s
+# splits exactly: 12 12 8 8 8 8 4. Adding a target is one line here and one in CMakeLists.txt (BLOCKSIM_FUZZ).
 targets=(
   "diagram_fuzzer     3 diagram.dict   diagrams/**/*.yaml tests/bad_inputs/*.yaml tests/bad_inputs/sub/*.yaml tests/fuzz/fixtures/pd_mass.yaml"
   "tune_spec_fuzzer   3 tune_spec.dict diagrams/**/*_tune.yaml diagrams/**/*_sweep.yaml tests/fuzz/fixtures/*_tune.yaml tests/fuzz/fixtures/*_sweep.yaml tests/bad_inputs/tune/*.yaml"
   "study_fuzzer       2 study.dict     diagrams/**/*_study.yaml tests/fuzz/fixtures/*_study.yaml tests/bad_inputs/study/*.yaml diagrams/**/*_tables.csv tests/fuzz/fixtures/*_reference.csv tests/fuzz/seeds/study/*"
   "robot_file_fuzzer  2 robot.dict     diagrams/robots/*.yaml tests/bad_inputs/robots/*.yaml"
   "csv_fuzzer         2 csv.dict       tests/fuzz/seeds/csv/*.csv diagrams/**/*.csv tests/fuzz/fixtures/*.csv tests/bad_inputs/data/*.csv"
+  "params_fuzzer      2 params.dict    tests/fuzz/seeds/params/*.yaml"
+  "checkpoint_fuzzer  1 checkpoint.dict tests/fuzz/seeds/checkpoint/*.txt"
 )
 
 skip() { echo "fuzz: SKIPPED: $1"; exit 0; }
