@@ -7,7 +7,7 @@
 #include <stdexcept>
 #include <vector>
 
-namespace blocksim::metrics {
+namespace blocksim::analysis {
 
 namespace {
 
@@ -66,4 +66,4 @@ void RealFft::forward(std::span<const double> x, std::span<std::complex<double>>
   fftw_execute_dft_r2c(plan_->plan, const_cast<double*>(x.data()), reinterpret_cast<fftw_complex*>(X.data()));
 }
 
-}  // namespace blocksim::metrics
+}  // namespace blocksim::analysis

@@ -6,7 +6,7 @@
 #include <memory>
 #include <span>
 
-namespace blocksim::metrics {
+namespace blocksim::analysis {
 
 // Smallest power of two >= n (1 for n = 0).
 std::size_t next_pow2(std::size_t n);
@@ -36,4 +36,4 @@ class RealFft {
   std::unique_ptr<Plan> plan_;
 };
 
-}  // namespace blocksim::metrics
+}  // namespace blocksim::analysis

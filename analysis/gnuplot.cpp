@@ -14,7 +14,7 @@
 
 extern char** environ;
 
-namespace blocksim::metrics {
+namespace blocksim::analysis {
 
 namespace {
 // Removes the temporary script however run_gnuplot leaves.
@@ -102,4 +102,4 @@ GnuplotRun run_gnuplot(const std::string& script, const std::string& program) {
   return run;
 }
 
-}  // namespace blocksim::metrics
+}  // namespace blocksim::analysis

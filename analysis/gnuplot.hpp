@@ -3,7 +3,7 @@
 // and stops with a non-zero status at the first error). Its messages are captured for the caller to report.
 #include <string>
 
-namespace blocksim::metrics {
+namespace blocksim::analysis {
 
 struct GnuplotRun {
   enum class Status { Ok, NotFound, Failed };
@@ -15,4 +15,4 @@ struct GnuplotRun {
 // `program` is looked up on PATH. Throws std::runtime_error only for local failures (no temporary file).
 GnuplotRun run_gnuplot(const std::string& script, const std::string& program = "gnuplot");
 
-}  // namespace blocksim::metrics
+}  // namespace blocksim::analysis

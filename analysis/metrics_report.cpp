@@ -10,7 +10,7 @@
 #include "util/input_error.hpp"
 #include "util/number_format.hpp"
 
-namespace blocksim::metrics {
+namespace blocksim::analysis {
 
 namespace {
 
@@ -218,4 +218,4 @@ std::string format_report_markdown(const Report& report) {
   return format(report, true);
 }
 
-}  // namespace blocksim::metrics
+}  // namespace blocksim::analysis

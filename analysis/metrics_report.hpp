@@ -19,7 +19,7 @@
 #include "analysis/step_metrics.hpp"
 #include "analysis/torque_metrics.hpp"
 
-namespace blocksim::metrics {
+namespace blocksim::analysis {
 
 // Every member has a default (the `{}`s say so to GCC), so a designated initializer names only what it sets.
 struct ReportOptions {
@@ -54,4 +54,4 @@ std::string format_report_csv(const Report& report);
 // The same table in Markdown, numbers to 6 significant digits for reading.
 std::string format_report_markdown(const Report& report);
 
-}  // namespace blocksim::metrics
+}  // namespace blocksim::analysis

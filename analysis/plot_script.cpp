@@ -10,7 +10,7 @@
 #include "util/input_error.hpp"
 #include "util/number_format.hpp"
 
-namespace blocksim::metrics {
+namespace blocksim::analysis {
 
 namespace {
 
@@ -411,4 +411,4 @@ std::string gnuplot_script(const PlotSpec& s) {
   return g;
 }
 
-}  // namespace blocksim::metrics
+}  // namespace blocksim::analysis

@@ -24,7 +24,7 @@
 
 #include "util/csv_table.hpp"
 
-namespace blocksim::metrics {
+namespace blocksim::analysis {
 
 enum class ImageFormat { Png, Svg };
 
@@ -102,4 +102,4 @@ std::string gnuplot_script(const PlotSpec& spec);
 // A gnuplot single-quoted string literal ('' stands for a quote inside it).
 std::string gnuplot_quote(const std::string& text);
 
-}  // namespace blocksim::metrics
+}  // namespace blocksim::analysis

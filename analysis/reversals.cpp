@@ -3,7 +3,7 @@
 #include <cmath>
 #include <stdexcept>
 
-namespace blocksim::metrics {
+namespace blocksim::analysis {
 
 std::size_t count_reversals(std::span<const double> x, double threshold) {
   if (!(threshold > 0)) throw std::invalid_argument("the reversal threshold must be > 0");
@@ -44,4 +44,4 @@ double root_mean_square(std::span<const double> x) {
   return std::sqrt(s / static_cast<double>(x.size()));
 }
 
-}  // namespace blocksim::metrics
+}  // namespace blocksim::analysis

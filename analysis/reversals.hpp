@@ -14,7 +14,7 @@
 #include <cstddef>
 #include <span>
 
-namespace blocksim::metrics {
+namespace blocksim::analysis {
 
 // The number of reversals of `x` (any length; fewer than 2 samples give 0). threshold > 0.
 std::size_t count_reversals(std::span<const double> x, double threshold);
@@ -25,4 +25,4 @@ double reversals_per_s(std::span<const double> t, std::span<const double> x, dou
 // sqrt(mean x^2); 0 for no samples.
 double root_mean_square(std::span<const double> x);
 
-}  // namespace blocksim::metrics
+}  // namespace blocksim::analysis

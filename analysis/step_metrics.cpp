@@ -5,7 +5,7 @@
 #include <limits>
 #include <stdexcept>
 
-namespace blocksim::metrics {
+namespace blocksim::analysis {
 
 namespace {
 
@@ -140,4 +140,4 @@ double mean_square_error(std::span<const double> y, std::span<const double> ref)
   return s / static_cast<double>(y.size());
 }
 
-}  // namespace blocksim::metrics
+}  // namespace blocksim::analysis

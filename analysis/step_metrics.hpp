@@ -19,7 +19,7 @@
 //   IAE = ∫|e|, ISE = ∫e², ITAE = ∫(t − t_step)|e| over t ≥ t_step, all trapezoidal over the samples.
 #include <span>
 
-namespace blocksim::metrics {
+namespace blocksim::analysis {
 
 struct StepOptions {
   double band = 0.02;     // settling band as a fraction of |step|, in (0, 1)
@@ -55,4 +55,4 @@ StepMetrics step_metrics(std::span<const double> t, std::span<const double> y, d
 // Mean of (ref − y)² over the samples: the paper's objective, without the rest.
 double mean_square_error(std::span<const double> y, std::span<const double> ref);
 
-}  // namespace blocksim::metrics
+}  // namespace blocksim::analysis

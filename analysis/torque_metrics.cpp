@@ -5,7 +5,7 @@
 #include <limits>
 #include <stdexcept>
 
-namespace blocksim::metrics {
+namespace blocksim::analysis {
 
 namespace {
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
@@ -111,4 +111,4 @@ TorqueMetrics torque_metrics(std::span<const double> t, std::span<const double> 
   return torque_metrics(t, tau, options, work);
 }
 
-}  // namespace blocksim::metrics
+}  // namespace blocksim::analysis

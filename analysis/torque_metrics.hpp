@@ -15,7 +15,7 @@
 
 #include "analysis/fft.hpp"
 
-namespace blocksim::metrics {
+namespace blocksim::analysis {
 
 struct TorqueOptions {
   double cutoff_hz = 5.0;  // > 0
@@ -48,4 +48,4 @@ TorqueMetrics torque_metrics(std::span<const double> t, std::span<const double> 
 double hf_power_share(std::span<const double> x, double sample_rate_hz, double cutoff_hz,
                       TorqueWorkspace& work);
 
-}  // namespace blocksim::metrics
+}  // namespace blocksim::analysis

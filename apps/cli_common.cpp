@@ -8,7 +8,7 @@
 #include "scheduler/solver.hpp"
 #include "util/input_error.hpp"
 
-namespace blocksim::cli {
+namespace blocksim::apps {
 
 void add_threads_option(CLI::App& cmd, unsigned& threads) {
   cmd.add_option("--threads", threads, "Worker threads (default: all cores)")->check(CLI::Range(0u, 1024u));
@@ -92,4 +92,4 @@ int StopSignals::signal() const {
   return static_cast<int>(g_signal);
 }
 
-}  // namespace blocksim::cli
+}  // namespace blocksim::apps

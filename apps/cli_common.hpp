@@ -16,7 +16,7 @@ namespace CLI {
 class App;
 }  // namespace CLI
 
-namespace blocksim::cli {
+namespace blocksim::apps {
 
 // Runs `body`; an InputError is printed as "FILE:LINE:COL: error: …" and gives 2, any other exception
 // gives 1.
@@ -62,4 +62,4 @@ class StopSignals {
   }, old_term_{};
 };
 
-}  // namespace blocksim::cli
+}  // namespace blocksim::apps

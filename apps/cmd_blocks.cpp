@@ -11,7 +11,7 @@
 #include "scheduler/param_eval.hpp"
 #include "util/number_format.hpp"
 
-namespace blocksim::cli {
+namespace blocksim::apps {
 
 namespace {
 
@@ -163,4 +163,4 @@ void add_blocks_command(CLI::App& app, int& status) {
   });
 }
 
-}  // namespace blocksim::cli
+}  // namespace blocksim::apps

@@ -9,7 +9,7 @@
 #include "apps/commands.hpp"
 #include "scheduler/graph_dot.hpp"
 
-namespace blocksim::cli {
+namespace blocksim::apps {
 
 namespace fs = std::filesystem;
 
@@ -58,4 +58,4 @@ void add_graph_command(CLI::App& app, int& status) {
   });
 }
 
-}  // namespace blocksim::cli
+}  // namespace blocksim::apps

@@ -14,7 +14,7 @@
 #include "apps/commands.hpp"
 #include "util/input_error.hpp"
 
-namespace blocksim::cli {
+namespace blocksim::apps {
 
 namespace {
 struct MetricsArgs {
@@ -28,15 +28,15 @@ struct MetricsArgs {
 
 int run_metrics(const MetricsArgs& a, bool ref_given) {
   try {
-    metrics::ReportOptions o;
+    analysis::ReportOptions o;
     if (ref_given) o.ref = a.ref;
     o.columns = a.columns;
     o.torque = a.torque;
     o.step.band = a.band;
     o.torque_options.cutoff_hz = a.cutoff;
-    metrics::Report all;
+    analysis::Report all;
     for (const std::string& csv : a.csv) {
-      metrics::Report report = metrics::build_report(read_csv_table(csv), o);
+      analysis::Report report = analysis::build_report(read_csv_table(csv), o);
       if (!report.skipped.empty()) {
         std::string names;
         for (const auto& s : report.skipped) names += (names.empty() ? "" : ", ") + s;
@@ -48,7 +48,7 @@ int run_metrics(const MetricsArgs& a, bool ref_given) {
         all.rows.push_back(std::move(row));
       }
     }
-    std::cout << (a.format == "md" ? metrics::format_report_markdown(all) : metrics::format_report_csv(all));
+    std::cout << (a.format == "md" ? analysis::format_report_markdown(all) : analysis::format_report_csv(all));
     return 0;
   } catch (const InputError& e) {
     std::cerr << e.formatted() << "\n";
@@ -92,4 +92,4 @@ void add_metrics_command(CLI::App& app, int& status) {
   cmd->callback([args, ref, &status] { status = run_metrics(*args, ref->count() > 0); });
 }
 
-}  // namespace blocksim::cli
+}  // namespace blocksim::apps

@@ -14,12 +14,12 @@
 #include "apps/commands.hpp"
 #include "util/input_error.hpp"
 
-namespace blocksim::cli {
+namespace blocksim::apps {
 
 namespace {
 struct PlotArgs {
   std::vector<std::string> csv;
-  metrics::PlotOptions options;
+  analysis::PlotOptions options;
   std::string script_out;
 };
 
@@ -44,21 +44,21 @@ std::pair<std::string, std::vector<std::string>> split_file_columns(const std::s
 }
 
 int run_plot(const PlotArgs& a) {
-  metrics::PlotSpec spec;
+  analysis::PlotSpec spec;
   try {
-    std::vector<metrics::PlotInput> inputs;
+    std::vector<analysis::PlotInput> inputs;
     const auto first = a.options.x.empty() ? FirstColumn::Time : FirstColumn::Any;
     for (const auto& arg : a.csv) {
       const auto [file, columns] = split_file_columns(arg);
       inputs.push_back({read_csv_table(file, first), columns});
       if (inputs.back().table.rows == 0) throw InputError({file, 1, 1}, "no data rows to plot");
     }
-    spec = metrics::make_plot_spec(inputs, a.options);
+    spec = analysis::make_plot_spec(inputs, a.options);
   } catch (const InputError& e) {
     std::cerr << e.formatted() << "\n";
     return 2;
   }
-  const std::string script = metrics::gnuplot_script(spec);
+  const std::string script = analysis::gnuplot_script(spec);
   if (!a.script_out.empty()) {
     std::ofstream(a.script_out) << script;
   }
@@ -67,8 +67,8 @@ int run_plot(const PlotArgs& a) {
   if (out.has_parent_path()) std::filesystem::create_directories(out.parent_path(), ec);
   std::filesystem::remove(out, ec);  // so a stale picture is not mistaken for a new one
 
-  const metrics::GnuplotRun run = metrics::run_gnuplot(script);
-  using Status = metrics::GnuplotRun::Status;
+  const analysis::GnuplotRun run = analysis::run_gnuplot(script);
+  using Status = analysis::GnuplotRun::Status;
   if (run.status == Status::NotFound) {
     std::cerr
         << "error: cannot run gnuplot (" << run.messages << "); blocksim plot draws through gnuplot\n"
@@ -124,4 +124,4 @@ void add_plot_command(CLI::App& app, int& status) {
   cmd->callback([args, &status] { status = run_plot(*args); });
 }
 
-}  // namespace blocksim::cli
+}  // namespace blocksim::apps

@@ -18,7 +18,7 @@
 #include "robot/robot.hpp"
 #include "util/number_format.hpp"
 
-namespace blocksim::cli {
+namespace blocksim::apps {
 
 namespace {
 
@@ -215,4 +215,4 @@ void add_robot_command(CLI::App& app, int& status) {
   cmd->callback([a, &status] { status = guarded([&] { return run(*a); }); });
 }
 
-}  // namespace blocksim::cli
+}  // namespace blocksim::apps

@@ -11,7 +11,7 @@
 #include "scheduler/solver.hpp"
 #include "util/number_format.hpp"
 
-namespace blocksim::cli {
+namespace blocksim::apps {
 
 namespace {
 
@@ -106,4 +106,4 @@ void add_run_command(CLI::App& app, int& status) {
   });
 }
 
-}  // namespace blocksim::cli
+}  // namespace blocksim::apps

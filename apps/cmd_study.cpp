@@ -8,12 +8,12 @@
 #include "apps/commands.hpp"
 #include "tuning/study_run.hpp"
 
-namespace blocksim::cli {
+namespace blocksim::apps {
 
 void add_study_command(CLI::App& app, int& status) {
   auto* cmd = app.add_subcommand(
       "study", "Run a study: tune, run and sweep its controllers, write metrics.csv, figures and report.md");
-  auto args = std::make_shared<tune::StudyArgs>();
+  auto args = std::make_shared<tuning::StudyArgs>();
   cmd->add_option("study", args->study, "Study file (YAML)")->required();
   cmd->add_option("--out", args->out, "Output directory (default out/<study>/)");
   cmd->add_flag("--quick", args->quick, "The short budget of the study's quick section");
@@ -23,12 +23,12 @@ void add_study_command(CLI::App& app, int& status) {
   cmd->add_flag("-q,--quiet", args->quiet, "No progress and no summary");
   cmd->callback([args, &status] {
     status = guarded([&] {
-      tune::StudyArgs a = *args;
+      tuning::StudyArgs a = *args;
       a.terminal = ::isatty(STDERR_FILENO) == 1;
-      tune::run_study(a, std::cout, std::cerr);
+      tuning::run_study(a, std::cout, std::cerr);
       return 0;
     });
   });
 }
 
-}  // namespace blocksim::cli
+}  // namespace blocksim::apps

@@ -13,12 +13,12 @@
 #include "tuning/mpi/launch.hpp"
 #include "tuning/sweep.hpp"
 
-namespace blocksim::cli {
+namespace blocksim::apps {
 
 void add_sweep_command(CLI::App& app, int& status) {
   auto* cmd =
       app.add_subcommand("sweep", "Run a tune spec's objective over a grid or a random sample of parameters");
-  auto args = std::make_shared<tune::SweepArgs>();
+  auto args = std::make_shared<tuning::SweepArgs>();
   cmd->add_option("spec", args->spec, "Spec (YAML) with a sweep section: grid or samples/seed/ranges")
       ->required();
   cmd->add_option("--params", args->params_file, "YAML file of fixed NAME: VALUE (e.g. a tuner's best.yaml)");
@@ -28,26 +28,26 @@ void add_sweep_command(CLI::App& app, int& status) {
   cmd->add_flag("-q,--quiet", args->quiet, "No progress and no summary");
   cmd->callback([args, &status] {
     status = guarded([&] {
-      tune::SweepArgs a = *args;
+      tuning::SweepArgs a = *args;
       a.terminal = ::isatty(STDERR_FILENO) == 1;
       // Started by mpirun/srun: rank 0 sweeps and writes, the other ranks evaluate rows for it. Only then
       // are signals caught, to tell a lost rank (mpirun signals the job) from a stop.
-      const std::unique_ptr<tune::Cluster> cluster = mpi::join_if_launched();
+      const std::unique_ptr<tuning::Cluster> cluster = mpi::join_if_launched();
       std::optional<StopSignals> signals;
       if (cluster) {
         signals.emplace();
         a.stop = &signals->flag();
         if (a.threads == 0) a.threads = cluster->default_threads();
         if (!cluster->root()) {
-          tune::serve_sweep(a, *cluster);
+          tuning::serve_sweep(a, *cluster);
           return 0;
         }
         a.cluster = cluster.get();
       }
-      tune::SweepOutcome oc;
+      tuning::SweepOutcome oc;
       try {
-        oc = tune::run_sweep(a, std::cout, std::cerr);
-      } catch (const tune::ClusterError& e) {
+        oc = tuning::run_sweep(a, std::cout, std::cerr);
+      } catch (const tuning::ClusterError& e) {
         if (!e.reported()) std::cerr << "error: " << e.what() << "\n";
         return 1;
       }
@@ -57,4 +57,4 @@ void add_sweep_command(CLI::App& app, int& status) {
   });
 }
 
-}  // namespace blocksim::cli
+}  // namespace blocksim::apps

@@ -15,12 +15,12 @@
 #include "tuning/pso/checkpoint.hpp"
 #include "tuning/tuner.hpp"
 
-namespace blocksim::cli {
+namespace blocksim::apps {
 
 void add_tune_command(CLI::App& app, int& status) {
   auto* cmd =
       app.add_subcommand("tune", "Tune diagram parameters with particle-swarm optimisation (a tune spec)");
-  auto args = std::make_shared<tune::TuneArgs>();
+  auto args = std::make_shared<tuning::TuneArgs>();
   auto no_plot = std::make_shared<bool>(false);
   cmd->add_option("spec", args->spec, "Tune spec (YAML): diagram, tunables, objective, pso")->required();
   cmd->add_option("--out", args->out, "Output directory (default out/tune/<spec name>/)");
@@ -40,28 +40,28 @@ void add_tune_command(CLI::App& app, int& status) {
   cmd->add_flag("-q,--quiet", args->quiet, "No progress and no summary");
   cmd->callback([args, no_plot, variant, &status] {
     status = guarded([&] {
-      tune::TuneArgs a = *args;
+      tuning::TuneArgs a = *args;
       if (!variant->empty()) a.variant = pso::parse_variant(*variant);
       a.plot = !*no_plot;
       a.terminal = ::isatty(STDERR_FILENO) == 1;
       const StopSignals signals;
       a.stop = &signals.flag();
       // Started by mpirun/srun: every rank runs this command; rank 0 tunes, the others evaluate for it.
-      const std::unique_ptr<tune::Cluster> cluster = mpi::join_if_launched();
+      const std::unique_ptr<tuning::Cluster> cluster = mpi::join_if_launched();
       if (cluster && a.threads == 0) a.threads = cluster->default_threads();
       if (cluster && !cluster->root()) {
-        tune::serve_tune(a, *cluster);
+        tuning::serve_tune(a, *cluster);
         return 0;
       }
       a.cluster = cluster.get();
-      tune::TuneOutcome oc;
+      tuning::TuneOutcome oc;
       try {
-        oc = tune::run_tune(a, std::cout, std::cerr);
+        oc = tuning::run_tune(a, std::cout, std::cerr);
       } catch (const pso::CheckpointError& e) {
         std::cerr << "error: cannot resume: " << e.what() << "\n"
                   << "note: the checkpoint is left as it is; run without --resume to start over\n";
         return 2;
-      } catch (const tune::ClusterError& e) {
+      } catch (const tuning::ClusterError& e) {
         if (!e.reported()) std::cerr << "error: " << e.what() << "\n";
         return 1;
       }
@@ -72,4 +72,4 @@ void add_tune_command(CLI::App& app, int& status) {
   });
 }
 
-}  // namespace blocksim::cli
+}  // namespace blocksim::apps

@@ -7,7 +7,7 @@
 #include "scheduler/solver.hpp"
 #include "util/number_format.hpp"
 
-namespace blocksim::cli {
+namespace blocksim::apps {
 
 namespace {
 
@@ -77,4 +77,4 @@ void add_validate_command(CLI::App& app, int& status) {
   });
 }
 
-}  // namespace blocksim::cli
+}  // namespace blocksim::apps

@@ -3,7 +3,7 @@
 // A command's callback stores its exit status in `status` (0 success, 1 run failure, 2 bad input).
 #include <CLI/CLI.hpp>
 
-namespace blocksim::cli {
+namespace blocksim::apps {
 
 void add_run_command(CLI::App& app, int& status);
 void add_validate_command(CLI::App& app, int& status);
@@ -16,4 +16,4 @@ void add_tune_command(CLI::App& app, int& status);
 void add_sweep_command(CLI::App& app, int& status);
 void add_study_command(CLI::App& app, int& status);
 
-}  // namespace blocksim::cli
+}  // namespace blocksim::apps

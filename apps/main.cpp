@@ -34,7 +34,7 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   app.set_version_flag("--version", "blocksim 0.1.0");
   int status = 0;
-  using namespace blocksim::cli;
+  using namespace blocksim::apps;
   add_run_command(app, status);
   add_validate_command(app, status);
   add_graph_command(app, status);

@@ -74,7 +74,7 @@ std::string pd_spec_path() {
 }
 
 struct Loaded {
-  tune::Spec spec;
+  tuning::Spec spec;
   std::shared_ptr<const Diagram> diagram;
   std::vector<double> points;  // kBatch points per batch, several batches
   static constexpr std::size_t kBatches = 8;
@@ -85,7 +85,7 @@ const Loaded& load(const std::string& spec_path) {
   auto& slot = cache[spec_path];
   if (!slot) {
     slot = std::make_unique<Loaded>();
-    slot->spec = tune::load_spec(spec_path);
+    slot->spec = tuning::load_spec(spec_path);
     slot->diagram = Diagram::load(slot->spec.diagram);
     // Uniform points over the box (in search space, like a swarm's first iteration), fixed seed.
     pso::Xoshiro256ss rng = pso::Xoshiro256ss::from_seed(42);
@@ -115,8 +115,8 @@ double process_cpu_seconds() {
 
 void BM_Evaluations(benchmark::State& state, const std::string& spec_path) {
   const Loaded& l = load(spec_path);
-  tune::Evaluator ev(l.diagram, l.spec, static_cast<unsigned>(state.range(0)));
-  const pso::Problem problem = tune::make_problem(l.spec, ev);
+  tuning::Evaluator ev(l.diagram, l.spec, static_cast<unsigned>(state.range(0)));
+  const pso::Problem problem = tuning::make_problem(l.spec, ev);
   const std::size_t dim = problem.dimension();
   std::vector<pso::Evaluation> out(kBatch);
   std::size_t batch = 0, failures = 0;
@@ -139,7 +139,7 @@ void BM_Evaluations(benchmark::State& state, const std::string& spec_path) {
 }
 
 // The parts of one evaluation, single-threaded, at the middle of the box.
-ParameterSet middle_set(const tune::Spec& spec) {
+ParameterSet middle_set(const tuning::Spec& spec) {
   ParameterSet set;
   for (const auto& t : spec.tunables)
     set.set(t.name, t.log_scale ? std::sqrt(t.lower * t.upper) : 0.5 * (t.lower + t.upper));
@@ -158,7 +158,7 @@ void BM_ContextBuild(benchmark::State& state, const std::string& spec_path) {
 void BM_Simulate(benchmark::State& state, const std::string& spec_path) {
   const Loaded& l = load(spec_path);
   Context ctx(l.diagram, middle_set(l.spec));
-  const SolverSpec solver = tune::solver_for(l.spec, l.diagram->solver());
+  const SolverSpec solver = tuning::solver_for(l.spec, l.diagram->solver());
   for (auto _ : state) {
     const RunResult r = simulate(ctx, solver);
     benchmark::DoNotOptimize(r.t);
@@ -168,9 +168,9 @@ void BM_Simulate(benchmark::State& state, const std::string& spec_path) {
 void BM_Objective(benchmark::State& state, const std::string& spec_path) {
   const Loaded& l = load(spec_path);
   Context ctx(l.diagram, middle_set(l.spec));
-  simulate(ctx, tune::solver_for(l.spec, l.diagram->solver()));
-  const tune::CompiledObjective obj(l.spec, ctx);
-  tune::ObjectiveWorkspace w;
+  simulate(ctx, tuning::solver_for(l.spec, l.diagram->solver()));
+  const tuning::CompiledObjective obj(l.spec, ctx);
+  tuning::ObjectiveWorkspace w;
   std::vector<double> values(obj.size());
   for (auto _ : state) {
     benchmark::DoNotOptimize(obj.compute(ctx, w, values));

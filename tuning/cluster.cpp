@@ -1,6 +1,6 @@
 #include "tuning/cluster.hpp"
 
-namespace blocksim::tune {
+namespace blocksim::tuning {
 
 void ClusterEvaluator::evaluate_within(const pso::Problem& problem, std::span<const double> points,
                                        std::span<const double> bounds, std::span<pso::Evaluation> out) {
@@ -9,4 +9,4 @@ void ClusterEvaluator::evaluate_within(const pso::Problem& problem, std::span<co
   for (std::size_t i = 0; i < out.size(); ++i) out[i] = to_evaluation(results_[i]);
 }
 
-}  // namespace blocksim::tune
+}  // namespace blocksim::tuning

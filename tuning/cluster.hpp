@@ -13,7 +13,7 @@
 
 #include "tuning/evaluator.hpp"
 
-namespace blocksim::tune {
+namespace blocksim::tuning {
 
 // The parameter set of a point: the tunables (tune) or the swept names (sweep) given their values.
 using PointMap = std::function<ParameterSet(std::span<const double> values)>;
@@ -67,7 +67,7 @@ class Cluster {
 // A pso::Evaluator over a cluster (rank 0 of `blocksim tune`).
 class ClusterEvaluator final : public pso::Evaluator {
  public:
-  ClusterEvaluator(Cluster& cluster, tune::Evaluator& local, PointMap map)
+  ClusterEvaluator(Cluster& cluster, tuning::Evaluator& local, PointMap map)
       : cluster_(cluster), local_(local), map_(std::move(map)) {}
   void evaluate(const pso::Problem& problem, std::span<const double> points,
                 std::span<pso::Evaluation> out) override {
@@ -78,9 +78,9 @@ class ClusterEvaluator final : public pso::Evaluator {
 
  private:
   Cluster& cluster_;
-  tune::Evaluator& local_;
+  tuning::Evaluator& local_;
   PointMap map_;
   std::vector<PointResult> results_;
 };
 
-}  // namespace blocksim::tune
+}  // namespace blocksim::tuning

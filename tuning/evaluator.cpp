@@ -9,7 +9,7 @@
 
 #include "util/number_format.hpp"
 
-namespace blocksim::tune {
+namespace blocksim::tuning {
 
 namespace {
 
@@ -283,4 +283,4 @@ pso::Problem make_problem(const Spec& spec, const Evaluator& evaluator) {
   return p;
 }
 
-}  // namespace blocksim::tune
+}  // namespace blocksim::tuning

@@ -17,7 +17,7 @@
 #include "tuning/pso/thread_pool.hpp"
 #include "tuning/spec.hpp"
 
-namespace blocksim::tune {
+namespace blocksim::tuning {
 
 struct PointResult {
   bool ok = false;            // every scenario ran to t_end and every term is finite
@@ -113,4 +113,4 @@ Evaluator::Effort operator+(const Evaluator::Effort& a, const Evaluator::Effort&
 // canonical text and a hash of the diagram file, so a checkpoint of another spec is refused).
 pso::Problem make_problem(const Spec& spec, const Evaluator& evaluator);
 
-}  // namespace blocksim::tune
+}  // namespace blocksim::tuning

@@ -8,7 +8,7 @@
 #include "analysis/step_metrics.hpp"
 #include "util/number_format.hpp"
 
-namespace blocksim::tune {
+namespace blocksim::tuning {
 
 namespace {
 
@@ -119,7 +119,7 @@ void CompiledObjective::partial_terms(const Context& ctx, std::size_t total_rows
       for (std::size_t i = p.rows; i < rows; ++i) {
         const double ref = c.ref_column > 0 ? log.at(i, c.ref_column) : c.ref_value;
         const double y = log.at(i, c.y);
-        s += (ref - y) * (ref - y);  // as metrics::mean_square_error adds them
+        s += (ref - y) * (ref - y);  // as analysis::mean_square_error adds them
       }
       sum += s / n;
     }
@@ -133,10 +133,10 @@ double CompiledObjective::column_metric(const Resolved& r, const Column& c, cons
   const Term& t = *r.spec;
   extract(log, c.y, w.y);
   if (w.y.size() < 2) return std::nan("");  // a run of zero length measures nothing
-  if (t.metric == Metric::reversals) return metrics::reversals_per_s(w.t, w.y, t.threshold);
-  if (t.metric == Metric::rms) return metrics::root_mean_square(w.y);
+  if (t.metric == Metric::reversals) return analysis::reversals_per_s(w.t, w.y, t.threshold);
+  if (t.metric == Metric::rms) return analysis::root_mean_square(w.y);
   if (!needs_reference(t.metric)) {
-    const metrics::TorqueMetrics m = metrics::torque_metrics(w.t, w.y, {t.cutoff_hz}, w.torque);
+    const analysis::TorqueMetrics m = analysis::torque_metrics(w.t, w.y, {t.cutoff_hz}, w.torque);
     if (t.metric == Metric::peak) return m.peak_abs;
     if (t.metric == Metric::chattering) return m.hf_power_share;
     return m.total_variation_per_s;
@@ -146,10 +146,10 @@ double CompiledObjective::column_metric(const Resolved& r, const Column& c, cons
   } else {
     w.ref.assign(w.y.size(), c.ref_value);
   }
-  if (t.metric == Metric::mse) return metrics::mean_square_error(w.y, w.ref);
-  metrics::StepOptions opt;
+  if (t.metric == Metric::mse) return analysis::mean_square_error(w.y, w.ref);
+  analysis::StepOptions opt;
   opt.band = t.band;
-  const metrics::StepMetrics m = metrics::step_metrics(w.t, w.y, w.ref, opt);
+  const analysis::StepMetrics m = analysis::step_metrics(w.t, w.y, w.ref, opt);
   switch (t.metric) {
     case Metric::iae:
       return m.iae;
@@ -206,4 +206,4 @@ double CompiledObjective::weighted_sum(std::span<const double> values) const {
   return s;
 }
 
-}  // namespace blocksim::tune
+}  // namespace blocksim::tuning

@@ -14,12 +14,12 @@
 #include "scheduler/context.hpp"
 #include "tuning/spec.hpp"
 
-namespace blocksim::tune {
+namespace blocksim::tuning {
 
 // Scratch buffers of one worker: after the first evaluation, computing the objective allocates nothing.
 struct ObjectiveWorkspace {
   std::vector<double> t, y, ref;
-  metrics::TorqueWorkspace torque;
+  analysis::TorqueWorkspace torque;
 };
 
 class CompiledObjective {
@@ -72,4 +72,4 @@ class CompiledObjective {
   bool has_bound_ = false;
 };
 
-}  // namespace blocksim::tune
+}  // namespace blocksim::tuning

@@ -8,7 +8,7 @@
 #include "analysis/plot_script.hpp"
 #include "util/number_format.hpp"
 
-namespace blocksim::tune {
+namespace blocksim::tuning {
 
 namespace fs = std::filesystem;
 
@@ -66,18 +66,18 @@ std::string convergence_csv(const std::vector<pso::IterationRecord>& history) {
 
 std::string plot_convergence(const std::string& csv_path, const std::string& png_path,
                              const std::string& title) {
-  metrics::PlotSpec spec;
+  analysis::PlotSpec spec;
   spec.output = png_path;
-  spec.format = metrics::ImageFormat::Png;
+  spec.format = analysis::ImageFormat::Png;
   spec.title = title;
   // convergence.csv: iteration,best,mean,...; the swarm's mean shows how far it still is from converging,
   // and a log axis shows both when they are decades apart.
-  metrics::PlotPanel p;
+  analysis::PlotPanel p;
   p.xlabel = "iteration";
   p.ylabel = "objective";
   p.log_y = true;
   for (const std::size_t column : {1, 2}) {
-    metrics::PlotLine l;
+    analysis::PlotLine l;
     l.file = csv_path;
     l.column = column;
     l.title = column == 1 ? "best so far" : "mean of the swarm";
@@ -88,8 +88,8 @@ std::string plot_convergence(const std::string& csv_path, const std::string& png
   spec.panels.push_back(std::move(p));
   std::error_code ec;
   fs::remove(png_path, ec);
-  const metrics::GnuplotRun run = metrics::run_gnuplot(metrics::gnuplot_script(spec));
-  using Status = metrics::GnuplotRun::Status;
+  const analysis::GnuplotRun run = analysis::run_gnuplot(analysis::gnuplot_script(spec));
+  using Status = analysis::GnuplotRun::Status;
   if (run.status == Status::NotFound) return "gnuplot not found, convergence.png skipped";
   if (run.status == Status::Failed)
     return "gnuplot failed (exit status " + std::to_string(run.exit_code) +
@@ -98,4 +98,4 @@ std::string plot_convergence(const std::string& csv_path, const std::string& png
   return "";
 }
 
-}  // namespace blocksim::tune
+}  // namespace blocksim::tuning

@@ -8,7 +8,7 @@
 
 #include "tuning/pso/state.hpp"
 
-namespace blocksim::tune {
+namespace blocksim::tuning {
 
 // Writes `path`.tmp then renames it over `path` (readers never see half a file). Throws std::runtime_error.
 void write_file_atomic(const std::string& path, const std::string& text);
@@ -29,4 +29,4 @@ std::string convergence_csv(const std::vector<pso::IterationRecord>& history);
 std::string plot_convergence(const std::string& csv_path, const std::string& png_path,
                              const std::string& title);
 
-}  // namespace blocksim::tune
+}  // namespace blocksim::tuning

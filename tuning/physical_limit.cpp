@@ -9,7 +9,7 @@
 
 #include "robot/dynamics.hpp"
 
-namespace blocksim::tune {
+namespace blocksim::tuning {
 
 namespace {
 
@@ -149,4 +149,4 @@ double max_joint_acceleration(const robot::RobotModel& model, int joint, const M
   return best;
 }
 
-}  // namespace blocksim::tune
+}  // namespace blocksim::tuning

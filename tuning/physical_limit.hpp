@@ -16,7 +16,7 @@
 
 #include "robot/model.hpp"
 
-namespace blocksim::tune {
+namespace blocksim::tuning {
 
 struct DoubleIntegratorBound {
   double lower = 0;   // certified: no sampled trajectory with |q''| <= a_max has a smaller MSE
@@ -39,4 +39,4 @@ struct MotionBox {
 double max_joint_acceleration(const robot::RobotModel& model, int joint, const MotionBox& box,
                               const robot::VectorJ& tau_max);
 
-}  // namespace blocksim::tune
+}  // namespace blocksim::tuning

@@ -5,7 +5,7 @@
 #include <ostream>
 #include <utility>
 
-namespace blocksim::tune {
+namespace blocksim::tuning {
 
 namespace {
 std::string number(double v) {
@@ -79,4 +79,4 @@ void Progress::finish() {
   out_.flush();
 }
 
-}  // namespace blocksim::tune
+}  // namespace blocksim::tuning

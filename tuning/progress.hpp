@@ -5,7 +5,7 @@
 #include <iosfwd>
 #include <string>
 
-namespace blocksim::tune {
+namespace blocksim::tuning {
 
 class Progress {
  public:
@@ -31,4 +31,4 @@ class Progress {
   bool drawn_ = false;
 };
 
-}  // namespace blocksim::tune
+}  // namespace blocksim::tuning

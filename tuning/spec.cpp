@@ -8,7 +8,7 @@
 #include "scheduler/solver.hpp"
 #include "util/yaml_util.hpp"
 
-namespace blocksim::tune {
+namespace blocksim::tuning {
 
 namespace {
 
@@ -555,4 +555,4 @@ SolverSpec solver_for(const Spec& spec, const SolverSpec& diagram_solver) {
   return s;
 }
 
-}  // namespace blocksim::tune
+}  // namespace blocksim::tuning

@@ -26,7 +26,7 @@
 #include "tuning/pso/options.hpp"
 #include "util/input_error.hpp"
 
-namespace blocksim::tune {
+namespace blocksim::tuning {
 
 // What a term measures on each of its columns (analysis/ defines them):
 // error metrics against a reference (step_metrics.hpp, MATLAB stepinfo conventions) and torque metrics
@@ -92,7 +92,7 @@ struct RunOverrides {
   SourceLoc loc;             // the run map
   double wall_budget_s = 0;  // > 0: a run longer than this fails (makes results depend on machine speed)
   // Stop a run once its objective is sure to be worse than the particle's best (changes no result, only the
-  // time it takes; see tune::Evaluator::evaluate_within).
+  // time it takes; see tuning::Evaluator::evaluate_within).
   bool early_stop = true;
 };
 
@@ -139,4 +139,4 @@ void require_sweep(const Spec& spec);
 // The diagram's solver with the spec's run overrides, validated (InputError at the override's location).
 SolverSpec solver_for(const Spec& spec, const SolverSpec& diagram_solver);
 
-}  // namespace blocksim::tune
+}  // namespace blocksim::tuning

@@ -6,7 +6,7 @@
 
 #include "util/number_format.hpp"
 
-namespace blocksim::tune {
+namespace blocksim::tuning {
 
 namespace {
 
@@ -370,4 +370,4 @@ std::string study_report(const StudyResults& r) {
   return s;
 }
 
-}  // namespace blocksim::tune
+}  // namespace blocksim::tuning

@@ -9,10 +9,10 @@
 #include <utility>
 #include <vector>
 
-namespace blocksim::tune {
+namespace blocksim::tuning {
 
 // One controller on one link (the metrics.csv row). Step figures follow analysis/step_metrics.hpp (NaN: never
-// rose / never settled); chattering is metrics::reversals_per_s of the torque.
+// rose / never settled); chattering is analysis::reversals_per_s of the torque.
 struct LinkResult {
   double overshoot_pct = 0, rise_time_s = 0, settling_time_s = 0, mse = 0, final_error = 0;
   double peak_torque_nm = 0, chattering = 0;
@@ -109,4 +109,4 @@ std::string fmt4(double v);
 
 std::string study_report(const StudyResults& r);
 
-}  // namespace blocksim::tune
+}  // namespace blocksim::tuning

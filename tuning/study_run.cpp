@@ -5,7 +5,7 @@
 
 #include "tuning/study/phases.hpp"
 
-namespace blocksim::tune {
+namespace blocksim::tuning {
 
 StudyOutcome run_study(const StudyArgs& a, std::ostream& out, std::ostream& err) {
   const auto start = StudyClock::now();
@@ -21,4 +21,4 @@ StudyOutcome run_study(const StudyArgs& a, std::ostream& out, std::ostream& err)
   return std::move(s.oc);
 }
 
-}  // namespace blocksim::tune
+}  // namespace blocksim::tuning

@@ -13,7 +13,7 @@
 #include "tuning/study_report.hpp"
 #include "tuning/study_spec.hpp"
 
-namespace blocksim::tune {
+namespace blocksim::tuning {
 
 struct StudyArgs {
   std::string study;
@@ -41,4 +41,4 @@ StudyOutcome run_study(const StudyArgs& args, std::ostream& out, std::ostream& e
 std::map<std::pair<std::string, int>, std::map<std::string, double>> read_reference_csv(
     const std::string& path);
 
-}  // namespace blocksim::tune
+}  // namespace blocksim::tuning

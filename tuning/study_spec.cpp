@@ -7,7 +7,7 @@
 #include "util/number_format.hpp"
 #include "util/yaml_util.hpp"
 
-namespace blocksim::tune {
+namespace blocksim::tuning {
 
 const std::vector<std::string> kNoteSections = {"links",      "parameters", "worse", "ordering",
                                                 "robustness", "cartesian",  "end"};
@@ -444,4 +444,4 @@ StudySpec load_study(const std::string& path) {
   return s;
 }
 
-}  // namespace blocksim::tune
+}  // namespace blocksim::tuning

@@ -16,7 +16,7 @@
 
 #include "util/input_error.hpp"
 
-namespace blocksim::tune {
+namespace blocksim::tuning {
 
 struct StudyEntry {                  // a controller row or a yardstick
   std::string name;                  // as shown in tables and legends
@@ -109,4 +109,4 @@ std::string expand(const std::string& text, int link, const std::string& id = ""
 // The entry (controller or yardstick) with this id, or nullptr.
 const StudyEntry* find_entry(const StudySpec& s, const std::string& id);
 
-}  // namespace blocksim::tune
+}  // namespace blocksim::tuning

@@ -15,7 +15,7 @@
 #include "util/csv_table.hpp"
 #include "util/number_format.hpp"
 
-namespace blocksim::tune {
+namespace blocksim::tuning {
 
 namespace fs = std::filesystem;
 
@@ -212,4 +212,4 @@ SweepOutcome run_sweep(const SweepArgs& a, std::ostream& out, std::ostream& err)
   return oc;
 }
 
-}  // namespace blocksim::tune
+}  // namespace blocksim::tuning

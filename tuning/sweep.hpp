@@ -11,7 +11,7 @@
 
 #include "tuning/spec.hpp"
 
-namespace blocksim::tune {
+namespace blocksim::tuning {
 
 class Cluster;
 
@@ -47,4 +47,4 @@ SweepOutcome run_sweep(const SweepArgs& args, std::ostream& out, std::ostream& e
 // Another rank of an MPI job: the same spec and fixed parameters, evaluating the rows rank 0 hands over.
 void serve_sweep(const SweepArgs& args, Cluster& cluster);
 
-}  // namespace blocksim::tune
+}  // namespace blocksim::tuning

@@ -15,7 +15,7 @@
 #include "tuning/spec.hpp"
 #include "util/number_format.hpp"
 
-namespace blocksim::tune {
+namespace blocksim::tuning {
 
 namespace fs = std::filesystem;
 
@@ -249,4 +249,4 @@ void serve_tune(const TuneArgs& a, Cluster& cluster) {
       local, [local](std::span<const double> x) { return local->tunable_set(x); }, error);
 }
 
-}  // namespace blocksim::tune
+}  // namespace blocksim::tuning

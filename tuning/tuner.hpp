@@ -11,7 +11,7 @@
 
 #include "tuning/pso/run.hpp"
 
-namespace blocksim::tune {
+namespace blocksim::tuning {
 
 class Cluster;
 
@@ -58,4 +58,4 @@ TuneOutcome run_tune(const TuneArgs& args, std::ostream& out, std::ostream& err)
 // over until it says stop. Writes nothing; a spec that does not load goes to rank 0, which reports it.
 void serve_tune(const TuneArgs& args, Cluster& cluster);
 
-}  // namespace blocksim::tune
+}  // namespace blocksim::tuning

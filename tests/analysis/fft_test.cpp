@@ -10,7 +10,7 @@
 #include <thread>
 #include <vector>
 
-namespace blocksim::metrics {
+namespace blocksim::analysis {
 namespace {
 
 // X_k = Σ x_j exp(−2πi jk/n), k = 0 … n/2.
@@ -97,4 +97,4 @@ TEST(Fft, PlansAndTransformsOnManyThreadsAtOnce) {
 }
 
 }  // namespace
-}  // namespace blocksim::metrics
+}  // namespace blocksim::analysis

@@ -6,7 +6,7 @@
 #include "tests/support/error_text.hpp"
 #include "util/input_error.hpp"
 
-namespace blocksim::metrics {
+namespace blocksim::analysis {
 namespace {
 
 // y = {0, 1, 2, 3} at t = {0, 1, 2, 3} against r = 1: e = {1, 0, −1, −2}, MSE 1.5 (see step_metrics_test).
@@ -101,4 +101,4 @@ TEST(MetricsReport, MarkdownFormat) {
 }
 
 }  // namespace
-}  // namespace blocksim::metrics
+}  // namespace blocksim::analysis

@@ -8,7 +8,7 @@
 #include "tests/support/error_text.hpp"
 #include "util/input_error.hpp"
 
-namespace blocksim::metrics {
+namespace blocksim::analysis {
 namespace {
 
 PlotInput table(const std::string& file, const std::string& header, FirstColumn first = FirstColumn::Time) {
@@ -365,4 +365,4 @@ TEST(GnuplotScript, ConstantsAreHorizontalLines) {
 }
 
 }  // namespace
-}  // namespace blocksim::metrics
+}  // namespace blocksim::analysis

@@ -12,7 +12,7 @@
 
 #include "tests/support/temp_dir.hpp"
 
-namespace blocksim::metrics {
+namespace blocksim::analysis {
 namespace {
 
 std::size_t count(const std::vector<double>& x, double threshold = 1.0) {
@@ -101,4 +101,4 @@ TEST(Reversals, SameCountAsTheOldAwkCounter) {
 }
 
 }  // namespace
-}  // namespace blocksim::metrics
+}  // namespace blocksim::analysis

@@ -9,7 +9,7 @@
 #include <stdexcept>
 #include <vector>
 
-namespace blocksim::metrics {
+namespace blocksim::analysis {
 namespace {
 
 struct Series {
@@ -240,4 +240,4 @@ TEST(StepMetrics, RejectsBadInput) {
 }
 
 }  // namespace
-}  // namespace blocksim::metrics
+}  // namespace blocksim::analysis

@@ -7,7 +7,7 @@
 #include <numbers>
 #include <stdexcept>
 
-namespace blocksim::metrics {
+namespace blocksim::analysis {
 namespace {
 
 constexpr double kPi = std::numbers::pi;
@@ -128,4 +128,4 @@ TEST(TorqueMetrics, RejectsBadInput) {
 }
 
 }  // namespace
-}  // namespace blocksim::metrics
+}  // namespace blocksim::analysis

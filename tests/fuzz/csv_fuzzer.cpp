@@ -17,7 +17,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   const std::string_view text(reinterpret_cast<const char*>(data), size);
   expecting_input_errors([&] {  // metrics: a scope file, then its default report
     const blocksim::Table t = blocksim::parse_csv_table(text, "fuzz.csv");
-    (void)blocksim::metrics::build_report(t, blocksim::metrics::ReportOptions{});
+    (void)blocksim::analysis::build_report(t, blocksim::analysis::ReportOptions{});
   });
   expecting_input_errors([&] {  // plot --x
     (void)blocksim::parse_csv_table(text, "fuzz.csv", blocksim::FirstColumn::Any);

@@ -24,10 +24,10 @@ extern "C" int LLVMFuzzerInitialize(int* /*argc*/, char*** /*argv*/) {
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   return blocksim::fuzz::load_input(data, size, [](const std::string& path) {
     try {
-      blocksim::tune::load_study(path);
+      blocksim::tuning::load_study(path);
     } catch (const blocksim::InputError&) {
       // Bad as a study; it may still be a reference table.
     }
-    (void)blocksim::tune::read_reference_csv(path);
+    (void)blocksim::tuning::read_reference_csv(path);
   });
 }

@@ -21,8 +21,8 @@ extern "C" int LLVMFuzzerInitialize(int* /*argc*/, char*** /*argv*/) {
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   return blocksim::fuzz::load_input(data, size, [](const std::string& path) {
-    const blocksim::tune::Spec spec = blocksim::tune::load_spec(path);
+    const blocksim::tuning::Spec spec = blocksim::tuning::load_spec(path);
     // One thread: the pool starts no worker, and the checks are the same as with many.
-    const blocksim::tune::Evaluator ev(blocksim::Diagram::load(spec.diagram), spec, 1);
+    const blocksim::tuning::Evaluator ev(blocksim::Diagram::load(spec.diagram), spec, 1);
   });
 }

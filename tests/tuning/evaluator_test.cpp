@@ -8,7 +8,7 @@
 
 #include "tests/tuning/tune_helpers.hpp"
 
-namespace blocksim::tune {
+namespace blocksim::tuning {
 namespace {
 
 using testing::pd_ise;
@@ -289,4 +289,4 @@ TEST(TuneEvaluator, AStoppedEvaluationHoldsALowerBoundAboveItsBound) {
 }
 
 }  // namespace
-}  // namespace blocksim::tune
+}  // namespace blocksim::tuning

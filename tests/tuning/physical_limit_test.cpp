@@ -8,7 +8,7 @@
 #include "robot/robot.hpp"
 #include "tuning/physical_limit.hpp"
 
-namespace blocksim::tune {
+namespace blocksim::tuning {
 namespace {
 
 TEST(DoubleIntegratorBound, ADriveThatReachesTheStepInOneSampleLeavesOnlyTheFirstSample) {
@@ -78,4 +78,4 @@ TEST(MaxJointAcceleration, PointMassOnAVerticalAxis) {
 }
 
 }  // namespace
-}  // namespace blocksim::tune
+}  // namespace blocksim::tuning

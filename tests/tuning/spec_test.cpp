@@ -6,7 +6,7 @@
 #include "tuning/evaluator.hpp"
 #include "tuning/spec.hpp"
 
-namespace blocksim::tune {
+namespace blocksim::tuning {
 namespace {
 
 using testing::TempDir;
@@ -307,4 +307,4 @@ TEST(TuneSpec, DuplicateTermNamesAreNumbered) {
 }
 
 }  // namespace
-}  // namespace blocksim::tune
+}  // namespace blocksim::tuning

@@ -14,7 +14,7 @@
 #include "tuning/study/phases.hpp"
 #include "util/csv_table.hpp"
 
-namespace blocksim::tune {
+namespace blocksim::tuning {
 namespace {
 
 using testing::TempDir;
@@ -339,4 +339,4 @@ TEST(StudyOutput, WritesTheTablesTheWarningsAndTheSummary) {
 }
 
 }  // namespace
-}  // namespace blocksim::tune
+}  // namespace blocksim::tuning

@@ -16,7 +16,7 @@
 #include "tuning/study_run.hpp"
 #include "tuning/study_spec.hpp"
 
-namespace blocksim::tune {
+namespace blocksim::tuning {
 namespace {
 
 using testing::csv_fields;
@@ -447,9 +447,9 @@ TEST(Study, OnlyNamesAKnownId) {
 }
 
 }  // namespace
-}  // namespace blocksim::tune
+}  // namespace blocksim::tuning
 
-namespace blocksim::tune {
+namespace blocksim::tuning {
 namespace {
 
 // The tune objective's `reversals` and `rms` are the analysis functions on the run's own column.
@@ -473,9 +473,9 @@ TEST(StudyObjective, ReversalsAndRmsTerms) {
   const ScopeLog& log = *ctx->log("force");
   std::vector<double> t, f;
   for (std::size_t r = 0; r < log.rows(); ++r) t.push_back(log.at(r, 0)), f.push_back(log.at(r, 1));
-  EXPECT_EQ(p.terms[0], metrics::reversals_per_s(t, f, 0.01));
+  EXPECT_EQ(p.terms[0], analysis::reversals_per_s(t, f, 0.01));
   EXPECT_GT(p.terms[0], 0.0);  // kp 4, kd 1: an underdamped response, its force swings
-  EXPECT_EQ(p.terms[1], metrics::root_mean_square(f));
+  EXPECT_EQ(p.terms[1], analysis::root_mean_square(f));
   // threshold belongs to reversals only.
   dir.write("bad.yaml",
             "diagram: pd.yaml\nobjective:\n  terms:\n    - {metric: rms, scope: force, columns: [f1], "
@@ -490,4 +490,4 @@ TEST(StudyObjective, ReversalsAndRmsTerms) {
 }
 
 }  // namespace
-}  // namespace blocksim::tune
+}  // namespace blocksim::tuning

@@ -14,7 +14,7 @@
 #include "tests/support/run_helpers.hpp"
 #include "tests/tuning/tune_helpers.hpp"
 
-namespace blocksim::tune {
+namespace blocksim::tuning {
 namespace {
 
 using testing::csv_column;
@@ -42,7 +42,7 @@ std::pair<double, double> direct(const std::shared_ptr<const Diagram>& d, double
   EXPECT_TRUE(simulate(ctx, d->solver()).ok);
   const auto t = testing::column(ctx, "scope", "t"), x = testing::column(ctx, "scope", "x"),
              r = testing::column(ctx, "scope", "r");
-  const metrics::StepMetrics m = metrics::step_metrics(t, x, r);
+  const analysis::StepMetrics m = analysis::step_metrics(t, x, r);
   return {m.ise, m.overshoot_pct};
 }
 
@@ -159,4 +159,4 @@ TEST(Sweep, UnknownSweptNameAtItsPlace) {
 }
 
 }  // namespace
-}  // namespace blocksim::tune
+}  // namespace blocksim::tuning

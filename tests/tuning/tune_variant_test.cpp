@@ -8,7 +8,7 @@
 #include "tests/tuning/tune_helpers.hpp"
 #include "tuning/tuner.hpp"
 
-namespace blocksim::tune {
+namespace blocksim::tuning {
 namespace {
 
 using testing::TempDir;
@@ -49,4 +49,4 @@ TEST(TuneVariant, OverrideEqualsASpecThatNamesTheVariant) {
 }
 
 }  // namespace
-}  // namespace blocksim::tune
+}  // namespace blocksim::tuning

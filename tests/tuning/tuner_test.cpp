@@ -17,7 +17,7 @@
 #include "tuning/pso/checkpoint.hpp"
 #include "util/input_error.hpp"
 
-namespace blocksim::tune {
+namespace blocksim::tuning {
 namespace {
 
 using testing::csv_column;
@@ -236,4 +236,4 @@ TEST(TuneOutput, KeysWithBracketsAreQuoted) {
 }
 
 }  // namespace
-}  // namespace blocksim::tune
+}  // namespace blocksim::tuning

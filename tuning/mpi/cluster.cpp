@@ -1,4 +1,4 @@
-// The ranks of an MPI job as a tune::Cluster. Rank 0 hands out one point per free worker thread of another
+// The ranks of an MPI job as a tuning::Cluster. Rank 0 hands out one point per free worker thread of another
 // rank and a new one as each result comes back, while its own threads claim points from the same counter, so
 // a slow rank (long runs, no early stop) holds no one up. Only the main thread of a rank calls MPI
 // (MPI_THREAD_FUNNELED): it polls for messages between short sleeps while helper threads evaluate, which
@@ -91,7 +91,7 @@ struct Peer {
   Clock::duration ping_limit = kPingTimeout;
 };
 
-class MpiCluster final : public tune::Cluster {
+class MpiCluster final : public tuning::Cluster {
  public:
   MpiCluster() {
 #if defined(__SANITIZE_ADDRESS__)
@@ -145,19 +145,19 @@ class MpiCluster final : public tune::Cluster {
     stop_ = stop;
   }
 
-  unsigned threads(const tune::Evaluator& local) override {
+  unsigned threads(const tuning::Evaluator& local) override {
     unsigned n = local.threads();
     for (int r = 1; r < size_; ++r)
       if (peers_[r].ready) n += peers_[r].threads;
     return n;
   }
 
-  void evaluate(tune::Evaluator& local, const tune::PointMap& map, std::size_t dim,
+  void evaluate(tuning::Evaluator& local, const tuning::PointMap& map, std::size_t dim,
                 std::span<const double> values, std::span<const double> bounds,
-                std::span<tune::PointResult> out) override;
-  tune::Evaluator::Effort remote_effort() override;
+                std::span<tuning::PointResult> out) override;
+  tuning::Evaluator::Effort remote_effort() override;
   void check_ranks() override;
-  void serve(tune::Evaluator* local, const tune::PointMap& map, const std::string& setup_error) override;
+  void serve(tuning::Evaluator* local, const tuning::PointMap& map, const std::string& setup_error) override;
 
  private:
   struct Batch;
@@ -175,12 +175,12 @@ class MpiCluster final : public tune::Cluster {
   std::string note_;
   const std::atomic<bool>* stop_ = nullptr;
   bool stop_seen_ = false, lost_ = false, all_ready_ = false;
-  std::vector<tune::Evaluator::Effort> efforts_;
+  std::vector<tuning::Evaluator::Effort> efforts_;
   std::size_t efforts_in_ = 0;
 };
 
 struct MpiCluster::Batch {
-  std::span<tune::PointResult> out;
+  std::span<tuning::PointResult> out;
   std::size_t pending = 0;  // points out on other ranks
   std::atomic<std::size_t>* next = nullptr;
 };
@@ -201,7 +201,7 @@ void MpiCluster::lose(int r, const std::string& why) {
   std::cerr << "error: " << msg << "\n";
   if (!note_.empty()) std::cerr << "note: " << note_ << "\n";
   std::cerr.flush();
-  throw tune::ClusterError(msg, true);
+  throw tuning::ClusterError(msg, true);
 }
 
 void MpiCluster::handle(const Message& m, Batch* batch) {
@@ -219,14 +219,14 @@ void MpiCluster::handle(const Message& m, Batch* batch) {
         lost_ = true;  // it is waiting to be told to stop, but the job ends here
         p.lost = true;
         send(m.source, wire::stop);
-        throw tune::ClusterError("rank " + std::to_string(m.source) + " could not set up: " + error, false);
+        throw tuning::ClusterError("rank " + std::to_string(m.source) + " could not set up: " + error, false);
       }
       p.ready = p.threads > 0;
       break;
     }
     case wire::result: {
       const auto index = in.get<std::uint64_t>();
-      tune::PointResult r = wire::get_result(in);
+      tuning::PointResult r = wire::get_result(in);
       if (batch && index < batch->out.size() && p.outstanding > 0) {
         batch->out[index] = std::move(r);
         --p.outstanding;
@@ -235,7 +235,7 @@ void MpiCluster::handle(const Message& m, Batch* batch) {
       break;
     }
     case wire::effort: {
-      tune::Evaluator::Effort e;
+      tuning::Evaluator::Effort e;
       e.evaluations = in.get<long long>();
       e.stopped = in.get<long long>();
       e.simulated_s = in.get<double>();
@@ -295,9 +295,9 @@ void MpiCluster::await_ready() {
   all_ready_ = true;
 }
 
-void MpiCluster::evaluate(tune::Evaluator& local, const tune::PointMap& map, std::size_t dim,
+void MpiCluster::evaluate(tuning::Evaluator& local, const tuning::PointMap& map, std::size_t dim,
                           std::span<const double> values, std::span<const double> bounds,
-                          std::span<tune::PointResult> out) {
+                          std::span<tuning::PointResult> out) {
   if (!all_ready_) await_ready();
   const std::size_t n = out.size();
   const auto bound_of = [&](std::size_t i) {
@@ -395,7 +395,7 @@ void MpiCluster::check_ranks() {
   }
 }
 
-tune::Evaluator::Effort MpiCluster::remote_effort() {
+tuning::Evaluator::Effort MpiCluster::remote_effort() {
   efforts_.assign(static_cast<std::size_t>(size_), {});
   efforts_in_ = 0;
   std::size_t asked = 0;
@@ -409,12 +409,12 @@ tune::Evaluator::Effort MpiCluster::remote_effort() {
   while (efforts_in_ < asked) {
     drain(backoff);
   }
-  tune::Evaluator::Effort total;
+  tuning::Evaluator::Effort total;
   for (const auto& e : efforts_) total = total + e;
   return total;
 }
 
-void MpiCluster::serve(tune::Evaluator* local, const tune::PointMap& map, const std::string& setup_error) {
+void MpiCluster::serve(tuning::Evaluator* local, const tuning::PointMap& map, const std::string& setup_error) {
   {
     wire::Writer w;
     w.put<std::uint32_t>(local ? local->threads() : 0);
@@ -430,7 +430,7 @@ void MpiCluster::serve(tune::Evaluator* local, const tune::PointMap& map, const 
   std::mutex mutex;
   std::condition_variable wake, done_cv;
   std::deque<Item> queue;
-  std::deque<std::pair<std::uint64_t, tune::PointResult>> finished;
+  std::deque<std::pair<std::uint64_t, tuning::PointResult>> finished;
   bool closed = false;
   std::thread helper;
   if (local)
@@ -445,7 +445,7 @@ void MpiCluster::serve(tune::Evaluator* local, const tune::PointMap& map, const 
             it = std::move(queue.front());
             queue.pop_front();
           }
-          tune::PointResult r = local->evaluate_on(worker, map(it.values), it.bound);
+          tuning::PointResult r = local->evaluate_on(worker, map(it.values), it.bound);
           {
             const std::lock_guard lock(mutex);
             finished.emplace_back(it.index, std::move(r));
@@ -499,7 +499,7 @@ void MpiCluster::serve(tune::Evaluator* local, const tune::PointMap& map, const 
           send(0, wire::pong);
           break;
         case wire::effort_ask: {
-          const tune::Evaluator::Effort e = local ? local->effort() : tune::Evaluator::Effort{};
+          const tuning::Evaluator::Effort e = local ? local->effort() : tuning::Evaluator::Effort{};
           wire::Writer w;
           w.put(e.evaluations);
           w.put(e.stopped);
@@ -514,7 +514,7 @@ void MpiCluster::serve(tune::Evaluator* local, const tune::PointMap& map, const 
           break;
       }
     }
-    std::deque<std::pair<std::uint64_t, tune::PointResult>> done;
+    std::deque<std::pair<std::uint64_t, tuning::PointResult>> done;
     {
       const std::lock_guard lock(mutex);
       done.swap(finished);
@@ -558,7 +558,7 @@ bool built_with_mpi() {
 
 void hand_over_if_launched(char** /*argv*/) {}  // this is the program with MPI
 
-std::unique_ptr<tune::Cluster> join_if_launched() {
+std::unique_ptr<tuning::Cluster> join_if_launched() {
   if (launched_size() == 0) return nullptr;
   return std::make_unique<MpiCluster>();
 }

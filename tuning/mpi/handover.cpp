@@ -38,7 +38,7 @@ void hand_over_if_launched(char** argv) {
   ::execv(program.c_str(), argv);  // the same arguments and environment (the launcher's variables)
 }
 
-std::unique_ptr<tune::Cluster> join_if_launched() {
+std::unique_ptr<tuning::Cluster> join_if_launched() {
   if (launched_size() == 0) return nullptr;
   throw std::runtime_error("started by mpirun/srun, but " + mpi_program() +
                            ", the blocksim that runs on MPI ranks, could not be started (build it: it is built "

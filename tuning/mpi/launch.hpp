@@ -19,7 +19,7 @@ unsigned affinity_cores();
 // Joins the job's ranks (MPI_Init_thread, MPI_THREAD_FUNNELED: only the main thread calls MPI) when started
 // by a launcher; null otherwise. Throws std::runtime_error when started by one but built without MPI. The
 // returned object finalises MPI when it goes (rank 0: after telling the other ranks to stop).
-std::unique_ptr<tune::Cluster> join_if_launched();
+std::unique_ptr<tuning::Cluster> join_if_launched();
 
 // Whether this blocksim was built with MPI (for the program linked without it: whether blocksim-mpi was).
 bool built_with_mpi();

@@ -12,7 +12,7 @@ bool built_with_mpi() {
 
 void hand_over_if_launched(char** /*argv*/) {}  // there is no program with MPI
 
-std::unique_ptr<tune::Cluster> join_if_launched() {
+std::unique_ptr<tuning::Cluster> join_if_launched() {
   if (launched_size() == 0) return nullptr;
   throw std::runtime_error(
       "this blocksim was built without MPI, so it cannot share the work of mpirun/srun's ranks "

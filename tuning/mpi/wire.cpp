@@ -2,7 +2,7 @@
 
 namespace blocksim::mpi::wire {
 
-void put(Writer& w, const tune::PointResult& r) {
+void put(Writer& w, const tuning::PointResult& r) {
   const std::uint8_t flags = (r.ok ? 1 : 0) | (r.stopped ? 2 : 0) | (r.run_failed ? 4 : 0);
   w.put(flags);
   w.put(r.total);
@@ -10,8 +10,8 @@ void put(Writer& w, const tune::PointResult& r) {
   w.put(r.error);
 }
 
-tune::PointResult get_result(Reader& in) {
-  tune::PointResult r;
+tuning::PointResult get_result(Reader& in) {
+  tuning::PointResult r;
   const auto flags = in.get<std::uint8_t>();
   r.ok = (flags & 1) != 0;
   r.stopped = (flags & 2) != 0;

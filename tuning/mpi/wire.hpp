@@ -82,7 +82,7 @@ class Reader {
   std::size_t at_ = 0;
 };
 
-void put(Writer& w, const tune::PointResult& r);
-tune::PointResult get_result(Reader& r);
+void put(Writer& w, const tuning::PointResult& r);
+tuning::PointResult get_result(Reader& r);
 
 }  // namespace blocksim::mpi::wire

@@ -7,7 +7,7 @@
 #include "tuning/spec.hpp"
 #include "tuning/study/state.hpp"
 
-namespace blocksim::tune {
+namespace blocksim::tuning {
 
 // ---- open (study_open.cpp) ----
 // The output folder (created), the entries --only keeps (an unknown id is an InputError with "did you
@@ -65,4 +65,4 @@ double nice_ceiling(double v);
 // quiet, the summary on `out`.
 void write_outputs(StudyState& s, std::ostream& out);
 
-}  // namespace blocksim::tune
+}  // namespace blocksim::tuning

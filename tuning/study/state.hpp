@@ -17,7 +17,7 @@
 #include "tuning/study_spec.hpp"
 #include "util/csv_table.hpp"
 
-namespace blocksim::tune {
+namespace blocksim::tuning {
 
 using StudyClock = std::chrono::steady_clock;
 
@@ -61,4 +61,4 @@ struct StudyState {
   std::string best_file(const StudyEntry& e) const;
 };
 
-}  // namespace blocksim::tune
+}  // namespace blocksim::tuning

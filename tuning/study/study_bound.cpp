@@ -11,7 +11,7 @@
 #include "tuning/physical_limit.hpp"
 #include "tuning/study/phases.hpp"
 
-namespace blocksim::tune {
+namespace blocksim::tuning {
 
 namespace {
 
@@ -87,7 +87,7 @@ void bound_open_loop(StudyState& s) {
       const auto& t = s.tables.get(s.run_file(*y, expand(pos.file, i)));
       const auto yc = column_of(t, expand(pos.column, i), pos.loc);
       const auto rc = column_of(t, expand(pos.reference, i), pos.loc);
-      s.open_loop->push_back(metrics::mean_square_error(t.column(yc), t.column(rc)));
+      s.open_loop->push_back(analysis::mean_square_error(t.column(yc), t.column(rc)));
     }
   }
 }
@@ -105,4 +105,4 @@ void bound_lower(StudyState& s) {
   }
 }
 
-}  // namespace blocksim::tune
+}  // namespace blocksim::tuning

@@ -10,7 +10,7 @@
 #include "tuning/study/phases.hpp"
 #include "util/input_error.hpp"
 
-namespace blocksim::tune {
+namespace blocksim::tuning {
 
 namespace {
 
@@ -132,4 +132,4 @@ std::map<std::pair<std::string, int>, std::map<std::string, double>> read_refere
   return out;
 }
 
-}  // namespace blocksim::tune
+}  // namespace blocksim::tuning

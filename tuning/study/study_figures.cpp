@@ -16,7 +16,7 @@
 #include "tuning/study/phases.hpp"
 #include "util/number_format.hpp"
 
-namespace blocksim::tune {
+namespace blocksim::tuning {
 
 namespace fs = std::filesystem;
 
@@ -46,7 +46,7 @@ std::string draw_diagram(const std::string& diagram, const std::string& out) {
   return rc == 0 ? "" : "dot failed to render " + out;
 }
 
-using Panels = std::function<std::vector<metrics::PlotPanel>(int link)>;
+using Panels = std::function<std::vector<analysis::PlotPanel>(int link)>;
 
 // The pictures of one study, in a study state: what they share (colours, panels, lines) and gnuplot.
 class Figures {
@@ -59,11 +59,11 @@ class Figures {
   std::vector<std::string> convergence();
 
  private:
-  bool draw(const metrics::PlotSpec& spec);
+  bool draw(const analysis::PlotSpec& spec);
   std::vector<const StudyEntry*> chosen(const StudyFigure& f) const;
   int colour_of(const StudyEntry* e) const;
-  metrics::PlotLine line(const StudyEntry* e, const StudySignal& sig, int i, bool reference);
-  metrics::PlotPanel panel(const StudyFigure& f, int i) const;
+  analysis::PlotLine line(const StudyEntry* e, const StudySignal& sig, int i, bool reference);
+  analysis::PlotPanel panel(const StudyFigure& f, int i) const;
   std::vector<std::string> draw_links(const StudyFigure& f, int columns, const Panels& panels_of);
   std::optional<double> step_zoom_end(std::optional<double>& lo);
 
@@ -72,17 +72,17 @@ class Figures {
 };
 
 // Returns true when the picture was written.
-bool Figures::draw(const metrics::PlotSpec& spec) {
+bool Figures::draw(const analysis::PlotSpec& spec) {
   if (gnuplot_missing_) return false;
   std::error_code ec;
   fs::remove(spec.output, ec);
-  const metrics::GnuplotRun run = metrics::run_gnuplot(metrics::gnuplot_script(spec));
-  if (run.status == metrics::GnuplotRun::Status::NotFound) {
+  const analysis::GnuplotRun run = analysis::run_gnuplot(analysis::gnuplot_script(spec));
+  if (run.status == analysis::GnuplotRun::Status::NotFound) {
     gnuplot_missing_ = true;
     s_.oc.warnings.push_back("gnuplot not found: figures skipped (apt-get install gnuplot-nox)");
     return false;
   }
-  if (run.status == metrics::GnuplotRun::Status::Failed || !fs::exists(spec.output, ec)) {
+  if (run.status == analysis::GnuplotRun::Status::Failed || !fs::exists(spec.output, ec)) {
     s_.oc.warnings.push_back(spec.output + ": gnuplot failed: " + run.messages);
     return false;
   }
@@ -103,8 +103,8 @@ int Figures::colour_of(const StudyEntry* e) const {
   return static_cast<int>(std::find(c.begin(), c.end(), e) - c.begin()) + 1;
 }
 
-metrics::PlotLine Figures::line(const StudyEntry* e, const StudySignal& sig, int i, bool reference) {
-  metrics::PlotLine l;
+analysis::PlotLine Figures::line(const StudyEntry* e, const StudySignal& sig, int i, bool reference) {
+  analysis::PlotLine l;
   l.file = s_.run_file(*e, expand(sig.file, i));
   l.column = column_of(s_.tables.get(l.file), expand(reference ? sig.reference : sig.column, i), sig.loc);
   l.title = reference ? std::string("reference") : e->name;
@@ -113,8 +113,8 @@ metrics::PlotLine Figures::line(const StudyEntry* e, const StudySignal& sig, int
   return l;
 }
 
-metrics::PlotPanel Figures::panel(const StudyFigure& f, int i) const {
-  metrics::PlotPanel p;
+analysis::PlotPanel Figures::panel(const StudyFigure& f, int i) const {
+  analysis::PlotPanel p;
   p.title = "link " + std::to_string(i);
   p.xlabel = "t [s]";
   p.ylabel = expand(f.ylabel, i);
@@ -129,10 +129,10 @@ metrics::PlotPanel Figures::panel(const StudyFigure& f, int i) const {
 std::vector<std::string> Figures::draw_links(const StudyFigure& f, int columns, const Panels& panels_of) {
   std::vector<std::string> written;
   const bool per_link = f.file.find("{i}") != std::string::npos;
-  metrics::PlotSpec p;
+  analysis::PlotSpec p;
   const auto finish = [&](int i) {
     p.output = (s_.dir / expand(f.file, i)).string();
-    p.format = metrics::image_format_for(p.output);
+    p.format = analysis::image_format_for(p.output);
     p.title = expand(f.title, i);
     p.columns = columns;
     for (std::size_t k = 0; k < p.panels.size(); ++k) {
@@ -140,7 +140,7 @@ std::vector<std::string> Figures::draw_links(const StudyFigure& f, int columns, 
       if (k > 0)
         for (auto& l : p.panels[k].lines) l.title.clear();
     }
-    p.height = metrics::picture_height(static_cast<int>(
+    p.height = analysis::picture_height(static_cast<int>(
         (p.panels.size() + static_cast<std::size_t>(columns) - 1) / static_cast<std::size_t>(columns)));
     if (draw(p)) written.push_back(expand(f.file, i));
     p.panels.clear();
@@ -178,13 +178,13 @@ std::vector<std::string> Figures::step() {
   const std::optional<double> near_hi = step_zoom_end(near_lo);
   const bool zoom = near_hi.has_value();
   return draw_links(f, zoom ? 2 : 1, [&](int i) {
-    metrics::PlotPanel whole = panel(f, i);
+    analysis::PlotPanel whole = panel(f, i);
     whole.xmin.reset(), whole.xmax.reset();
     for (const auto* e : chosen(f)) whole.lines.push_back(line(e, s_.spec.position, i, false));
     whole.lines.push_back(line(chosen(f).back(), s_.spec.position, i, true));
-    std::vector<metrics::PlotPanel> out{whole};
+    std::vector<analysis::PlotPanel> out{whole};
     if (zoom) {
-      metrics::PlotPanel near = whole;
+      analysis::PlotPanel near = whole;
       near.xmin = near_lo, near.xmax = near_hi;
       near.title = "link " + std::to_string(i) + ", " + format_number(near.xmin.value_or(0)) + "–" +
                    format_number(*near.xmax) + " s";
@@ -199,19 +199,19 @@ std::vector<std::string> Figures::torque() {
   const StudyFigure& f = s_.spec.torque_fig;
   if (!f.enabled || chosen(f).empty()) return {};
   return draw_links(f, 1, [&](int i) {
-    metrics::PlotPanel p = panel(f, i);
+    analysis::PlotPanel p = panel(f, i);
     for (const auto* e : chosen(f)) p.lines.push_back(line(e, s_.spec.torque, i, false));
     if (s_.res().has_tau_limit) {
       const double lim = s_.spec.torque_limit[static_cast<std::size_t>(i - 1)];
       for (const double v : {lim, -lim}) {
-        metrics::PlotLine l;
+        analysis::PlotLine l;
         l.constant = v;
         l.title = v > 0 ? "drive limit" : "";
         l.dashed = true;
         p.lines.push_back(l);
       }
     }
-    return std::vector<metrics::PlotPanel>{p};
+    return std::vector<analysis::PlotPanel>{p};
   });
 }
 
@@ -219,13 +219,13 @@ std::vector<std::string> Figures::error() {
   const StudyFigure& f = s_.spec.error_fig;
   if (!f.enabled || chosen(f).empty()) return {};
   return draw_links(f, 1, [&](int i) {
-    metrics::PlotPanel p = panel(f, i);
+    analysis::PlotPanel p = panel(f, i);
     for (const auto* e : chosen(f)) {
       p.lines.push_back(line(e, s_.spec.error, i, false));
       p.lines.back().magnitude = p.log_y;  // a log axis shows |e|
     }
     if (p.log_y && p.ylabel.empty()) p.ylabel = "|" + expand(s_.spec.error.column, i) + "|";
-    return std::vector<metrics::PlotPanel>{p};
+    return std::vector<analysis::PlotPanel>{p};
   });
 }
 
@@ -234,17 +234,17 @@ std::vector<std::string> Figures::error() {
 std::vector<std::string> Figures::convergence() {
   const StudyFigure& f = s_.spec.convergence;
   if (!f.enabled || chosen(f).empty()) return {};
-  metrics::PlotSpec p;
+  analysis::PlotSpec p;
   p.output = (s_.dir / f.file).string();
-  p.format = metrics::image_format_for(p.output);
+  p.format = analysis::image_format_for(p.output);
   p.title = f.title;
-  metrics::PlotPanel q;
+  analysis::PlotPanel q;
   q.xlabel = "iteration";
   q.ylabel = f.ylabel;
   q.log_y = f.log_y;
   for (const auto* e : chosen(f))
     for (const std::size_t column : {1, 2}) {
-      metrics::PlotLine l;
+      analysis::PlotLine l;
       l.file = (s_.dir / "tune" / e->id / "convergence.csv").string();
       l.column = column;
       l.title = e->name + (column == 1 ? " best" : " mean");
@@ -283,4 +283,4 @@ void draw_figures(StudyState& s) {
   }
 }
 
-}  // namespace blocksim::tune
+}  // namespace blocksim::tuning

@@ -9,7 +9,7 @@
 #include "tuning/study/phases.hpp"
 #include "util/number_format.hpp"
 
-namespace blocksim::tune {
+namespace blocksim::tuning {
 
 namespace fs = std::filesystem;
 
@@ -17,18 +17,18 @@ void measure_links(StudyState& s, const StudyEntry& e) {
   const StudySpec& spec = s.spec;
   const StudyResults& res = s.res();
   EntryResult& r = s.entries[e.id];
-  metrics::Report joint_report, torque_report;
+  analysis::Report joint_report, torque_report;
   std::string chattering_csv = "column,reversals_per_s\n";
   for (int i = 1; i <= spec.links; ++i) {
     LinkResult l;
     const auto& pt = s.tables.get(s.run_file(e, expand(spec.position.file, i)));
     column_of(pt, expand(spec.position.column, i), spec.position.loc);
     column_of(pt, expand(spec.position.reference, i), spec.position.loc);
-    metrics::ReportOptions po;
+    analysis::ReportOptions po;
     po.columns = {expand(spec.position.column, i)};
     po.ref = expand(spec.position.reference, i);
-    const metrics::Report rp = metrics::build_report(pt, po);
-    const metrics::StepMetrics& m = *rp.rows.front().step;
+    const analysis::Report rp = analysis::build_report(pt, po);
+    const analysis::StepMetrics& m = *rp.rows.front().step;
     l.overshoot_pct = m.overshoot_pct, l.rise_time_s = m.rise_time, l.settling_time_s = m.settling_time;
     l.mse = m.mse, l.final_error = m.final_error;
     joint_report.rows.push_back(rp.rows.front());
@@ -36,12 +36,12 @@ void measure_links(StudyState& s, const StudyEntry& e) {
     const auto& tt = s.tables.get(s.run_file(e, expand(spec.torque.file, i)));
     const std::string tcol = expand(spec.torque.column, i);
     const std::size_t tc = column_of(tt, tcol, spec.torque.loc);
-    metrics::ReportOptions to;
+    analysis::ReportOptions to;
     to.torque = {tcol};
-    const metrics::Report rt = metrics::build_report(tt, to);
+    const analysis::Report rt = analysis::build_report(tt, to);
     l.peak_torque_nm = rt.rows.front().torque->peak_abs;
     torque_report.rows.push_back(rt.rows.front());
-    l.chattering = metrics::reversals_per_s(tt.time(), tt.column(tc), spec.chattering_threshold);
+    l.chattering = analysis::reversals_per_s(tt.time(), tt.column(tc), spec.chattering_threshold);
     chattering_csv += tcol + "," + format_number(l.chattering) + "\n";
 
     const std::size_t k = static_cast<std::size_t>(i - 1);
@@ -50,8 +50,8 @@ void measure_links(StudyState& s, const StudyEntry& e) {
     if (s.open_loop) l.mse_open_loop_best = (*s.open_loop)[k];
     r.links.push_back(l);
   }
-  write_file_atomic(s.run_file(e, "joint_metrics.csv"), metrics::format_report_csv(joint_report));
-  write_file_atomic(s.run_file(e, "torque_metrics.csv"), metrics::format_report_csv(torque_report));
+  write_file_atomic(s.run_file(e, "joint_metrics.csv"), analysis::format_report_csv(joint_report));
+  write_file_atomic(s.run_file(e, "torque_metrics.csv"), analysis::format_report_csv(torque_report));
   write_file_atomic(s.run_file(e, "chattering.csv"), chattering_csv);
 }
 
@@ -69,7 +69,7 @@ void measure_cartesian(StudyState& s, const StudyEntry& e) {
   for (std::size_t k = 0; k < c.columns.size(); ++k) {
     const auto yc = column_of(ct, c.columns[k], c.loc);
     const auto rc = column_of(ct, c.references[k], c.loc);
-    const metrics::StepMetrics sm = metrics::step_metrics(ct.time(), ct.column(yc), ct.column(rc));
+    const analysis::StepMetrics sm = analysis::step_metrics(ct.time(), ct.column(yc), ct.column(rc));
     r.cartesian.push_back(
         {c.columns[k], sm.overshoot_pct, sm.rise_time, sm.settling_time, sm.mse, sm.final_error});
   }
@@ -84,4 +84,4 @@ void measure_all(StudyState& s) {
   for (const auto* e : s.yardsticks) s.res().yardsticks.push_back(s.entries[e->id]);
 }
 
-}  // namespace blocksim::tune
+}  // namespace blocksim::tuning

@@ -5,7 +5,7 @@
 #include "tuning/study/phases.hpp"
 #include "util/input_error.hpp"
 
-namespace blocksim::tune {
+namespace blocksim::tuning {
 
 namespace fs = std::filesystem;
 
@@ -63,4 +63,4 @@ void open_study(StudyState& s) {
   }
 }
 
-}  // namespace blocksim::tune
+}  // namespace blocksim::tuning

@@ -7,7 +7,7 @@
 #include "tuning/study/phases.hpp"
 #include "util/number_format.hpp"
 
-namespace blocksim::tune {
+namespace blocksim::tuning {
 
 void write_outputs(StudyState& s, std::ostream& out) {
   StudyResults& res = s.res();
@@ -24,4 +24,4 @@ void write_outputs(StudyState& s, std::ostream& out) {
       << (swept ? ", robust/" : "") << "\n";
 }
 
-}  // namespace blocksim::tune
+}  // namespace blocksim::tuning

@@ -3,7 +3,7 @@
 #include "tuning/study/state.hpp"
 #include "util/input_error.hpp"
 
-namespace blocksim::tune {
+namespace blocksim::tuning {
 
 namespace fs = std::filesystem;
 
@@ -36,4 +36,4 @@ std::string StudyState::best_file(const StudyEntry& e) const {
   return (dir / "tune" / e.id / "best.yaml").string();
 }
 
-}  // namespace blocksim::tune
+}  // namespace blocksim::tuning

@@ -5,7 +5,7 @@
 #include "tuning/study/phases.hpp"
 #include "tuning/sweep.hpp"
 
-namespace blocksim::tune {
+namespace blocksim::tuning {
 
 void sweep_all(StudyState& s) {
   for (const auto* e : s.controllers) {
@@ -24,4 +24,4 @@ void sweep_all(StudyState& s) {
   }
 }
 
-}  // namespace blocksim::tune
+}  // namespace blocksim::tuning

@@ -15,7 +15,7 @@
 #include "tuning/tuner.hpp"
 #include "util/number_format.hpp"
 
-namespace blocksim::tune {
+namespace blocksim::tuning {
 
 std::string objective_text(const Spec& spec) {
   std::string s;
@@ -83,4 +83,4 @@ void tune_and_run(StudyState& s) {
   s.res().tune_seconds = seconds_since(s.start);
 }
 
-}  // namespace blocksim::tune
+}  // namespace blocksim::tuning
