@@ -24,8 +24,8 @@
 namespace {
 
 struct Tune {
-  blocksim::tune::Spec spec;
-  std::unique_ptr<blocksim::tune::Evaluator> ev;
+  blocksim::tuning::Spec spec;
+  std::unique_ptr<blocksim::tuning::Evaluator> ev;
   std::optional<blocksim::pso::Problem> problem;
   blocksim::pso::Options options;
 };
@@ -38,16 +38,16 @@ extern "C" int LLVMFuzzerInitialize(int* /*argc*/, char*** /*argv*/) {
   const std::filesystem::path input = blocksim::fuzz::make_folder("checkpoint.txt");
   const std::string spec_path = (input.parent_path() / "pd_mass_resume_tune.yaml").string();
   g_tune = new Tune;
-  g_tune->spec = blocksim::tune::load_spec(spec_path);
-  blocksim::tune::require_tunables(g_tune->spec);
+  g_tune->spec = blocksim::tuning::load_spec(spec_path);
+  blocksim::tuning::require_tunables(g_tune->spec);
   // What tuner.cpp's options_for gives without command-line overrides.
   g_tune->options = g_tune->spec.pso;
   g_tune->options.penalty = g_tune->spec.penalty;
   blocksim::pso::validate(g_tune->options);
   // One thread: the pool starts no worker.
-  g_tune->ev = std::make_unique<blocksim::tune::Evaluator>(blocksim::Diagram::load(g_tune->spec.diagram),
+  g_tune->ev = std::make_unique<blocksim::tuning::Evaluator>(blocksim::Diagram::load(g_tune->spec.diagram),
                                                            g_tune->spec, 1);
-  g_tune->problem = blocksim::tune::make_problem(g_tune->spec, *g_tune->ev);
+  g_tune->problem = blocksim::tuning::make_problem(g_tune->spec, *g_tune->ev);
   return 0;
 }
 

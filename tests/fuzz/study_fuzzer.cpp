@@ -23,27 +23,27 @@
 #include "tuning/study_spec.hpp"
 
 namespace {
-std::optional<blocksim::tune::Spec> g_sweep_spec;
+std::optional<blocksim::tuning::Spec> g_sweep_spec;
 }
 
 extern "C" int LLVMFuzzerInitialize(int* /*argc*/, char*** /*argv*/) {
   const std::filesystem::path input = blocksim::fuzz::make_folder("fuzz_input.yaml");
-  g_sweep_spec = blocksim::tune::load_spec((input.parent_path() / "pd_mass_sweep.yaml").string());
+  g_sweep_spec = blocksim::tuning::load_spec((input.parent_path() / "pd_mass_sweep.yaml").string());
   return 0;
 }
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   return blocksim::fuzz::load_input(data, size, [](const std::string& path) {
     try {
-      blocksim::tune::load_study(path);
+      blocksim::tuning::load_study(path);
     } catch (const blocksim::InputError&) {
       // Bad as a study; it may still be a reference table.
     }
     try {
-      (void)blocksim::tune::read_reference_csv(path);
+      (void)blocksim::tuning::read_reference_csv(path);
     } catch (const blocksim::InputError&) {
       // Bad as a reference table; it may still be a sweep.csv.
     }
-    (void)blocksim::tune::read_sweep_csv(path, *g_sweep_spec);
+    (void)blocksim::tuning::read_sweep_csv(path, *g_sweep_spec);
   });
 }

@@ -9,7 +9,7 @@
 #include "tuning/study/phases.hpp"
 #include "util/input_error.hpp"
 
-namespace blocksim::tune {
+namespace blocksim::tuning {
 
 namespace {
 
@@ -170,4 +170,4 @@ std::map<std::pair<std::string, int>, std::map<std::string, double>> read_refere
   return out;
 }
 
-}  // namespace blocksim::tune
+}  // namespace blocksim::tuning
