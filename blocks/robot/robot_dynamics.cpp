@@ -144,6 +144,39 @@ class RobotDynamics final : public Block {
     }
   }
 
+  // Exact partials for bdf and adams: robot::fdyn_jacobian, the generic kernels over dual numbers (the
+  // derivatives of the generated code derivatives() runs, to rounding). Not with stick-slip: which joints are
+  // held is a mode, and each choice is another system. A saturated drive passes no change of its command
+  // (the limit's side at the limit itself); the encoders' rounding is piecewise constant, and without
+  // encoders q_enc is q. Coulomb friction: the derivative of the branch taken (robot/dynamics_jacobian.hpp).
+  bool provides_partials() const override { return !stick_; }
+  void partials(const BlockIo& io, Partials& d) const override {
+    const double* x = io.x().data();
+    const Eigen::Map<const Eigen::VectorXd> q(x, n_), qd(x + n_, n_);
+    robot::VectorJ tau, qdd;
+    applied(io, tau);
+    robot::MatrixJ dq, dqd, dtau;
+    if (!robot::fdyn_jacobian(*model_ptr_, q, qd, tau, qdd, dq, dqd, dtau)) return;  // derivatives() faults
+    const auto n = static_cast<Eigen::Index>(n_);
+    d.dy_dx(0).leftCols(n).setIdentity();
+    d.dy_dx(1).rightCols(n).setIdentity();
+    auto dq_enc = d.dy_dx(2);
+    auto dxdot = d.dxdot_dx();
+    dxdot.topRightCorner(n, n).setIdentity();
+    dxdot.bottomLeftCorner(n, n) = dq;
+    dxdot.bottomRightCorner(n, n) = dqd;
+    const auto cmd = io.in(0);
+    auto dapplied = d.dy_du(3, 0);
+    auto dxdot_dcmd = d.dxdot_du(0), dxdot_ddist = d.dxdot_du(1);
+    for (Eigen::Index i = 0; i < n; ++i) {
+      if (!(resolution_(i) > 0)) dq_enc(i, i) = 1;
+      const double pass = std::abs(cmd[static_cast<size_t>(i)]) < tau_max_(i) ? 1.0 : 0.0;
+      dapplied(i, i) = pass;
+      dxdot_dcmd.bottomRows(n).col(i) = pass * dtau.col(i);
+      if (dxdot_ddist.cols() == n) dxdot_ddist.bottomRows(n).col(i) = dtau.col(i);  // when tau_dist is wired
+    }
+  }
+
   // Per joint: the rate reaching zero while slipping positive (falling) or negative (rising), and, stuck,
   // how far the holding torque is past the drive's limit (rising: break away), in stick_slip's order.
   void zero_crossings(const BlockIo& io, std::span<double> g) const override {
@@ -427,7 +460,9 @@ BlockInfo robot_dynamics_info() {
           then the others again); a joint starting at rest is decided at t = 0. Surfaces of joint i (0-based,
           as --events names them): 3i its rate falling to 0 while slipping +, 3i+1 rising to 0 while slipping
           -, 3i+2 its holding torque reaching the limit while stuck. stick_slip: false keeps the sign formula
-          under every solver (dopri5 then chatters near q' = 0).)",
+          under every solver (dopri5 then chatters near q' = 0). Without stick-slip (stick_slip: false, or
+          friction: false) bdf and adams get the block's exact partials (the generic dynamics over dual
+          numbers); with it, CVODE's difference quotients.)",
       .params = robot_model_params("model", "the robot", /*required=*/true, /*with_rigid=*/false,
                                    RobotModelRole::plant),
       .sample_time = SampleTime::Continuous,
