@@ -132,6 +132,17 @@ std::string slurp(const fs::path& f) {
   return {std::istreambuf_iterator<char>(in), {}};
 }
 
+// The awkward problem's swarm after one step, saved to `file`: the text written.
+std::string saved_after_one_step(const fs::path& file) {
+  const Problem p = awkward_problem();
+  const Options o = awkward_options();
+  Swarm s(p, o);
+  ParallelEvaluator ev(1);
+  s.step(ev);
+  s.save(file);
+  return slurp(file);
+}
+
 void write(const fs::path& f, const std::string& text) {
   std::ofstream(f) << text;
 }
@@ -139,12 +150,8 @@ void write(const fs::path& f, const std::string& text) {
 TEST_F(CheckpointTest, DamagedFilesAreRefused) {
   const Problem p = awkward_problem();
   const Options o = awkward_options();
-  Swarm s(p, o);
-  ParallelEvaluator ev(1);
-  s.step(ev);
   const fs::path file = dir_ / "c.ckpt";
-  s.save(file);
-  const std::string text = slurp(file);
+  const std::string text = saved_after_one_step(file);
 
   write(file, text.substr(0, text.size() / 2));
   EXPECT_THROW(Swarm::resume(p, o, file), CheckpointError);
@@ -179,12 +186,8 @@ TEST_F(CheckpointTest, DamagedFilesAreRefused) {
 TEST_F(CheckpointTest, StatesNoSwarmHoldsAreRefusedAtTheirLine) {
   const Problem p = awkward_problem();
   const Options o = awkward_options();
-  Swarm s(p, o);
-  ParallelEvaluator ev(1);
-  s.step(ev);
   const fs::path file = dir_ / "c.ckpt";
-  s.save(file);
-  const std::string text = slurp(file);
+  const std::string text = saved_after_one_step(file);
   // Replaces the first line that starts with `key` by `line` and expects the error at that line.
   const auto refused = [&](const std::string& key, const std::string& line, const std::string& message) {
     const auto at = text.find("\n" + key) + 1;
