@@ -23,14 +23,10 @@ void prepare(const RobotModel& m, Workspace& ws, JointIn q) {
   kernels::prepare(m.jf.data(), m.n, q.data(), ws.k);
 }
 
-V3 gravity_in_frame0(const RobotModel& m) {
-  return m.base.topLeftCorner<3, 3>().transpose() * m.gravity;
-}
-
 // qd / qdd may be null (zero). kGravity: base accelerates at -g; kDrive: motor inertia and friction.
 template <bool kGravity, bool kDrive>
 void rne_prepared(const RobotModel& m, Workspace& ws, const double* qd, const double* qdd, double* tau) {
-  const kernels::Vec3<double> g0 = kGravity ? kernels::vec3(gravity_in_frame0(m)) : kernels::Vec3<double>{};
+  const kernels::Vec3<double> g0 = kGravity ? kernels::vec3(m.gravity_in_frame0()) : kernels::Vec3<double>{};
   kernels::rne<kGravity, kDrive>(m.jf.data(), m.n, ws.k, g0, qd, qdd, tau);
 }
 

@@ -49,10 +49,6 @@ void unpack(int n, const D* out, VectorJ& value, MatrixJ& dx, MatrixJ& dy, Matri
   }
 }
 
-kernels::Vec3<double> gravity_in_frame0(const RobotModel& m) {
-  return kernels::vec3(m.base.topLeftCorner<3, 3>().transpose() * m.gravity);
-}
-
 }  // namespace
 
 bool fdyn_jacobian(const RobotModel& model, JointIn q, JointIn qd, JointIn tau, VectorJ& qdd,
@@ -60,7 +56,7 @@ bool fdyn_jacobian(const RobotModel& model, JointIn q, JointIn qd, JointIn tau, 
   const int n = model.n;
   Seeded in(model, q, qd, tau);
   std::array<D, kMaxJoints> x;
-  kernels::rne<true, true>(model.jf.data(), n, in.s, gravity_in_frame0(model), in.y.data(),
+  kernels::rne<true, true>(model.jf.data(), n, in.s, kernels::vec3(model.gravity_in_frame0()), in.y.data(),
                            static_cast<const D*>(nullptr), x.data());
   for (int i = 0; i < n; ++i)
     x[static_cast<size_t>(i)] = in.z[static_cast<size_t>(i)] - x[static_cast<size_t>(i)];
@@ -76,8 +72,8 @@ void rne_jacobian(const RobotModel& model, JointIn q, JointIn qd, JointIn qdd, V
                   MatrixJ& dtau_dqd, MatrixJ& dtau_dqdd) {
   Seeded in(model, q, qd, qdd);
   std::array<D, kMaxJoints> t;
-  kernels::rne<true, true>(model.jf.data(), model.n, in.s, gravity_in_frame0(model), in.y.data(), in.z.data(),
-                           t.data());
+  kernels::rne<true, true>(model.jf.data(), model.n, in.s, kernels::vec3(model.gravity_in_frame0()),
+                           in.y.data(), in.z.data(), t.data());
   unpack(model.n, t.data(), tau, dtau_dq, dtau_dqd, dtau_dqdd);
 }
 

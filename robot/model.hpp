@@ -96,6 +96,8 @@ struct RobotModel {
   // Compiled dynamics for exactly this model (codegen::use_generated_dynamics), or nullptr: the generic
   // kernels. finalize() clears it, so a model edited and finalized again never keeps code for another one.
   const GeneratedDynamics* generated = nullptr;
+  // Gravity in frame 0, where the dynamics' recursions start (base rotation applied).
+  Eigen::Vector3d gravity_in_frame0() const { return base.topLeftCorner<3, 3>().transpose() * gravity; }
   // With `generated`: one number per distinct set of the values that code reads (the joint frames'
   // inertial and drive data), the same for two models exactly when those are the same to the bit, so a
   // result computed for one is valid for the other (robot/factors_memo.hpp). 0 otherwise.

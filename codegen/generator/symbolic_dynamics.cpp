@@ -23,7 +23,7 @@ SymbolicDynamics::SymbolicDynamics(const robot::RobotModel& model)
     dh_.push_back({l.type == robot::JointType::Revolute, c(l.a), snapped(std::cos(l.alpha)),
                    snapped(std::sin(l.alpha)), c(l.d), c(l.theta), c(l.offset)});
   }
-  const Eigen::Vector3d g0 = model.base.topLeftCorner<3, 3>().transpose() * model.gravity;
+  const Eigen::Vector3d g0 = model.gravity_in_frame0();
   gravity0_ = {c(g0.x()), c(g0.y()), c(g0.z())};
   for (int k = 0; k < n_; ++k) {
     const robot::JointFrame& j = model.jf[static_cast<size_t>(k)];

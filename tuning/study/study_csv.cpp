@@ -43,18 +43,6 @@ std::vector<std::pair<std::string, int>> split_csv_line(const std::string& line)
   return cells;
 }
 
-std::vector<std::string> read_lines(const std::string& path) {
-  std::ifstream f(path, std::ios::binary);
-  if (!f) throw InputError({path, 0, 0}, "cannot open '" + path + "'");
-  std::vector<std::string> lines;
-  std::string line;
-  while (std::getline(f, line)) {
-    if (!line.empty() && line.back() == '\r') line.pop_back();
-    lines.push_back(line);
-  }
-  return lines;
-}
-
 // The records of a CSV file with the line each starts on: a quoted cell may hold line breaks (csv_cell quotes
 // a sweep's error messages, which can have notes on further lines), so records are split at line breaks
 // outside quotes only. A "\r" before a break is dropped.
@@ -142,15 +130,15 @@ SweepTable read_sweep_csv(const std::string& path, const Spec& spec) {
 std::map<std::pair<std::string, int>, std::map<std::string, double>> read_reference_csv(
     const std::string& path) {
   std::map<std::pair<std::string, int>, std::map<std::string, double>> out;
-  const auto lines = read_lines(path);
-  if (lines.empty()) throw InputError({path, 1, 1}, "the reference table is empty");
-  const auto header = split_csv_line(lines[0]);
+  const auto records = read_records(path);
+  if (records.empty()) throw InputError({path, 1, 1}, "the reference table is empty");
+  const auto header = split_csv_line(records[0].first);
   if (header.size() < 2 || header[0].first != "controller" || header[1].first != "link")
     throw InputError({path, 1, 1}, "a reference table starts with the columns controller,link");
-  for (std::size_t r = 1; r < lines.size(); ++r) {
-    if (lines[r].empty()) continue;
-    const int line = static_cast<int>(r) + 1;
-    const auto cells = split_csv_line(lines[r]);
+  for (std::size_t r = 1; r < records.size(); ++r) {
+    const auto& [text, line] = records[r];
+    if (text.empty()) continue;
+    const auto cells = split_csv_line(text);
     if (cells.size() != header.size())
       throw InputError({path, line, 1}, "row has " + std::to_string(cells.size()) + " cells, the header " +
                                             std::to_string(header.size()));
