@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdint>
 #include <string>
 #include <utility>
 #include <vector>
@@ -61,7 +62,11 @@ class Engine {
   // The same at the state the context holds (x()), returning where the derivatives are: valid until the next
   // evaluation. For a solver that combines them as they come (rk4), without a copy.
   const double* eval_here(double t, bool outputs) {
-    if (outputs) run_outputs(run_stage_, t);
+    if (outputs) {
+      read_at_stage(true);
+      run_outputs(run_stage_, t);
+      read_at_stage(false);
+    }
     for (size_t b : stateful_) {
       Context::Slot& s = c_.slot(b);
       s.io.t = t;
@@ -170,6 +175,17 @@ class Engine {
   std::vector<char> live_;               // per block: runs in this simulation
   std::vector<OrderEntry> order_;        // execution order of the live blocks (Diagram::order())
   std::vector<OrderEntry> stage_order_;  // those a solver stage runs
+  // The stage blocks of which a stage reads fewer outputs than a major step (an encoder angle that only a
+  // sampled controller reads, at its hits): BlockIo::output_read says so at a stage (set_up_stage_reads).
+  struct StageReads {
+    size_t block;
+    std::uint64_t stage, major;  // BlockIo::out_read_ at a stage and elsewhere
+  };
+  std::vector<StageReads> stage_reads_;
+  void set_up_stage_reads();
+  void read_at_stage(bool stage) {
+    for (const StageReads& r : stage_reads_) c_.slot(r.block).io.out_read_ = stage ? r.stage : r.major;
+  }
   // The same three orders (order_, stage_order_, zc_order_) as run, one outputs() call per entry: an
   // algebraic loop's blocks replaced by one entry loop_unit_ + k for loop k, which solves it. Without loops,
   // the blocks of the entries.

@@ -51,6 +51,7 @@ Engine::Engine(Context& ctx, const SolverSpec& solver, const SolverInfo& info, c
       every_major_.push_back(b);
   }
   stage_order_ = reached_from(stateful_, run_stage_);
+  set_up_stage_reads();
   size_t widest = 0;
   for (size_t u : run_order_) {
     if (u < loop_unit_ && c_.slot(u).discrete) {
@@ -83,6 +84,25 @@ Engine::Engine(Context& ctx, const SolverSpec& solver, const SolverInfo& info, c
   }
   if (opt_.record) c_.reserve_log_rows(static_cast<size_t>(std::floor(s_.t_end / log_dt_ + 1e-9)) + 2);
   if (opt_.record_events) result_.events.reserve(1024);
+}
+
+// At a solver stage only the stage blocks run, so an output that none of them reads is read by nobody there:
+// what a scope or a discrete block reads is computed again at the next major step, before they read it. The
+// masks come from the stage order of every block (conditional subsystems only ever remove readers).
+void Engine::set_up_stage_reads() {
+  std::vector<std::uint64_t> read(c_.num_blocks(), 0);
+  std::vector<char> seen(c_.num_blocks(), 0);
+  for (const OrderEntry& e : stage_order_) {
+    for (const OutputRef& src : d_.compiled(e.block).sources) {
+      if (src.valid() && src.port < 64) read[src.block] |= std::uint64_t{1} << src.port;
+    }
+  }
+  for (const OrderEntry& e : stage_order_) {
+    if (seen[e.block]) continue;
+    seen[e.block] = 1;
+    const std::uint64_t major = c_.slot(e.block).io.out_read_;
+    if ((read[e.block] & major) != major) stage_reads_.push_back({e.block, read[e.block] & major, major});
+  }
 }
 
 // A major step's outputs are read by the scope row (at log times), the discrete blocks' updates, the

@@ -88,9 +88,11 @@ class BlockIo {
 
   std::span<const double> in(int i) const { return {in_[i], static_cast<size_t>(in_w_[i])}; }
   std::span<double> out(int i) const { return {out_[i], static_cast<size_t>(out_w_[i])}; }
-  // Whether anything in this run reads output i: an input of a block that runs, or a scope being recorded.
-  // outputs() may skip an output nothing reads (its values are then left as they were). Always true outside
-  // a simulation, and for i >= 64. A block with outputs that read only its states and feedthrough inputs
+  // Whether anything in this run reads output i: an input of a block that runs, or a scope being recorded;
+  // at a solver stage between major steps, an input of a block that runs there (scopes and discrete blocks
+  // read at major steps only). outputs() may skip an output nothing reads (its values are then left as they
+  // were), so a block whose derivatives() read one of its own outputs must compute that one regardless.
+  // Always true outside a simulation, and for i >= 64. A block with outputs that read only its states and feedthrough inputs
   // gets two outputs() calls per evaluation, the second left out when nothing reads a feedthrough output:
   // the contract at OutputPort::feedthrough says what each call must write and what derivatives() may read.
   bool output_read(int i) const { return i >= 64 || ((out_read_ >> i) & 1U) != 0; }

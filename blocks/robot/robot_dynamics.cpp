@@ -106,8 +106,9 @@ class RobotDynamics final : public Block {
     return false;
   }
 
-  // q_enc and tau_applied only when something reads them: this runs at every solver stage, and a closed
-  // loop on exact angles reads neither. q and qd in loops of their own, which the compiler turns into
+  // q_enc and tau_applied only when something reads them: this runs at every solver stage, where a closed
+  // loop on exact angles reads neither, and a sampled controller on the encoders reads q_enc only at its
+  // hits. q and qd in loops of their own, which the compiler turns into
   // two-double stores: the controller reads them right away two at a time, and a pair of single stores
   // read back as one pair stalls the load until both have retired.
   void outputs(const BlockIo& io) const override {
