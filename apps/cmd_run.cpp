@@ -1,5 +1,5 @@
 // blocksim run DIAGRAM [--set NAME=VALUE]… [--params FILE] [--out DIR] [--t-end T] [--solver M] [--dt H]
-//              [--stats] [--events FILE]
+//              [--stats] [--events FILE] [--no-scopes] [--log-queue-rows N]
 #include <fstream>
 #include <iostream>
 
@@ -55,6 +55,8 @@ void add_run_command(CLI::App& app, int& status) {
   auto quiet = std::make_shared<bool>(false);
   auto stats = std::make_shared<bool>(false);
   auto events = std::make_shared<std::string>();
+  auto no_scopes = std::make_shared<bool>(false);
+  auto queue_rows = std::make_shared<size_t>(kDefaultLogQueueRows);
   cmd->add_option("diagram", args->path, "Diagram file (YAML)")->required();
   cmd->add_option("--set", args->sets, "Override a parameter: NAME=VALUE or BLOCK.PARAM=VALUE (repeatable)");
   cmd->add_option("--params", args->params_file,
@@ -71,6 +73,13 @@ void add_run_command(CLI::App& app, int& status) {
                 "the solve's wall time");
   cmd->add_option("--events", *events,
                   "Write every zero-crossing event to FILE (CSV: t,block,surface,direction)");
+  cmd->add_flag("--no-scopes", *no_scopes,
+                "Record no scope and write no file (the run's cost without logging)");
+  cmd->add_option("--log-queue-rows", *queue_rows,
+                  "Rows each scope may have queued for the writer thread before the simulation waits (its "
+                  "memory: N x (columns) x 8 bytes)")
+      ->default_val(kDefaultLogQueueRows)
+      ->check(CLI::Range(size_t{2}, size_t{1} << 30));
   cmd->callback([=, &status] {
     status = guarded([&] {
       const ParameterSet set = overrides_of(*args);
@@ -80,10 +89,13 @@ void add_run_command(CLI::App& app, int& status) {
       Context ctx(diagram);
       const std::string dir = output_dir(*out, diagram->name());
       RunOptions options;
-      options.stream_dir = dir;  // scopes stream to DIR/FILE.partial as the run goes
+      options.stream_dir =
+          dir;  // scopes stream to DIR/FILE.partial as the run goes, on a thread of their own
+      options.record = !*no_scopes;
+      options.log_queue_rows = *queue_rows;
       options.record_events = !events->empty();
       const RunResult r = simulate(ctx, spec, options);
-      const auto written = write_scopes(ctx, dir, r.ok);
+      const auto written = *no_scopes ? std::vector<WrittenScope>{} : write_scopes(ctx, dir, r.ok);
       if (!events->empty()) write_events(*events, *diagram, r);  // also for a failed run: what led there
       if (*stats) print_stats(r.stats, spec.method);
       if (!r.ok) {
@@ -99,7 +111,11 @@ void add_run_command(CLI::App& app, int& status) {
             std::cout << (i ? ", " : "; final ") << w.labels[i] << "=" << format_number(w.last[i]);
           std::cout << "\n";
         }
-        if (written.empty()) std::cout << "(the diagram has no scope; nothing written)\n";
+        if (*no_scopes) {
+          std::cout << "(--no-scopes: nothing written)\n";
+        } else if (written.empty()) {
+          std::cout << "(the diagram has no scope; nothing written)\n";
+        }
       }
       return 0;
     });

@@ -134,21 +134,23 @@ const ScopeLog* Context::log(const std::string& scope_block) const {
 
 void Context::reserve_log_rows(size_t rows) {
   for (auto& l : logs_) {
-    if (l.enabled && !l.stream) l.data.reserve(rows * static_cast<size_t>(l.width + 1));
+    if (l.enabled && l.stream < 0) l.data.reserve(rows * static_cast<size_t>(l.width + 1));
   }
 }
 
-void Context::record(double t) {
+bool Context::record(double t) {
   for (auto& l : logs_) {
     if (!l.enabled) continue;
     const Slot& s = slots_[l.block];
     const size_t ni = diagram_->input_widths(l.block).size();
-    if (l.stream) {
-      l.stream->begin_row(t);
+    if (l.stream >= 0) {  // a copy into the writer thread's queue; the text is made there
+      const size_t k = static_cast<size_t>(l.stream);
+      double* row = log_thread_->row(k);
+      *row++ = t;
       for (size_t i = 0; i < ni; ++i) {
-        for (double v : s.io.in(static_cast<int>(i))) l.stream->value(v);
+        for (double v : s.io.in(static_cast<int>(i))) *row++ = v;
       }
-      l.stream->end_row();
+      log_thread_->commit_row(k);
       continue;
     }
     l.data.push_back(t);
@@ -156,21 +158,42 @@ void Context::record(double t) {
       for (double v : s.io.in(static_cast<int>(i))) l.data.push_back(v);
     }
   }
+  return !log_thread_ || !log_thread_->failed();
 }
 
-void Context::open_streams(const std::string& dir) {
+void Context::open_streams(const std::string& dir, size_t queue_rows, const LogWriterFactory& make_writer) {
+  close_streams();
+  log_thread_.reset();
+  std::vector<ScopeLogThread::Scope> scopes;
   for (auto& l : logs_) {
-    l.stream.reset();
+    l.stream = -1;
     if (dir.empty() || !l.enabled) continue;
-    l.stream = std::make_unique<CsvStream>();
-    l.stream->open((std::filesystem::path(dir) / l.file).string() + ".partial", l.labels);
+    ScopeLogThread::Scope scope;
+    scope.name = diagram_->block(l.block).name;
+    scope.path = (std::filesystem::path(dir) / l.file).string() + ".partial";
+    scope.columns = static_cast<size_t>(l.width) + 1;
+    scope.writer = make_writer ? make_writer(l) : make_log_writer(LogFormat::Csv);
+    scope.writer->open(scope.path, scope.name, l.labels);  // throws: no log streams, no thread
+    scopes.push_back(std::move(scope));
   }
+  int k = 0;
+  for (auto& l : logs_) {
+    if (!dir.empty() && l.enabled) l.stream = k++;
+  }
+  if (!scopes.empty()) log_thread_ = std::make_unique<ScopeLogThread>(std::move(scopes), queue_rows);
 }
 
 void Context::close_streams() {
-  for (auto& l : logs_) {
-    if (l.stream) l.stream->close();
+  if (log_thread_) log_thread_->finish();
+}
+
+std::string Context::stream_error() const {
+  if (!log_thread_) return "";
+  for (size_t k = 0; k < log_thread_->scopes(); ++k) {
+    std::string why = log_thread_->error(k);
+    if (!why.empty()) return "scope '" + log_thread_->scope(k).name + "': " + why;
   }
+  return "";
 }
 
 std::vector<std::vector<double>>& Context::work(size_t vectors) {

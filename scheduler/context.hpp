@@ -2,15 +2,20 @@
 // Everything that changes during one run of a Diagram: block instances built from this run's parameters, one
 // contiguous buffer for all signals (ports are views into it), continuous and discrete states, sample-hit
 // counters and the scope logs. One Context per thread; reset() restores the initial state exactly.
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
 
 #include "robot/factors_memo.hpp"
 #include "scheduler/diagram.hpp"
-#include "scheduler/scope_stream.hpp"
+#include "scheduler/scope_log_thread.hpp"
 
 namespace blocksim {
+
+// RunOptions::log_queue_rows, `blocksim run --log-queue-rows`: rows each streamed scope may have queued for
+// its writer thread before the simulation waits.
+inline constexpr size_t kDefaultLogQueueRows = size_t{1} << 14;
 
 struct ScopeLog {
   size_t block = 0;
@@ -19,9 +24,10 @@ struct ScopeLog {
   int width = 0;                    // columns after t
   std::vector<double> data;         // row-major: t, values…; capacity reserved for the whole run
   bool enabled = true;              // record() fills it (simulate() sets this from RunOptions::scopes)
-  // Set while a run streams this log to its CSV file (RunOptions::stream_dir): record() writes the rows there
-  // and `data` stays empty. write_scopes() finishes the file.
-  std::unique_ptr<CsvStream> stream;
+  // While a run streams this log to its file (RunOptions::stream_dir): its index in the Context's
+  // ScopeLogThread, where record() copies the rows (`data` stays empty); -1 otherwise. write_scopes()
+  // finishes the file.
+  int stream = -1;
   size_t rows() const { return width + 1 > 0 ? data.size() / static_cast<size_t>(width + 1) : 0; }
   double at(size_t row, int col) const {
     return data[row * static_cast<size_t>(width + 1) + static_cast<size_t>(col)];
@@ -67,11 +73,22 @@ class Context {
   const std::vector<ScopeLog>& logs() const { return logs_; }
   const ScopeLog* log(const std::string& scope_block) const;  // by block name (or file stem), null if none
   void reserve_log_rows(size_t rows);
-  void record(double t);  // appends one row to every enabled scope log (or its stream)
-  // Streams every enabled log to DIR/FILE.partial (header written now); the others, and every log when `dir`
-  // is empty, record in memory. Throws std::runtime_error when a file cannot be created.
-  void open_streams(const std::string& dir);
-  void close_streams();  // writes out and closes the streams; their logs keep the results for write_scopes
+  // Appends one row to every enabled scope log (or its stream). False once a stream's writer has failed
+  // (stream_error() says why): the run must stop.
+  bool record(double t);
+  // Makes the LogWriter of a streamed log (tests decorate the CSV one); empty: make_log_writer(Csv).
+  using LogWriterFactory = std::function<std::unique_ptr<LogWriter>(const ScopeLog&)>;
+  // Streams every enabled log to DIR/FILE.partial through one writer thread (ScopeLogThread, at most
+  // `queue_rows` rows queued per log); the others, and every log when `dir` is empty, record in memory and no
+  // thread is started. Throws std::runtime_error when a file cannot be created.
+  void open_streams(const std::string& dir, size_t queue_rows = kDefaultLogQueueRows,
+                    const LogWriterFactory& make_writer = {});
+  // Writes out what is queued, closes the files and joins the writer thread; the results stay for
+  // write_scopes (log_thread()). Never throws.
+  void close_streams();
+  const ScopeLogThread* log_thread() const { return log_thread_.get(); }  // null when nothing streams
+  // "scope 'NAME': WHY" of the first streamed log whose writer failed; "" while none did.
+  std::string stream_error() const;
 
   // Solver scratch space, allocated once here so the step loop never allocates.
   std::vector<std::vector<double>>& work(size_t vectors);
@@ -97,6 +114,7 @@ class Context {
   std::vector<std::vector<double>> work_;
   std::vector<LoopSolver> loops_;
   robot::FactorsMemo memo_;
+  std::unique_ptr<ScopeLogThread> log_thread_;  // last member: joined before the rest goes
 };
 
 }  // namespace blocksim

@@ -1,36 +1,38 @@
 #include "scheduler/scope_writer.hpp"
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <stdexcept>
 
-#include "util/csv_table.hpp"
-#include "util/number_format.hpp"
+#include "scheduler/csv_log_writer.hpp"
 
 namespace blocksim {
 
 namespace fs = std::filesystem;
 
 void write_csv(const ScopeLog& log, const std::string& path) {
-  std::FILE* f = std::fopen(path.c_str(), "wb");
-  if (!f) throw std::runtime_error("cannot write '" + path + "'");
-  std::string line = "t";
-  for (const auto& l : log.labels) line.append(",").append(csv_cell(l));
-  line += '\n';
-  const size_t cols = static_cast<size_t>(log.width) + 1;
-  bool ok = std::fwrite(line.data(), 1, line.size(), f) == line.size();
-  for (size_t r = 0; ok && r < log.rows(); ++r) {
-    line.clear();
-    for (size_t c = 0; c < cols; ++c) {
-      if (c) line += ',';
-      append_number(line, log.data[r * cols + c]);
-    }
-    line += '\n';
-    ok = std::fwrite(line.data(), 1, line.size(), f) == line.size();
-  }
-  ok = (std::fclose(f) == 0) && ok;
-  if (!ok) throw std::runtime_error("error while writing '" + path + "' (disk full?)");
+  CsvLogWriter w;
+  w.open(path, "", log.labels);
+  const bool ok = w.append(log.data.data(), log.rows()) && w.close();
+  if (!ok) throw std::runtime_error(w.error());
 }
+
+namespace {
+// Complete rows in a scope's CSV file left by a writer that failed (its header is not a row).
+size_t rows_in_file(const std::string& path) {
+  std::error_code ec;
+  if (!fs::is_regular_file(path, ec)) return 0;  // /dev/full and the like
+  std::FILE* f = std::fopen(path.c_str(), "rb");
+  if (!f) return 0;
+  size_t lines = 0;
+  char buf[1 << 16];
+  for (size_t n; (n = std::fread(buf, 1, sizeof buf, f)) > 0;)
+    lines += static_cast<size_t>(std::count(buf, buf + n, '\n'));
+  std::fclose(f);
+  return lines > 0 ? lines - 1 : 0;
+}
+}  // namespace
 
 std::vector<WrittenScope> write_scopes(const Context& ctx, const std::string& out_dir, bool run_ok) {
   std::vector<WrittenScope> out;
@@ -39,13 +41,20 @@ std::vector<WrittenScope> write_scopes(const Context& ctx, const std::string& ou
     const std::string partial = final_path.string() + ".partial";
     WrittenScope w;
     w.labels = log.labels;
-    if (const CsvStream* s = log.stream.get()) {  // streamed during the run: the file is there already
-      if (s->path() != partial)
-        throw std::logic_error("scope file '" + s->path() + "' was streamed elsewhere than '" + partial +
-                               "'");
-      if (!s->ok()) throw std::runtime_error("error while writing '" + partial + "' (disk full?)");
-      w.rows = s->rows();
-      if (w.rows > 0) w.last = s->last();
+    if (log.stream >= 0) {  // streamed during the run: the file is there already
+      const ScopeLogThread& t = *ctx.log_thread();
+      const size_t k = static_cast<size_t>(log.stream);
+      if (t.scope(k).path != partial)
+        throw std::logic_error("scope file '" + t.scope(k).path + "' was streamed elsewhere than '" +
+                               partial + "'");
+      if (const std::string why = t.error(k); !why.empty()) {
+        // simulate() failed the run with this error; the file keeps the rows its writer wrote.
+        if (run_ok) throw std::runtime_error(why);
+        w.rows = rows_in_file(partial);
+      } else {
+        w.rows = t.rows(k);
+        if (w.rows > 0) w.last.assign(t.last_row(k) + 1, t.last_row(k) + 1 + log.width);
+      }
     } else {
       fs::create_directories(final_path.parent_path());
       write_csv(log, partial);

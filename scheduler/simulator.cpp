@@ -16,7 +16,7 @@ namespace blocksim {
 Engine::Engine(Context& ctx, const SolverSpec& solver, const SolverInfo& info, const RunOptions& options)
     : c_(ctx), d_(ctx.diagram()), s_(solver), info_(info), opt_(options) {
   select_scopes();
-  c_.open_streams(opt_.record ? opt_.stream_dir : std::string());
+  c_.open_streams(opt_.record ? opt_.stream_dir : std::string(), opt_.log_queue_rows, opt_.log_writer);
   order_ = live_order();
   log_dt_ = s_.log_dt > 0 ? s_.log_dt : s_.dt;
   log_grid_ = Grid(log_dt_);
@@ -56,7 +56,8 @@ Engine::Engine(Context& ctx, const SolverSpec& solver, const SolverInfo& info, c
     if (u < loop_unit_ && c_.slot(u).discrete) {
       const Context::Slot& s = c_.slot(u);
       size_t width = 0;
-      for (size_t i = 0; i < c_.block(u).output_ports().size(); ++i) width += static_cast<size_t>(s.io.out_w_[i]);
+      for (size_t i = 0; i < c_.block(u).output_ports().size(); ++i)
+        width += static_cast<size_t>(s.io.out_w_[i]);
       widest = std::max(widest, width);
       continue;
     }
@@ -297,7 +298,8 @@ void Engine::major_outputs(double t) {
 
 void Engine::copy_outputs(size_t b, double* to) const {
   const BlockIo& io = c_.slot(b).io;
-  for (size_t i = 0; i < c_.block(b).output_ports().size(); ++i) to = std::copy_n(io.out_[i], io.out_w_[i], to);
+  for (size_t i = 0; i < c_.block(b).output_ports().size(); ++i)
+    to = std::copy_n(io.out_[i], io.out_w_[i], to);
 }
 
 bool Engine::outputs_differ(size_t b, const double* from) const {
@@ -377,7 +379,10 @@ bool Engine::major(double t, bool force_row) {
 }
 
 bool Engine::log_row(double t) {
-  c_.record(t);
+  if (!c_.record(t)) {  // a scope's writer thread could not write (disk full): the run stops here
+    fail(c_.stream_error(), "");
+    return false;
+  }
   while (log_grid_.at(next_log_) <= t + tol_) ++next_log_;
   if (opt_.monitor != nullptr && !opt_.monitor->keep_going(c_, t)) {
     fail("stopped by its monitor at t=" + format_number(t), "");
@@ -556,8 +561,20 @@ RunResult simulate(Context& ctx, const SolverSpec& solver, const RunOptions& opt
   const SolverInfo* s = find_solver(solver.method);
   if (s == nullptr) throw std::logic_error("no solver '" + solver.method + "'");  // validate_solver said ok
   Engine engine(ctx, solver, *s, options);
-  const RunResult r = engine.run();
+  RunResult r;
+  try {
+    r = engine.run();
+  } catch (...) {
+    ctx.close_streams();  // joins the writer thread on every path
+    throw;
+  }
   ctx.close_streams();
+  if (const ScopeLogThread* logs = ctx.log_thread()) r.log_waits = logs->waits();
+  // The last rows are written when the streams close: an error there fails the run too.
+  if (const std::string why = ctx.stream_error(); !why.empty() && r.message.find(why) == std::string::npos) {
+    r.message = r.ok ? why : r.message + "; " + why;
+    r.ok = false;
+  }
   return r;
 }
 

@@ -41,8 +41,13 @@ struct RunOptions {
   // Non-empty: the recorded scopes stream their rows to STREAM_DIR/FILE.partial as the run goes, in bounded
   // memory (`blocksim run`), instead of keeping them in their logs (which stay empty, so a monitor sees no
   // rows); write_scopes(ctx, STREAM_DIR, ok) then renames the files. Empty (the tuner): logs in memory.
+  // The rows go to their files on one writer thread per run (scheduler/scope_log_thread.hpp); the simulation
+  // waits only when a scope has log_queue_rows rows queued (>= 2; the queue's memory, fixed at the start).
+  // An error of a writer (disk full) stops the run with "scope 'NAME': WHY".
   std::string stream_dir;
-  bool record_events = false;  // keep every event in RunResult::events
+  size_t log_queue_rows = kDefaultLogQueueRows;
+  Context::LogWriterFactory log_writer;  // tests: a writer that is slow or fails; empty: CSV
+  bool record_events = false;            // keep every event in RunResult::events
 };
 
 // What a run cost, for `blocksim run --stats` (every solver fills what it has; the others stay 0).
@@ -78,6 +83,7 @@ struct RunResult {
   double t = 0;          // time reached
   SolverStats stats;
   std::vector<EventRecord> events;  // filled when RunOptions::record_events
+  long long log_waits = 0;  // times the simulation waited for the scope writer thread (its queue was full)
 };
 
 // Throws InputError where the settings do not suit the diagram (a discrete period that is not a multiple of a

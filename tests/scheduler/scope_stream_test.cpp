@@ -1,15 +1,19 @@
-// Streamed scopes (RunOptions::stream_dir, what `blocksim run` does): the rows go to FILE.partial as the run
-// goes, through a fixed buffer, and the file is the one write_scopes writes from an in-memory log, byte for
-// byte; a run that fails mid-way leaves FILE.partial, valid CSV up to its last complete row.
+// Streamed scopes (RunOptions::stream_dir, what `blocksim run` does): the rows go through the writer thread
+// (scheduler/scope_log_thread.hpp) to FILE.partial as the run goes, and the file is, byte for byte, both the
+// one write_scopes writes from an in-memory log and the one the writer of before the thread wrote (kept below
+// as reference_csv, an independent copy); a run that fails mid-way leaves FILE.partial, valid CSV up to its
+// last complete row.
 #include <gtest/gtest.h>
 
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 
+#include "scheduler/csv_log_writer.hpp"
 #include "scheduler/scope_writer.hpp"
-#include "util/csv_table.hpp"
 #include "tests/support/run_helpers.hpp"
+#include "util/csv_table.hpp"
+#include "util/number_format.hpp"
 
 namespace blocksim {
 namespace {
@@ -18,24 +22,51 @@ using testing::TempDir;
 
 using testing::read_file;
 
-// Runs `d` once in memory (written to DIR/mem) and once streamed (to DIR/stream); returns both results.
+// The CSV text of a log as the writer before the writer thread made it (scope_writer.cpp's write_csv at
+// 9513a92), kept here unchanged as the reference the CSV bytes are held to: csv_cell for the labels,
+// append_number for the numbers, a line per row.
+std::string reference_csv(const ScopeLog& log) {
+  std::string text = "t";
+  for (const auto& l : log.labels) text.append(",").append(csv_cell(l));
+  text += '\n';
+  const size_t cols = static_cast<size_t>(log.width) + 1;
+  for (size_t r = 0; r < log.rows(); ++r) {
+    for (size_t c = 0; c < cols; ++c) {
+      if (c) text += ',';
+      append_number(text, log.data[r * cols + c]);
+    }
+    text += '\n';
+  }
+  return text;
+}
+
+// Runs `d` once in memory (written to DIR/mem) and once streamed (to DIR/stream); returns both results and
+// the reference text of each in-memory log.
 struct Both {
   RunResult memory, streamed;
   std::vector<WrittenScope> memory_files, streamed_files;
+  std::vector<std::string> reference;
 };
 
-Both run_both(const std::shared_ptr<const Diagram>& d, const TempDir& dir) {
+Both run_both(const std::shared_ptr<const Diagram>& d, const TempDir& dir, const SolverSpec& solver,
+              size_t queue_rows = kDefaultLogQueueRows) {
   Both b;
   Context mem(d);
-  b.memory = simulate(mem, d->solver());
+  b.memory = simulate(mem, solver);
+  for (const auto& log : mem.logs()) b.reference.push_back(reference_csv(log));
   b.memory_files = write_scopes(mem, dir.file("mem"), b.memory.ok);
   Context str(d);
   RunOptions opt;
   opt.stream_dir = dir.file("stream");
-  b.streamed = simulate(str, d->solver(), opt);
+  opt.log_queue_rows = queue_rows;
+  b.streamed = simulate(str, solver, opt);
   for (const auto& log : str.logs()) EXPECT_EQ(log.data.size(), 0u) << "a streamed log keeps no rows";
   b.streamed_files = write_scopes(str, dir.file("stream"), b.streamed.ok);
   return b;
+}
+
+Both run_both(const std::shared_ptr<const Diagram>& d, const TempDir& dir) {
+  return run_both(d, dir, d->solver());
 }
 
 void expect_same_files(const Both& b) {
@@ -48,10 +79,11 @@ void expect_same_files(const Both& b) {
     const std::string mem_text = read_file(m.path), str_text = read_file(s.path);
     EXPECT_GT(mem_text.size(), 0u);
     EXPECT_TRUE(mem_text == str_text) << m.path << " and " << s.path << " differ";
+    EXPECT_TRUE(str_text == b.reference.at(i)) << s.path << " differs from the reference writer's text";
   }
 }
 
-// Vector and scalar inputs, default and given labels, a file in a subfolder; more than CsvStream::kBuffer
+// Vector and scalar inputs, default and given labels, a file in a subfolder; more than CsvLogWriter::kBuffer
 // bytes per file, so the buffer is written out many times during the run.
 const char* kTwoScopes = R"(name: two
 solver: {method: dopri5, t_end: 40.0, log_dt: 0.001, rtol: 1.0e-8, atol: 1.0e-10}
@@ -73,7 +105,7 @@ TEST(ScopeStream, StreamedFileEqualsTheInMemoryOneByteForByte) {
   ASSERT_TRUE(b.streamed.ok) << b.streamed.message;
   expect_same_files(b);
   EXPECT_EQ(b.streamed_files.at(0).rows, 40001u);
-  EXPECT_GT(read_file(b.streamed_files.at(0).path).size(), 4 * CsvStream::kBuffer);
+  EXPECT_GT(read_file(b.streamed_files.at(0).path).size(), 4 * CsvLogWriter::kBuffer);
   EXPECT_EQ(b.streamed_files.at(1).path, dir.file("stream") + "/sub/b.csv");
   EXPECT_FALSE(std::filesystem::exists(dir.file("stream") + "/sub/b.csv.partial"));
 }
@@ -86,6 +118,36 @@ TEST(ScopeStream, EveryExampleDiagramStreamsTheSameBytes) {
     ASSERT_TRUE(b.streamed.ok) << name << ": " << b.streamed.message;
     expect_same_files(b);
   }
+}
+
+// Every diagram of diagrams/ that loads and has a scope (the others are tune, sweep and study specs, robot
+// files, subsystems), run to at most t = 0.5 s (many runs, under AddressSanitizer too), with a small queue so
+// that the rows cross many blocks: the streamed bytes are the reference writer's, for a failed run as well.
+TEST(ScopeStream, EveryDiagramInTheRepositoryStreamsTheReferenceBytes) {
+  namespace fs = std::filesystem;
+  size_t diagrams = 0, rows = 0;
+  for (const auto& entry : fs::recursive_directory_iterator(BLOCKSIM_SOURCE_DIR "/diagrams")) {
+    if (entry.path().extension() != ".yaml") continue;
+    std::shared_ptr<const Diagram> d;
+    try {
+      d = Diagram::load(entry.path().string());
+    } catch (const std::exception&) {
+      continue;  // not a diagram
+    }
+    Context probe(d);
+    if (probe.logs().empty()) continue;
+    SolverSpec solver = d->solver();
+    solver.t_end = std::min(solver.t_end, 0.5);
+    TempDir dir;
+    SCOPED_TRACE(entry.path().string());
+    const Both b = run_both(d, dir, solver, 64);
+    EXPECT_EQ(b.memory.ok, b.streamed.ok) << b.memory.message << " / " << b.streamed.message;
+    expect_same_files(b);
+    ++diagrams;
+    for (const auto& w : b.streamed_files) rows += w.rows;
+  }
+  EXPECT_GE(diagrams, 25u) << "the diagrams of diagrams/ no longer load?";
+  EXPECT_GT(rows, 10000u);
 }
 
 // A label with a comma or a quote is one quoted header cell, in memory and streamed alike, and the CSV reader
@@ -144,7 +206,8 @@ TEST(ScopeStream, UnrecordedScopesAndLaterInMemoryRunsAreUnaffected) {
   // The same Context run again without streaming records in memory.
   ASSERT_TRUE(simulate(ctx, d->solver()).ok);
   EXPECT_EQ(ctx.logs().at(0).rows(), 40001u);
-  EXPECT_EQ(ctx.logs().at(1).stream, nullptr);
+  EXPECT_EQ(ctx.logs().at(1).stream, -1);
+  EXPECT_EQ(ctx.log_thread(), nullptr) << "an in-memory run starts no writer thread";
 }
 
 }  // namespace
