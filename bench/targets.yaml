@@ -127,6 +127,19 @@ sections:
       - {figure: "mpirun -np 2, 1 thread per rank", value: "mpirun -np 2, 1 thread per rank",
          baseline: "1 process x 1 thread", target: "ratio >= 1.8"}
 
+  # scripts/log_bench.sh: the 60 s six-joint ISMC as a whole `blocksim run` process, its three scopes written
+  # as CSV (on the writer thread) against --no-scopes; runs per second of wall time, the best of the
+  # alternating runs. The issue's target (25): recording costs at most a fifth of the run's speed.
+  - name: logs
+    title: Logging cost (scripts/log_bench.sh, ismc_6dof.yaml --t-end 60, whole process; runs/s)
+    value: runs/s
+    baseline: no scopes
+    defaults: {file: log_bench.json, key: runs_per_s, best: max}
+    digits: 2
+    figures:
+      - {figure: "no scopes", value: "no scopes"}
+      - {figure: "CSV, 3 scopes at 1 ms", value: "csv", baseline: "no scopes", target: "ratio >= 0.8"}
+
   # scripts/stiff_bench.sh's tables in out/bench/stiff/ (a header line, then rows; "-": not measured): CVODE
   # called directly (bench/cvode_plain.cpp), SciPy's solve_ivp (bench/scipy_stiff.py) and blocksim's bdf
   # (blocksim.txt: solve_ms, the best of 20 solves in one process; process_ms, the best whole `blocksim run`).

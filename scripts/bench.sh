@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # make bench: runs every Google Benchmark program of BUILD_DIR/bench, writing its raw JSON to out/bench/<name>.json,
-# runs the step-allocation test, the MPI tuning (scripts/mpi_bench.sh) and stiff-solver (scripts/stiff_bench.sh)
-# comparisons, then prints the figures against their targets (BUILD_DIR/bin/bench_report over out/bench/ and
+# runs the step-allocation test, the MPI tuning (scripts/mpi_bench.sh), logging cost (scripts/log_bench.sh) and
+# stiff-solver (scripts/stiff_bench.sh) comparisons, then prints the figures against their targets (BUILD_DIR/bin/bench_report over out/bench/ and
 # bench/targets.yaml). Figures are machine-specific: they are printed, never committed or asserted.
 # Usage: scripts/bench.sh BUILD_DIR   (BENCH_FILTER=REGEX: only those benchmarks, e.g. for a quick try;
 # BENCH_MIN_TIME=0.01: shorter runs, in seconds)
@@ -53,6 +53,9 @@ fi
 # out/bench/mpi_bench.json; its table is printed below with the others.
 echo
 BENCH_TABLE=0 scripts/mpi_bench.sh "$build" || status=1
+# What logging costs a whole run: CSV scopes against none (scripts/log_bench.sh), into out/bench/log_bench.json.
+echo
+BENCH_TABLE=0 scripts/log_bench.sh "$build" || status=1
 # Stiff problems: blocksim's bdf against CVODE called directly and SciPy (skipped rows, saying so, without
 # the bdf solver, cvode_plain or SciPy).
 echo
