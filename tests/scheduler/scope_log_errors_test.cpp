@@ -141,5 +141,24 @@ TEST(ScopeLogErrors, BlocksimRunExitsOneNamingTheScopeAndTheError) {
       << p.err;
 }
 
+// The queue's setting is checked like every command-line input (exit 2); --no-scopes writes nothing.
+TEST(ScopeLogErrors, TheQueueSettingIsCheckedAndNoScopesWritesNothing) {
+  TempDir dir;
+  dir.write("d.yaml", short_blow_up("0.01"));
+  const auto bad =
+      testing::run_blocksim({"run", dir.file("d.yaml"), "--out", dir.file("out"), "--log-queue-rows", "1"});
+  EXPECT_EQ(bad.status, 2) << bad.err;
+  EXPECT_NE(bad.err.find("--log-queue-rows"), std::string::npos) << bad.err;
+  const auto none =
+      testing::run_blocksim({"run", dir.file("d.yaml"), "--out", dir.file("out"), "--no-scopes"});
+  EXPECT_EQ(none.status, 0) << none.err;
+  EXPECT_EQ(none.out, "(--no-scopes: nothing written)\n");
+  EXPECT_FALSE(std::filesystem::exists(dir.file("out/y.csv")));
+  const auto small = testing::run_blocksim(
+      {"run", dir.file("d.yaml"), "--out", dir.file("out"), "--log-queue-rows", "2", "-q"});
+  EXPECT_EQ(small.status, 0) << small.err;
+  EXPECT_EQ(testing::csv_rows(read_file(dir.file("out/y.csv")), "t,y"), 51u);
+}
+
 }  // namespace
 }  // namespace blocksim

@@ -5,6 +5,7 @@
 // last complete row.
 #include <gtest/gtest.h>
 
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -146,6 +147,7 @@ TEST(ScopeStream, EveryDiagramInTheRepositoryStreamsTheReferenceBytes) {
     ++diagrams;
     for (const auto& w : b.streamed_files) rows += w.rows;
   }
+  std::printf("[ diagrams ] %zu diagrams with scopes, %zu rows streamed\n", diagrams, rows);
   EXPECT_GE(diagrams, 25u) << "the diagrams of diagrams/ no longer load?";
   EXPECT_GT(rows, 10000u);
 }
