@@ -187,11 +187,13 @@ void Context::close_streams() {
   if (log_thread_) log_thread_->finish();
 }
 
-std::string Context::stream_error() const {
+std::string Context::stream_error(std::string* scope) const {
   if (!log_thread_) return "";
   for (size_t k = 0; k < log_thread_->scopes(); ++k) {
     std::string why = log_thread_->error(k);
-    if (!why.empty()) return "scope '" + log_thread_->scope(k).name + "': " + why;
+    if (why.empty()) continue;
+    if (scope) *scope = log_thread_->scope(k).name;
+    return "scope '" + log_thread_->scope(k).name + "': " + why;
   }
   return "";
 }

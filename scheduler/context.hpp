@@ -87,8 +87,9 @@ class Context {
   // write_scopes (log_thread()). Never throws.
   void close_streams();
   const ScopeLogThread* log_thread() const { return log_thread_.get(); }  // null when nothing streams
-  // "scope 'NAME': WHY" of the first streamed log whose writer failed; "" while none did.
-  std::string stream_error() const;
+  // "scope 'NAME': WHY" of the first streamed log whose writer failed, its block's name in `scope` if
+  // given; "" while none did.
+  std::string stream_error(std::string* scope = nullptr) const;
 
   // Solver scratch space, allocated once here so the step loop never allocates.
   std::vector<std::vector<double>>& work(size_t vectors);

@@ -400,7 +400,9 @@ bool Engine::major(double t, bool force_row) {
 
 bool Engine::log_row(double t) {
   if (!c_.record(t)) {  // a scope's writer thread could not write (disk full): the run stops here
-    fail(c_.stream_error(), "");
+    std::string scope;
+    const std::string why = c_.stream_error(&scope);
+    fail(why + " (the run stopped at t=" + format_number(t) + ")", scope);
     return false;
   }
   while (log_grid_.at(next_log_) <= t + tol_) ++next_log_;
@@ -591,8 +593,11 @@ RunResult simulate(Context& ctx, const SolverSpec& solver, const RunOptions& opt
   ctx.close_streams();
   if (const ScopeLogThread* logs = ctx.log_thread()) r.log_waits = logs->waits();
   // The last rows are written when the streams close: an error there fails the run too.
-  if (const std::string why = ctx.stream_error(); !why.empty() && r.message.find(why) == std::string::npos) {
-    r.message = r.ok ? why : r.message + "; " + why;
+  std::string scope;
+  if (const std::string why = ctx.stream_error(&scope); !why.empty() && r.message.find(why) == std::string::npos) {
+    const std::string when = why + " (writing the last rows at t=" + format_number(r.t) + ")";
+    r.message = r.ok ? when : r.message + "; " + when;
+    if (r.ok) r.block = scope;
     r.ok = false;
   }
   return r;

@@ -58,7 +58,9 @@ TEST(ScopeLogErrors, AFailingWriterStopsTheRunNamingTheScope) {
   opt.log_writer = [](const ScopeLog&) { return std::make_unique<FailingWriter>(5000); };
   const RunResult r = simulate(ctx, d->solver(), opt);
   ASSERT_FALSE(r.ok);
-  EXPECT_EQ(r.message, "scope 'scope': injected: No space left on device");
+  EXPECT_EQ(r.message.rfind("scope 'scope': injected: No space left on device (the run stopped at t=", 0), 0u)
+      << r.message;
+  EXPECT_EQ(r.block, "scope");
   EXPECT_LT(r.t, 0.5) << "the run went on after its writer failed";
   const auto written = write_scopes(ctx, dir.file("out"), r.ok);
   ASSERT_EQ(written.size(), 1u);
@@ -116,8 +118,14 @@ TEST(ScopeLogErrors, DevFullStopsTheRun) {
     opt.stream_dir = dir.file("out");
     const RunResult r = simulate(ctx, d->solver(), opt);
     ASSERT_FALSE(r.ok) << dt;
-    EXPECT_EQ(r.message,
-              "scope 'scope': cannot write '" + dir.file("out/y.csv.partial") + "': No space left on device");
+    // Many rows: the run stops after the failed write-out; a few: they are written when the file closes.
+    const std::string why = "scope 'scope': cannot write '" + dir.file("out/y.csv.partial") +
+                            "': No space left on device (";
+    EXPECT_EQ(r.message.rfind(why, 0), 0u) << r.message;
+    EXPECT_NE(r.message.find(std::string(dt) == "0.01" ? "writing the last rows at t=0.5)" : "stopped at t="),
+              std::string::npos)
+        << r.message;
+    EXPECT_EQ(r.block, "scope");
     const auto written = write_scopes(ctx, dir.file("out"), r.ok);
     EXPECT_EQ(written.at(0).rows, 0u);
     EXPECT_FALSE(std::filesystem::exists(dir.file("out/y.csv")));
@@ -133,7 +141,7 @@ TEST(ScopeLogErrors, BlocksimRunExitsOneNamingTheScopeAndTheError) {
   const auto p = testing::run_blocksim({"run", dir.file("d.yaml"), "--out", dir.file("out")});
   EXPECT_EQ(p.status, 1) << p.err;
   EXPECT_NE(p.err.find("error: scope 'scope': cannot write '" + dir.file("out/y.csv.partial") +
-                       "': No space left on device\n"),
+                       "': No space left on device (the run stopped at t="),
             std::string::npos)
       << p.err;
   EXPECT_NE(p.err.find("note: kept " + dir.file("out/y.csv.partial") + " (0 complete rows)"),
