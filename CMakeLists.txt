@@ -59,12 +59,45 @@ endforeach()
 find_path(BLOCKSIM_FFTW_INCLUDE fftw3.h REQUIRED)
 find_library(BLOCKSIM_FFTW NAMES libfftw3.a fftw3 REQUIRED)
 find_library(BLOCKSIM_YAML_CPP_ARCHIVE NAMES libyaml-cpp.a)
+# Debian's libyaml-cpp.a and libfftw3.a are not position-independent, so a shared object (the Python
+# module) links their shared libraries instead: a target with the property BLOCKSIM_SHARED_DEPS gets those
+# (the generator expressions are evaluated for the target being linked), the programs the archives.
+find_library(BLOCKSIM_FFTW_SHARED NAMES libfftw3.so fftw3 REQUIRED)
+set(BLOCKSIM_SHARED_DEPS "$<BOOL:$<TARGET_PROPERTY:BLOCKSIM_SHARED_DEPS>>")
+add_library(blocksim_fftw INTERFACE)
+target_link_libraries(blocksim_fftw INTERFACE "$<IF:${BLOCKSIM_SHARED_DEPS},${BLOCKSIM_FFTW_SHARED},${BLOCKSIM_FFTW}>")
 set(BLOCKSIM_YAML_CPP yaml-cpp)
 if(BLOCKSIM_YAML_CPP_ARCHIVE)
   add_library(blocksim_yaml_cpp INTERFACE)
-  target_link_libraries(blocksim_yaml_cpp INTERFACE ${BLOCKSIM_YAML_CPP_ARCHIVE})
+  target_link_libraries(blocksim_yaml_cpp INTERFACE "$<IF:${BLOCKSIM_SHARED_DEPS},yaml-cpp,${BLOCKSIM_YAML_CPP_ARCHIVE}>")
   target_include_directories(blocksim_yaml_cpp INTERFACE $<TARGET_PROPERTY:yaml-cpp,INTERFACE_INCLUDE_DIRECTORIES>)
   set(BLOCKSIM_YAML_CPP blocksim_yaml_cpp)
+endif()
+
+# The Python module (python/, `import blocksim`) is a shared object that links the static libraries below, so
+# they must be position-independent: Debian's GCC builds PIE by default, whose code a shared object cannot
+# take. Only when the module is built (the sanitizer build leaves it out: an ASan-instrumented extension
+# loads into an uninstrumented python3 only with LD_PRELOAD of libasan, which is fragile).
+option(BLOCKSIM_PYTHON "Build the Python module blocksim into build/python (python/)" ON)
+if(BLOCKSIM_PYTHON AND (BLOCKSIM_SANITIZE OR BLOCKSIM_FUZZ))
+  message(STATUS "Python module skipped in the sanitizer/fuzz build (python3 would need LD_PRELOAD of libasan)")
+  set(BLOCKSIM_PYTHON OFF)
+endif()
+if(BLOCKSIM_PYTHON)
+  # Debian's interpreter, not whichever python3 comes first on PATH: a pyenv or venv python there has
+  # neither numpy nor pytest (python3-numpy, python3-pytest are Debian packages for /usr/bin/python3), and
+  # the module must be built for the interpreter that will import it.
+  if(NOT DEFINED Python_EXECUTABLE AND EXISTS /usr/bin/python3)
+    set(Python_EXECUTABLE /usr/bin/python3)
+  endif()
+  find_package(Python 3.8 COMPONENTS Interpreter Development.Module)
+  find_package(pybind11 2.6 CONFIG QUIET)
+  if(Python_FOUND AND pybind11_FOUND)
+    set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+  else()
+    message(STATUS "Python module not built (apt-get install pybind11-dev python3-dev python3-numpy)")
+    set(BLOCKSIM_PYTHON OFF)
+  endif()
 endif()
 
 # One library per top-level folder, linked in one direction (docs/ARCHITECTURE.md):
@@ -98,7 +131,7 @@ target_include_directories(blocksim_codegen_models PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(blocksim_codegen_models PUBLIC blocksim_robot)
 blocksim_library(blocksim_blocks blocks blocksim_codegen_models PkgConfig::MUPARSER)  # the block library
 blocksim_library(blocksim_scheduler scheduler blocksim_blocks ${BLOCKSIM_YAML_CPP} PkgConfig::MUPARSER ${BLOCKSIM_SUNDIALS})  # the engine
-blocksim_library(blocksim_analysis analysis blocksim_util ${BLOCKSIM_FFTW})  # metrics, FFT, plots of CSV tables
+blocksim_library(blocksim_analysis analysis blocksim_util blocksim_fftw)  # metrics, FFT, plots of CSV tables
 target_include_directories(blocksim_analysis PRIVATE ${BLOCKSIM_FFTW_INCLUDE})
 blocksim_library(blocksim_tuning tuning blocksim_scheduler blocksim_analysis Threads::Threads)  # PSO, tune, sweep
 
@@ -156,6 +189,9 @@ target_link_libraries(bench_report PRIVATE blocksim_bench_report)
 if(BLOCKSIM_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+if(BLOCKSIM_PYTHON)
+  add_subdirectory(python)
 endif()
 if(BLOCKSIM_BENCH)
   find_package(benchmark QUIET)

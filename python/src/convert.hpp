@@ -1,0 +1,29 @@
+#pragma once
+// Python values in: parameter settings (dict of target -> number, list, array or expression string) and
+// arrays of joint values, each checked with a message that names the argument, so that a wrong type, shape
+// or a NaN is a TypeError or ValueError rather than a crash or a silent conversion.
+#include <pybind11/numpy.h>
+#include <pybind11/pybind11.h>
+
+#include <string>
+
+#include "scheduler/parameter_set.hpp"
+
+namespace blocksim::python {
+
+// `set` is None or a dict {target: value}; `where` names it in messages ("set"). Values: int or float (a
+// number), a list or array of numbers (a vector; nested: a matrix), or a str (an expression, as --set
+// reads it: "1/$m"). Each assignment's location is `where['target']`.
+ParameterSet to_parameter_set(pybind11::handle set, const std::string& where);
+
+// A float64 C-contiguous copy (or view) of `obj` whose last dimension is `n` and whose number of
+// dimensions is 1 or 2 (N rows: a batch); every entry finite. `name` starts the messages.
+pybind11::array_t<double> joint_array(pybind11::handle obj, const char* name, int n);
+
+// A float64 array of exactly `ndim` trailing dimensions `shape` (4x4 for a pose), optionally batched.
+pybind11::array_t<double> float_array(pybind11::handle obj, const char* name);
+
+// A finite float from an int or float (not a bool, not a str): TypeError/ValueError otherwise.
+double to_number(pybind11::handle obj, const char* name);
+
+}  // namespace blocksim::python

@@ -1,0 +1,83 @@
+// Tuning, sweeps and studies: the same library calls `blocksim tune`, `blocksim sweep` and `blocksim study`
+// make (tuning/tuner.hpp, sweep.hpp, study_run.hpp), with the GIL released; their summaries and progress,
+// which the command line prints, are handed back as text. The package layer reads the files they write
+// (convergence.csv, sweep.csv) into arrays.
+#include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
+
+#include <optional>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "python/src/bindings.hpp"
+#include "tuning/study_run.hpp"
+#include "tuning/sweep.hpp"
+#include "tuning/tuner.hpp"
+
+namespace py = pybind11;
+
+namespace blocksim::python {
+
+void bind_tuning(py::module_& m) {
+  m.def(
+      "_tune",
+      [](const std::string& spec, const std::string& out, unsigned threads, std::optional<std::uint64_t> seed,
+         std::optional<std::size_t> iterations, std::optional<std::size_t> particles, bool plot) {
+        tuning::TuneArgs a;
+        a.spec = spec, a.out = out, a.threads = threads, a.seed = seed;
+        a.iterations = iterations, a.particles = particles, a.plot = plot;
+        std::ostringstream text, log;
+        tuning::TuneOutcome oc;
+        {
+          py::gil_scoped_release nogil;
+          oc = tuning::run_tune(a, text, log);
+        }
+        py::dict d;
+        d["names"] = oc.names, d["best"] = oc.result.best_position, d["objective"] = oc.result.best_value;
+        d["iterations"] = oc.result.iterations, d["evaluations"] = oc.result.evaluations;
+        d["failures"] = oc.result.failures, d["out_dir"] = oc.out_dir, d["summary"] = text.str();
+        d["log"] = log.str();
+        return d;
+      },
+      py::arg("spec"), py::arg("out"), py::arg("threads"), py::arg("seed"), py::arg("iterations"),
+      py::arg("particles"), py::arg("plot"));
+  m.def(
+      "_sweep",
+      [](const std::string& spec, const std::string& out, unsigned threads, const std::vector<std::string>& sets) {
+        tuning::SweepArgs a;
+        a.spec = spec, a.out = out, a.threads = threads, a.sets = sets, a.quiet = true;
+        std::ostringstream text, log;
+        tuning::SweepOutcome oc;
+        {
+          py::gil_scoped_release nogil;
+          oc = tuning::run_sweep(a, text, log);
+        }
+        py::dict d;
+        d["runs"] = oc.runs, d["failed"] = oc.failed, d["undefined"] = oc.undefined, d["csv"] = oc.csv;
+        d["summary"] = text.str(), d["log"] = log.str();
+        return d;
+      },
+      py::arg("spec"), py::arg("out"), py::arg("threads"), py::arg("sets"));
+  m.def(
+      "_study",
+      [](const std::string& study, const std::string& out, unsigned threads, bool quick,
+         const std::vector<std::string>& only, bool figures) {
+        tuning::StudyArgs a;
+        a.study = study, a.out = out, a.threads = threads, a.quick = quick, a.only = only;
+        a.figures = figures, a.quiet = true;
+        std::ostringstream text, log;
+        tuning::StudyOutcome oc;
+        {
+          py::gil_scoped_release nogil;
+          oc = tuning::run_study(a, text, log);
+        }
+        py::dict d;
+        d["out_dir"] = oc.out_dir, d["warnings"] = oc.warnings, d["summary"] = text.str(), d["log"] = log.str();
+        return d;
+      },
+      py::arg("study"), py::arg("out"), py::arg("threads"), py::arg("quick"), py::arg("only"),
+      py::arg("figures"));
+}
+
+}  // namespace blocksim::python
