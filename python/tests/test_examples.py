@@ -17,7 +17,8 @@ def run(script, *args):
 
 
 def test_every_example_is_tested():
-    assert sorted(f for f in os.listdir(EXAMPLES) if f.endswith(".py")) == ["puma_dynamics.py", "sweep_damping.py"]
+    assert sorted(f for f in os.listdir(EXAMPLES) if f.endswith(".py")) == ["montecarlo_ismc.py", "puma_dynamics.py", "sweep_damping.py",
+                                                                                   "tune_pid.py"]
 
 
 def test_sweep_damping(tmp_path):
@@ -30,6 +31,20 @@ def test_sweep_damping(tmp_path):
     # less damping, more overshoot
     overshoot = [float(line.split("overshoot")[1].split("%")[0]) for line in lines]
     assert overshoot == sorted(overshoot, reverse=True) and overshoot[0] > 50
+
+
+def test_montecarlo_ismc(tmp_path):
+    out = tmp_path / "mc.png"
+    p = run("montecarlo_ismc.py", "--runs", 12, "--out", out)
+    assert p.returncode == 0, p.stderr
+    assert p.stdout.startswith("12 runs: MSE") and out.stat().st_size > 10000
+
+
+def test_tune_pid(tmp_path):
+    p = run("tune_pid.py", "--iterations", 2, "--particles", 4, "--out", tmp_path)
+    assert p.returncode == 0, p.stderr
+    assert "after 8 evaluations" in p.stdout and "ctrl.kd[2]" in p.stdout
+    assert (tmp_path / "best.yaml").is_file() and (tmp_path / "tune_pid.png").stat().st_size > 10000
 
 
 def test_puma_dynamics():

@@ -45,3 +45,72 @@ def test_bad_tuning_input(tmp_path):
         blocksim.tune(TUNE, iterations="2", out=tmp_path)
     with pytest.raises(TypeError, match="threads"):
         blocksim.sweep(SWEEP, threads=-2, out=tmp_path)
+
+
+# A mass under PD control (tests/tuning/study_test.cpp's study): tuned, run, swept and measured in seconds.
+PD = """name: pd_mass
+solver: {method: rk4, t_end: 4.0, dt: 0.005, log_dt: 0.01}
+parameters: {kp: 4.0, kd: 1.0, m: 1.0}
+blocks:
+  - {name: ref, type: step, params: {time: 0.0, initial: 0.0, final: 1.0}}
+  - {name: err, type: sum, params: {signs: "+-"}}
+  - {name: p, type: gain, params: {k: $kp}}
+  - {name: d, type: gain, params: {k: $kd}}
+  - {name: u, type: sum, params: {signs: "+-"}}
+  - {name: acc, type: gain, params: {k: "1/$m"}}
+  - {name: vel, type: integrator, params: {x0: 0.0}}
+  - {name: pos, type: integrator, params: {x0: 0.0}}
+  - {name: resp, type: scope, params: {file: resp.csv, labels: [x1, x1_ref]}}
+  - {name: force, type: scope, params: {file: force.csv, labels: [f1]}}
+connections:
+  - ref -> err.u1
+  - pos -> err.u2
+  - err -> p
+  - p -> u.u1
+  - vel -> d
+  - d -> u.u2
+  - u -> acc
+  - acc -> vel
+  - vel -> pos
+  - pos -> resp.u1
+  - ref -> resp.u2
+  - u -> force
+"""
+PD_TUNE = """diagram: pd.yaml
+tunables:
+  - {name: kp, lower: 1, upper: 25}
+  - {name: kd, lower: 0.5, upper: 20, scale: log}
+objective:
+  terms: [{metric: mse, scope: resp, columns: [x1], ref: [x1_ref]}]
+pso: {particles: 6, iterations: 5, seed: 2}
+"""
+PD_SWEEP = """diagram: pd.yaml
+objective:
+  terms:
+    - {name: mse, metric: mse, scope: resp, columns: [x1], ref: [x1_ref]}
+    - {name: peak_force, metric: peak, scope: force, columns: [f1], weight: 0}
+sweep: {grid: {m: [1, 2]}}
+"""
+PD_STUDY = """study: pd
+links: 1
+controllers:
+  - {name: PD, id: pd, tune: tune.yaml, diagram: pd.yaml, sweep: sweep.yaml}
+signals:
+  position: {file: resp.csv, column: "x{i}", reference: "x{i}_ref"}
+  torque: {file: force.csv, column: "f{i}"}
+"""
+
+
+def test_study_equals_cli(tmp_path):
+    for name, text in (("pd.yaml", PD), ("tune.yaml", PD_TUNE), ("sweep.yaml", PD_SWEEP), ("s.yaml", PD_STUDY)):
+        (tmp_path / name).write_text(text)
+    s = blocksim.study(tmp_path / "s.yaml", out=tmp_path / "py", quick=True, threads=1)
+    cli("study", tmp_path / "s.yaml", "--out", tmp_path / "cli", "--quick", "--threads", 1, "-q")
+    for f in ("metrics.csv", "tune/pd/best.yaml", "robust/pd/sweep.csv"):
+        with open(tmp_path / "cli" / f) as a, open(tmp_path / "py" / f) as b:
+            assert a.read() == b.read(), f
+    assert s["out_dir"] == str(tmp_path / "py") and os.path.isfile(s["report"])
+    assert list(s["metrics"]["controller"]) == ["PD"] and s["metrics"]["link"][0] == 1
+    assert np.isfinite(s["metrics"]["mse"][0])
+    with pytest.raises(blocksim.InputError, match="no controller or yardstick 'pdd'"):
+        blocksim.study(tmp_path / "s.yaml", out=tmp_path / "x", quick=True, only=["pdd"])
