@@ -76,8 +76,9 @@ endif()
 
 # The Python module (python/, `import blocksim`) is a shared object that links the static libraries below, so
 # they must be position-independent: Debian's GCC builds PIE by default, whose code a shared object cannot
-# take. Only when the module is built (the sanitizer build leaves it out: an ASan-instrumented extension
-# loads into an uninstrumented python3 only with LD_PRELOAD of libasan, which is fragile).
+# take. Only the libraries, and only when the module is built (blocksim_library below); the programs and tests
+# keep the default. The sanitizer build leaves the module out: an ASan-instrumented extension loads into an
+# uninstrumented python3 only with LD_PRELOAD of libasan, which is fragile.
 option(BLOCKSIM_PYTHON "Build the Python module blocksim into build/python (python/)" ON)
 if(BLOCKSIM_PYTHON AND (BLOCKSIM_SANITIZE OR BLOCKSIM_FUZZ))
   message(STATUS "Python module skipped in the sanitizer/fuzz build (python3 would need LD_PRELOAD of libasan)")
@@ -92,9 +93,7 @@ if(BLOCKSIM_PYTHON)
   endif()
   find_package(Python 3.8 COMPONENTS Interpreter Development.Module)
   find_package(pybind11 2.6 CONFIG QUIET)
-  if(Python_FOUND AND pybind11_FOUND)
-    set(CMAKE_POSITION_INDEPENDENT_CODE ON)
-  else()
+  if(NOT (Python_FOUND AND pybind11_FOUND))
     message(STATUS "Python module not built (apt-get install pybind11-dev python3-dev python3-numpy)")
     set(BLOCKSIM_PYTHON OFF)
   endif()
@@ -108,6 +107,7 @@ function(blocksim_library name dir)
   file(GLOB_RECURSE srcs CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/${dir}/*.cpp)
   list(FILTER srcs EXCLUDE REGEX "/tuning/mpi/")  # its own library below: the only code that sees MPI
   add_library(${name} STATIC ${srcs})
+  set_target_properties(${name} PROPERTIES POSITION_INDEPENDENT_CODE ${BLOCKSIM_PYTHON})
   target_include_directories(${name} PUBLIC ${CMAKE_SOURCE_DIR})
   target_link_libraries(${name} PUBLIC ${ARGN})
 endfunction()
@@ -127,6 +127,7 @@ add_custom_command(OUTPUT ${generated_dynamics}
                    DEPENDS blocksim_codegen ${shipped_robots}
                    COMMENT "Generating the dynamics of the shipped robots")
 add_library(blocksim_codegen_models STATIC ${generated_dynamics} ${CMAKE_SOURCE_DIR}/codegen/use_generated_dynamics.cpp)
+set_target_properties(blocksim_codegen_models PROPERTIES POSITION_INDEPENDENT_CODE ${BLOCKSIM_PYTHON})
 target_include_directories(blocksim_codegen_models PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(blocksim_codegen_models PUBLIC blocksim_robot)
 blocksim_library(blocksim_blocks blocks blocksim_codegen_models PkgConfig::MUPARSER)  # the block library
