@@ -72,19 +72,19 @@ def main():
     arm = blocksim.robot("puma560")
     rng = np.random.default_rng(0)
     q, qd, qdd = (rng.uniform(-1, 1, (100000, 6)) for _ in range(3))
-    best = float("inf")
+    best, cpu = float("inf"), float("inf")
     for _ in range(5):
-        t0 = time.perf_counter()
+        t0, c0 = time.perf_counter(), time.process_time()
         arm.rne(q, qd, qdd)
-        best = min(best, time.perf_counter() - t0)
+        best, cpu = min(best, time.perf_counter() - t0), min(cpu, time.process_time() - c0)
     one = float("inf")
     for _ in range(5):
         t0 = time.perf_counter()
         for i in range(1000):
             arm.rne(q[i], qd[i], qdd[i])
         one = min(one, (time.perf_counter() - t0) / 1000)
-    print("rne over 10^5 states in one batched call: %.1f ns per state; one call per state: %.2f µs" % (
-        best / 1e5 * 1e9, one * 1e6))
+    print("rne over 10^5 states in one batched call: %.1f ns per state (%.1f ns of CPU time); one call per "
+          "state: %.2f µs" % (best / 1e5 * 1e9, cpu / 1e5 * 1e9, one * 1e6))
     print("(the Robotics Toolbox for Python is not packaged by Debian, so it is not beside these figures)")
 
 

@@ -20,7 +20,8 @@ ParameterSet to_parameter_set(pybind11::handle set, const std::string& where);
 // dimensions is 1 or 2 (N rows: a batch); every entry finite. `name` starts the messages.
 pybind11::array_t<double> joint_array(pybind11::handle obj, const char* name, int n);
 
-// A float64 array of exactly `ndim` trailing dimensions `shape` (4x4 for a pose), optionally batched.
+// A float64 C-contiguous array of real numbers of any shape, every entry finite (the caller checks the
+// shape): a TypeError for str, None or a non-numeric dtype, a ValueError for ragged lists, NaN or Inf.
 pybind11::array_t<double> float_array(pybind11::handle obj, const char* name);
 
 // A finite float from an int or float (not a bool, not a str): TypeError/ValueError otherwise.
