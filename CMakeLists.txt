@@ -58,6 +58,11 @@ endforeach()
 # FFTW (libfftw3-dev) for the torque metrics' power spectra, from its static archive where installed, as above.
 find_path(BLOCKSIM_FFTW_INCLUDE fftw3.h REQUIRED)
 find_library(BLOCKSIM_FFTW NAMES libfftw3.a fftw3 REQUIRED)
+# The binary scope logs (scheduler/h5_log_writer.cpp, mat_log_writer.cpp, log_reader.cpp): HDF5 (libhdf5-dev,
+# the serial build) and MAT-files through matio (libmatio-dev). Both are linked shared: Debian's static
+# libhdf5 pulls in libcurl and libcrypto (its read-only S3 driver) and its own szip, for nothing we use.
+pkg_check_modules(HDF5 REQUIRED IMPORTED_TARGET hdf5-serial)  # Debian's serial build (FindHDF5 needs C)
+pkg_check_modules(MATIO REQUIRED IMPORTED_TARGET matio)
 find_library(BLOCKSIM_YAML_CPP_ARCHIVE NAMES libyaml-cpp.a)
 set(BLOCKSIM_YAML_CPP yaml-cpp)
 if(BLOCKSIM_YAML_CPP_ARCHIVE)
@@ -97,7 +102,8 @@ add_library(blocksim_codegen_models STATIC ${generated_dynamics} ${CMAKE_SOURCE_
 target_include_directories(blocksim_codegen_models PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(blocksim_codegen_models PUBLIC blocksim_robot)
 blocksim_library(blocksim_blocks blocks blocksim_codegen_models PkgConfig::MUPARSER)  # the block library
-blocksim_library(blocksim_scheduler scheduler blocksim_blocks ${BLOCKSIM_YAML_CPP} PkgConfig::MUPARSER ${BLOCKSIM_SUNDIALS})  # the engine
+blocksim_library(blocksim_scheduler scheduler blocksim_blocks ${BLOCKSIM_YAML_CPP} PkgConfig::MUPARSER ${BLOCKSIM_SUNDIALS}
+                 PkgConfig::HDF5 PkgConfig::MATIO)  # the engine, and the scope logs' formats
 blocksim_library(blocksim_analysis analysis blocksim_util ${BLOCKSIM_FFTW})  # metrics, FFT, plots of CSV tables
 target_include_directories(blocksim_analysis PRIVATE ${BLOCKSIM_FFTW_INCLUDE})
 blocksim_library(blocksim_tuning tuning blocksim_scheduler blocksim_analysis Threads::Threads)  # PSO, tune, sweep

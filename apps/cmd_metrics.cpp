@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "scheduler/log_reader.hpp"
 #include "util/csv_table.hpp"
 #include "analysis/metrics_report.hpp"
 #include "apps/commands.hpp"
@@ -36,7 +37,7 @@ int run_metrics(const MetricsArgs& a, bool ref_given) {
     o.torque_options.cutoff_hz = a.cutoff;
     analysis::Report all;
     for (const std::string& csv : a.csv) {
-      analysis::Report report = analysis::build_report(read_csv_table(csv), o);
+      analysis::Report report = analysis::build_report(read_log_table(csv), o);
       if (!report.skipped.empty()) {
         std::string names;
         for (const auto& s : report.skipped) names += (names.empty() ? "" : ", ") + s;

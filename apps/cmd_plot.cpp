@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "scheduler/log_reader.hpp"
 #include "util/csv_table.hpp"
 #include "analysis/gnuplot.hpp"
 #include "analysis/plot_script.hpp"
@@ -50,7 +51,7 @@ int run_plot(const PlotArgs& a) {
     const auto first = a.options.x.empty() ? FirstColumn::Time : FirstColumn::Any;
     for (const auto& arg : a.csv) {
       const auto [file, columns] = split_file_columns(arg);
-      inputs.push_back({read_csv_table(file, first), columns});
+      inputs.push_back({read_log_table(file, first), columns});
       if (inputs.back().table.rows == 0) throw InputError({file, 1, 1}, "no data rows to plot");
     }
     spec = analysis::make_plot_spec(inputs, a.options);

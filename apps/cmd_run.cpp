@@ -1,11 +1,12 @@
 // blocksim run DIAGRAM [--set NAME=VALUE]… [--params FILE] [--out DIR] [--t-end T] [--solver M] [--dt H]
-//              [--stats] [--events FILE]
+//              [--stats] [--events FILE] [--log-format csv|mat|h5]
 #include <fstream>
 #include <iostream>
 
 #include "apps/cli_common.hpp"
 #include "apps/commands.hpp"
 #include "scheduler/context.hpp"
+#include "scheduler/log_options.hpp"
 #include "scheduler/scope_writer.hpp"
 #include "scheduler/simulator.hpp"
 #include "scheduler/solver.hpp"
@@ -48,13 +49,14 @@ void write_events(const std::string& path, const Diagram& d, const RunResult& r)
 }  // namespace
 
 void add_run_command(CLI::App& app, int& status) {
-  auto* cmd = app.add_subcommand("run", "Simulate a diagram and write its scopes as CSV");
+  auto* cmd = app.add_subcommand("run", "Simulate a diagram and write its scopes (CSV, MAT or HDF5)");
   auto args = std::make_shared<DiagramArgs>();
   auto solver = std::make_shared<SolverArgs>();
   auto out = std::make_shared<std::string>();
   auto quiet = std::make_shared<bool>(false);
   auto stats = std::make_shared<bool>(false);
   auto events = std::make_shared<std::string>();
+  auto log_format = std::make_shared<std::string>();
   cmd->add_option("diagram", args->path, "Diagram file (YAML)")->required();
   cmd->add_option("--set", args->sets, "Override a parameter: NAME=VALUE or BLOCK.PARAM=VALUE (repeatable)");
   cmd->add_option("--params", args->params_file,
@@ -69,6 +71,8 @@ void add_run_command(CLI::App& app, int& status) {
   cmd->add_flag("--stats", *stats,
                 "Print the solver's counts (steps, evaluations, Jacobians, Newton iterations, events) and "
                 "the solve's wall time");
+  cmd->add_option("--log-format", *log_format,
+                  "Format of the scopes that name none: csv (default), mat (MAT-file v7.3) or h5 (HDF5)");
   cmd->add_option("--events", *events,
                   "Write every zero-crossing event to FILE (CSV: t,block,surface,direction)");
   cmd->callback([=, &status] {
@@ -77,7 +81,11 @@ void add_run_command(CLI::App& app, int& status) {
       auto diagram = Diagram::load(args->path, set);
       for (const auto& w : diagram->warnings()) std::cerr << w << "\n";
       const SolverSpec spec = solver_with(*diagram, *solver);
+      const std::optional<LogFormat> run_format =
+          log_format->empty() ? std::nullopt
+                              : std::optional(require_log_format(*log_format, {"<command line>", 0, 0}));
       Context ctx(diagram);
+      if (run_format) use_log_format(ctx, *run_format);
       const std::string dir = output_dir(*out, diagram->name());
       RunOptions options;
       options.stream_dir = dir;  // scopes stream to DIR/FILE.partial as the run goes

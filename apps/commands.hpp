@@ -15,5 +15,6 @@ void add_plot_command(CLI::App& app, int& status);
 void add_tune_command(CLI::App& app, int& status);
 void add_sweep_command(CLI::App& app, int& status);
 void add_study_command(CLI::App& app, int& status);
+void add_convert_command(CLI::App& app, int& status);
 
 }  // namespace blocksim::apps

@@ -45,6 +45,7 @@ int main(int argc, char** argv) {
   add_tune_command(app, status);
   add_sweep_command(app, status);
   add_study_command(app, status);
+  add_convert_command(app, status);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

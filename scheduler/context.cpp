@@ -94,6 +94,9 @@ Context::Context(std::shared_ptr<const Diagram> diagram, const ParameterSet& par
     log.file = layout->file;
     log.labels = layout->labels;
     log.width = layout->width;
+    log.format = layout->format;
+    log.format_given = layout->format_given;
+    log.options = layout->options;
     logs_.push_back(std::move(log));
   }
   loops_.reserve(d.loops().size());
@@ -161,7 +164,8 @@ void Context::record(double t) {
 void Context::open_streams(const std::string& dir) {
   for (auto& l : logs_) {
     l.stream.reset();
-    if (dir.empty() || !l.enabled) continue;
+    // A binary log (mat, h5) records in memory and write_scopes writes it through its LogWriter at the end.
+    if (dir.empty() || !l.enabled || l.format != LogFormat::Csv) continue;
     l.stream = std::make_unique<CsvStream>();
     l.stream->open((std::filesystem::path(dir) / l.file).string() + ".partial", l.labels);
   }

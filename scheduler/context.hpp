@@ -17,6 +17,9 @@ struct ScopeLog {
   std::string file;                 // relative to the run's output directory
   std::vector<std::string> labels;  // one per logged column (after t)
   int width = 0;                    // columns after t
+  LogFormat format = LogFormat::Csv;  // as the compiler laid it out (ScopeLayout), or `run --log-format`
+  bool format_given = false;          // the scope's own `format:`, which `--log-format` leaves as it is
+  LogOptions options;                 // the binary formats' MAT version and compression
   std::vector<double> data;         // row-major: t, values…; capacity reserved for the whole run
   bool enabled = true;              // record() fills it (simulate() sets this from RunOptions::scopes)
   // Set while a run streams this log to its CSV file (RunOptions::stream_dir): record() writes the rows there

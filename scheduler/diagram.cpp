@@ -808,6 +808,29 @@ void DiagramCompiler::order_with_loops() {
             [](const AlgebraicLoop& a, const AlgebraicLoop& b) { return a.position < b.position; });
 }
 
+// A scope's `format:`, `mat_version:` and `compression:`; the file's extension follows a binary format.
+static void lay_out_log_format(const FlatBlock& fb, ScopeLayout& layout) {
+  const std::string prefix = "scope '" + fb.name + "': ";
+  if (auto it = fb.params.find("format"); it != fb.params.end()) {
+    try {
+      layout.format = require_log_format(it->second.expr.text, it->second.expr.loc);
+    } catch (const InputError& e) {
+      InputError err(e.loc(), prefix + e.what(), e.notes());
+      throw err;
+    }
+    layout.format_given = true;
+  }
+  if (auto it = fb.params.find("mat_version"); it != fb.params.end()) {
+    const double v = evaluate(it->second.expr, ParamType::Real, {}).numbers(0, 0);
+    if (v != 5 && v != 7.3)
+      throw InputError(it->second.expr.loc, prefix + "mat_version must be 5 or 7.3");
+    layout.options.mat_version = v == 5 ? MatVersion::V5 : MatVersion::V73;
+  }
+  if (auto it = fb.params.find("compression"); it != fb.params.end())
+    layout.options.compression = static_cast<int>(evaluate(it->second.expr, ParamType::Integer, {}).numbers(0, 0));
+  if (layout.format != LogFormat::Csv) layout.file = log_file_name(layout.file, layout.format);
+}
+
 // Each scope's log: its width, its labels (given, or named after the signals it reads) and its file. Checked
 // here, so `validate` finds what `run` would: the label count, and a file that stays inside the output
 // directory and is not written by two scopes (the second would replace the first).
@@ -829,6 +852,7 @@ void DiagramCompiler::lay_out_scopes() {
       layout.labels = v.texts;
     }
     layout.file = scope_file(fb);
+    lay_out_log_format(fb, layout);
     const SourceLoc loc = fb.params.count("file") ? fb.params.at("file").expr.loc : fb.loc;
     const std::filesystem::path p(layout.file);
     bool escapes = p.is_absolute() || p.has_root_name() || layout.file.back() == '/';

@@ -1,6 +1,7 @@
 #pragma once
 // The compiled diagram: immutable structure shared by every run and thread (blocks, wiring, widths, execution
 // order, sample times, parameter expressions). Everything that changes during a run lives in a Context.
+#include "scheduler/log_options.hpp"
 #include <memory>
 #include <optional>
 #include <string>
@@ -77,6 +78,9 @@ struct ScopeLayout {
   std::string file;                 // relative to the run's output directory
   std::vector<std::string> labels;  // one per logged column (after t)
   int width = 0;                    // columns after t: the sum of its input widths
+  LogFormat format = LogFormat::Csv;  // its `format:` (the file's extension follows it)
+  bool format_given = false;          // a `format:` was written (`run --log-format` changes only the others)
+  LogOptions options;                 // `mat_version:`, `compression:`
 };
 
 // A block's sample time in one run, its sample_time evaluated with that run's parameters (0, 0: none).

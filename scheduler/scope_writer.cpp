@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <stdexcept>
 
+#include "scheduler/log_options.hpp"
 #include "util/csv_table.hpp"
 #include "util/number_format.hpp"
 
@@ -32,6 +33,22 @@ void write_csv(const ScopeLog& log, const std::string& path) {
   if (!ok) throw std::runtime_error("error while writing '" + path + "' (disk full?)");
 }
 
+void use_log_format(Context& ctx, LogFormat format) {
+  for (auto& log : ctx.logs()) {
+    if (log.format_given) continue;
+    log.format = format;
+    if (format != LogFormat::Csv) log.file = log_file_name(log.file, format);
+  }
+}
+
+void write_log(const ScopeLog& log, const std::string& name, const std::string& path) {
+  if (log.format == LogFormat::Csv) return write_csv(log, path);
+  const auto writer = make_log_writer(log.format, log.options);
+  writer->open(path, name, log.labels);
+  const bool ok = writer->append(log.data.data(), log.rows()) & writer->close();
+  if (!ok) throw std::runtime_error(writer->error());
+}
+
 std::vector<WrittenScope> write_scopes(const Context& ctx, const std::string& out_dir, bool run_ok) {
   std::vector<WrittenScope> out;
   for (const auto& log : ctx.logs()) {
@@ -48,7 +65,7 @@ std::vector<WrittenScope> write_scopes(const Context& ctx, const std::string& ou
       if (w.rows > 0) w.last = s->last();
     } else {
       fs::create_directories(final_path.parent_path());
-      write_csv(log, partial);
+      write_log(log, ctx.diagram().block(log.block).name, partial);
       w.rows = log.rows();
       if (w.rows > 0) {
         for (int c = 1; c <= log.width; ++c) w.last.push_back(log.at(w.rows - 1, c));

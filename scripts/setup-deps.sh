@@ -3,9 +3,10 @@
 # Silent when everything is present; as root it installs with apt-get, otherwise it says what to run.
 set -euo pipefail
 # python3-numpy and python3-scipy: the reference the discrete LTI blocks' test compares with (scipy.signal).
+# libhdf5-dev, libmatio-dev: the h5 and mat scope logs; python3-h5py (and scipy.io) read them back in the tests.
 packages=(cmake ninja-build ccache g++ clang libeigen3-dev libyaml-cpp-dev libgtest-dev libgmock-dev libbenchmark-dev
           libcli11-dev libmuparser-dev gnuplot-nox graphviz libopenmpi-dev openmpi-bin libsundials-dev libfftw3-dev
-          python3-numpy python3-scipy)
+          python3-numpy python3-scipy libhdf5-dev libmatio-dev python3-h5py)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

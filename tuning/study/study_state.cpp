@@ -1,5 +1,6 @@
 #include <utility>
 
+#include "scheduler/log_reader.hpp"
 #include "tuning/study/state.hpp"
 #include "util/input_error.hpp"
 
@@ -13,7 +14,7 @@ double seconds_since(StudyClock::time_point start) {
 
 const Table& Tables::get(const std::string& path) {
   auto it = cache_.find(path);
-  if (it == cache_.end()) it = cache_.emplace(path, read_csv_table(path)).first;
+  if (it == cache_.end()) it = cache_.emplace(path, read_log_table(path)).first;
   return it->second;
 }
 

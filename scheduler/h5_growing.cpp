@@ -1,0 +1,165 @@
+#include "scheduler/h5_growing.hpp"
+
+#include <cstdlib>
+#include <stdexcept>
+
+namespace blocksim {
+
+H5GrowingDataset::H5GrowingDataset(hid_t loc, const std::string& name, hsize_t width, int axis, hsize_t chunk,
+                                   int compression)
+    : width_(width), axis_(axis) {
+  const std::string what = "cannot create the dataset '" + name + "'";
+  const int rank = width == 0 ? 1 : 2;
+  hsize_t dims[2] = {0, 0}, maxdims[2] = {H5S_UNLIMITED, H5S_UNLIMITED}, chunks[2] = {chunk, chunk};
+  if (rank == 2) {
+    dims[1 - axis] = maxdims[1 - axis] = chunks[1 - axis] = width;
+  }
+  H5Handle space = h5_checked(H5Screate_simple(rank, dims, maxdims), H5Sclose, what);
+  H5Handle dcpl = h5_checked(H5Pcreate(H5P_DATASET_CREATE), H5Pclose, what);
+  if (H5Pset_chunk(dcpl.get(), rank, chunks) < 0) throw std::runtime_error(what);
+  if (compression > 0 && (H5Pset_shuffle(dcpl.get()) < 0 ||
+                          H5Pset_deflate(dcpl.get(), static_cast<unsigned>(compression)) < 0))
+    throw std::runtime_error(what + " (deflate)");
+  set_ = h5_checked(H5Dcreate2(loc, name.c_str(), H5T_IEEE_F64LE, space.get(), H5P_DEFAULT, dcpl.get(),
+                               H5P_DEFAULT),
+                    H5Dclose, what);
+}
+
+void H5GrowingDataset::append(const double* data, hsize_t k) {
+  if (k == 0) return;
+  const int rank = width_ == 0 ? 1 : 2;
+  hsize_t size[2] = {n_ + k, width_}, start[2] = {n_, 0}, count[2] = {k, width_};
+  if (axis_ == 1) {
+    size[0] = width_, size[1] = n_ + k;
+    start[0] = 0, start[1] = n_;
+    count[0] = width_, count[1] = k;
+  }
+  const std::string what = "cannot append to an HDF5 dataset";
+  if (H5Dset_extent(set_.get(), size) < 0) throw std::runtime_error(what);
+  H5Handle file_space = h5_checked(H5Dget_space(set_.get()), H5Sclose, what);
+  if (H5Sselect_hyperslab(file_space.get(), H5S_SELECT_SET, start, nullptr, count, nullptr) < 0)
+    throw std::runtime_error(what);
+  H5Handle mem_space = h5_checked(H5Screate_simple(rank, count, nullptr), H5Sclose, what);
+  if (H5Dwrite(set_.get(), H5T_NATIVE_DOUBLE, mem_space.get(), file_space.get(), H5P_DEFAULT, data) < 0)
+    throw std::runtime_error(what);
+  n_ += k;
+}
+
+void h5_string_attribute(hid_t obj, const char* name, const std::string& value) {
+  const std::string what = std::string("cannot write the attribute '") + name + "'";
+  H5Handle type = h5_checked(H5Tcopy(H5T_C_S1), H5Tclose, what);
+  if (H5Tset_size(type.get(), value.empty() ? 1 : value.size()) < 0) throw std::runtime_error(what);
+  H5Handle space = h5_checked(H5Screate(H5S_SCALAR), H5Sclose, what);
+  H5Handle attr =
+      h5_checked(H5Acreate2(obj, name, type.get(), space.get(), H5P_DEFAULT, H5P_DEFAULT), H5Aclose, what);
+  const std::string padded = value.empty() ? std::string(1, '\0') : value;
+  if (H5Awrite(attr.get(), type.get(), padded.data()) < 0) throw std::runtime_error(what);
+}
+
+void h5_strings_attribute(hid_t obj, const char* name, const std::vector<std::string>& values) {
+  const std::string what = std::string("cannot write the attribute '") + name + "'";
+  H5Handle type = h5_checked(H5Tcopy(H5T_C_S1), H5Tclose, what);
+  if (H5Tset_size(type.get(), H5T_VARIABLE) < 0 || H5Tset_cset(type.get(), H5T_CSET_UTF8) < 0)
+    throw std::runtime_error(what);
+  const hsize_t n = values.size();
+  H5Handle space = h5_checked(H5Screate_simple(1, &n, nullptr), H5Sclose, what);
+  H5Handle attr =
+      h5_checked(H5Acreate2(obj, name, type.get(), space.get(), H5P_DEFAULT, H5P_DEFAULT), H5Aclose, what);
+  std::vector<const char*> ptrs;
+  for (const auto& v : values) ptrs.push_back(v.c_str());
+  if (H5Awrite(attr.get(), type.get(), ptrs.data()) < 0) throw std::runtime_error(what);
+}
+
+std::vector<std::string> h5_read_strings_attribute(hid_t obj, const char* name) {
+  const std::string what = std::string("cannot read the attribute '") + name + "'";
+  H5Handle attr = h5_checked(H5Aopen(obj, name, H5P_DEFAULT), H5Aclose, what);
+  H5Handle space = h5_checked(H5Aget_space(attr.get()), H5Sclose, what);
+  const hssize_t n = H5Sget_simple_extent_npoints(space.get());
+  if (n < 0) throw std::runtime_error(what);
+  H5Handle type = h5_checked(H5Tcopy(H5T_C_S1), H5Tclose, what);
+  if (H5Tset_size(type.get(), H5T_VARIABLE) < 0 || H5Tset_cset(type.get(), H5T_CSET_UTF8) < 0)
+    throw std::runtime_error(what);
+  std::vector<char*> ptrs(static_cast<size_t>(n), nullptr);
+  if (H5Aread(attr.get(), type.get(), ptrs.data()) < 0) throw std::runtime_error(what);
+  std::vector<std::string> out;
+  for (char* p : ptrs) {
+    out.emplace_back(p ? p : "");
+    H5free_memory(p);  // HDF5 allocated each string
+  }
+  return out;
+}
+
+std::string h5_read_string_attribute(hid_t obj, const char* name) {
+  if (H5Aexists(obj, name) <= 0) return "";
+  const std::string what = std::string("cannot read the attribute '") + name + "'";
+  H5Handle attr = h5_checked(H5Aopen(obj, name, H5P_DEFAULT), H5Aclose, what);
+  H5Handle type = h5_checked(H5Aget_type(attr.get()), H5Tclose, what);
+  if (H5Tget_class(type.get()) != H5T_STRING || H5Tis_variable_str(type.get()) > 0) return "";
+  const size_t size = H5Tget_size(type.get());
+  std::string buf(size, '\0');
+  if (H5Aread(attr.get(), type.get(), buf.data()) < 0) throw std::runtime_error(what);
+  buf.resize(buf.find('\0') == std::string::npos ? buf.size() : buf.find('\0'));
+  return buf;
+}
+
+}  // namespace blocksim
+
+namespace blocksim {
+
+size_t h5_chunk_rows(size_t width) {
+  const size_t rows = (size_t{1} << 15) / (width == 0 ? 1 : width);
+  return rows < 64 ? 64 : rows;
+}
+
+H5RowSink::H5RowSink(H5Handle file, H5GrowingDataset time, H5GrowingDataset values, size_t width, size_t chunk,
+                     int axis)
+    : file_(std::move(file)),
+      time_(std::move(time)),
+      values_(std::move(values)),
+      width_(width),
+      chunk_(chunk),
+      axis_(axis),
+      t_(chunk),
+      v_(chunk * width) {}
+
+void H5RowSink::append(const double* rows, size_t n) {
+  const size_t cols = width_ + 1;
+  for (size_t r = 0; r < n; ++r) {
+    const double* row = rows + r * cols;
+    t_[buffered_] = row[0];
+    for (size_t c = 0; c < width_; ++c) {
+      // axis 0: the chunk is buffered x width row-major; axis 1: width x chunk, its rows the columns
+      const size_t at = axis_ == 0 ? buffered_ * width_ + c : c * chunk_ + buffered_;
+      v_[at] = row[1 + c];
+    }
+    if (++buffered_ == chunk_) {
+      write_buffer();
+      if (H5Fflush(file_.get(), H5F_SCOPE_LOCAL) < 0) throw std::runtime_error("cannot flush the HDF5 file");
+    }
+  }
+}
+
+void H5RowSink::write_buffer() {
+  if (buffered_ == 0) return;
+  time_.append(t_.data(), buffered_);
+  if (axis_ == 1 && buffered_ < chunk_) {
+    // the columns of a partial chunk are `chunk_` apart in the buffer; the dataset wants them contiguous
+    for (size_t c = 1; c < width_; ++c)
+      for (size_t r = 0; r < buffered_; ++r) v_[c * buffered_ + r] = v_[c * chunk_ + r];
+  }
+  if (width_ > 0) values_.append(v_.data(), buffered_);
+  buffered_ = 0;
+}
+
+void H5RowSink::flush() {
+  write_buffer();
+  if (H5Fflush(file_.get(), H5F_SCOPE_LOCAL) < 0) throw std::runtime_error("cannot flush the HDF5 file");
+}
+
+void H5RowSink::close() {
+  write_buffer();
+  const bool ok = time_.close() & values_.close() & file_.reset();
+  if (!ok) throw std::runtime_error("cannot close the HDF5 file (disk full?)");
+}
+
+}  // namespace blocksim

@@ -1,0 +1,74 @@
+#include "scheduler/h5_log_writer.hpp"
+
+#include <filesystem>
+#include <optional>
+#include <stdexcept>
+
+#include "scheduler/h5_growing.hpp"
+
+namespace blocksim {
+
+namespace {
+
+class H5LogWriter final : public LogWriter {
+ public:
+  explicit H5LogWriter(int compression) : compression_(compression) {}
+
+  void open(const std::string& path, const std::string& name, const std::vector<std::string>& labels) override {
+    h5_quiet();
+    path_ = path;
+    const std::filesystem::path p(path);
+    if (p.has_parent_path()) std::filesystem::create_directories(p.parent_path());
+    const std::string what = "cannot write '" + path + "'";
+    H5Handle file = h5_checked(H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT), H5Fclose, what);
+    // a scope inside a subsystem (plant/scope) is a group inside a group
+    H5Handle lcpl = h5_checked(H5Pcreate(H5P_LINK_CREATE), H5Pclose, what);
+    H5Pset_create_intermediate_group(lcpl.get(), 1);
+    H5Handle group =
+        h5_checked(H5Gcreate2(file.get(), name.c_str(), lcpl.get(), H5P_DEFAULT, H5P_DEFAULT), H5Gclose, what);
+    const size_t width = labels.size(), chunk = h5_chunk_rows(width);
+    H5GrowingDataset t(group.get(), "t", 0, 0, chunk, compression_);
+    H5GrowingDataset values(group.get(), "values", width, 0, chunk, compression_);
+    h5_strings_attribute(values.id(), "labels", labels);
+    sink_.emplace(std::move(file), std::move(t), std::move(values), width, chunk, 0);
+    sink_->flush();  // the empty log is readable from the start
+  }
+
+  bool append(const double* data, size_t rows) override {
+    return guard([&] { sink_->append(data, rows); });
+  }
+  bool flush() override {
+    return guard([&] { sink_->flush(); });
+  }
+  bool close() override {
+    if (!sink_) return error_.empty();
+    guard([&] { sink_->close(); });
+    sink_.reset();
+    return error_.empty();
+  }
+  std::string error() const override { return error_; }
+
+ private:
+  template <class F>
+  bool guard(F f) {
+    if (!error_.empty() || !sink_) return false;
+    try {
+      f();
+    } catch (const std::exception& e) {
+      error_ = "error while writing '" + path_ + "': " + e.what();
+    }
+    return error_.empty();
+  }
+
+  int compression_;
+  std::string path_, error_;
+  std::optional<H5RowSink> sink_;
+};
+
+}  // namespace
+
+std::unique_ptr<LogWriter> make_h5_log_writer(int compression) {
+  return std::make_unique<H5LogWriter>(compression);
+}
+
+}  // namespace blocksim
