@@ -1,10 +1,10 @@
 #include "scheduler/h5_log_writer.hpp"
 
-#include <filesystem>
 #include <optional>
 #include <stdexcept>
 
 #include "scheduler/h5_growing.hpp"
+#include "scheduler/log_options.hpp"
 
 namespace blocksim {
 
@@ -17,8 +17,7 @@ class H5LogWriter final : public LogWriter {
   void open(const std::string& path, const std::string& name, const std::vector<std::string>& labels) override {
     h5_quiet();
     path_ = path;
-    const std::filesystem::path p(path);
-    if (p.has_parent_path()) std::filesystem::create_directories(p.parent_path());
+    make_log_folder(path);
     const std::string what = "cannot write '" + path + "'";
     H5Handle file = h5_checked(H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT), H5Fclose, what);
     // a scope inside a subsystem (plant/scope) is a group inside a group

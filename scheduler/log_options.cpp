@@ -1,8 +1,17 @@
 #include "scheduler/log_options.hpp"
 
+#include <filesystem>
+
 #include "scheduler/h5_log_writer.hpp"
 
 namespace blocksim {
+
+void make_log_folder(const std::string& path) {
+  const std::filesystem::path p(path);
+  std::error_code ec;
+  if (p.has_parent_path()) std::filesystem::create_directories(p.parent_path(), ec);
+  if (ec) throw std::runtime_error("cannot write '" + path + "': " + ec.message());
+}
 
 LogFormat require_log_format(const std::string& name, const SourceLoc& loc) {
   if (const auto format = parse_log_format(name)) return *format;

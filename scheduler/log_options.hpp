@@ -18,6 +18,9 @@ struct LogOptions {
 // parse_log_format, or an InputError at `loc` with "did you mean" (a scope's `format:`, `--log-format`, `--to`).
 LogFormat require_log_format(const std::string& name, const SourceLoc& loc);
 
+// Creates the folder of a log file; throws std::runtime_error("cannot write 'PATH': …") when it cannot.
+void make_log_folder(const std::string& path);
+
 // make_log_writer(format) for CSV; the MAT and HDF5 writers with these options.
 std::unique_ptr<LogWriter> make_log_writer(LogFormat format, const LogOptions& options);
 

@@ -6,15 +6,14 @@
 #include <cstdint>
 #include <cstdio>
 #include <ctime>
-#include <filesystem>
 #include <optional>
 #include <stdexcept>
 
 #include "scheduler/h5_growing.hpp"
+#include "scheduler/log_options.hpp"
 
 namespace blocksim {
 
-namespace fs = std::filesystem;
 
 std::string mat_variable_name(const std::string& scope) {
   std::string name;
@@ -38,11 +37,6 @@ std::string mat_header(const char* version) {
   std::strftime(when, sizeof when, "%a %b %d %H:%M:%S %Y", &tm);
   return std::string("MATLAB ") + version + " MAT-file, Platform: GLNXA64, Created on: " + when +
          " by blocksim";
-}
-
-void make_parent(const std::string& path) {
-  const fs::path p(path);
-  if (p.has_parent_path()) fs::create_directories(p.parent_path());
 }
 
 // ---- v7.3: HDF5 in MATLAB's layout ----------------------------------------------------------------------
@@ -149,7 +143,7 @@ class Mat73Writer final : public LogWriter {
   void open(const std::string& path, const std::string& name, const std::vector<std::string>& labels) override {
     h5_quiet();
     path_ = path;
-    make_parent(path);
+    make_log_folder(path);
     const std::string what = "cannot write '" + path + "'";
     {
       H5Handle fcpl = h5_checked(H5Pcreate(H5P_FILE_CREATE), H5Pclose, what);
@@ -221,10 +215,13 @@ MatVarPtr checked(matvar_t* v) {
   return MatVarPtr(v);
 }
 
+// As v7.3's: a UTF-16 code unit per byte. (matio reads a UTF-8 char field of a compressed struct back as
+// nothing; MATLAB itself writes UTF-16.) matio copies the data: no MAT_F_DONT_COPY_DATA.
 MatVarPtr mat_text(const std::string& text) {
   size_t dims[2] = {1, text.size()};
-  // matio copies the data (no MAT_F_DONT_COPY_DATA) and never writes through the pointer
-  return checked(Mat_VarCreate(nullptr, MAT_C_CHAR, MAT_T_UINT8, 2, dims, const_cast<char*>(text.data()), 0));
+  std::vector<uint16_t> units(text.size());
+  for (size_t i = 0; i < text.size(); ++i) units[i] = static_cast<unsigned char>(text[i]);
+  return checked(Mat_VarCreate(nullptr, MAT_C_CHAR, MAT_T_UINT16, 2, dims, units.data(), 0));
 }
 
 MatVarPtr mat_doubles(size_t rows, size_t cols, const double* data) {
@@ -244,7 +241,7 @@ class Mat5Writer final : public LogWriter {
 
   void open(const std::string& path, const std::string& name, const std::vector<std::string>& labels) override {
     path_ = path, name_ = name, labels_ = labels;
-    make_parent(path);
+    make_log_folder(path);
     // An empty file until close: not a MAT-file, so a killed run cannot leave one that looks complete.
     std::FILE* f = std::fopen(path.c_str(), "wb");
     if (!f || std::fclose(f) != 0) throw std::runtime_error("cannot write '" + path + "'");
