@@ -77,13 +77,13 @@ void add_run_command(CLI::App& app, int& status) {
                   "Write every zero-crossing event to FILE (CSV: t,block,surface,direction)");
   cmd->callback([=, &status] {
     status = guarded([&] {
+      const std::optional<LogFormat> run_format =
+          log_format->empty() ? std::nullopt
+                              : std::optional(require_log_format(*log_format, {"<command line>", 0, 0}));
       const ParameterSet set = overrides_of(*args);
       auto diagram = Diagram::load(args->path, set);
       for (const auto& w : diagram->warnings()) std::cerr << w << "\n";
       const SolverSpec spec = solver_with(*diagram, *solver);
-      const std::optional<LogFormat> run_format =
-          log_format->empty() ? std::nullopt
-                              : std::optional(require_log_format(*log_format, {"<command line>", 0, 0}));
       Context ctx(diagram);
       if (run_format) use_log_format(ctx, *run_format);
       const std::string dir = output_dir(*out, diagram->name());

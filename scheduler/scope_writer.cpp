@@ -64,7 +64,7 @@ std::vector<WrittenScope> write_scopes(const Context& ctx, const std::string& ou
       w.rows = s->rows();
       if (w.rows > 0) w.last = s->last();
     } else {
-      fs::create_directories(final_path.parent_path());
+      make_log_folder(partial);
       write_log(log, ctx.diagram().block(log.block).name, partial);
       w.rows = log.rows();
       if (w.rows > 0) {
