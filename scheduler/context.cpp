@@ -94,6 +94,9 @@ Context::Context(std::shared_ptr<const Diagram> diagram, const ParameterSet& par
     log.file = layout->file;
     log.labels = layout->labels;
     log.width = layout->width;
+    log.format = layout->format;
+    log.format_given = layout->format_given;
+    log.options = layout->options;
     logs_.push_back(std::move(log));
   }
   loops_.reserve(d.loops().size());
@@ -172,7 +175,7 @@ void Context::open_streams(const std::string& dir, size_t queue_rows, const LogW
     scope.name = diagram_->block(l.block).name;
     scope.path = (std::filesystem::path(dir) / l.file).string() + ".partial";
     scope.columns = static_cast<size_t>(l.width) + 1;
-    scope.writer = make_writer ? make_writer(l) : make_log_writer(LogFormat::Csv);
+    scope.writer = make_writer ? make_writer(l) : make_log_writer(l.format, l.options);
     scope.writer->open(scope.path, scope.name, l.labels);  // throws: no log streams, no thread
     scopes.push_back(std::move(scope));
   }

@@ -1,9 +1,12 @@
+// The free functions of log_writer.hpp and make_log_writer: CSV is csv_log_writer.cpp, MAT and HDF5 are
+// mat_log_writer.cpp and h5_log_writer.cpp.
 #include "scheduler/log_writer.hpp"
 
 #include <filesystem>
-#include <stdexcept>
 
 #include "scheduler/csv_log_writer.hpp"
+#include "scheduler/h5_log_writer.hpp"
+#include "scheduler/mat_log_writer.hpp"
 
 namespace blocksim {
 
@@ -32,13 +35,14 @@ std::string log_file_name(const std::string& file, LogFormat format) {
 
 std::unique_ptr<LogWriter> make_log_writer(LogFormat format) {
   switch (format) {
-    case LogFormat::Csv:
-      return std::make_unique<CsvLogWriter>();
     case LogFormat::Mat:
+      return make_mat_log_writer();
     case LogFormat::H5:
+      return make_h5_log_writer();
+    case LogFormat::Csv:
       break;
   }
-  throw std::runtime_error("this build has no MAT/HDF5 support (install libmatio-dev / libhdf5-dev)");
+  return std::make_unique<CsvLogWriter>();
 }
 
 }  // namespace blocksim

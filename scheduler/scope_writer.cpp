@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "scheduler/csv_log_writer.hpp"
+#include "scheduler/log_options.hpp"
 
 namespace blocksim {
 
@@ -33,6 +34,21 @@ size_t rows_in_file(const std::string& path) {
   return lines > 0 ? lines - 1 : 0;
 }
 }  // namespace
+void use_log_format(Context& ctx, LogFormat format) {
+  for (auto& log : ctx.logs()) {
+    if (log.format_given) continue;
+    log.format = format;
+    if (format != LogFormat::Csv) log.file = log_file_name(log.file, format);
+  }
+}
+
+void write_log(const ScopeLog& log, const std::string& name, const std::string& path) {
+  if (log.format == LogFormat::Csv) return write_csv(log, path);
+  const auto writer = make_log_writer(log.format, log.options);
+  writer->open(path, name, log.labels);
+  const bool ok = writer->append(log.data.data(), log.rows()) & writer->close();
+  if (!ok) throw std::runtime_error(writer->error());
+}
 
 std::vector<WrittenScope> write_scopes(const Context& ctx, const std::string& out_dir, bool run_ok) {
   std::vector<WrittenScope> out;
@@ -50,14 +66,15 @@ std::vector<WrittenScope> write_scopes(const Context& ctx, const std::string& ou
       if (const std::string why = t.error(k); !why.empty()) {
         // simulate() failed the run with this error; the file keeps the rows its writer wrote.
         if (run_ok) throw std::runtime_error(why);
-        w.rows = rows_in_file(partial);
+        // (A binary file's rows are not counted: its reader may not open a file cut short.)
+        w.rows = log.format == LogFormat::Csv ? rows_in_file(partial) : 0;
       } else {
         w.rows = t.rows(k);
         if (w.rows > 0) w.last.assign(t.last_row(k) + 1, t.last_row(k) + 1 + log.width);
       }
     } else {
-      fs::create_directories(final_path.parent_path());
-      write_csv(log, partial);
+      make_log_folder(partial);
+      write_log(log, ctx.diagram().block(log.block).name, partial);
       w.rows = log.rows();
       if (w.rows > 0) {
         for (int c = 1; c <= log.width; ++c) w.last.push_back(log.at(w.rows - 1, c));
