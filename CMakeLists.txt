@@ -82,9 +82,9 @@ endif()
 # The Python module (python/, `import blocksim`) is a shared object that links the static libraries below, so
 # they must be position-independent: Debian's GCC builds PIE by default, whose code a shared object cannot
 # take. Only the libraries, and only when the module is built (blocksim_library below); the programs and tests
-# keep the default. It costs the step loop nothing measurable: callgrind counts 331.09 M instructions for 10 s
-# of ismc_6dof.yaml (10 000 rk4 steps) with PIC libraries against 331.14 M without. The sanitizer build leaves the module out: an ASan-instrumented extension loads into an
-# uninstrumented python3 only with LD_PRELOAD of libasan, which is fragile.
+# keep the default. What it costs is at blocksim_no_interposition below. The sanitizer build leaves the module
+# out: an ASan-instrumented extension loads into an uninstrumented python3 only with LD_PRELOAD of libasan,
+# which is fragile.
 option(BLOCKSIM_PYTHON "Build the Python module blocksim into build/python (python/)" ON)
 if(BLOCKSIM_PYTHON AND (BLOCKSIM_SANITIZE OR BLOCKSIM_FUZZ))
   message(STATUS "Python module skipped in the sanitizer/fuzz build (python3 would need LD_PRELOAD of libasan)")
@@ -109,11 +109,22 @@ endif()
 #   util <- robot <- codegen <- blocks <- scheduler <- tuning -> analysis -> util; apps link them all.
 # Sources are globbed per folder, so that adding a block is adding a file (plus its line in
 # blocks/register_all.cpp).
+# Position-independent code lets another library replace any of our global functions at load time (semantic
+# interposition), so GCC will not inline one into another of the same file: the real-arm PID tuning ran 11 %
+# slower with the PIC libraries, 2.5 % with this flag. Nothing replaces them (they are linked statically into
+# the module).
+function(blocksim_no_interposition target)
+  if(BLOCKSIM_PYTHON AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    target_compile_options(${target} PRIVATE -fno-semantic-interposition)
+  endif()
+endfunction()
+
 function(blocksim_library name dir)
   file(GLOB_RECURSE srcs CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/${dir}/*.cpp)
   list(FILTER srcs EXCLUDE REGEX "/tuning/mpi/")  # its own library below: the only code that sees MPI
   add_library(${name} STATIC ${srcs})
   set_target_properties(${name} PROPERTIES POSITION_INDEPENDENT_CODE ${BLOCKSIM_PYTHON})
+  blocksim_no_interposition(${name})
   target_include_directories(${name} PUBLIC ${CMAKE_SOURCE_DIR})
   target_link_libraries(${name} PUBLIC ${ARGN})
 endfunction()
@@ -134,6 +145,7 @@ add_custom_command(OUTPUT ${generated_dynamics}
                    COMMENT "Generating the dynamics of the shipped robots")
 add_library(blocksim_codegen_models STATIC ${generated_dynamics} ${CMAKE_SOURCE_DIR}/codegen/use_generated_dynamics.cpp)
 set_target_properties(blocksim_codegen_models PROPERTIES POSITION_INDEPENDENT_CODE ${BLOCKSIM_PYTHON})
+blocksim_no_interposition(blocksim_codegen_models)
 target_include_directories(blocksim_codegen_models PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(blocksim_codegen_models PUBLIC blocksim_robot)
 blocksim_library(blocksim_blocks blocks blocksim_codegen_models PkgConfig::MUPARSER)  # the block library

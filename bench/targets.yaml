@@ -139,6 +139,8 @@ sections:
     figures:
       - {figure: "no scopes", value: "no scopes"}
       - {figure: "CSV, 3 scopes at 1 ms", value: "csv", baseline: "no scopes", target: "ratio >= 0.8"}
+      - {figure: "HDF5, the same", value: "h5", baseline: "no scopes", target: "ratio >= 0.9"}
+      - {figure: "MAT-file v7.3, the same", value: "mat", baseline: "no scopes", target: "ratio >= 0.9"}
 
   # scripts/stiff_bench.sh's tables in out/bench/stiff/ (a header line, then rows; "-": not measured): CVODE
   # called directly (bench/cvode_plain.cpp), SciPy's solve_ivp (bench/scipy_stiff.py) and blocksim's bdf

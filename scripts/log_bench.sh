@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # What recording costs a whole `blocksim run`: the 60 s six-joint ISMC (diagrams/puma560/ismc_6dof.yaml
 # --t-end 60, rk4 at 1 ms, three scopes logging every 1 ms: 60 001 rows each, about 24 MB of CSV) as a whole
-# process, with its scopes written as CSV against the same run with --no-scopes. The two alternate, REPEAT
+# process, with its scopes written as CSV, HDF5 and MAT-file v7.3 (--log-format) against the same run with
+# --no-scopes. The four alternate, REPEAT
 # times each (the machine may be shared); every run's wall time is recorded in out/bench/log_bench.json
 # (Google Benchmark's shape: one entry per run, runs_per_s = 1 / its seconds, bytes = the files' size), and
 # BUILD_DIR/bin/bench_report prints the best of each against the target of bench/targets.yaml (section logs;
@@ -30,7 +31,7 @@ run() {
   "$bin" run "$diagram" --t-end 60 --out "$out/run" -q "$@"
   end=$(date +%s%N)
   bytes=0
-  [ -d "$out/run" ] && bytes=$(find "$out/run" -name '*.csv' -printf '%s\n' | awk '{ s += $1 } END { print s + 0 }')
+  [ -d "$out/run" ] && bytes=$(find "$out/run" -type f -printf '%s\n' | awk '{ s += $1 } END { print s + 0 }')
   printf '    {"name": "%s", "run_type": "iteration", "repetitions": %d, "repetition_index": %d, "seconds": %s, "runs_per_s": %s, "bytes": %d},\n' \
     "$name" "$repeat" "$i" "$(awk -v ns=$((end - start)) 'BEGIN { printf "%.6f", ns / 1e9 }')" \
     "$(awk -v ns=$((end - start)) 'BEGIN { printf "%.4f", 1e9 / ns }')" "$bytes" >>"$out/entries"
@@ -40,6 +41,8 @@ run() {
 for i in $(seq 0 $((repeat - 1))); do
   run "no scopes" "$i" --no-scopes
   run "csv" "$i"
+  run "h5" "$i" --log-format h5
+  run "mat" "$i" --log-format mat
 done
 {
   printf '{\n  "context": {"host_name": "%s", "num_cpus": %d, "load": "%s", "diagram": "%s"},\n' \
@@ -50,7 +53,8 @@ done
 } >"$json"
 if [ "${BENCH_TABLE:-1}" != 0 ]; then
   echo "Logging cost ($(uname -n), $(nproc) cores, load $(cut -d' ' -f1-3 /proc/loadavg)):"
-  echo "$diagram --t-end 60, whole process, best of $repeat; CSV files: $(sed -n 's/.*"name": "csv".*"bytes": \([0-9]*\).*/\1/p' "$json" | head -1) bytes"
+  size() { sed -n "s/.*\"name\": \"$1\".*\"bytes\": \([0-9]*\).*/\1/p" "$json" | head -1; }
+  echo "$diagram --t-end 60, whole process, best of $repeat; files: CSV $(size csv), HDF5 $(size h5), MAT $(size mat) bytes"
   if [ -x "$build/bin/bench_report" ]; then
     "$build/bin/bench_report" --dir out/bench --section logs
   else
