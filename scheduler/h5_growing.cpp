@@ -162,4 +162,30 @@ void H5RowSink::close() {
   if (!ok) throw std::runtime_error("cannot close the HDF5 file (disk full?)");
 }
 
+template <class F>
+bool H5SinkLogWriter::guard(F f) {
+  if (!error_.empty() || !sink_) return false;
+  try {
+    f();
+  } catch (const std::exception& e) {
+    error_ = "error while writing '" + path_ + "': " + e.what();
+  }
+  return error_.empty();
+}
+
+bool H5SinkLogWriter::append(const double* data, size_t rows) {
+  return guard([&] { sink_->append(data, rows); });
+}
+
+bool H5SinkLogWriter::flush() {
+  return guard([&] { sink_->flush(); });
+}
+
+bool H5SinkLogWriter::close() {
+  if (!sink_) return error_.empty();
+  guard([&] { sink_->close(); });
+  sink_.reset();
+  return error_.empty();
+}
+
 }  // namespace blocksim

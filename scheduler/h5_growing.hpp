@@ -3,10 +3,13 @@
 // only ever appended, so a chunk is written once, whole), optionally deflated.
 #include <hdf5.h>
 
+#include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "scheduler/h5_handle.hpp"
+#include "scheduler/log_writer.hpp"
 
 namespace blocksim {
 
@@ -66,5 +69,34 @@ class H5RowSink {
 
 // Records per chunk for rows of `width` values: about 256 KiB of values per chunk, at least 64 rows.
 size_t h5_chunk_rows(size_t width);
+
+// A LogWriter over an H5RowSink (the h5 and the MAT v7.3 logs): each format's open() lays out its file and
+// calls start(); the rows, the flushes, the closing and the first error, kept with the path, are here.
+class H5SinkLogWriter : public LogWriter {
+ public:
+  bool append(const double* data, size_t rows) override;
+  bool flush() override;
+  bool close() override;
+  std::string error() const override { return error_; }
+
+ protected:
+  explicit H5SinkLogWriter(int compression) : compression_(compression) {}
+  // The sink from H5RowSink's arguments, flushed at once: the empty log is readable from the start.
+  template <class... Args>
+  void start(Args&&... args) {
+    sink_.emplace(std::forward<Args>(args)...);
+    sink_->flush();
+  }
+
+  int compression_;
+  std::string path_;  // set by open(), for the errors
+
+ private:
+  template <class F>
+  bool guard(F f);
+
+  std::string error_;
+  std::optional<H5RowSink> sink_;
+};
 
 }  // namespace blocksim

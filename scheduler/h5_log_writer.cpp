@@ -10,9 +10,9 @@ namespace blocksim {
 
 namespace {
 
-class H5LogWriter final : public LogWriter {
+class H5LogWriter final : public H5SinkLogWriter {
  public:
-  explicit H5LogWriter(int compression) : compression_(compression) {}
+  explicit H5LogWriter(int compression) : H5SinkLogWriter(compression) {}
 
   void open(const std::string& path, const std::string& name, const std::vector<std::string>& labels) override {
     h5_quiet();
@@ -29,39 +29,8 @@ class H5LogWriter final : public LogWriter {
     H5GrowingDataset t(group.get(), "t", 0, 0, chunk, compression_);
     H5GrowingDataset values(group.get(), "values", width, 0, chunk, compression_);
     h5_strings_attribute(values.id(), "labels", labels);
-    sink_.emplace(std::move(file), std::move(t), std::move(values), width, chunk, 0);
-    sink_->flush();  // the empty log is readable from the start
+    start(std::move(file), std::move(t), std::move(values), width, chunk, 0);
   }
-
-  bool append(const double* data, size_t rows) override {
-    return guard([&] { sink_->append(data, rows); });
-  }
-  bool flush() override {
-    return guard([&] { sink_->flush(); });
-  }
-  bool close() override {
-    if (!sink_) return error_.empty();
-    guard([&] { sink_->close(); });
-    sink_.reset();
-    return error_.empty();
-  }
-  std::string error() const override { return error_; }
-
- private:
-  template <class F>
-  bool guard(F f) {
-    if (!error_.empty() || !sink_) return false;
-    try {
-      f();
-    } catch (const std::exception& e) {
-      error_ = "error while writing '" + path_ + "': " + e.what();
-    }
-    return error_.empty();
-  }
-
-  int compression_;
-  std::string path_, error_;
-  std::optional<H5RowSink> sink_;
 };
 
 }  // namespace

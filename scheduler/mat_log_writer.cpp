@@ -136,9 +136,9 @@ void cell_of_texts(hid_t file, hid_t loc, const std::string& prefix, const std::
   matlab_class(set.get(), "cell");
 }
 
-class Mat73Writer final : public LogWriter {
+class Mat73Writer final : public H5SinkLogWriter {
  public:
-  explicit Mat73Writer(int compression) : compression_(compression) {}
+  explicit Mat73Writer(int compression) : H5SinkLogWriter(compression) {}
 
   void open(const std::string& path, const std::string& name, const std::vector<std::string>& labels) override {
     h5_quiet();
@@ -164,39 +164,8 @@ class Mat73Writer final : public LogWriter {
     double_dataset(signals.get(), "dimensions", static_cast<double>(width));
     cell_of_texts(file.get(), signals.get(), var + "_label_", labels);
     char_dataset(top.get(), "blockName", name);
-    sink_.emplace(std::move(file), std::move(time), std::move(values), width, chunk, 1);
-    sink_->flush();
+    start(std::move(file), std::move(time), std::move(values), width, chunk, 1);
   }
-
-  bool append(const double* data, size_t rows) override {
-    return guard([&] { sink_->append(data, rows); });
-  }
-  bool flush() override {
-    return guard([&] { sink_->flush(); });
-  }
-  bool close() override {
-    if (!sink_) return error_.empty();
-    guard([&] { sink_->close(); });
-    sink_.reset();
-    return error_.empty();
-  }
-  std::string error() const override { return error_; }
-
- private:
-  template <class F>
-  bool guard(F f) {
-    if (!error_.empty() || !sink_) return false;
-    try {
-      f();
-    } catch (const std::exception& e) {
-      error_ = "error while writing '" + path_ + "': " + e.what();
-    }
-    return error_.empty();
-  }
-
-  int compression_;
-  std::string path_, error_;
-  std::optional<H5RowSink> sink_;
 };
 
 // ---- v5: matio, at close ---------------------------------------------------------------------------------
