@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "scheduler/log_options.hpp"
+#include "tests/support/run_python.hpp"
 #include "tests/support/temp_dir.hpp"
 
 namespace blocksim::testing {
@@ -20,8 +21,5 @@ void write_log_run(const TempDir& dir, LogFormat format, const LogOptions& optio
 // `n` rows of t followed by `width` values: every awkward double we know (-0, subnormals, the extremes,
 // 0.1, thirds), row-major as LogWriter::append takes them.
 std::vector<double> awkward_rows(size_t n, size_t width);
-
-// Runs `script` with /usr/bin/python3; its stdout and stderr, and its exit status in `status`.
-std::string run_python(const TempDir& dir, const std::string& script, int& status);
 
 }  // namespace blocksim::testing

@@ -12,27 +12,12 @@
 #include <vector>
 
 #include "tests/support/run_helpers.hpp"
+#include "tests/support/run_python.hpp"
 
 namespace blocksim {
 namespace {
 
-constexpr const char* kPython = "/usr/bin/python3";
-
-// Runs `script` with Debian's python3; its stdout, and its exit status in `status`.
-std::string run_python(const testing::TempDir& dir, const std::string& script, int& status) {
-  const std::string path = dir.write("ref.py", script);
-  const std::string cmd = std::string(kPython) + " " + path + " 2>&1";
-  FILE* pipe = popen(cmd.c_str(), "r");
-  if (pipe == nullptr) {
-    status = -1;
-    return "popen failed";
-  }
-  std::string out;
-  std::array<char, 4096> buf{};
-  while (fgets(buf.data(), static_cast<int>(buf.size()), pipe) != nullptr) out += buf.data();
-  status = pclose(pipe);
-  return out;
-}
+using testing::run_python;
 
 std::vector<std::vector<double>> parse_rows(const std::string& text) {
   std::vector<std::vector<double>> rows;
@@ -83,7 +68,7 @@ for y in ys:
     print(",".join(repr(float(v)) for v in y))
 )",
                                      status);
-  ASSERT_EQ(status, 0) << kPython << " with numpy and scipy is needed for this test (Debian packages "
+  ASSERT_EQ(status, 0) << "/usr/bin/python3 with numpy and scipy is needed for this test (Debian packages "
                        << "python3-numpy and python3-scipy; scripts/setup-deps.sh installs them). It said:\n"
                        << out;
   const auto ref = parse_rows(out);
