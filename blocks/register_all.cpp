@@ -8,7 +8,8 @@ namespace blocksim {
 
 // Each defined in its block's .cpp, blocks/<kind>/<name>.cpp.
 BlockInfo constant_info(), step_info(), ramp_info(), sine_info(), pulse_info(), clock_info(), noise_info(),
-    piecewise_info(), signal_generator_info(), chirp_info(), from_file_info();
+    piecewise_info(), signal_generator_info(), chirp_info(), from_file_info(), jtraj_info(), mstraj_info(),
+    ctraj_info();
 BlockInfo gain_info(), sum_info(), product_info(), mux_info(), demux_info(), saturation_info(), abs_info(),
     function_info(), quantizer_info(), lookup_1d_info(), min_max_info(), lookup_2d_info();
 BlockInfo relay_info(), dead_zone_info(), hit_crossing_info(), sign_info(), switch_info(),
@@ -40,7 +41,7 @@ const Registry& builtin_registry() {
     const Kind kinds[] = {
         {"sources",
          {constant_info, step_info, ramp_info, sine_info, pulse_info, clock_info, noise_info, piecewise_info,
-          signal_generator_info, chirp_info, from_file_info}},
+          signal_generator_info, chirp_info, from_file_info, jtraj_info, mstraj_info, ctraj_info}},
         {"math",
          {gain_info, sum_info, product_info, mux_info, demux_info, saturation_info, abs_info, function_info,
           quantizer_info, lookup_1d_info, min_max_info, lookup_2d_info}},
