@@ -351,6 +351,28 @@ std::string study_report(const StudyResults& r) {
     s += "\n" + note(r, "cartesian");
   }
 
+  // ---- tracking ----
+  bool any_tracking = false;
+  for (const auto& e : r.controllers) any_tracking = any_tracking || !e.tracking.empty();
+  if (any_tracking) {
+    s += "## Tracking a smooth reference\n\n| controller | link | RMS error (rad) | peak error (rad) | peak "
+         "torque "
+         "(N m) |" +
+         std::string(r.has_tau_limit ? " limit (N m) |" : "") + "\n|---|---:|---:|---:|---:|" +
+         (r.has_tau_limit ? "---:|" : "") + "\n";
+    for (const auto& e : r.controllers)
+      for (std::size_t k = 0; k < e.tracking.size(); ++k) {
+        const TrackingLink& l = e.tracking[k];
+        s += "| " + e.name + " | " + std::to_string(k + 1) + " | " + fmt4(l.rms_error) + " | " +
+             fmt4(l.peak_error) + " | " + fmt4(l.peak_torque_nm) + " |";
+        if (r.has_tau_limit) s += " " + ref_cell(l.tau_limit_nm) + " |";
+        s += "\n";
+      }
+    s += "\n";
+    for (const auto& f : r.tracking_figures) s += "![](" + f + ")\n\n";
+    s += note(r, "tracking");
+  }
+
   s += note(r, "end");
 
   // ---- figures ----

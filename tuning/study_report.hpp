@@ -48,12 +48,18 @@ struct AxisResult {  // a Cartesian coordinate of the tool
   double overshoot_pct = 0, rise_time_s = 0, settling_time_s = 0, mse = 0, final_error = 0;
 };
 
+struct TrackingLink {  // a controller following the smooth reference, on one link
+  double rms_error = 0, peak_error = 0, peak_torque_nm = 0;
+  std::optional<double> tau_limit_nm;
+};
+
 struct EntryResult {
   std::string name, id;
   std::vector<LinkResult> links;  // controllers only; one per link
   TuneSummary tune;
   std::optional<SweepTable> sweep;
   std::vector<AxisResult> cartesian;
+  std::vector<TrackingLink> tracking;  // one per link, when the study has a tracking experiment
 };
 
 struct LinkBound {
@@ -88,6 +94,7 @@ struct StudyResults {
   std::map<std::string, std::string> robustness_labels;            // axis / term name -> heading
   std::vector<std::string> figures;                                // pictures, one per row, in order
   std::vector<std::pair<std::string, std::string>> diagram_links;  // file, caption
+  std::vector<std::string> tracking_figures;                       // in the tracking section
   double tune_seconds = 0, total_seconds = 0;
 };
 

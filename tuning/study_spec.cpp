@@ -9,8 +9,8 @@
 
 namespace blocksim::tuning {
 
-const std::vector<std::string> kNoteSections = {"links",      "parameters", "worse", "ordering",
-                                                "robustness", "cartesian",  "end"};
+const std::vector<std::string> kNoteSections = {"links",      "parameters", "worse",    "ordering",
+                                                "robustness", "cartesian",  "tracking", "end"};
 
 std::string expand(const std::string& text, int link, const std::string& id) {
   std::string out;
@@ -50,8 +50,8 @@ class Parser {
     require_map(root, file_, "a study file");
     check_keys(root, file_,
                {"study", "title", "setup", "notes", "links", "reference", "controllers", "yardsticks",
-                "signals", "torque_limit", "chattering", "lower_bound", "cartesian", "robustness", "figures",
-                "quick", "description"},
+                "signals", "torque_limit", "chattering", "lower_bound", "cartesian", "tracking", "robustness",
+                "figures", "quick", "description"},
                "a study file");
     const SourceLoc top = s_.root_loc;
     s_.study = root["study"] ? yaml_string(root["study"], file_, "study") : fs::path(file_).stem().string();
@@ -89,6 +89,7 @@ class Parser {
     }
     if (root["lower_bound"]) parse_lower_bound(root["lower_bound"]);
     if (root["cartesian"]) parse_cartesian(root["cartesian"]);
+    if (root["tracking"]) parse_tracking(root["tracking"]);
     if (root["robustness"]) parse_robustness(root["robustness"]);
     set_figure_defaults();
     if (root["figures"]) parse_figures(root["figures"]);
@@ -307,22 +308,7 @@ class Parser {
     c.loc = loc(n);
     for (const char* key : {"file", "columns", "reference"})
       if (!n[key]) throw InputError(c.loc, std::string("cartesian needs '") + key + "'");
-    if (n["diagram"]) {
-      const std::string given = str(n["diagram"], "diagram");
-      if (given.find("{id}") == std::string::npos) {
-        c.diagram = path(n["diagram"], "diagram");
-      } else {
-        const fs::path p(given);
-        c.diagram = (p.is_absolute() ? p : fs::path(file_).parent_path() / p).lexically_normal().string();
-        for (const auto& e : s_.controllers) {
-          std::error_code ec;
-          if (!fs::is_regular_file(expand(c.diagram, 0, e.id), ec))
-            throw InputError(loc(n["diagram"]), "diagram file '" + expand(given, 0, e.id) + "' of " + e.name +
-                                                    " not found (looked for " + expand(c.diagram, 0, e.id) +
-                                                    ")");
-        }
-      }
-    }
+    if (n["diagram"]) c.diagram = diagram_per_controller(n["diagram"]);
     c.file = str(n["file"], "file");
     c.columns = strings(n["columns"], "columns");
     c.references = strings(n["reference"], "reference");
@@ -331,6 +317,35 @@ class Parser {
       throw InputError(loc(n["reference"]), "cartesian reference needs one column per column (" +
                                                 std::to_string(c.columns.size()) + ")");
     s_.cartesian = std::move(c);
+  }
+
+  void parse_tracking(const YAML::Node& n) {
+    require_map(n, file_, "tracking");
+    check_keys(n, file_, {"diagram", "figure"}, "tracking");
+    StudyTracking t;
+    t.loc = loc(n);
+    if (!n["diagram"]) throw InputError(t.loc, "tracking needs 'diagram'");
+    if (!s_.has_error_signal) throw InputError(t.loc, "tracking needs signals.error");
+    t.diagram = diagram_per_controller(n["diagram"]);
+    t.figure = {true, "tracking_error.png", "Tracking a smooth reference: errors", "", "", "", {}, {}, false};
+    if (n["figure"]) figure(n["figure"], "the tracking figure", t.figure, true);
+    s_.tracking = std::move(t);
+  }
+
+  // A diagram path that may hold {id}: resolved against the study file, and each controller's file found.
+  std::string diagram_per_controller(const YAML::Node& n) {
+    const std::string given = str(n, "diagram");
+    if (given.find("{id}") == std::string::npos) return path(n, "diagram");
+    const fs::path p(given);
+    const std::string resolved =
+        (p.is_absolute() ? p : fs::path(file_).parent_path() / p).lexically_normal().string();
+    for (const auto& e : s_.controllers) {
+      std::error_code ec;
+      if (!fs::is_regular_file(expand(resolved, 0, e.id), ec))
+        throw InputError(loc(n), "diagram file '" + expand(given, 0, e.id) + "' of " + e.name +
+                                     " not found (looked for " + expand(resolved, 0, e.id) + ")");
+    }
+    return resolved;
   }
 
   void parse_robustness(const YAML::Node& n) {

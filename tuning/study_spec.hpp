@@ -6,8 +6,8 @@
 // ("Studies: `blocksim study`").
 //
 // Paths are relative to the study file and are stored resolved (relative to the working directory). In
-// templates, `{i}` stands for the link number (1-based) and, in `cartesian.diagram`, `{id}` for the
-// controller's id.
+// templates, `{i}` stands for the link number (1-based) and, in `cartesian.diagram` and `tracking.diagram`,
+// `{id}` for the controller's id.
 #include <cstddef>
 #include <map>
 #include <optional>
@@ -70,6 +70,14 @@ struct StudyCartesian {
   SourceLoc loc;
 };
 
+// Each tuned controller following a smooth reference (a jtraj quintic) in a diagram of its own, measured with
+// the study's signals: RMS and peak error and peak torque per link, and a figure of the errors.
+struct StudyTracking {
+  std::string diagram;  // template with {id}, or one file for all
+  StudyFigure figure;
+  SourceLoc loc;
+};
+
 struct StudyRobustness {
   std::vector<std::string> terms;  // sweep.csv term columns shown; empty: all of the first sweep's terms
   std::map<std::string, std::string> labels;  // axis or term name -> heading
@@ -89,6 +97,7 @@ struct StudySpec {
   double chattering_threshold = 1.0;
   std::optional<StudyLowerBound> lower_bound;
   std::optional<StudyCartesian> cartesian;
+  std::optional<StudyTracking> tracking;
   StudyRobustness robustness;
   StudyFigure step, torque_fig, error_fig, convergence;
   std::vector<StudyDiagramFigure> diagrams;

@@ -56,6 +56,12 @@ lower_bound:
 # The Cartesian variant of Figure 3: a step of the tool point (from its place at q = 0 to its place at
 # q = (0.3, -0.3, -0.3)) through inverse kinematics, each tuned controller, the plant and forward kinematics.
 cartesian: {diagram: "real_arm/cartesian_{id}.yaml", file: tool.csv, columns: [x, y, z], reference: [x_ref, y_ref, z_ref]}
+# Each tuned controller following a smooth reference instead of the step: a jtraj quintic of the same 1 rad in
+# 2 s, its velocity (and, for SMC and ISMC, acceleration) fed forward, on the nominal arm without disturbance.
+tracking:
+  diagram: "real_arm/tracking_{id}.yaml"
+  # No y label: the panels' fixed left margin holds tick labels such as -0.005 and no more.
+  figure: {file: tracking_error.png, title: "Tracking a 2 s quintic: errors e = q_d - q (rad)"}
 robustness:
   terms: [mse, overshoot, final_error, peak_torque, reversals]
   labels: {payload: "payload (kg)", friction_scale: "friction ×", dist: "disturbance (N m)", mse: MSE,

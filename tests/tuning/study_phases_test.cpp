@@ -272,6 +272,49 @@ TEST(StudyMeasure, CartesianFromTheRunsOwnFile) {
   EXPECT_EQ(r.controllers[0].links.size(), 1u);
 }
 
+// The loop of kFirstOrder following the ramp r = t instead of the step: e = r - x obeys e' = 1 - a e from 0,
+// so e = (1 - e^(-a t)) / a, and the force u = k e.
+const char* kFirstOrderRamp = R"(name: first_order_ramp
+solver: {method: rk4, t_end: 2.0, dt: 0.001, log_dt: 0.01}
+parameters: {k: 1.0, g: 1.0}
+blocks:
+  - {name: ref, type: ramp, params: {slope: 1}}
+  - {name: err, type: sum, params: {signs: "+-"}}
+  - {name: u, type: gain, params: {k: $k}}
+  - {name: plant, type: gain, params: {k: $g}}
+  - {name: pos, type: integrator, params: {x0: 0.0}}
+  - {name: force, type: scope, params: {file: force.csv, labels: [f1]}}
+  - {name: error, type: scope, params: {file: err.csv, labels: [e1]}}
+connections:
+  - ref -> err.u1
+  - pos -> err.u2
+  - err -> u
+  - u -> plant
+  - plant -> pos
+  - u -> force
+  - err -> error
+)";
+
+TEST(StudyMeasure, TrackingRunsTheTrackingDiagramWithTheTunedParameters) {
+  Folder f(kOneController + kSignals + "  error: {file: err.csv, column: \"e{i}\"}\ntorque_limit: [3]\n" +
+           "tracking: {diagram: \"track_{id}.yaml\"}\n");
+  f.dir.write("track_fo.yaml", kFirstOrderRamp);
+  const auto s = f.state();
+  s->oc.results.has_tau_limit = true;
+  f.dir.write("out/tune/fo/best.yaml", "k: 2\n");
+  measure_tracking(*s, controller(*s));
+  ASSERT_EQ(s->entries.at("fo").tracking.size(), 1u);
+  const TrackingLink& l = s->entries.at("fo").tracking[0];
+  const double a = 2, h = 0.01;
+  double sum_sq = 0;
+  for (int j = 0; j <= 200; ++j) sum_sq += std::pow((1 - std::exp(-a * j * h)) / a, 2);
+  EXPECT_NEAR(l.rms_error, std::sqrt(sum_sq / 201), 1e-9);
+  EXPECT_NEAR(l.peak_error, (1 - std::exp(-a * 2)) / a, 1e-9);
+  EXPECT_NEAR(l.peak_torque_nm, 2 * (1 - std::exp(-a * 2)) / a, 1e-9);
+  EXPECT_EQ(l.tau_limit_nm, 3);
+  EXPECT_TRUE(fs::exists(f.dir.file("out/runs/fo/tracking/err.csv")));
+}
+
 TEST(StudyFigures, NiceCeilingIsOneTwoOrFiveTimesAPowerOfTen) {
   EXPECT_EQ(nice_ceiling(0), 0);
   EXPECT_EQ(nice_ceiling(-1), 0);

@@ -180,6 +180,22 @@ TEST(StudySpec, Templates) {
 
 // ---- the report's arithmetic ----
 
+TEST(StudySpec, TrackingNeedsADiagramAndTheErrorSignal) {
+  const auto error = [](const std::string& tracking, bool with_error) {
+    return error_of(kStudyBody + (with_error ? "  error: {file: resp.csv, column: \"x{i}\"}\n" : "") +
+                    tracking);
+  };
+  EXPECT_EQ(error("tracking: {diagram: pd.yaml}\n", true), "");
+  EXPECT_NE(error("tracking: {figure: false}\n", true).find("tracking needs 'diagram'"), std::string::npos);
+  EXPECT_NE(error("tracking: {diagram: pd.yaml}\n", false).find("tracking needs signals.error"),
+            std::string::npos);
+  EXPECT_NE(
+      error("tracking: {diagram: \"track_{id}.yaml\"}\n", true).find("diagram file 'track_pd.yaml' of PD"),
+      std::string::npos);
+  EXPECT_NE(error("tracking: {diagram: pd.yaml, figures: {}}\n", true).find("did you mean 'figure'"),
+            std::string::npos);
+}
+
 TEST(StudyReport, OnBoundFlagAtExactlyOnePercent) {
   EXPECT_EQ(bound_flag({"k", 1.0, 0, 100, false}), -1);
   EXPECT_EQ(bound_flag({"k", 1.0001, 0, 100, false}), 0);
@@ -235,6 +251,22 @@ TEST(StudyReport, PaperColumnsByDefault) {
       metrics_csv(r),
       "controller,link,overshoot_pct,rise_time_s,settling_time_s,mse,final_error,peak_torque_nm,chattering\n"
       "PD,1,5,0.2,nan,0.02,0.001,200,1.5\n");
+}
+
+TEST(StudyReport, TrackingTableBesideTheLimits) {
+  StudyResults r = one_controller();
+  r.has_tau_limit = true;
+  r.controllers[0].tracking = {TrackingLink{0.0125, 0.04, 150, 186.4}};
+  r.tracking_figures = {"tracking_error.png"};
+  const std::string md = study_report(r);
+  EXPECT_NE(
+      md.find("## Tracking a smooth reference\n\n| controller | link | RMS error (rad) | peak error (rad) | "
+              "peak torque (N m) | limit (N m) |\n|---|---:|---:|---:|---:|---:|\n"
+              "| PD | 1 | 0.0125 | 0.04 | 150 | 186.4 |\n\n![](tracking_error.png)\n"),
+      std::string::npos)
+      << md;
+  r.controllers[0].tracking.clear();
+  EXPECT_EQ(study_report(r).find("Tracking"), std::string::npos);
 }
 
 TEST(StudyReport, RatioColumnsAndRows) {

@@ -51,7 +51,11 @@ void bound_lower(StudyState& s);
 void measure_links(StudyState& s, const StudyEntry& e);
 // The tool position's step metrics (s.entries[ID].cartesian), running the Cartesian diagram when it has one.
 void measure_cartesian(StudyState& s, const StudyEntry& e);
-// Both for every controller; then the results' controllers and yardsticks, in order.
+// The tracking experiment (s.entries[ID].tracking): the entry's tracking diagram with its tuned parameters,
+// run into tracking_dir(), its RMS and peak error and peak torque per link.
+void measure_tracking(StudyState& s, const StudyEntry& e);
+std::string tracking_dir(const StudyState& s, const StudyEntry& e);
+// All three for every controller; then the results' controllers and yardsticks, in order.
 void measure_all(StudyState& s);
 
 // ---- figures (study_figures.cpp) ----

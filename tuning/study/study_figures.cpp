@@ -57,12 +57,15 @@ class Figures {
   std::vector<std::string> torque();
   std::vector<std::string> error();
   std::vector<std::string> convergence();
+  std::vector<std::string> tracking();
 
  private:
   bool draw(const analysis::PlotSpec& spec);
   std::vector<const StudyEntry*> chosen(const StudyFigure& f) const;
   int colour_of(const StudyEntry* e) const;
-  analysis::PlotLine line(const StudyEntry* e, const StudySignal& sig, int i, bool reference);
+  // `folder`: where the entry's scope files are (default: its run, DIR/runs/ID).
+  analysis::PlotLine line(const StudyEntry* e, const StudySignal& sig, int i, bool reference,
+                          const std::string& folder = "");
   analysis::PlotPanel panel(const StudyFigure& f, int i) const;
   std::vector<std::string> draw_links(const StudyFigure& f, int columns, const Panels& panels_of);
   std::optional<double> step_zoom_end(std::optional<double>& lo);
@@ -103,9 +106,11 @@ int Figures::colour_of(const StudyEntry* e) const {
   return static_cast<int>(std::find(c.begin(), c.end(), e) - c.begin()) + 1;
 }
 
-analysis::PlotLine Figures::line(const StudyEntry* e, const StudySignal& sig, int i, bool reference) {
+analysis::PlotLine Figures::line(const StudyEntry* e, const StudySignal& sig, int i, bool reference,
+                                 const std::string& folder) {
   analysis::PlotLine l;
-  l.file = s_.run_file(*e, expand(sig.file, i));
+  l.file = folder.empty() ? s_.run_file(*e, expand(sig.file, i))
+                          : (fs::path(folder) / expand(sig.file, i)).string();
   l.column = column_of(s_.tables.get(l.file), expand(reference ? sig.reference : sig.column, i), sig.loc);
   l.title = reference ? std::string("reference") : e->name;
   l.colour = reference ? 0 : colour_of(e);
@@ -267,6 +272,20 @@ double nice_ceiling(double v) {
   return 10 * decade;
 }
 
+std::vector<std::string> Figures::tracking() {
+  if (!s_.spec.tracking) return {};
+  const StudyFigure& f = s_.spec.tracking->figure;
+  if (!f.enabled || chosen(f).empty()) return {};
+  return draw_links(f, 1, [&](int i) {
+    analysis::PlotPanel p = panel(f, i);
+    for (const auto* e : chosen(f)) {
+      p.lines.push_back(line(e, s_.spec.error, i, false, tracking_dir(s_, *e)));
+      p.lines.back().magnitude = p.log_y;
+    }
+    return std::vector<analysis::PlotPanel>{p};
+  });
+}
+
 void draw_figures(StudyState& s) {
   Figures fig(s);
   const std::vector<std::string> step = fig.step(), torque = fig.torque(), error = fig.error(),
@@ -274,6 +293,7 @@ void draw_figures(StudyState& s) {
   // The report shows them one per row: step responses, convergence, torques, errors.
   for (const auto* list : {&step, &conv, &torque, &error})
     for (const auto& f : *list) s.res().figures.push_back(f);
+  s.res().tracking_figures = fig.tracking();  // shown with the tracking table
   for (const auto& d : s.spec.diagrams) {
     const std::string why = draw_diagram(d.diagram, (s.dir / d.file).string());
     if (why.empty())

@@ -1,5 +1,8 @@
 // The study's measuring phase: each controller's run, link by link (analysis/: step metrics as
-// `blocksim metrics` prints them, peak torque, torque reversals), and the tool's Cartesian position.
+// `blocksim metrics` prints them, peak torque, torque reversals), the tool's Cartesian position, and the
+// tracking experiment.
+#include <algorithm>
+#include <cmath>
 #include <filesystem>
 
 #include "analysis/metrics_report.hpp"
@@ -75,10 +78,43 @@ void measure_cartesian(StudyState& s, const StudyEntry& e) {
   }
 }
 
+std::string tracking_dir(const StudyState& s, const StudyEntry& e) {
+  return (s.dir / "runs" / e.id / "tracking").string();
+}
+
+void measure_tracking(StudyState& s, const StudyEntry& e) {
+  if (!s.spec.tracking) return;
+  const StudySpec& spec = s.spec;
+  const std::string dir = tracking_dir(s, e);
+  run_diagram(expand(spec.tracking->diagram, 0, e.id), s.best_file(e), dir, s.err);
+  EntryResult& r = s.entries[e.id];
+  r.tracking.clear();
+  for (int i = 1; i <= spec.links; ++i) {
+    TrackingLink l;
+    const auto at = [&](const StudySignal& sig) -> const Table& {
+      return s.tables.get((fs::path(dir) / expand(sig.file, i)).string());
+    };
+    const Table& et = at(spec.error);
+    const std::size_t ec = column_of(et, expand(spec.error.column, i), spec.error.loc);
+    double sum_sq = 0;
+    for (const double v : et.column(ec)) {
+      sum_sq += v * v;
+      l.peak_error = std::max(l.peak_error, std::abs(v));
+    }
+    l.rms_error = std::sqrt(sum_sq / static_cast<double>(et.column(ec).size()));
+    const Table& tt = at(spec.torque);
+    const std::size_t tc = column_of(tt, expand(spec.torque.column, i), spec.torque.loc);
+    for (const double v : tt.column(tc)) l.peak_torque_nm = std::max(l.peak_torque_nm, std::abs(v));
+    if (s.res().has_tau_limit) l.tau_limit_nm = spec.torque_limit[static_cast<std::size_t>(i - 1)];
+    r.tracking.push_back(l);
+  }
+}
+
 void measure_all(StudyState& s) {
   for (const auto* e : s.controllers) {
     measure_links(s, *e);
     measure_cartesian(s, *e);
+    measure_tracking(s, *e);
   }
   for (const auto* e : s.controllers) s.res().controllers.push_back(s.entries[e->id]);
   for (const auto* e : s.yardsticks) s.res().yardsticks.push_back(s.entries[e->id]);
