@@ -157,7 +157,8 @@ SweepOutcome run_sweep(const SweepArgs& a, std::ostream& out, std::ostream& err)
     if (!a.quiet)
       progress.update(first + n, best, failed,
                       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
-    if (a.stop && a.stop->load() && first + n < points.size()) {
+    const bool go_on = !a.after_chunk || a.after_chunk(first + n, points.size(), best, failed);
+    if ((!go_on || (a.stop && a.stop->load())) && first + n < points.size()) {
       if (a.cluster) a.cluster->check_ranks();  // under mpirun, a lost rank also brings the signal
       if (!a.quiet) progress.finish();
       err << "interrupted after " << first + n << " of " << points.size() << " runs: no sweep.csv written\n";

@@ -5,6 +5,7 @@
 // Writes sweep.csv: run, the swept parameters, each objective term (mean over scenarios), the total, a status
 // (ok, undefined: a metric is NaN, failed: the run failed) and the error message.
 #include <atomic>
+#include <functional>
 #include <iosfwd>
 #include <string>
 #include <vector>
@@ -28,6 +29,10 @@ struct SweepArgs {
   Cluster* cluster = nullptr;
   // Checked after every chunk of rows when set: the sweep then stops, writing nothing (interrupted).
   const std::atomic<bool>* stop = nullptr;
+  // Called after every chunk of rows when set, with the rows done, all rows, the best total so far (+inf
+  // while none is ok) and the failures so far; returning false stops there as `stop` does. The Python
+  // binding's progress callback.
+  std::function<bool(std::size_t done, std::size_t total, double best, std::size_t failed)> after_chunk{};
 };
 
 struct SweepOutcome {

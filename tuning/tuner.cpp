@@ -140,7 +140,8 @@ TuneOutcome run_tune(const TuneArgs& a, std::ostream& out, std::ostream& err) {
       progress.update(h.iteration, h.best, h.failures, h.seconds);
     }
     failures_seen = h.failures;
-    return !(a.stop && a.stop->load());
+    const bool go_on = !a.after_iteration || a.after_iteration(s);
+    return go_on && !(a.stop && a.stop->load());
   });
   if (!a.quiet) progress.finish();
   // Under mpirun a stop signal is also how a lost rank shows: tell the two apart before reporting a stop.

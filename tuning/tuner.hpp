@@ -4,6 +4,7 @@
 // Kept out of apps/ so it can be tested in-process; the command adds only argument parsing and signals.
 #include <atomic>
 #include <cstdint>
+#include <functional>
 #include <iosfwd>
 #include <optional>
 #include <string>
@@ -29,6 +30,9 @@ struct TuneArgs {
   bool resume = false;
   // Checked after every iteration: when set, the run stops there (checkpoint written, resumable).
   const std::atomic<bool>* stop = nullptr;
+  // Called after every iteration (after the checkpoint is written) when set; returning false stops there as
+  // `stop` does. The Python binding's progress callback.
+  std::function<bool(const pso::Swarm&)> after_iteration{};
   bool terminal = false;  // progress bar (stderr is a terminal) or plain lines
   bool plot = true;       // convergence.png through gnuplot
   bool quiet = false;     // no progress and no summary

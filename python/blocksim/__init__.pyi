@@ -1,6 +1,6 @@
 # Type stubs of the package blocksim (editors complete names from these; the docstrings are in the .py files).
 import os
-from typing import Any, Mapping, Sequence, Union
+from typing import Any, Callable, Mapping, Sequence, Union
 
 import numpy as np
 import numpy.typing as npt
@@ -92,7 +92,8 @@ class TuneResult:
     best: dict[str, float]
     objective: float
     history: dict[str, _Array]
-    out_dir: str
+    out_dir: str | None
+    interrupted: bool
     iterations: int
     evaluations: int
     failures: int
@@ -106,9 +107,20 @@ class SweepResult:
     csv: str
     summary: str
 
-def tune(spec: _Path, threads: int = 0, out: _Path | None = None, seed: int | None = None,
-         iterations: int | None = None, particles: int | None = None, plot: bool = False) -> TuneResult: ...
-def sweep(spec: _Path, threads: int = 0, out: _Path | None = None,
-          set: _Settings | None = None) -> SweepResult: ...
+_Bound = Union[tuple[float, float], tuple[float, float, str]]
+# objective(scopes) -> float, scopes as Result.scopes gives them
+_Objective = Callable[[dict[str, dict[str, _Array]]], float]
+# progress(iteration, best, info) -> bool | None (False stops the swarm)
+_TuneProgress = Callable[[int, float, dict[str, Any]], bool | None]
+# progress(runs done, best total or None, info) -> None
+_SweepProgress = Callable[[int, float | None, dict[str, Any]], Any]
+
+def tune(spec: _Path | Diagram, threads: int = 0, out: _Path | None = None, seed: int | None = None,
+         iterations: int | None = None, particles: int | None = None, plot: bool = False,
+         progress: _TuneProgress | None = None, *, params: Mapping[str, _Bound] | None = None,
+         objective: _Objective | None = None, set: _Settings | None = None, t_end: float | None = None,
+         solver: str | None = None, dt: float | None = None, penalty: float = 1.0e6) -> TuneResult: ...
+def sweep(spec: _Path, threads: int = 0, out: _Path | None = None, set: _Settings | None = None,
+          progress: _SweepProgress | None = None) -> SweepResult: ...
 def study(path: _Path, out: _Path | None = None, quick: bool = False, threads: int = 0,
           only: Sequence[str] | None = None, figures: bool = True) -> dict[str, Any]: ...

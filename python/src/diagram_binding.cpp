@@ -13,7 +13,9 @@
 
 #include "python/src/bindings.hpp"
 #include "python/src/convert.hpp"
+#include "python/src/diagram.hpp"
 #include "python/src/errors.hpp"
+#include "python/src/interrupt.hpp"
 #include "scheduler/context.hpp"
 #include "scheduler/diagram.hpp"
 #include "scheduler/scope_writer.hpp"
@@ -27,16 +29,13 @@ namespace blocksim::python {
 
 namespace {
 
-// One finished run: its Context (whose scope logs the arrays view), what simulate() returned, the settings.
-struct Result {
-  std::shared_ptr<Context> ctx;
-  RunResult run;
-  SolverSpec solver;
-  double wall_time = 0;
-};
+void warn_all(const Diagram& d) {
+  for (const auto& w : d.warnings())
+    if (PyErr_WarnEx(PyExc_UserWarning, w.c_str(), 2) != 0) throw py::error_already_set();
+}
 
-// The solver settings of a run: the diagram's, with what the call gave (as apps::solver_with does for the
-// command line's --t-end, --dt, --solver).
+}  // namespace
+
 SolverSpec solver_of(const Diagram& d, py::handle t_end, py::handle method, py::handle dt) {
   SolverSpec s = d.solver();
   const SourceLoc here{"<python>", 0, 0};
@@ -51,84 +50,74 @@ SolverSpec solver_of(const Diagram& d, py::handle t_end, py::handle method, py::
   return s;
 }
 
-void warn_all(const Diagram& d) {
-  for (const auto& w : d.warnings())
-    if (PyErr_WarnEx(PyExc_UserWarning, w.c_str(), 2) != 0) throw py::error_already_set();
+std::shared_ptr<Result> run_once(const std::shared_ptr<const Diagram>& diagram, const ParameterSet& set,
+                                 const SolverSpec& solver, const std::atomic<bool>* cancel) {
+  auto r = std::make_shared<Result>();
+  r->solver = solver;
+  r->ctx = std::make_shared<Context>(diagram, set);
+  RunOptions options;
+  options.cancel = cancel;
+  const auto t0 = std::chrono::steady_clock::now();
+  r->run = simulate(*r->ctx, r->solver, options);
+  r->wall_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return r;
 }
 
-class PyDiagram {
- public:
-  PyDiagram(std::string path, ParameterSet base) : path_(std::move(path)), base_(std::move(base)) {
-    {
-      py::gil_scoped_release nogil;
-      d_ = Diagram::load(path_, base_);
-    }
-    warn_all(*d_);
+PyDiagram::PyDiagram(std::string path, ParameterSet base) : path_(std::move(path)), base_(std::move(base)) {
+  {
+    py::gil_scoped_release nogil;
+    d_ = Diagram::load(path_, base_);
   }
+  warn_all(*d_);
+}
 
-  const Diagram& diagram() const { return *d_; }
-  const std::string& path() const { return path_; }
-
-  // One run, as `blocksim run DIAGRAM --set ...` makes it: settings that are given recompile the diagram
-  // with them (they may change widths), then one Context and simulate(), with the GIL released.
-  std::shared_ptr<Result> run(py::handle set, py::handle t_end, py::handle method, py::handle dt) const {
-    ParameterSet extra = to_parameter_set(set, "set");
-    auto r = std::make_shared<Result>();
-    std::shared_ptr<const Diagram> d = d_;
-    {
-      py::gil_scoped_release nogil;
-      if (!extra.empty()) {
-        ParameterSet all = base_;
-        all.append(extra);
-        d = Diagram::load(path_, all);
-      }
+std::shared_ptr<Result> PyDiagram::run(py::handle set, py::handle t_end, py::handle method,
+                                       py::handle dt) const {
+  ParameterSet extra = to_parameter_set(set, "set");
+  std::shared_ptr<const Diagram> d = d_;
+  {
+    py::gil_scoped_release nogil;
+    if (!extra.empty()) {
+      ParameterSet all = base_;
+      all.append(extra);
+      d = Diagram::load(path_, all);
     }
-    r->solver = solver_of(*d, t_end, method, dt);
-    {
-      py::gil_scoped_release nogil;
-      r->ctx = std::make_shared<Context>(d);
-      const auto t0 = std::chrono::steady_clock::now();
-      r->run = simulate(*r->ctx, r->solver);
-      r->wall_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    }
-    return r;
   }
-
-  // Many runs of this compiled diagram, each with its own Context built from its settings (no recompile:
-  // the tuner's way, tuning/evaluator.cpp), on the tuner's pool; results in the order of `sets`.
-  std::vector<std::shared_ptr<Result>> run_many(py::handle sets, unsigned threads, py::handle t_end,
-                                                py::handle method, py::handle dt) const {
-    if (py::isinstance<py::dict>(sets) || py::isinstance<py::str>(sets) || !py::isinstance<py::sequence>(sets))
-      throw py::type_error("run_many takes a list of settings dicts, one per run");
-    std::vector<ParameterSet> items;
-    size_t i = 0;
-    for (py::handle s : sets) {
-      items.push_back(to_parameter_set(s, "settings[" + std::to_string(i++) + "]"));
-      d_->check_targets(items.back());
-    }
-    const SolverSpec solver = solver_of(*d_, t_end, method, dt);
-    std::vector<std::shared_ptr<Result>> out(items.size());
-    {
-      py::gil_scoped_release nogil;
-      pso::ThreadPool pool(threads);
-      pool.parallel_for(items.size(), [&](std::size_t k, unsigned) {
-        auto r = std::make_shared<Result>();
-        r->solver = solver;
-        r->ctx = std::make_shared<Context>(d_, items[k]);
-        const auto t0 = std::chrono::steady_clock::now();
-        r->run = simulate(*r->ctx, r->solver);
-        r->wall_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-        out[k] = std::move(r);
-      });
-    }
-    return out;
+  const SolverSpec solver = solver_of(*d, t_end, method, dt);
+  const SigintWatch watch;
+  std::shared_ptr<Result> r;
+  {
+    py::gil_scoped_release nogil;
+    r = run_once(d, ParameterSet{}, solver, watch.flag());
   }
+  watch.raise_if_interrupted();
+  return r;
+}
 
- private:
-  std::string path_;
-  ParameterSet base_;
-  std::shared_ptr<const Diagram> d_;
-};
+std::vector<std::shared_ptr<Result>> PyDiagram::run_many(py::handle sets, unsigned threads, py::handle t_end,
+                                                         py::handle method, py::handle dt) const {
+  if (py::isinstance<py::dict>(sets) || py::isinstance<py::str>(sets) || !py::isinstance<py::sequence>(sets))
+    throw py::type_error("run_many takes a list of settings dicts, one per run");
+  std::vector<ParameterSet> items;
+  size_t i = 0;
+  for (py::handle s : sets) {
+    items.push_back(to_parameter_set(s, "settings[" + std::to_string(i++) + "]"));
+    d_->check_targets(items.back());
+  }
+  const SolverSpec solver = solver_of(*d_, t_end, method, dt);
+  std::vector<std::shared_ptr<Result>> out(items.size());
+  const SigintWatch watch;
+  {
+    py::gil_scoped_release nogil;
+    pso::ThreadPool pool(threads);
+    pool.parallel_for(items.size(),
+                      [&](std::size_t k, unsigned) { out[k] = run_once(d_, items[k], solver, watch.flag()); });
+  }
+  watch.raise_if_interrupted();
+  return out;
+}
+
+namespace {
 
 py::object value_to_python(const Value& v) {
   switch (v.kind) {

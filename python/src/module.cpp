@@ -1,6 +1,7 @@
 // The extension module _blocksim: a thin binding over the libraries (scheduler, tuning, robot); every
 // computation is theirs. The package layer (python/blocksim/) adds the Python-side conveniences.
 #include "python/src/bindings.hpp"
+#include "python/src/interrupt.hpp"
 
 PYBIND11_MODULE(_blocksim, m) {
   m.doc() = "blocksim's C++ core (use the package blocksim, which wraps this module)";
@@ -8,4 +9,6 @@ PYBIND11_MODULE(_blocksim, m) {
   blocksim::python::bind_diagram(m);
   blocksim::python::bind_robot(m);
   blocksim::python::bind_tuning(m);
+  blocksim::python::bind_objective(m);
+  blocksim::python::remember_main_thread();
 }

@@ -1,0 +1,73 @@
+#include "python/src/interrupt.hpp"
+
+#include <pybind11/pybind11.h>
+
+#include <csignal>
+
+namespace py = pybind11;
+
+namespace blocksim::python {
+
+namespace {
+
+std::atomic<bool> g_fired{false};
+struct sigaction g_python_handler {};
+int g_depth = 0;  // watches open; touched only on the main thread with the GIL held
+unsigned long g_main_thread = 0;
+
+// Async-signal-safe: a lock-free atomic store, then Python's own handler (itself async-signal-safe).
+extern "C" void on_sigint(int sig, siginfo_t* info, void* context) {
+  g_fired.store(true, std::memory_order_relaxed);
+  if (g_python_handler.sa_flags & SA_SIGINFO)
+    g_python_handler.sa_sigaction(sig, info, context);
+  else if (g_python_handler.sa_handler != SIG_DFL && g_python_handler.sa_handler != SIG_IGN)
+    g_python_handler.sa_handler(sig);
+}
+
+bool python_handles_sigint(const struct sigaction& a) {
+  if (a.sa_flags & SA_SIGINFO) return a.sa_sigaction != nullptr;
+  return a.sa_handler != SIG_DFL && a.sa_handler != SIG_IGN;
+}
+
+}  // namespace
+
+void remember_main_thread() {
+  g_main_thread = py::module_::import("threading").attr("main_thread")().attr("ident").cast<unsigned long>();
+}
+
+SigintWatch::SigintWatch() {
+  if (PyThread_get_thread_ident() != g_main_thread) return;
+  if (g_depth > 0) {
+    ++g_depth, active_ = true;
+    return;
+  }
+  struct sigaction current {};
+  if (sigaction(SIGINT, nullptr, &current) != 0 || !python_handles_sigint(current)) return;
+  g_python_handler = current;
+  g_fired.store(false);
+  struct sigaction mine {};
+  mine.sa_sigaction = on_sigint;
+  mine.sa_mask = current.sa_mask;
+  mine.sa_flags = SA_SIGINFO | (current.sa_flags & (SA_ONSTACK | SA_RESTART));
+  if (sigaction(SIGINT, &mine, nullptr) != 0) return;
+  g_depth = 1, active_ = true;
+}
+
+SigintWatch::~SigintWatch() {
+  if (!active_) return;
+  if (--g_depth == 0) sigaction(SIGINT, &g_python_handler, nullptr);
+}
+
+const std::atomic<bool>* SigintWatch::flag() const {
+  return active_ ? &g_fired : nullptr;
+}
+
+bool SigintWatch::fired() const {
+  return active_ && g_fired.load(std::memory_order_relaxed);
+}
+
+void SigintWatch::raise_if_interrupted() const {
+  if (fired() && PyErr_CheckSignals() != 0) throw py::error_already_set();
+}
+
+}  // namespace blocksim::python
