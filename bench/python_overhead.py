@@ -1,16 +1,30 @@
-"""The Python binding's overhead (issue 26's speed targets), not part of make test:
+"""The Python binding's speed (issue 26's targets), run by `make bench` (scripts/bench.sh):
 
-    PYTHONPATH=build/python /usr/bin/python3 bench/python_overhead.py [--repeat N]
+    PYTHONPATH=build/python /usr/bin/python3 bench/python_overhead.py [--build build] [--repeat N]
+        [--json out/bench/python_bench.json]
 
-For one run of diagrams/examples/mass_spring_damper.yaml and of diagrams/puma560/ismc_6dof.yaml: the time
-of the whole Python call d.run() against the library's own simulate() of the same call (Result.wall_time,
-measured in C++ around simulate, set-up excluded) and against `blocksim run --stats` (solve_seconds, the
-same simulate() in the command line's process). Then run_many of a grid of PUMA runs against `blocksim sweep`
-semantics (sequential runs), and batched rne over 10^5 states per state. Minimum over the repeats.
+1. One run of diagrams/examples/mass_spring_damper.yaml and of diagrams/puma560/ismc_6dof.yaml: the whole
+   Python call d.run() against the library's own simulate() inside it (Result.wall_time, timed in C++
+   around simulate, set-up excluded), the least over the repeats of their difference: the binding's
+   overhead (targets: <= 50 us a call on the small diagram, <= 5 % on the ISMC). Beside it, `blocksim run
+   --stats`'s solve_seconds, the same simulate() in the command line's process.
+2. d.run_many of the 1000 PUMA runs of bench/python_sweep.yaml (pid.yaml, 1 s each) on 2 threads against
+   `blocksim sweep bench/python_sweep.yaml --threads 2`, the same grid (target: within 1.1x), alternating,
+   each timed in CPU seconds (this process's, or the child's) and in wall seconds.
+3. Batched arm.rne over 10^5 random states against the C++ per-state figure, BM_rne/joints:6/generated:1 of
+   build/bin/robot_dynamics_bench, alternating (target: >= 0.8x its speed), in CPU ns per state.
+
+The machine may be shared: every figure is the best (least) of alternating runs, CPU time where threads
+or other processes could make wall time lie, and the JSON (Google Benchmark's shape, one entry per run;
+bench_report's section "python" of bench/targets.yaml) records the load. The Robotics Toolbox for Python
+is not packaged by Debian (no python3-roboticstoolbox), so it is not beside the rne figure.
 """
 import argparse
+import json
 import os
+import resource
 import subprocess
+import tempfile
 import time
 
 import numpy as np
@@ -18,74 +32,137 @@ import numpy as np
 import blocksim
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
-BINARY = os.path.join(ROOT, "build", "bin", "blocksim")
+SWEEP = os.path.join(ROOT, "bench", "python_sweep.yaml")
+RNE_BENCH = "BM_rne/joints:6/generated:1"
 
 
-def cli_solve_seconds(path, repeat):
+def load():
+    return " ".join(open("/proc/loadavg").read().split()[:3])
+
+
+def children_cpu():
+    r = resource.getrusage(resource.RUSAGE_CHILDREN)
+    return r.ru_utime + r.ru_stime
+
+
+class Record:
+    """The entries of the JSON file: one per run, {name, repetition_index, KEY: number...}."""
+
+    def __init__(self):
+        self.entries = []
+        self.start_load = load()
+
+    def add(self, name, index, **values):
+        self.entries.append(dict(name=name, run_type="iteration", repetition_index=index, **values))
+
+    def write(self, path):
+        doc = {"context": {"host_name": os.uname().nodename, "num_cpus": os.cpu_count(),
+                           "load": "%s (start), %s (end)" % (self.start_load, load()),
+                           "rtb": "the Robotics Toolbox for Python is not packaged by Debian"},
+               "benchmarks": self.entries}
+        os.makedirs(os.path.dirname(os.path.abspath(path)), exist_ok=True)
+        with open(path, "w", encoding="utf-8") as f:
+            json.dump(doc, f, indent=1)
+
+
+def cli_solve_seconds(binary, path, repeat):
     best = float("inf")
-    for _ in range(repeat):
-        out = subprocess.run([BINARY, "run", path, "--stats", "-q", "--out", "/tmp/blocksim-bench"],
-                             capture_output=True, text=True, check=True).stdout
-        stats = dict(line.split(" ", 1) for line in out.splitlines())
-        best = min(best, float(stats["solve_seconds"]))
+    with tempfile.TemporaryDirectory() as out:
+        for _ in range(repeat):
+            text = subprocess.run([binary, "run", path, "--stats", "-q", "--out", out], capture_output=True,
+                                  text=True, check=True).stdout
+            stats = dict(line.split(" ", 1) for line in text.splitlines())
+            best = min(best, float(stats["solve_seconds"]))
     return best
 
 
-def one_run(path, repeat):
+def one_run(rec, binary, path, repeat, label):
     d = blocksim.load(os.path.join(ROOT, path))
     d.run()  # warm: page in, first allocations
-    call, sim = float("inf"), float("inf")
-    overhead = float("inf")
+    call = sim = overhead = float("inf")
     for _ in range(repeat):
         t0 = time.perf_counter()
         r = d.run()
         t1 = time.perf_counter()
         call, sim = min(call, t1 - t0), min(sim, r.wall_time)
         overhead = min(overhead, (t1 - t0) - r.wall_time)
-    cli = cli_solve_seconds(os.path.join(ROOT, path), max(3, repeat // 10))
-    print("| %s | %.1f µs | %.1f µs | %.1f µs | %.1f µs (%.2f %%) | %+.2f %% |" % (
-        os.path.basename(path), cli * 1e6, sim * 1e6, call * 1e6, overhead * 1e6, 100 * overhead / sim,
-        100 * (call - cli) / cli))
+    cli = cli_solve_seconds(binary, os.path.join(ROOT, path), max(3, repeat // 10))
+    rec.add(label, 0, overhead_us=overhead * 1e6, overhead_pct=100 * overhead / sim, call_us=call * 1e6,
+            simulate_us=sim * 1e6, cli_simulate_us=cli * 1e6, calls=repeat, load=load())
+    print("| %s | %.1f µs | %.1f µs | %.1f µs | %.1f µs (%.2f %%) | load %s |" % (
+        os.path.basename(path), cli * 1e6, sim * 1e6, call * 1e6, overhead * 1e6, 100 * overhead / sim, load()))
+
+
+def run_many_against_sweep(rec, binary, repeat):
+    spec = open(SWEEP).read()
+    assert "t_end: 1.0" in spec
+    d = blocksim.load(os.path.join(ROOT, "diagrams/puma560/pid.yaml"))
+    # The grid of the spec, in its order (first axis slowest), as run_many settings.
+    kp = [100 + 20 * i for i in range(40)]
+    kd = [10 + 2 * i for i in range(25)]
+    grid = [{"ctrl.kp[0]": p, "ctrl.kd[0]": v} for p in kp for v in kd]
+    d.run_many(grid[:10], threads=2, t_end=1.0)  # warm
+    with tempfile.TemporaryDirectory() as out:
+        for i in range(repeat):
+            c0, t0 = children_cpu(), time.perf_counter()
+            subprocess.run([binary, "sweep", SWEEP, "--threads", "2", "--out", out], capture_output=True,
+                           check=True)
+            cli_cpu, cli_wall = children_cpu() - c0, time.perf_counter() - t0
+            rec.add("blocksim sweep, 1000 PUMA runs, 2 threads", i, cpu_s=cli_cpu, wall_s=cli_wall, load=load())
+            c0, t0 = time.process_time(), time.perf_counter()
+            rs = d.run_many(grid, threads=2, t_end=1.0)
+            py_cpu, py_wall = time.process_time() - c0, time.perf_counter() - t0
+            assert len(rs) == 1000 and all(r.ok for r in rs)
+            del rs
+            rec.add("run_many, 1000 PUMA runs, 2 threads", i, cpu_s=py_cpu, wall_s=py_wall, load=load())
+            print("run_many %.3f s CPU %.3f s wall | blocksim sweep %.3f s CPU %.3f s wall | load %s"
+                  % (py_cpu, py_wall, cli_cpu, cli_wall, load()))
+
+
+def rne_against_cpp(rec, build, repeat):
+    arm = blocksim.robot("puma560")
+    rng = np.random.default_rng(0)
+    q, qd, qdd = (rng.uniform(-1, 1, (100000, 6)) for _ in range(3))
+    arm.rne(q, qd, qdd)  # warm
+    prog = os.path.join(build, "bin", "robot_dynamics_bench")
+    for i in range(repeat):
+        if os.access(prog, os.X_OK):
+            text = subprocess.run([prog, "--benchmark_filter=^%s$" % RNE_BENCH, "--benchmark_format=json",
+                                   "--benchmark_min_time=0.3"], capture_output=True, text=True, check=True).stdout
+            b = [e for e in json.loads(text)["benchmarks"] if e["name"] == RNE_BENCH][0]
+            scale = {"ns": 1.0, "us": 1e3, "ms": 1e6}[b["time_unit"]]
+            rec.add("rne per call, C++ (robot_dynamics_bench %s)" % RNE_BENCH, i, cpu_ns=b["cpu_time"] * scale,
+                    load=load())
+            cpp = "%.1f ns" % (b["cpu_time"] * scale)
+        else:
+            cpp = "not run (%s not built: make bench builds it)" % prog
+        c0, t0 = time.process_time(), time.perf_counter()
+        arm.rne(q, qd, qdd)
+        cpu, wall = time.process_time() - c0, time.perf_counter() - t0
+        rec.add("rne batched over 10^5 states, Python", i, cpu_ns=cpu / 1e5 * 1e9, wall_ns=wall / 1e5 * 1e9,
+                load=load())
+        print("rne: Python batched %.1f ns CPU (%.1f ns wall) per state | C++ per call %s | load %s"
+              % (cpu / 1e5 * 1e9, wall / 1e5 * 1e9, cpp, load()))
+    print("(the Robotics Toolbox for Python is not packaged by Debian, so it is not beside these figures)")
 
 
 def main():
     ap = argparse.ArgumentParser()
+    ap.add_argument("--build", default=os.path.join(ROOT, "build"))
     ap.add_argument("--repeat", type=int, default=20)
+    ap.add_argument("--json", default=None, help="write the runs here (Google Benchmark's JSON shape)")
     a = ap.parse_args()
-    print("| diagram | CLI simulate | Python: simulate | Python: whole call | binding overhead | call vs CLI |")
-    print("|---|---:|---:|---:|---:|---:|")
-    one_run("diagrams/examples/mass_spring_damper.yaml", a.repeat * 10)
-    one_run("diagrams/puma560/ismc_6dof.yaml", max(3, a.repeat // 4))
-
-    d = blocksim.load(os.path.join(ROOT, "diagrams/puma560/pid.yaml"))
-    grid = [{"ctrl.kp[0]": kp} for kp in np.linspace(100, 1000, 40)]
-    t0 = time.perf_counter()
-    d.run_many(grid, threads=2, t_end=2)
-    many = time.perf_counter() - t0
-    t0 = time.perf_counter()
-    for s in grid:
-        d.run(set=s, t_end=2)
-    seq = time.perf_counter() - t0
-    print("\nrun_many of %d PUMA runs (pid.yaml, 2 s): 2 threads %.3f s, one after the other with run() %.3f s"
-          % (len(grid), many, seq))
-
-    arm = blocksim.robot("puma560")
-    rng = np.random.default_rng(0)
-    q, qd, qdd = (rng.uniform(-1, 1, (100000, 6)) for _ in range(3))
-    best, cpu = float("inf"), float("inf")
-    for _ in range(5):
-        t0, c0 = time.perf_counter(), time.process_time()
-        arm.rne(q, qd, qdd)
-        best, cpu = min(best, time.perf_counter() - t0), min(cpu, time.process_time() - c0)
-    one = float("inf")
-    for _ in range(5):
-        t0 = time.perf_counter()
-        for i in range(1000):
-            arm.rne(q[i], qd[i], qdd[i])
-        one = min(one, (time.perf_counter() - t0) / 1000)
-    print("rne over 10^5 states in one batched call: %.1f ns per state (%.1f ns of CPU time); one call per "
-          "state: %.2f µs" % (best / 1e5 * 1e9, cpu / 1e5 * 1e9, one * 1e6))
-    print("(the Robotics Toolbox for Python is not packaged by Debian, so it is not beside these figures)")
+    binary = os.path.join(a.build, "bin", "blocksim")
+    rec = Record()
+    print("| diagram | CLI simulate | Python: simulate | Python: whole call | binding overhead | |")
+    print("|---|---:|---:|---:|---:|---|")
+    one_run(rec, binary, "diagrams/examples/mass_spring_damper.yaml", a.repeat * 10, "mass_spring_damper run")
+    one_run(rec, binary, "diagrams/puma560/ismc_6dof.yaml", max(3, a.repeat // 4), "ismc_6dof run")
+    run_many_against_sweep(rec, binary, max(3, a.repeat // 5))
+    rne_against_cpp(rec, a.build, max(3, a.repeat // 4))
+    if a.json:
+        rec.write(a.json)
+        print("wrote", a.json)
 
 
 if __name__ == "__main__":

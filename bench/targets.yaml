@@ -254,3 +254,31 @@ sections:
         value: {file: stiff/blocksim.txt, where: {problem: heat_rod_50}, key: scd}
         baseline: {file: stiff/scipy.txt, where: {problem: heat_rod_50, method: BDF}, key: scd}
         target: "ratio >= 1"
+
+  # bench/python_overhead.py (scripts/bench.sh runs it when the module is built): the Python binding against
+  # the same work in C++, one entry per run, alternating where two things are compared; the load is in the
+  # JSON. Overheads: the least over the calls of (whole Python call - its simulate()). run_many and the sweep
+  # in CPU seconds (this VM is shared: its wall time says more about the others' builds than about either).
+  # rne: CPU ns per state, a batch of 10^5 random states (14 MB of inputs) against the C++ bench's loop over a
+  # ring of 64 (in cache); target ratio <= 1.25, i.e. at least 0.8x the C++ speed.
+  - name: python
+    title: Python binding (bench/python_overhead.py)
+    value: Python
+    baseline: C++
+    defaults: {file: python_bench.json, best: min}
+    digits: 2
+    figures:
+      - {figure: "mass_spring_damper, one run: binding overhead (us per call)",
+         value: {benchmark: "mass_spring_damper run", key: overhead_us}, target: "<= 50", digits: 1}
+      - {figure: "ismc_6dof, one run: binding overhead (% of the run)",
+         value: {benchmark: "ismc_6dof run", key: overhead_pct}, target: "<= 5"}
+      - {figure: "run_many against blocksim sweep, 1000 PUMA runs, 2 threads (CPU s)",
+         value: {benchmark: "run_many, 1000 PUMA runs, 2 threads", key: cpu_s},
+         baseline: {benchmark: "blocksim sweep, 1000 PUMA runs, 2 threads", key: cpu_s}, target: "ratio <= 1.1"}
+      - {figure: "the same, wall s",
+         value: {benchmark: "run_many, 1000 PUMA runs, 2 threads", key: wall_s},
+         baseline: {benchmark: "blocksim sweep, 1000 PUMA runs, 2 threads", key: wall_s}}
+      - {figure: "rne, 6 joints: batched over 10^5 states against the C++ per call (CPU ns per state)",
+         value: {benchmark: "rne batched over 10^5 states, Python", key: cpu_ns},
+         baseline: {benchmark: "rne per call, C++ (robot_dynamics_bench BM_rne/joints:6/generated:1)", key: cpu_ns},
+         target: "ratio <= 1.25", digits: 1, note: "speed >= 0.8 x"}

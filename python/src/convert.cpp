@@ -1,6 +1,8 @@
 #include "python/src/convert.hpp"
 
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <string>
 
 namespace py = pybind11;
@@ -8,6 +10,8 @@ namespace py = pybind11;
 namespace blocksim::python {
 
 namespace {
+
+constexpr std::uint64_t kExponent = 0x7ff0000000000000ULL;
 
 std::string type_name(py::handle obj) {
   return py::str(py::type::handle_of(obj).attr("__name__"));
@@ -96,11 +100,21 @@ py::array_t<double> float_array(py::handle obj, const char* name) {
                          py::str(a.attr("dtype")).cast<std::string>());
   auto out = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(a);
   if (!out) throw py::error_already_set();
+  // A NaN or an infinity has every exponent bit set: one integer test per entry, which the compiler
+  // vectorises (std::isfinite in a loop that may stop early does not), then the first one for the message.
   const double* p = out.data();
-  for (py::ssize_t i = 0; i < out.size(); ++i)
-    if (!std::isfinite(p[i]))
-      throw py::value_error(std::string(name) + " holds " + (std::isnan(p[i]) ? "NaN" : "an infinity") +
-                            " (flat index " + std::to_string(i) + ")");
+  const py::ssize_t size = out.size();
+  std::uint64_t any = 0;
+  for (py::ssize_t i = 0; i < size; ++i) {
+    std::uint64_t bits;
+    std::memcpy(&bits, p + i, sizeof bits);
+    any |= static_cast<std::uint64_t>((bits & kExponent) == kExponent);
+  }
+  if (any)
+    for (py::ssize_t i = 0; i < size; ++i)
+      if (!std::isfinite(p[i]))
+        throw py::value_error(std::string(name) + " holds " + (std::isnan(p[i]) ? "NaN" : "an infinity") +
+                              " (flat index " + std::to_string(i) + ")");
   return out;
 }
 

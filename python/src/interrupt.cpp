@@ -12,7 +12,8 @@ namespace {
 
 std::atomic<bool> g_fired{false};
 struct sigaction g_python_handler {};
-int g_depth = 0;  // watches open; touched only on the main thread with the GIL held
+// Touched only on the main thread with the GIL held:
+int g_depth = 0;  // watches open
 unsigned long g_main_thread = 0;
 
 // Async-signal-safe: a lock-free atomic store, then Python's own handler (itself async-signal-safe).
@@ -24,9 +25,30 @@ extern "C" void on_sigint(int sig, siginfo_t* info, void* context) {
     g_python_handler.sa_handler(sig);
 }
 
+bool is_mine(const struct sigaction& a) {
+  return (a.sa_flags & SA_SIGINFO) && a.sa_sigaction == on_sigint;
+}
+
 bool python_handles_sigint(const struct sigaction& a) {
   if (a.sa_flags & SA_SIGINFO) return a.sa_sigaction != nullptr;
   return a.sa_handler != SIG_DFL && a.sa_handler != SIG_IGN;
+}
+
+// Once installed, on_sigint stays: installing and restoring it around every call cost two system calls
+// (together about 4 us on this VM, a tenth of a small diagram's whole call). Python replaces it whenever
+// the program calls signal.signal(SIGINT, ...), so every watch looks (one system call) and puts it back in
+// front of Python's handler if Python handles SIGINT.
+bool chained() {
+  struct sigaction current {};
+  if (sigaction(SIGINT, nullptr, &current) != 0) return false;
+  if (is_mine(current)) return true;
+  if (!python_handles_sigint(current)) return false;  // ignored, or the default: left alone
+  g_python_handler = current;                         // on_sigint is not installed: it cannot be running
+  struct sigaction mine {};
+  mine.sa_sigaction = on_sigint;
+  mine.sa_mask = current.sa_mask;
+  mine.sa_flags = SA_SIGINFO | (current.sa_flags & (SA_ONSTACK | SA_RESTART));
+  return sigaction(SIGINT, &mine, nullptr) == 0;
 }
 
 }  // namespace
@@ -37,25 +59,15 @@ void remember_main_thread() {
 
 SigintWatch::SigintWatch() {
   if (PyThread_get_thread_ident() != g_main_thread) return;
-  if (g_depth > 0) {
-    ++g_depth, active_ = true;
-    return;
+  if (g_depth == 0) {
+    if (!chained()) return;
+    g_fired.store(false);
   }
-  struct sigaction current {};
-  if (sigaction(SIGINT, nullptr, &current) != 0 || !python_handles_sigint(current)) return;
-  g_python_handler = current;
-  g_fired.store(false);
-  struct sigaction mine {};
-  mine.sa_sigaction = on_sigint;
-  mine.sa_mask = current.sa_mask;
-  mine.sa_flags = SA_SIGINFO | (current.sa_flags & (SA_ONSTACK | SA_RESTART));
-  if (sigaction(SIGINT, &mine, nullptr) != 0) return;
-  g_depth = 1, active_ = true;
+  ++g_depth, active_ = true;
 }
 
 SigintWatch::~SigintWatch() {
-  if (!active_) return;
-  if (--g_depth == 0) sigaction(SIGINT, &g_python_handler, nullptr);
+  if (active_) --g_depth;
 }
 
 const std::atomic<bool>* SigintWatch::flag() const {

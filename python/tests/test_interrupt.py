@@ -11,7 +11,7 @@ import pytest
 
 # A child that announces each long call, then reports how it ended and how long it took after the signal.
 CHILD = r"""
-import sys, time
+import signal, sys, time
 import blocksim
 # The mass-spring-damper for a million seconds at a 1 ms step (rows every 10^4 s: little memory), about
 # ten minutes of work: it ends only when interrupted.
@@ -20,6 +20,8 @@ long = dict(t_end=1.0e6, solver="rk4", dt=1.0e-3)
 calls = {
     "run": lambda: d.run(**long),
     "run_many": lambda: d.run_many([{}, {"k": 3.0}, {"k": 4.0}], threads=2, **long),
+    # signal.signal puts Python's own C handler back (over the binding's): runs must still stop.
+    "run_after_signal": lambda: (signal.signal(signal.SIGINT, signal.default_int_handler), d.run(**long)),
     "tune": lambda: blocksim.tune(d, params={"k": (1.0, 2.0)}, objective=lambda s: 0.0, particles=2,
                                   iterations=2, threads=2, **long),
 }
@@ -35,7 +37,7 @@ print("after", r.ok, round(r.scopes["position"]["x"][-1], 6), flush=True)
 """
 
 
-@pytest.mark.parametrize("calls", [["run", "run_many", "tune"]])
+@pytest.mark.parametrize("calls", [["run", "run_many", "run_after_signal", "tune"]])
 def test_sigint_interrupts_a_run(tmp_path, calls):
     script = tmp_path / "child.py"
     script.write_text(CHILD)
