@@ -4,15 +4,17 @@
         [--json out/bench/python_bench.json]
 
 1. One run of diagrams/examples/mass_spring_damper.yaml and of diagrams/puma560/ismc_6dof.yaml: the whole
-   Python call d.run() against the library's own simulate() inside it (Result.wall_time, timed in C++
-   around simulate, set-up excluded), the least over the repeats of their difference: the binding's
-   overhead (targets: <= 50 us a call on the small diagram, <= 5 % on the ISMC). Beside it, `blocksim run
-   --stats`'s solve_seconds, the same simulate() in the command line's process.
+   Python call d.run() against what the library does in C++ inside it, building the Context
+   (Result.setup_time) and simulate() (Result.wall_time), both timed in C++; the least over the repeats of
+   the difference is the binding's overhead (targets: <= 50 us a call on the small diagram, <= 5 % of the
+   C++ part on the ISMC). Beside it, `blocksim run --stats`'s solve_seconds, the same simulate() in the
+   command line's process.
 2. d.run_many of the 1000 PUMA runs of bench/python_sweep.yaml (pid.yaml, 1 s each) on 2 threads against
    `blocksim sweep bench/python_sweep.yaml --threads 2`, the same grid (target: within 1.1x), alternating,
    each timed in CPU seconds (this process's, or the child's) and in wall seconds.
 3. Batched arm.rne over 10^5 random states against the C++ per-state figure, BM_rne/joints:6/generated:1 of
-   build/bin/robot_dynamics_bench, alternating (target: >= 0.8x its speed), in CPU ns per state.
+   build/bin/robot_dynamics_bench, alternating (target: >= 0.8x its speed), in CPU ns per state; beside it
+   a batch of 10^3 of them (in the cache, as the C++ bench's ring of 64 states is).
 
 The machine may be shared: every figure is the best (least) of alternating runs, CPU time where threads
 or other processes could make wall time lie, and the JSON (Google Benchmark's shape, one entry per run;
@@ -79,18 +81,20 @@ def cli_solve_seconds(binary, path, repeat):
 def one_run(rec, binary, path, repeat, label):
     d = blocksim.load(os.path.join(ROOT, path))
     d.run()  # warm: page in, first allocations
-    call = sim = overhead = float("inf")
+    call = sim = setup = overhead = float("inf")
     for _ in range(repeat):
         t0 = time.perf_counter()
         r = d.run()
         t1 = time.perf_counter()
-        call, sim = min(call, t1 - t0), min(sim, r.wall_time)
-        overhead = min(overhead, (t1 - t0) - r.wall_time)
+        call, sim, setup = min(call, t1 - t0), min(sim, r.wall_time), min(setup, r.setup_time)
+        overhead = min(overhead, (t1 - t0) - r.setup_time - r.wall_time)
     cli = cli_solve_seconds(binary, os.path.join(ROOT, path), max(3, repeat // 10))
-    rec.add(label, 0, overhead_us=overhead * 1e6, overhead_pct=100 * overhead / sim, call_us=call * 1e6,
-            simulate_us=sim * 1e6, cli_simulate_us=cli * 1e6, calls=repeat, load=load())
-    print("| %s | %.1f µs | %.1f µs | %.1f µs | %.1f µs (%.2f %%) | load %s |" % (
-        os.path.basename(path), cli * 1e6, sim * 1e6, call * 1e6, overhead * 1e6, 100 * overhead / sim, load()))
+    rec.add(label, 0, overhead_us=overhead * 1e6, overhead_pct=100 * overhead / (setup + sim),
+            call_us=call * 1e6, setup_us=setup * 1e6, simulate_us=sim * 1e6, cli_simulate_us=cli * 1e6,
+            calls=repeat, load=load())
+    print("| %s | %.1f µs | %.1f µs | %.1f µs | %.1f µs | %.1f µs (%.2f %%) | load %s |" % (
+        os.path.basename(path), cli * 1e6, setup * 1e6, sim * 1e6, call * 1e6, overhead * 1e6,
+        100 * overhead / (setup + sim), load()))
 
 
 def run_many_against_sweep(rec, binary, repeat):
@@ -141,8 +145,14 @@ def rne_against_cpp(rec, build, repeat):
         cpu, wall = time.process_time() - c0, time.perf_counter() - t0
         rec.add("rne batched over 10^5 states, Python", i, cpu_ns=cpu / 1e5 * 1e9, wall_ns=wall / 1e5 * 1e9,
                 load=load())
-        print("rne: Python batched %.1f ns CPU (%.1f ns wall) per state | C++ per call %s | load %s"
-              % (cpu / 1e5 * 1e9, wall / 1e5 * 1e9, cpp, load()))
+        # The first 10^3 of them (0.2 MB: in the cache), 100 times: what the batch costs without memory.
+        c0 = time.process_time()
+        for _ in range(100):
+            arm.rne(q[:1000], qd[:1000], qdd[:1000])
+        small = (time.process_time() - c0) / 1e5 * 1e9
+        rec.add("rne batched over 10^3 states, Python", i, cpu_ns=small, load=load())
+        print("rne: Python batched %.1f ns CPU (%.1f ns wall) per state, over 10^3 states %.1f ns CPU | C++ per "
+              "call %s | load %s" % (cpu / 1e5 * 1e9, wall / 1e5 * 1e9, small, cpp, load()))
     print("(the Robotics Toolbox for Python is not packaged by Debian, so it is not beside these figures)")
 
 
@@ -154,8 +164,8 @@ def main():
     a = ap.parse_args()
     binary = os.path.join(a.build, "bin", "blocksim")
     rec = Record()
-    print("| diagram | CLI simulate | Python: simulate | Python: whole call | binding overhead | |")
-    print("|---|---:|---:|---:|---:|---|")
+    print("| diagram | CLI simulate | Python: Context | Python: simulate | Python: whole call | binding overhead | |")
+    print("|---|---:|---:|---:|---:|---:|---|")
     one_run(rec, binary, "diagrams/examples/mass_spring_damper.yaml", a.repeat * 10, "mass_spring_damper run")
     one_run(rec, binary, "diagrams/puma560/ismc_6dof.yaml", max(3, a.repeat // 4), "ismc_6dof run")
     run_many_against_sweep(rec, binary, max(3, a.repeat // 5))

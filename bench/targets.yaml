@@ -275,10 +275,11 @@ sections:
       - {figure: "run_many against blocksim sweep, 1000 PUMA runs, 2 threads (CPU s)",
          value: {benchmark: "run_many, 1000 PUMA runs, 2 threads", key: cpu_s},
          baseline: {benchmark: "blocksim sweep, 1000 PUMA runs, 2 threads", key: cpu_s}, target: "ratio <= 1.1"}
-      - {figure: "the same, wall s",
-         value: {benchmark: "run_many, 1000 PUMA runs, 2 threads", key: wall_s},
-         baseline: {benchmark: "blocksim sweep, 1000 PUMA runs, 2 threads", key: wall_s}}
       - {figure: "rne, 6 joints: batched over 10^5 states against the C++ per call (CPU ns per state)",
          value: {benchmark: "rne batched over 10^5 states, Python", key: cpu_ns},
+         baseline: {benchmark: "rne per call, C++ (robot_dynamics_bench BM_rne/joints:6/generated:1)", key: cpu_ns},
+         target: "ratio <= 1.25", digits: 1, note: "speed >= 0.8 x"}
+      - {figure: "the same over 10^3 states (in the cache, as the C++ bench's 64 are)",
+         value: {benchmark: "rne batched over 10^3 states, Python", key: cpu_ns},
          baseline: {benchmark: "rne per call, C++ (robot_dynamics_bench BM_rne/joints:6/generated:1)", key: cpu_ns},
          target: "ratio <= 1.25", digits: 1, note: "speed >= 0.8 x"}

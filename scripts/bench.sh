@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # make bench: runs every Google Benchmark program of BUILD_DIR/bench, writing its raw JSON to out/bench/<name>.json,
 # runs the step-allocation test, the MPI tuning (scripts/mpi_bench.sh), logging cost (scripts/log_bench.sh) and
-# stiff-solver (scripts/stiff_bench.sh) comparisons, then prints the figures against their targets (BUILD_DIR/bin/bench_report over out/bench/ and
+# stiff-solver (scripts/stiff_bench.sh) comparisons and the Python binding's (bench/python_overhead.py), then
+# prints the figures against their targets (BUILD_DIR/bin/bench_report over out/bench/ and
 # bench/targets.yaml). Figures are machine-specific: they are printed, never committed or asserted.
 # Usage: scripts/bench.sh BUILD_DIR   (BENCH_FILTER=REGEX: only those benchmarks, e.g. for a quick try;
 # BENCH_MIN_TIME=0.01: shorter runs, in seconds)
@@ -60,6 +61,15 @@ BENCH_TABLE=0 scripts/log_bench.sh "$build" || status=1
 # the bdf solver, cvode_plain or SciPy).
 echo
 BENCH_TABLE=0 scripts/stiff_bench.sh "$build" || status=1
+# The Python binding against the same work in C++ (bench/python_overhead.py), into out/bench/python_bench.json;
+# its rows are "not run" when the module was not built (BLOCKSIM_PYTHON off, or no pybind11).
+echo
+if [ -f "$build/python/blocksim/__init__.py" ]; then
+  PYTHONPATH=$build/python /usr/bin/python3 bench/python_overhead.py --build "$build" --json "$out/python_bench.json" || status=1
+else
+  echo "bench.sh: $build/python not built: no Python figures" >&2
+  rm -f "$out/python_bench.json"
+fi
 
 # The figures against their targets: bench_report reads out/bench/*.json against bench/targets.yaml (which
 # figure is which benchmark's which number, the statistic over the repetitions, the target). Its output is

@@ -14,6 +14,7 @@ class Result:
     final      {scope: {label: last value}}: what `blocksim run` prints as "final".
     stats      the solver's counts, the names `blocksim run --stats` prints.
     wall_time  seconds the simulation took (set-up excluded).
+    setup_time seconds building the run's Context before it.
     t          the time reached (t_end unless the run failed).
     """
 
@@ -40,6 +41,11 @@ class Result:
     def wall_time(self):
         """Wall-clock seconds of the simulation itself."""
         return self._core.wall_time
+
+    @property
+    def setup_time(self):
+        """Wall-clock seconds of building the run's Context (its blocks, parameters, logs) before it."""
+        return self._core.setup_time
 
     @property
     def stats(self):

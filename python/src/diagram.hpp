@@ -19,10 +19,12 @@ struct Result {
   std::shared_ptr<Context> ctx;
   RunResult run;
   SolverSpec solver;
-  double wall_time = 0;
+  double wall_time = 0;   // simulate()
+  double setup_time = 0;  // building the Context (its blocks, parameters and logs) before it
 };
 
-// One run of `diagram` with `set`, timed (wall_time); `cancel` as RunOptions::cancel. Without the GIL.
+// One run of `diagram` with `set`, timed (setup_time, wall_time); `cancel` as RunOptions::cancel. Without
+// the GIL.
 std::shared_ptr<Result> run_once(const std::shared_ptr<const Diagram>& diagram, const ParameterSet& set,
                                  const SolverSpec& solver, const std::atomic<bool>* cancel);
 

@@ -52,14 +52,18 @@ SolverSpec solver_of(const Diagram& d, py::handle t_end, py::handle method, py::
 
 std::shared_ptr<Result> run_once(const std::shared_ptr<const Diagram>& diagram, const ParameterSet& set,
                                  const SolverSpec& solver, const std::atomic<bool>* cancel) {
+  using clock = std::chrono::steady_clock;
   auto r = std::make_shared<Result>();
   r->solver = solver;
+  const auto t0 = clock::now();
   r->ctx = std::make_shared<Context>(diagram, set);
   RunOptions options;
   options.cancel = cancel;
-  const auto t0 = std::chrono::steady_clock::now();
+  const auto t1 = clock::now();
   r->run = simulate(*r->ctx, r->solver, options);
-  r->wall_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const auto t2 = clock::now();
+  r->setup_time = std::chrono::duration<double>(t1 - t0).count();
+  r->wall_time = std::chrono::duration<double>(t2 - t1).count();
   return r;
 }
 
@@ -184,6 +188,7 @@ void bind_diagram(py::module_& m) {
       .def_property_readonly("failed_block", [](const Result& r) { return r.run.block; })
       .def_property_readonly("t", [](const Result& r) { return r.run.t; })
       .def_property_readonly("wall_time", [](const Result& r) { return r.wall_time; })
+      .def_property_readonly("setup_time", [](const Result& r) { return r.setup_time; })
       .def_property_readonly("stats", [](const Result& r) { return stats_dict(r.run.stats); })
       .def_property_readonly("solver", [](const Result& r) { return solver_dict(r.solver); })
       .def("_logs",

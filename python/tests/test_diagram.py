@@ -51,7 +51,7 @@ def test_default_run_equals_cli_dopri5(tmp_path):
         np.testing.assert_array_equal(r.scopes["position"][k], ref[k])
     assert r.stats["steps"] > 0 and r.stats["evaluations"] >= r.stats["steps"]
     assert r.solver["method"] == "dopri5"
-    assert r.ok and r.t == 10.0 and r.wall_time > 0
+    assert r.ok and r.t == 10.0 and r.wall_time > 0 and r.setup_time > 0
 
 
 def test_vector_and_expression_settings_match_cli(tmp_path):
