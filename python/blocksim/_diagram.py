@@ -160,7 +160,8 @@ class Diagram:
         t_end   end time [s]; solver: "euler", "rk4", "dopri5", "bdf" or "adams"; dt: the step [s].
 
         The GIL is released while it runs, so Python threads run diagrams in parallel. Raises RunError
-        (e.block, e.time, e.result) when the simulation fails and InputError for a bad setting.
+        (e.block, e.time, e.result) when the simulation fails and InputError for a bad setting. Ctrl-C
+        (SIGINT) on the main thread stops the run within milliseconds and raises KeyboardInterrupt.
         """
         return _raising(lambda: Result(self._core.run(set, t_end, solver, dt)))
 
@@ -168,7 +169,8 @@ class Diagram:
         """Runs once per dict of `settings` on the tuner's thread pool (`threads` 0: all cores) and returns
         the Results in the order of `settings`, each the same to the bit as run() with that dict. The
         settings may not change widths (the compiled diagram is shared). With raise_on_failure=False a
-        failed run is a Result whose ok is False instead of a RunError."""
+        failed run is a Result whose ok is False instead of a RunError. Ctrl-C stops every run at once and
+        raises KeyboardInterrupt."""
         return _raising(lambda: [Result(c) for c in self._core.run_many(settings, threads, t_end, solver, dt,
                                                                         raise_on_failure)])
 
