@@ -44,8 +44,9 @@ class BinaryDistribution(Distribution):
         return True
 
 
-# setuptools' own scratch (build/lib, build/bdist.*) goes below the CMake folder, not into a build/ that may be
-# the user's CMake build.
+# setuptools' own scratch (build/lib, build/bdist.*, blocksim.egg-info) goes below build/pip, not into a build/
+# that may be the user's CMake build or the source tree.
 setup(cmdclass={"build_py": CMakeBuild}, distclass=BinaryDistribution, packages=["blocksim"],
       package_dir={"blocksim": "python/blocksim"},
-      options={"build": {"build_base": os.path.join("build", "pip", "setuptools")}})
+      options={"build": {"build_base": os.path.join("build", "pip", "setuptools")},
+               "egg_info": {"egg_base": os.path.join("build", "pip")}})
