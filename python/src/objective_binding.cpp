@@ -19,6 +19,7 @@
 #include "python/src/bindings.hpp"
 #include "python/src/convert.hpp"
 #include "python/src/diagram.hpp"
+#include "python/src/errors.hpp"
 #include "python/src/interrupt.hpp"
 #include "python/src/progress.hpp"
 #include "tuning/output.hpp"
@@ -45,7 +46,7 @@ class PythonObjective final : public pso::Evaluator {
         cancel_(cancel) {}
 
   unsigned threads() const { return pool_.size(); }
-  bool failed() const { return error_.has_value(); }
+  bool failed() const { return error_.kept(); }
 
   // The assignments of a point: the fixed settings, then the tunables (the tuner's order of the two).
   ParameterSet set_of(std::span<const double> x) const {
@@ -71,7 +72,7 @@ class PythonObjective final : public pso::Evaluator {
     for (std::size_t i = 0; i < n; ++i) {
       pso::Evaluation& e = out[i];
       e.failed = true;
-      if (error_ || (cancel_ && cancel_->load())) {
+      if (error_.kept() || (cancel_ && cancel_->load())) {
         e.error = "not evaluated: the tuning stops";
       } else if (!errors[i].empty()) {
         e.error = errors[i];
@@ -84,7 +85,7 @@ class PythonObjective final : public pso::Evaluator {
           e.value = call_(py::cast(runs[i]), point).cast<double>();
           e.failed = false;
         } catch (py::error_already_set& ex) {
-          error_.emplace(std::move(ex));
+          error_.keep(std::move(ex));
           e.error = "the objective raised";
         }
       }
@@ -92,13 +93,7 @@ class PythonObjective final : public pso::Evaluator {
   }
 
   // With the GIL held: raises what the objective raised.
-  void raise_if_failed() {
-    if (error_) {
-      py::error_already_set e = std::move(*error_);
-      error_.reset();
-      throw e;
-    }
-  }
+  void raise_if_failed() { error_.raise_if_kept(); }
 
  private:
   std::shared_ptr<const Diagram> diagram_;
@@ -108,7 +103,7 @@ class PythonObjective final : public pso::Evaluator {
   py::object call_;
   pso::ThreadPool pool_;
   const std::atomic<bool>* cancel_;
-  std::optional<py::error_already_set> error_;
+  DeferredError error_;
 };
 
 py::dict history_dict(const std::vector<pso::IterationRecord>& h) {

@@ -19,9 +19,9 @@ bool ProgressCallback::call(py::object iteration, py::object best, py::dict info
     const py::object r = callback_(std::move(iteration), std::move(best), std::move(info));
     if (r.is(py::bool_(false))) stopped_ = true;
   } catch (py::error_already_set& e) {
-    error_.emplace(std::move(e));
+    error_.keep(std::move(e));
   }
-  return !stopped_ && !error_;
+  return !stopped_ && !error_.kept();
 }
 
 bool ProgressCallback::operator()(const pso::Swarm& swarm) {
@@ -44,14 +44,6 @@ bool ProgressCallback::operator()(std::size_t done, std::size_t total, double be
   info["runs"] = total, info["failed"] = failed;
   return call(py::int_(done), std::isfinite(best) ? py::object(py::float_(best)) : py::object(py::none()),
               info);
-}
-
-void ProgressCallback::raise_if_failed() {
-  if (error_) {
-    py::error_already_set e = std::move(*error_);
-    error_.reset();
-    throw e;
-  }
 }
 
 }  // namespace blocksim::python

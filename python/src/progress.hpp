@@ -6,10 +6,10 @@
 #include <pybind11/pybind11.h>
 
 #include <cstddef>
-#include <optional>
 #include <string>
 #include <vector>
 
+#include "python/src/errors.hpp"
 #include "tuning/pso/swarm.hpp"
 
 namespace blocksim::python {
@@ -29,14 +29,14 @@ class ProgressCallback {
 
   bool stopped() const { return stopped_; }  // by a False
   // With the GIL held: raises what the callback raised.
-  void raise_if_failed();
+  void raise_if_failed() { error_.raise_if_kept(); }
 
  private:
   bool call(pybind11::object iteration, pybind11::object best, pybind11::dict info);
 
   pybind11::object callback_;
   bool stopped_ = false;
-  std::optional<pybind11::error_already_set> error_;
+  DeferredError error_;
 };
 
 }  // namespace blocksim::python
