@@ -221,6 +221,8 @@ def sweep(spec, threads=0, out=None, set=None, progress=None):
     progress = _progress(progress)
     report = None if progress is None else (lambda done, best, info: [progress(done, best, info), None][1])
     d = _blocksim._sweep(os.fspath(spec), "" if out is None else os.fspath(out), _threads(threads), sets, report)
+    if d["interrupted"]:  # a SIGINT whose Python handler raised nothing
+        raise KeyboardInterrupt("the sweep was interrupted: no sweep.csv written")
     return SweepResult(d)
 
 

@@ -74,6 +74,7 @@ void bind_tuning(py::module_& m) {
         watch.raise_if_interrupted();
         py::dict d;
         d["runs"] = oc.runs, d["failed"] = oc.failed, d["undefined"] = oc.undefined, d["csv"] = oc.csv;
+        d["interrupted"] = oc.interrupted;
         d["summary"] = text.str(), d["log"] = log.str();
         return d;
       },
