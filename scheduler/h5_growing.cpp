@@ -1,7 +1,10 @@
 #include "scheduler/h5_growing.hpp"
 
+#include <cstdio>
 #include <cstdlib>
 #include <stdexcept>
+
+#include "scheduler/log_options.hpp"
 
 namespace blocksim {
 
@@ -16,12 +19,18 @@ H5GrowingDataset::H5GrowingDataset(hid_t loc, const std::string& name, hsize_t w
   }
   H5Handle space = h5_checked(H5Screate_simple(rank, dims, maxdims), H5Sclose, what);
   H5Handle dcpl = h5_checked(H5Pcreate(H5P_DATASET_CREATE), H5Pclose, what);
-  if (H5Pset_chunk(dcpl.get(), rank, chunks) < 0) throw std::runtime_error(what);
+  // every element is written before anyone reads it: no fill value to write first
+  if (H5Pset_chunk(dcpl.get(), rank, chunks) < 0 || H5Pset_fill_time(dcpl.get(), H5D_FILL_TIME_NEVER) < 0)
+    throw std::runtime_error(what);
   if (compression > 0 && (H5Pset_shuffle(dcpl.get()) < 0 ||
                           H5Pset_deflate(dcpl.get(), static_cast<unsigned>(compression)) < 0))
     throw std::runtime_error(what + " (deflate)");
+  // No chunk cache: the rows come in whole chunks, which HDF5 then writes straight to the file, rather than
+  // zeroing a cached chunk, copying the rows into it and writing it when it is evicted.
+  H5Handle dapl = h5_checked(H5Pcreate(H5P_DATASET_ACCESS), H5Pclose, what);
+  if (H5Pset_chunk_cache(dapl.get(), 0, 0, H5D_CHUNK_CACHE_W0_DEFAULT) < 0) throw std::runtime_error(what);
   set_ = h5_checked(H5Dcreate2(loc, name.c_str(), H5T_IEEE_F64LE, space.get(), H5P_DEFAULT, dcpl.get(),
-                               H5P_DEFAULT),
+                               dapl.get()),
                     H5Dclose, what);
 }
 
@@ -162,15 +171,32 @@ void H5RowSink::close() {
   if (!ok) throw std::runtime_error("cannot close the HDF5 file (disk full?)");
 }
 
+void H5SinkLogWriter::open(const std::string& path, const std::string& name,
+                           const std::vector<std::string>& labels) {
+  path_ = path, name_ = name, labels_ = labels;
+  make_log_folder(path);
+  std::FILE* f = std::fopen(path.c_str(), "wb");
+  if (!f || std::fclose(f) != 0) throw std::runtime_error("cannot write '" + path + "'");
+  opened_ = true;
+}
+
 template <class F>
 bool H5SinkLogWriter::guard(F f) {
-  if (!error_.empty() || !sink_) return false;
+  if (!error_.empty() || !opened_) return false;
   try {
+    if (!sink_) {
+      h5_quiet();  // on the thread that calls HDF5: a thread-safe HDF5 keeps the setting per thread
+      create(path_, name_, labels_);
+    }
     f();
   } catch (const std::exception& e) {
     error_ = "error while writing '" + path_ + "': " + e.what();
   }
   return error_.empty();
+}
+
+bool H5SinkLogWriter::prepare() {
+  return guard([] {});
 }
 
 bool H5SinkLogWriter::append(const double* data, size_t rows) {
@@ -182,9 +208,10 @@ bool H5SinkLogWriter::flush() {
 }
 
 bool H5SinkLogWriter::close() {
-  if (!sink_) return error_.empty();
+  if (!opened_) return error_.empty();
   guard([&] { sink_->close(); });
   sink_.reset();
+  opened_ = false;
   return error_.empty();
 }
 

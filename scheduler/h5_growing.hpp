@@ -70,10 +70,15 @@ class H5RowSink {
 // Records per chunk for rows of `width` values: about 256 KiB of values per chunk, at least 64 rows.
 size_t h5_chunk_rows(size_t width);
 
-// A LogWriter over an H5RowSink (the h5 and the MAT v7.3 logs): each format's open() lays out its file and
-// calls start(); the rows, the flushes, the closing and the first error, kept with the path, are here.
+// A LogWriter over an H5RowSink (the h5 and the MAT v7.3 logs). open() is quick, on the caller's thread: it
+// makes the folder and an empty file at the path (so an unwritable path fails there), which no reader takes
+// for a log. The HDF5 file itself is laid out by the format's create(), in prepare(), which the scope writer
+// thread calls before the first rows: HDF5's start-up (the library, its metadata cache) stays off the
+// simulation thread. The rows, the flushes, the closing and the first error, kept with the path, are here.
 class H5SinkLogWriter : public LogWriter {
  public:
+  void open(const std::string& path, const std::string& name, const std::vector<std::string>& labels) final;
+  bool prepare() override;
   bool append(const double* data, size_t rows) override;
   bool flush() override;
   bool close() override;
@@ -81,6 +86,9 @@ class H5SinkLogWriter : public LogWriter {
 
  protected:
   explicit H5SinkLogWriter(int compression) : compression_(compression) {}
+  // Creates the HDF5 file at `path` (replacing the empty one) in the format's layout and calls start(); throws
+  // std::runtime_error when HDF5 fails.
+  virtual void create(const std::string& path, const std::string& name, const std::vector<std::string>& labels) = 0;
   // The sink from H5RowSink's arguments, flushed at once: the empty log is readable from the start.
   template <class... Args>
   void start(Args&&... args) {
@@ -89,12 +97,14 @@ class H5SinkLogWriter : public LogWriter {
   }
 
   int compression_;
-  std::string path_;  // set by open(), for the errors
 
  private:
   template <class F>
   bool guard(F f);
 
+  std::string path_, name_;  // set by open()
+  std::vector<std::string> labels_;
+  bool opened_ = false;  // open() succeeded and close() has not run
   std::string error_;
   std::optional<H5RowSink> sink_;
 };

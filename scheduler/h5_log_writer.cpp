@@ -4,7 +4,6 @@
 #include <stdexcept>
 
 #include "scheduler/h5_growing.hpp"
-#include "scheduler/log_options.hpp"
 
 namespace blocksim {
 
@@ -14,11 +13,8 @@ class H5LogWriter final : public H5SinkLogWriter {
  public:
   explicit H5LogWriter(int compression) : H5SinkLogWriter(compression) {}
 
-  void open(const std::string& path, const std::string& name, const std::vector<std::string>& labels) override {
-    h5_quiet();
-    path_ = path;
-    make_log_folder(path);
-    const std::string what = "cannot write '" + path + "'";
+  void create(const std::string& path, const std::string& name, const std::vector<std::string>& labels) override {
+    const std::string what = "HDF5 cannot create the file";
     H5Handle file = h5_checked(H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT), H5Fclose, what);
     // a scope inside a subsystem (plant/scope) is a group inside a group
     H5Handle lcpl = h5_checked(H5Pcreate(H5P_LINK_CREATE), H5Pclose, what);

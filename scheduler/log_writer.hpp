@@ -27,6 +27,10 @@ class LogWriter {
   // format has. `name` is the scope's name (the variable or group the formats with several use). Throws
   // std::runtime_error naming the path when the file cannot be created.
   virtual void open(const std::string& path, const std::string& name, const std::vector<std::string>& labels) = 0;
+  // The part of opening that may take time (HDF5 lays out its file), done by the scope writer thread before
+  // it writes the first rows, so that the simulation thread does not wait for it. append, flush and close do
+  // it themselves when nobody has. False when it fails (error() says why).
+  virtual bool prepare() { return true; }
   // Appends `rows` rows, row-major: t then the values of each. False once any write has failed.
   virtual bool append(const double* data, size_t rows) = 0;
   // Makes every row appended so far readable in the file, as the format allows. False if a write failed.

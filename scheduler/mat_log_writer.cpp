@@ -140,19 +140,12 @@ class Mat73Writer final : public H5SinkLogWriter {
  public:
   explicit Mat73Writer(int compression) : H5SinkLogWriter(compression) {}
 
-  void open(const std::string& path, const std::string& name, const std::vector<std::string>& labels) override {
-    h5_quiet();
-    path_ = path;
-    make_log_folder(path);
-    const std::string what = "cannot write '" + path + "'";
-    {
-      H5Handle fcpl = h5_checked(H5Pcreate(H5P_FILE_CREATE), H5Pclose, what);
-      H5Pset_userblock(fcpl.get(), 512);
-      H5Handle created =
-          h5_checked(H5Fcreate(path.c_str(), H5F_ACC_TRUNC, fcpl.get(), H5P_DEFAULT), H5Fclose, what);
-    }
-    write_v73_header(path);
-    H5Handle file = h5_checked(H5Fopen(path.c_str(), H5F_ACC_RDWR, H5P_DEFAULT), H5Fclose, what);
+  void create(const std::string& path, const std::string& name, const std::vector<std::string>& labels) override {
+    const std::string what = "HDF5 cannot create the file";
+    H5Handle fcpl = h5_checked(H5Pcreate(H5P_FILE_CREATE), H5Pclose, what);
+    H5Pset_userblock(fcpl.get(), 512);
+    H5Handle file = h5_checked(H5Fcreate(path.c_str(), H5F_ACC_TRUNC, fcpl.get(), H5P_DEFAULT), H5Fclose, what);
+    write_v73_header(path);  // HDF5 never writes into its user block
     const std::string var = mat_variable_name(name);
     H5Handle top = struct_group(file.get(), var, kTopFields, 3);
     const size_t width = labels.size(), chunk = h5_chunk_rows(width);

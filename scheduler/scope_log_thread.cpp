@@ -82,6 +82,7 @@ void ScopeLogThread::finish() {
 }
 
 void ScopeLogThread::run() {
+  for (size_t k = 0; k < scopes_.size() && !failed(); ++k) attempt(k, [](LogWriter& w) { return w.prepare(); });
   auto last_flush = std::chrono::steady_clock::now();
   std::unique_lock<std::mutex> lock(m_);
   for (;;) {
@@ -107,39 +108,33 @@ void ScopeLogThread::run() {
   }
 }
 
-void ScopeLogThread::write(const Handed& h) {
-  if (failed()) return;  // the run is stopping: the file keeps what its writer wrote
-  LogWriter& w = *scopes_[h.scope].writer;
+template <class F>
+bool ScopeLogThread::attempt(size_t k, F f) {
+  LogWriter& w = *scopes_[k].writer;
   std::string why;
   try {
-    if (w.append(block_data(h.scope, h.block), h.rows)) {
-      unflushed_[h.scope] = 1;
-      return;
-    }
+    if (f(w)) return true;
     why = w.error();
   } catch (const std::exception& e) {
     why = e.what();
   }
   std::lock_guard<std::mutex> lock(m_);
-  errors_[h.scope] = why.empty() ? "cannot write '" + scopes_[h.scope].path + "'" : why;
+  errors_[k] = why.empty() ? "cannot write '" + scopes_[k].path + "'" : why;
   failed_.store(true, std::memory_order_release);
+  return false;
+}
+
+void ScopeLogThread::write(const Handed& h) {
+  if (failed()) return;  // the run is stopping: the file keeps what its writer wrote
+  if (attempt(h.scope, [&](LogWriter& w) { return w.append(block_data(h.scope, h.block), h.rows); }))
+    unflushed_[h.scope] = 1;
 }
 
 void ScopeLogThread::flush_written() {
   for (size_t k = 0; k < scopes_.size() && !failed(); ++k) {
     if (!unflushed_[k]) continue;
     unflushed_[k] = 0;
-    LogWriter& w = *scopes_[k].writer;
-    std::string why;
-    try {
-      if (w.flush()) continue;
-      why = w.error();
-    } catch (const std::exception& e) {
-      why = e.what();
-    }
-    std::lock_guard<std::mutex> lock(m_);
-    errors_[k] = why.empty() ? "cannot write '" + scopes_[k].path + "'" : why;
-    failed_.store(true, std::memory_order_release);
+    attempt(k, [](LogWriter& w) { return w.flush(); });
   }
 }
 

@@ -4,9 +4,11 @@
 //
 // Each streamed scope has a ring of preallocated blocks of rows. The simulation thread copies a row's doubles
 // (t and the values) into the block it is filling; a full block goes to the one writer thread of the run,
-// which hands it to the scope's LogWriter (the bytes) and gives it back. The simulation waits only when the
-// scope's every block is full. Its memory is fixed when the run starts: at most `queue_rows` rows per scope
-// (RunOptions::log_queue_rows), whatever the run's length; nothing is allocated per row or per block.
+// which hands it to the scope's LogWriter (the bytes) and gives it back. The writer thread starts by preparing
+// every writer (LogWriter::prepare: HDF5 creates its files there), while the simulation runs. The simulation
+// waits only when the scope's every block is full. Its memory is fixed when the run starts: at most
+// `queue_rows` rows per scope (RunOptions::log_queue_rows), whatever the run's length; nothing is allocated
+// per row or per block.
 //
 // An error of a writer (a full disk) stops taking rows: failed() turns true and the run stops at its next row
 // (Engine::log_row); the blocks still queued are dropped, the file keeps what its writer wrote.
@@ -83,6 +85,9 @@ class ScopeLogThread {
   void hand_over(size_t k);                            // the block being filled, then waits for the next one
   void push(size_t k, std::unique_lock<std::mutex>&);  // into the list, under the lock
   void run();                                          // the writer thread
+  // Runs f(scope k's writer); when it returns false or throws, keeps the writer's error and fails the run.
+  template <class F>
+  bool attempt(size_t k, F f);
   void write(const Handed& h);
   void flush_written();
   double* block_data(size_t k, size_t b) { return data_[k].get() + b * rows_per_block_ * scopes_[k].columns; }
