@@ -9,6 +9,7 @@
 
 #include "scheduler/h5_growing.hpp"
 #include "util/input_error.hpp"
+#include "util/utf16.hpp"
 
 namespace blocksim {
 
@@ -120,9 +121,8 @@ std::string text_of(const matvar_t* v) {
   if (!v || v->class_type != MAT_C_CHAR) return {};
   std::string s;
   const size_t n = v->nbytes / (v->data_size > 0 ? static_cast<size_t>(v->data_size) : 1);
-  if (v->data_size == 2) {  // UTF-16 code units (v7.3): the writer stores a byte in each
-    const auto* u = static_cast<const uint16_t*>(v->data);
-    for (size_t i = 0; i < n; ++i) s += static_cast<char>(u[i] & 0xff);
+  if (v->data_size == 2) {  // UTF-16 code units, as MATLAB and the writers keep text
+    s = utf16_to_utf8(std::u16string_view(static_cast<const char16_t*>(v->data), n));
   } else if (v->data) {
     s.assign(static_cast<const char*>(v->data), v->nbytes);
   }

@@ -11,6 +11,7 @@
 
 #include "scheduler/h5_growing.hpp"
 #include "scheduler/log_options.hpp"
+#include "util/utf16.hpp"
 
 namespace blocksim {
 
@@ -79,12 +80,10 @@ H5Handle struct_group(hid_t loc, const std::string& name, const char* const* fie
   return g;
 }
 
-// A 1 x n char array: n UTF-16 code units (here: the bytes of the text, so ASCII reads as itself), stored
-// with its dimensions reversed (n x 1).
+// A 1 x n char array: the n UTF-16 code units of the (UTF-8) text, stored with its dimensions reversed (n x 1).
 void char_dataset(hid_t loc, const std::string& name, const std::string& text) {
   const std::string what = "cannot write the text '" + name + "'";
-  std::vector<uint16_t> units(text.begin(), text.end());
-  for (size_t i = 0; i < text.size(); ++i) units[i] = static_cast<unsigned char>(text[i]);
+  const std::u16string units = utf8_to_utf16(text);
   const hsize_t dims[2] = {units.size(), 1};
   H5Handle space = h5_checked(H5Screate_simple(2, dims, nullptr), H5Sclose, what);
   H5Handle set = h5_checked(
@@ -177,12 +176,11 @@ MatVarPtr checked(matvar_t* v) {
   return MatVarPtr(v);
 }
 
-// As v7.3's: a UTF-16 code unit per byte. (matio reads a UTF-8 char field of a compressed struct back as
-// nothing; MATLAB itself writes UTF-16.) matio copies the data: no MAT_F_DONT_COPY_DATA.
+// As v7.3's: UTF-16 code units, as MATLAB writes them. (matio reads a UTF-8 char field of a compressed struct
+// back as nothing.) matio copies the data: no MAT_F_DONT_COPY_DATA.
 MatVarPtr mat_text(const std::string& text) {
-  size_t dims[2] = {1, text.size()};
-  std::vector<uint16_t> units(text.size());
-  for (size_t i = 0; i < text.size(); ++i) units[i] = static_cast<unsigned char>(text[i]);
+  std::u16string units = utf8_to_utf16(text);
+  size_t dims[2] = {1, units.size()};
   return checked(Mat_VarCreate(nullptr, MAT_C_CHAR, MAT_T_UINT16, 2, dims, units.data(), 0));
 }
 

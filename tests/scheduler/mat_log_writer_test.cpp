@@ -119,6 +119,53 @@ TEST(MatLogWriter, MatioReadsBothVersionsAsWritten) {
   }
 }
 
+// MATLAB's text is UTF-16: a label outside ASCII is its UTF-16 code units (a surrogate pair beyond the BMP),
+// read back as itself by h5py (v7.3), our reader (both) and scipy (v5, characters of the BMP).
+TEST(MatLogWriter, NonAsciiLabelsAreUtf16AsMatlabKeepsText) {
+  TempDir dir;
+  const std::vector<std::string> labels = {"\xCE\xB8\xE2\x82\x81 (rad)", "\xF0\x9F\x98\x80 x", "plain"};
+  const auto rows = testing::awkward_rows(10, labels.size());
+  for (MatVersion v : {MatVersion::V73, MatVersion::V5}) {
+    const std::string path = dir.file(v == MatVersion::V73 ? "v73.mat" : "v5.mat");
+    const auto w = make_mat_log_writer(v);
+    w->open(path, "\xCE\xB8_arm", labels);
+    ASSERT_TRUE(w->append(rows.data(), 10));
+    ASSERT_TRUE(w->close()) << w->error();
+    std::string scope;
+    const Table t = read_mat_log(path, &scope);
+    EXPECT_EQ(t.names, (std::vector<std::string>{"t", labels[0], labels[1], labels[2]}));
+    EXPECT_EQ(scope, "\xCE\xB8_arm");
+  }
+  // for scipy, which cannot read a surrogate pair in a v5 file (below)
+  const auto w = make_mat_log_writer(MatVersion::V5);
+  w->open(dir.file("v5bmp.mat"), "\xCE\xB8_arm", {labels[0], labels[2]});
+  ASSERT_TRUE(w->append(rows.data(), 1));
+  ASSERT_TRUE(w->close()) << w->error();
+  int status = 0;
+  const std::string out = testing::run_python(dir, "d = '" + dir.file("") + R"('
+import h5py, numpy as np, scipy.io
+want = ['\u03b8\u2081 (rad)', '\U0001F600 x', 'plain']
+def units(ds): return np.asarray(ds[:], dtype='<u2').flatten().tobytes()
+with h5py.File(d + 'v73.mat', 'r') as f:
+    v = f['x___arm']
+    raw = [units(f[ref]) for ref in v['signals/label'][:, 0]]
+    assert raw[0] == 'θ₁ (rad)'.encode('utf-16-le'), raw[0]
+    assert len(raw[1]) == 2 * 4, 'the emoji is a surrogate pair, then " x"'
+    assert [r.decode('utf-16-le') for r in raw] == want, raw
+    assert units(v['blockName']).decode('utf-16-le') == '\u03b8_arm'
+# scipy reads a char array's UTF-16 units through `uint16_codec` (by default the system's codec, which keeps
+# ASCII only), and wants one character per unit, so no surrogate pair
+m = scipy.io.loadmat(d + 'v5bmp.mat', simplify_cells=True, uint16_codec='utf-16-le')['x___arm']
+got = [str(x) for x in m['signals']['label']]
+assert got == [want[0], want[2]], got
+assert m['blockName'] == '\u03b8_arm', m['blockName']
+print('OK')
+)",
+                                                status);
+  ASSERT_EQ(status, 0) << out;
+  EXPECT_NE(out.find("OK"), std::string::npos) << out;
+}
+
 TEST(MatLogWriter, VariableNamesAreMatlabIdentifiers) {
   EXPECT_EQ(mat_variable_name("arm"), "arm");
   EXPECT_EQ(mat_variable_name("plant/scope"), "plant_scope");
