@@ -63,6 +63,7 @@ find_library(BLOCKSIM_FFTW NAMES libfftw3.a fftw3 REQUIRED)
 # libhdf5 pulls in libcurl and libcrypto (its read-only S3 driver) and its own szip, for nothing we use.
 pkg_check_modules(HDF5 REQUIRED IMPORTED_TARGET hdf5-serial)  # Debian's serial build (FindHDF5 needs C)
 pkg_check_modules(MATIO REQUIRED IMPORTED_TARGET matio)
+pkg_check_modules(ZLIB REQUIRED IMPORTED_TARGET zlib)  # MAT v5's compressed variables (mat5_log_writer.cpp)
 find_library(BLOCKSIM_YAML_CPP_ARCHIVE NAMES libyaml-cpp.a)
 # Debian's libyaml-cpp.a and libfftw3.a are not position-independent, so a shared object (the Python
 # module) links their shared libraries instead: a target with the property BLOCKSIM_SHARED_DEPS gets those
@@ -150,7 +151,7 @@ target_include_directories(blocksim_codegen_models PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(blocksim_codegen_models PUBLIC blocksim_robot)
 blocksim_library(blocksim_blocks blocks blocksim_codegen_models PkgConfig::MUPARSER)  # the block library
 blocksim_library(blocksim_scheduler scheduler blocksim_blocks ${BLOCKSIM_YAML_CPP} PkgConfig::MUPARSER ${BLOCKSIM_SUNDIALS}
-                 PkgConfig::HDF5 PkgConfig::MATIO)  # the engine, and the scope logs' formats
+                 PkgConfig::HDF5 PkgConfig::MATIO PkgConfig::ZLIB)  # the engine, and the scope logs' formats
 blocksim_library(blocksim_analysis analysis blocksim_util blocksim_fftw)  # metrics, FFT, plots of CSV tables
 target_include_directories(blocksim_analysis PRIVATE ${BLOCKSIM_FFTW_INCLUDE})
 blocksim_library(blocksim_tuning tuning blocksim_scheduler blocksim_analysis Threads::Threads)  # PSO, tune, sweep

@@ -1,7 +1,5 @@
 #include "scheduler/mat_log_writer.hpp"
 
-#include <matio.h>
-
 #include <cctype>
 #include <cstdint>
 #include <cstdio>
@@ -10,11 +8,11 @@
 #include <stdexcept>
 
 #include "scheduler/h5_growing.hpp"
+#include "scheduler/mat5_log_writer.hpp"
 #include "scheduler/log_options.hpp"
 #include "util/utf16.hpp"
 
 namespace blocksim {
-
 
 std::string mat_variable_name(const std::string& scope) {
   std::string name;
@@ -26,11 +24,13 @@ std::string mat_variable_name(const std::string& scope) {
 
 namespace {
 
-// null-terminated, as matio takes them
+// the fields of the structure with time and of its `signals`
 const char* const kTopFields[] = {"time", "signals", "blockName", nullptr};
 const char* const kSignalFields[] = {"values", "dimensions", "label", nullptr};
 
-std::string mat_header(const char* version) {
+}  // namespace
+
+std::string mat_file_header(const char* version) {
   char when[64];
   const std::time_t now = std::time(nullptr);
   std::tm tm{};
@@ -40,12 +40,14 @@ std::string mat_header(const char* version) {
          " by blocksim";
 }
 
+namespace {
+
 // ---- v7.3: HDF5 in MATLAB's layout ----------------------------------------------------------------------
 
 // The 128 bytes MATLAB reads before the HDF5 superblock (which starts at 512, after the user block):
 // 116 bytes of text, 8 of subsystem offset, the version 0x0200 and the endian mark "IM".
 void write_v73_header(const std::string& path) {
-  std::string block = mat_header("7.3") + " HDF5 schema 1.00 .";
+  std::string block = mat_file_header("7.3") + " HDF5 schema 1.00 .";
   block.resize(116, ' ');
   block.append(8, ' ');
   block += std::string("\x00\x02", 2) + "IM";
@@ -160,117 +162,10 @@ class Mat73Writer final : public H5SinkLogWriter {
   }
 };
 
-// ---- v5: matio, at close ---------------------------------------------------------------------------------
-
-struct MatVarFree {
-  void operator()(matvar_t* v) const { Mat_VarFree(v); }
-};
-using MatVarPtr = std::unique_ptr<matvar_t, MatVarFree>;
-
-struct MatClose {
-  void operator()(mat_t* m) const { Mat_Close(m); }
-};
-
-MatVarPtr checked(matvar_t* v) {
-  if (!v) throw std::runtime_error("matio cannot create a variable");
-  return MatVarPtr(v);
-}
-
-// As v7.3's: UTF-16 code units, as MATLAB writes them. (matio reads a UTF-8 char field of a compressed struct
-// back as nothing.) matio copies the data: no MAT_F_DONT_COPY_DATA.
-MatVarPtr mat_text(const std::string& text) {
-  std::u16string units = utf8_to_utf16(text);
-  size_t dims[2] = {1, units.size()};
-  return checked(Mat_VarCreate(nullptr, MAT_C_CHAR, MAT_T_UINT16, 2, dims, units.data(), 0));
-}
-
-MatVarPtr mat_doubles(size_t rows, size_t cols, const double* data) {
-  size_t dims[2] = {rows, cols};
-  return checked(Mat_VarCreate(nullptr, MAT_C_DOUBLE, MAT_T_DOUBLE, 2, dims, const_cast<double*>(data), 0));
-}
-
-// A struct takes over the fields set into it (and a cell its cells); matio hands back what was there before
-// (nothing: the struct was created with empty fields).
-void set_field(matvar_t* s, const char* field, MatVarPtr v) {
-  Mat_VarFree(Mat_VarSetStructFieldByName(s, field, 0, v.release()));
-}
-
-class Mat5Writer final : public LogWriter {
- public:
-  explicit Mat5Writer(int compression) : compression_(compression) {}
-
-  void open(const std::string& path, const std::string& name, const std::vector<std::string>& labels) override {
-    path_ = path, name_ = name, labels_ = labels;
-    make_log_folder(path);
-    // An empty file until close: not a MAT-file, so a killed run cannot leave one that looks complete.
-    std::FILE* f = std::fopen(path.c_str(), "wb");
-    if (!f || std::fclose(f) != 0) throw std::runtime_error("cannot write '" + path + "'");
-    open_ = true;
-  }
-  bool append(const double* data, size_t rows) override {
-    if (!error_.empty()) return false;
-    rows_.insert(rows_.end(), data, data + rows * (labels_.size() + 1));
-    return true;
-  }
-  bool flush() override { return error_.empty(); }
-  bool close() override {
-    if (!open_) return error_.empty();
-    open_ = false;
-    try {
-      write();
-    } catch (const std::exception& e) {
-      error_ = "error while writing '" + path_ + "': " + e.what();
-    }
-    rows_.clear();
-    rows_.shrink_to_fit();
-    return error_.empty();
-  }
-  std::string error() const override { return error_; }
-
- private:
-  void write() {
-    const size_t width = labels_.size(), cols = width + 1, n = rows_.size() / cols;
-    std::vector<double> t(n), values(n * width);  // MATLAB's arrays are column-major
-    for (size_t r = 0; r < n; ++r) {
-      t[r] = rows_[r * cols];
-      for (size_t c = 0; c < width; ++c) values[c * n + r] = rows_[r * cols + 1 + c];
-    }
-    size_t one[2] = {1, 1};
-    MatVarPtr signals = checked(Mat_VarCreateStruct2(nullptr, 2, one, kSignalFields));
-    set_field(signals.get(), "values", mat_doubles(n, width, values.data()));
-    const double w = static_cast<double>(width);
-    set_field(signals.get(), "dimensions", mat_doubles(1, 1, &w));
-    size_t cell_dims[2] = {1, width};
-    MatVarPtr label = checked(Mat_VarCreate(nullptr, MAT_C_CELL, MAT_T_CELL, 2, cell_dims, nullptr, 0));
-    for (size_t c = 0; c < width; ++c) {
-      MatVarPtr text = mat_text(labels_[c]);
-      Mat_VarFree(Mat_VarSetCell(label.get(), static_cast<int>(c), text.release()));
-    }
-    set_field(signals.get(), "label", std::move(label));
-    const std::string var = mat_variable_name(name_);
-    MatVarPtr top = checked(Mat_VarCreateStruct2(var.c_str(), 2, one, kTopFields));
-    set_field(top.get(), "time", mat_doubles(n, 1, t.data()));
-    set_field(top.get(), "signals", std::move(signals));
-    set_field(top.get(), "blockName", mat_text(name_));
-    const std::string header = mat_header("5.0");
-    std::unique_ptr<mat_t, MatClose> mat(Mat_CreateVer(path_.c_str(), header.c_str(), MAT_FT_MAT5));
-    if (!mat) throw std::runtime_error("matio cannot create the file");
-    if (Mat_VarWrite(mat.get(), top.get(), compression_ > 0 ? MAT_COMPRESSION_ZLIB : MAT_COMPRESSION_NONE) != 0)
-      throw std::runtime_error("matio cannot write the variable (disk full?)");
-    if (Mat_Close(mat.release()) != 0) throw std::runtime_error("matio cannot close the file (disk full?)");
-  }
-
-  int compression_;
-  std::string path_, name_, error_;
-  std::vector<std::string> labels_;
-  std::vector<double> rows_;
-  bool open_ = false;
-};
-
 }  // namespace
 
 std::unique_ptr<LogWriter> make_mat_log_writer(MatVersion version, int compression) {
-  if (version == MatVersion::V5) return std::make_unique<Mat5Writer>(compression);
+  if (version == MatVersion::V5) return make_mat5_log_writer(compression);
   return std::make_unique<Mat73Writer>(compression);
 }
 

@@ -6,8 +6,8 @@
 // v7.3 (the default) is HDF5 laid out as MATLAB lays out its v7.3 files; time and values are chunked and
 // extended as rows come and the file is flushed after every chunk, so a killed run leaves FILE.mat.partial
 // loadable up to the last flushed chunk. v5 (`mat_version: 5`) cannot grow a variable in place: the rows are
-// kept in memory and matio writes the file at close, so a killed v5 run leaves FILE.mat.partial empty, which
-// is not a MAT-file.
+// spooled and the file written at close (mat5_log_writer.hpp), so a killed v5 run leaves FILE.mat.partial
+// empty, which is not a MAT-file.
 #include <memory>
 #include <string>
 
@@ -24,5 +24,9 @@ std::unique_ptr<LogWriter> make_mat_log_writer(MatVersion version = MatVersion::
 // replaced by '_' (plant/scope -> plant_scope), a leading 'x' if it does not start with a letter, at most
 // 63 characters.
 std::string mat_variable_name(const std::string& scope);
+
+// The text MATLAB begins a MAT-file with: "MATLAB <version> MAT-file, Platform: …, Created on: <now> by
+// blocksim" (the caller pads it to its 116 bytes).
+std::string mat_file_header(const char* version);
 
 }  // namespace blocksim

@@ -8,6 +8,7 @@
 
 #include <cstring>
 #include <filesystem>
+#include <fstream>
 
 #include "scheduler/h5_growing.hpp"
 #include "scheduler/log_reader.hpp"
@@ -164,6 +165,50 @@ print('OK')
                                                 status);
   ASSERT_EQ(status, 0) << out;
   EXPECT_NE(out.find("OK"), std::string::npos) << out;
+}
+
+// This process's resident memory in kB: its peak since the last reset (VmHWM) or now (VmRSS).
+long status_kb(const std::string& field) {
+  std::ifstream in("/proc/self/status");
+  std::string line;
+  while (std::getline(in, line))
+    if (line.rfind(field + ":", 0) == 0) return std::stol(line.substr(field.size() + 1));
+  return -1;
+}
+
+// 3 million rows of t and two values (72 MB of doubles) through the v5 writer: its peak memory stays that of
+// its buffers (kMat5BufferRows rows), not of the rows, and the file still holds every row.
+TEST(MatLogWriter, V5KeepsBoundedMemoryWhateverTheRows) {
+  TempDir dir;
+  const std::string path = dir.file("big.mat");
+  const size_t width = 2, n = 3000000, block = 1000;
+  std::vector<double> rows(block * (width + 1));
+  const auto w = make_mat_log_writer(MatVersion::V5);
+  w->open(path, "big", {"a", "b"});
+  {
+    std::ofstream reset("/proc/self/clear_refs");
+    reset << "5";  // resets VmHWM to the resident size now
+  }
+  const long before = status_kb("VmRSS");
+  ASSERT_GT(before, 0);
+  for (size_t done = 0; done < n; done += block) {
+    for (size_t r = 0; r < block; ++r) {
+      const double t = static_cast<double>(done + r);
+      rows[r * 3] = t, rows[r * 3 + 1] = 2 * t, rows[r * 3 + 2] = -t;
+    }
+    ASSERT_TRUE(w->append(rows.data(), block));
+  }
+  ASSERT_TRUE(w->close()) << w->error();
+  const long peak = status_kb("VmHWM");
+  EXPECT_LT(peak - before, 16 * 1024) << "kB more at the peak than before the rows: the writer holds them";
+  EXPECT_GT(std::filesystem::file_size(path), n * 3 * sizeof(double));
+  const Table t = read_mat_log(path);
+  ASSERT_EQ(t.rows, n);
+  for (size_t r : {size_t{0}, size_t{1}, n / 2, n - 1}) {
+    EXPECT_EQ(t.data[r], static_cast<double>(r));
+    EXPECT_EQ(t.data[n + r], 2.0 * static_cast<double>(r));
+    EXPECT_EQ(t.data[2 * n + r], -static_cast<double>(r));
+  }
 }
 
 TEST(MatLogWriter, VariableNamesAreMatlabIdentifiers) {
