@@ -8,6 +8,7 @@
 
 #include <cstring>
 #include <filesystem>
+#include <fstream>
 
 #include "scheduler/h5_growing.hpp"
 #include "scheduler/log_reader.hpp"
@@ -116,6 +117,97 @@ TEST(MatLogWriter, MatioReadsBothVersionsAsWritten) {
       EXPECT_EQ(t.names, (std::vector<std::string>{"t", "a", "b,c", "", "plant/q"}));
       expect_same_bits(t, rows, width);
     }
+  }
+}
+
+// MATLAB's text is UTF-16: a label outside ASCII is its UTF-16 code units (a surrogate pair beyond the BMP),
+// read back as itself by h5py (v7.3), our reader (both) and scipy (v5, characters of the BMP).
+TEST(MatLogWriter, NonAsciiLabelsAreUtf16AsMatlabKeepsText) {
+  TempDir dir;
+  const std::vector<std::string> labels = {"\xCE\xB8\xE2\x82\x81 (rad)", "\xF0\x9F\x98\x80 x", "plain"};
+  const auto rows = testing::awkward_rows(10, labels.size());
+  for (MatVersion v : {MatVersion::V73, MatVersion::V5}) {
+    const std::string path = dir.file(v == MatVersion::V73 ? "v73.mat" : "v5.mat");
+    const auto w = make_mat_log_writer(v);
+    w->open(path, "\xCE\xB8_arm", labels);
+    ASSERT_TRUE(w->append(rows.data(), 10));
+    ASSERT_TRUE(w->close()) << w->error();
+    std::string scope;
+    const Table t = read_mat_log(path, &scope);
+    EXPECT_EQ(t.names, (std::vector<std::string>{"t", labels[0], labels[1], labels[2]}));
+    EXPECT_EQ(scope, "\xCE\xB8_arm");
+  }
+  // for scipy, which cannot read a surrogate pair in a v5 file (below)
+  const auto w = make_mat_log_writer(MatVersion::V5);
+  w->open(dir.file("v5bmp.mat"), "\xCE\xB8_arm", {labels[0], labels[2]});
+  ASSERT_TRUE(w->append(rows.data(), 1));
+  ASSERT_TRUE(w->close()) << w->error();
+  int status = 0;
+  const std::string out = testing::run_python(dir, "d = '" + dir.file("") + R"('
+import h5py, numpy as np, scipy.io
+want = ['\u03b8\u2081 (rad)', '\U0001F600 x', 'plain']
+def units(ds): return np.asarray(ds[:], dtype='<u2').flatten().tobytes()
+with h5py.File(d + 'v73.mat', 'r') as f:
+    v = f['x___arm']
+    raw = [units(f[ref]) for ref in v['signals/label'][:, 0]]
+    assert raw[0] == 'θ₁ (rad)'.encode('utf-16-le'), raw[0]
+    assert len(raw[1]) == 2 * 4, 'the emoji is a surrogate pair, then " x"'
+    assert [r.decode('utf-16-le') for r in raw] == want, raw
+    assert units(v['blockName']).decode('utf-16-le') == '\u03b8_arm'
+# scipy reads a char array's UTF-16 units through `uint16_codec` (by default the system's codec, which keeps
+# ASCII only), and wants one character per unit, so no surrogate pair
+m = scipy.io.loadmat(d + 'v5bmp.mat', simplify_cells=True, uint16_codec='utf-16-le')['x___arm']
+got = [str(x) for x in m['signals']['label']]
+assert got == [want[0], want[2]], got
+assert m['blockName'] == '\u03b8_arm', m['blockName']
+print('OK')
+)",
+                                                status);
+  ASSERT_EQ(status, 0) << out;
+  EXPECT_NE(out.find("OK"), std::string::npos) << out;
+}
+
+// This process's resident memory in kB: its peak since the last reset (VmHWM) or now (VmRSS).
+long status_kb(const std::string& field) {
+  std::ifstream in("/proc/self/status");
+  std::string line;
+  while (std::getline(in, line))
+    if (line.rfind(field + ":", 0) == 0) return std::stol(line.substr(field.size() + 1));
+  return -1;
+}
+
+// 3 million rows of t and two values (72 MB of doubles) through the v5 writer: its peak memory stays that of
+// its buffers (kMat5BufferRows rows), not of the rows, and the file still holds every row.
+TEST(MatLogWriter, V5KeepsBoundedMemoryWhateverTheRows) {
+  TempDir dir;
+  const std::string path = dir.file("big.mat");
+  const size_t width = 2, n = 3000000, block = 1000;
+  std::vector<double> rows(block * (width + 1));
+  const auto w = make_mat_log_writer(MatVersion::V5);
+  w->open(path, "big", {"a", "b"});
+  {
+    std::ofstream reset("/proc/self/clear_refs");
+    reset << "5";  // resets VmHWM to the resident size now
+  }
+  const long before = status_kb("VmRSS");
+  ASSERT_GT(before, 0);
+  for (size_t done = 0; done < n; done += block) {
+    for (size_t r = 0; r < block; ++r) {
+      const double t = static_cast<double>(done + r);
+      rows[r * 3] = t, rows[r * 3 + 1] = 2 * t, rows[r * 3 + 2] = -t;
+    }
+    ASSERT_TRUE(w->append(rows.data(), block));
+  }
+  ASSERT_TRUE(w->close()) << w->error();
+  const long peak = status_kb("VmHWM");
+  EXPECT_LT(peak - before, 16 * 1024) << "kB more at the peak than before the rows: the writer holds them";
+  EXPECT_GT(std::filesystem::file_size(path), n * 3 * sizeof(double));
+  const Table t = read_mat_log(path);
+  ASSERT_EQ(t.rows, n);
+  for (size_t r : {size_t{0}, size_t{1}, n / 2, n - 1}) {
+    EXPECT_EQ(t.data[r], static_cast<double>(r));
+    EXPECT_EQ(t.data[n + r], 2.0 * static_cast<double>(r));
+    EXPECT_EQ(t.data[2 * n + r], -static_cast<double>(r));
   }
 }
 
