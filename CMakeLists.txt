@@ -154,6 +154,7 @@ blocksim_library(blocksim_scheduler scheduler blocksim_blocks ${BLOCKSIM_YAML_CP
 blocksim_library(blocksim_analysis analysis blocksim_util blocksim_fftw)  # metrics, FFT, plots of CSV tables
 target_include_directories(blocksim_analysis PRIVATE ${BLOCKSIM_FFTW_INCLUDE})
 blocksim_library(blocksim_tuning tuning blocksim_scheduler blocksim_analysis Threads::Threads)  # PSO, tune, sweep
+blocksim_library(blocksim_design design blocksim_scheduler)  # linearise, Bode, margins
 
 # Eigen and yaml-cpp are parsed once per library instead of once per file.
 if(BLOCKSIM_PCH)
@@ -165,7 +166,7 @@ endif()
 # The command-line program's objects, compiled once: linked into blocksim and, with MPI, blocksim-mpi.
 file(GLOB_RECURSE app_srcs CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/apps/*.cpp)
 add_library(blocksim_app OBJECT ${app_srcs})
-target_link_libraries(blocksim_app PUBLIC blocksim_tuning CLI11::CLI11)
+target_link_libraries(blocksim_app PUBLIC blocksim_tuning blocksim_design CLI11::CLI11)
 target_include_directories(blocksim_app PUBLIC ${CMAKE_SOURCE_DIR})
 if(BLOCKSIM_PCH)  # CLI11 is header-only and took a dozen seconds per command file
   target_precompile_headers(blocksim_app PRIVATE <CLI/CLI.hpp> <Eigen/Dense> <string> <vector>)
@@ -183,7 +184,7 @@ if(MPI_CXX_FOUND)
   add_library(blocksim_launch STATIC ${CMAKE_SOURCE_DIR}/tuning/mpi/handover.cpp
               ${CMAKE_SOURCE_DIR}/tuning/mpi/launch.cpp)
   add_executable(blocksim-mpi $<TARGET_OBJECTS:blocksim_app>)
-  target_link_libraries(blocksim-mpi PRIVATE blocksim_mpi blocksim_tuning CLI11::CLI11)
+  target_link_libraries(blocksim-mpi PRIVATE blocksim_mpi blocksim_tuning blocksim_design CLI11::CLI11)
 else()
   message(STATUS "MPI not found (apt-get install libopenmpi-dev): blocksim tune/sweep run in one process only")
   add_library(blocksim_launch STATIC ${CMAKE_SOURCE_DIR}/tuning/mpi/no_mpi.cpp
@@ -193,7 +194,7 @@ target_link_libraries(blocksim_launch PUBLIC blocksim_tuning)
 target_include_directories(blocksim_launch PUBLIC ${CMAKE_SOURCE_DIR})
 
 add_executable(blocksim $<TARGET_OBJECTS:blocksim_app>)
-target_link_libraries(blocksim PRIVATE blocksim_launch blocksim_tuning CLI11::CLI11)
+target_link_libraries(blocksim PRIVATE blocksim_launch blocksim_tuning blocksim_design CLI11::CLI11)
 if(TARGET blocksim-mpi)
   add_dependencies(blocksim blocksim-mpi)  # whatever runs blocksim under mpirun (tests/mpi) needs it built
 endif()

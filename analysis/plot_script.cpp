@@ -335,6 +335,7 @@ std::string axes(const PlotPanel& p) {
     g += "set logscale y\nset format y '%.0e'\nset offsets 0, 0, 0, 0\n";
   else
     g += "unset logscale y\nset format y '% h'\nset offsets 0, 0, graph 0.05, graph 0.05\n";
+  if (p.log_x) g += "set logscale x\nset format x '%g'\n";
   return g;
 }
 

@@ -63,6 +63,7 @@ struct PlotPanel {
   std::string title, xlabel, ylabel;
   std::optional<double> xmin, xmax, ymin, ymax;  // axis limits; unset: automatic
   bool log_y = false;
+  bool log_x = false;    // a frequency axis (Bode)
   bool show_key = true;  // with several panels, the legend is drawn once, above them all, from this one
   std::vector<PlotLine> lines;
 };

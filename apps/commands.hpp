@@ -16,5 +16,8 @@ void add_tune_command(CLI::App& app, int& status);
 void add_sweep_command(CLI::App& app, int& status);
 void add_study_command(CLI::App& app, int& status);
 void add_convert_command(CLI::App& app, int& status);
+void add_linearize_command(CLI::App& app, int& status);
+void add_bode_command(CLI::App& app, int& status);
+void add_margins_command(CLI::App& app, int& status);
 
 }  // namespace blocksim::apps

@@ -46,6 +46,9 @@ int main(int argc, char** argv) {
   add_sweep_command(app, status);
   add_study_command(app, status);
   add_convert_command(app, status);
+  add_linearize_command(app, status);
+  add_bode_command(app, status);
+  add_margins_command(app, status);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -50,6 +50,11 @@ class Context {
   // Back to t = 0: initial states, sample-hit counters and empty logs (capacity kept). Same parameters give
   // bit-identical runs after a reset.
   void reset();
+  // Every output computed again, whichever a past run left out as unread (BlockIo::output_read): for a tool
+  // that evaluates the blocks itself after a run (`blocksim linearize --at T`).
+  void read_every_output() {
+    for (auto& s : slots_) s.io.out_read_ = ~std::uint64_t{0};
+  }
 
   // --- used by simulate() and its step loop ---
   struct Slot {

@@ -11,6 +11,7 @@
 #include <utility>
 #include <vector>
 
+#include "scheduler/chain_rule.hpp"
 #include "scheduler/simulator.hpp"
 #include "scheduler/solver.hpp"
 
@@ -229,25 +230,7 @@ class Engine {
     double last_run = 0;        // time of its last trigger
     std::vector<size_t> members;
   };
-  // The blocks the Jacobian reads, in stage order (set_up_jacobian). A seed is a block output's d y / d x:
-  // width rows of nx() doubles each, at row `out_seed` of jac_seed_; `in_seed` is the first row of each
-  // input's source seed, kNoSeed for an input that does not depend on the states.
-  static constexpr size_t kNoSeed = static_cast<size_t>(-1);
-  struct JacobianBlock {
-    size_t block = 0;
-    bool stateful = false;
-    Partials d;
-    std::vector<size_t> out_seed, in_seed;
-  };
-  std::vector<JacobianBlock> jac_blocks_;
-  // The seeds' rows, then J's rows (row-major, at jac_rows_begin_), nx() doubles each; each row is zero
-  // outside its span of columns [lo, hi).
-  struct JacobianSpan {
-    size_t lo, hi;
-  };
-  std::vector<double> jac_seed_;
-  std::vector<JacobianSpan> jac_span_;
-  size_t jac_rows_begin_ = 0;
+  ChainRule jac_;  // the Jacobian from the blocks' partials (set_up_jacobian)
 
   std::vector<GroupRun> groups_;
   std::vector<char> block_on_;  // per block: runs now (empty without groups)

@@ -1,0 +1,34 @@
+#include "apps/design_args.hpp"
+
+#include <CLI/CLI.hpp>
+
+namespace blocksim::apps {
+
+void add_linearize_options(CLI::App& cmd, LinearizeArgs& a, bool loop) {
+  cmd.add_option("diagram", a.diagram.path, "Diagram file (YAML)")->required();
+  cmd.add_option("--in", a.o.in, "Input point block.port or block.port[i]: a signal injected there (repeatable)");
+  cmd.add_option("--out", a.o.out, "Output point block.port or block.port[i]: the signal read there (repeatable)");
+  cmd.add_option("--open", a.o.open, "Loop opening block.port: its readers see its operating value (plus an --in there)");
+  if (loop)
+    cmd.add_option("--loop", a.loop, "Loop transfer at block.port: --in, --out and --open there, L = -T (negative feedback)");
+  cmd.add_option("--at", a.o.at, "Simulate to T first and linearise at the state reached (default: t = 0)");
+  cmd.add_option("--op", a.o.op_file, "Operating-point file (written by blocksim trim)");
+  cmd.add_option("--step", a.o.step, "Relative step of central differences (default 1e-6)");
+  cmd.add_flag("--differences", a.o.force_differences, "Central differences even where the blocks give partials");
+  cmd.add_option("--set", a.diagram.sets, "Override a parameter: NAME=VALUE or BLOCK.PARAM=VALUE");
+}
+
+design::LinearModel linear_model(LinearizeArgs a, double& sign) {
+  sign = 1;
+  if (!a.loop.empty()) {
+    a.o.in.push_back(a.loop), a.o.out.push_back(a.loop), a.o.open.push_back(a.loop);
+    sign = -1;
+  }
+  auto d = Diagram::load(a.diagram.path, overrides_of(a.diagram));
+  design::DiagramFunction f(d, a.o, d->solver());
+  design::LinearModel m = f.linearize(f.x0(), Eigen::VectorXd::Zero(f.nu()));
+  if (sign < 0) m.C = -m.C, m.D = -m.D;
+  return m;
+}
+
+}  // namespace blocksim::apps

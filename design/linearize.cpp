@@ -1,0 +1,397 @@
+#include "design/linearize.hpp"
+
+#include <algorithm>
+#include <stdexcept>
+
+#include "scheduler/simulator.hpp"
+#include "util/input_error.hpp"
+#include "util/number_format.hpp"
+
+namespace blocksim::design {
+
+namespace {
+
+SourceLoc command_line() { return {"<command line>", 0, 0}; }
+
+std::string port_name(const Diagram& d, const OutputRef& p) {
+  return d.block(p.block).name + "." + d.output_names(p.block)[p.port];
+}
+
+// A sampled block with continuous states declared for an unsampled run (pid_controller) keeps them still:
+// x[k+1] = x[k], touching nothing and touched by nothing. Such a state is a pole at z = 1 that no input
+// moves and no output sees; it is left out, so that the poles are those of the loop.
+void drop_inert(LinearModel& m) {
+  std::vector<long> keep;
+  const long n = m.A.rows();
+  for (long i = 0; i < n; ++i) {
+    Eigen::VectorXd e = Eigen::VectorXd::Zero(n);
+    e[i] = 1;
+    const bool inert = m.A.row(i).transpose() == e && m.A.col(i) == e && m.B.row(i).isZero(0) && m.C.col(i).isZero(0);
+    if (!inert) keep.push_back(i);
+  }
+  if (static_cast<long>(keep.size()) == n) return;
+  LinearModel r = m;
+  const auto k = static_cast<long>(keep.size());
+  r.A.resize(k, k), r.B.resize(k, m.B.cols()), r.C.resize(m.C.rows(), k);
+  r.states.clear();
+  for (long i = 0; i < k; ++i) {
+    for (long j = 0; j < k; ++j) r.A(i, j) = m.A(keep[i], keep[j]);
+    r.B.row(i) = m.B.row(keep[i]);
+    r.C.col(i) = m.C.col(keep[i]);
+    r.states.push_back(m.states[static_cast<size_t>(keep[i])]);
+  }
+  r.method_note += "; " + std::to_string(n - k) + " inert states of sampled blocks left out";
+  m = std::move(r);
+}
+
+}  // namespace
+
+DiagramFunction::DiagramFunction(std::shared_ptr<const Diagram> d, const LinearizeOptions& o, const SolverSpec& solver)
+    : d_(std::move(d)), o_(o) {
+  const Diagram& dg = *d_;
+  if (!dg.groups().empty())
+    throw InputError(command_line(), "linearising a diagram with enabled or triggered subsystems is not supported");
+  if (!dg.loops().empty())
+    throw InputError(command_line(), "linearising a diagram with algebraic loops is not supported");
+  if (o.in.empty()) throw InputError(command_line(), "name at least one input point with --in block.port");
+  if (o.out.empty()) throw InputError(command_line(), "name at least one output point with --out block.port");
+  if (!(o.step > 0)) throw InputError(command_line(), "--step must be > 0, got " + format_number(o.step));
+  ctx_ = std::make_unique<Context>(d_);
+  const auto n = static_cast<size_t>(dg.num_blocks());
+  special_of_.assign(n, {});
+  const auto special = [&](const OutputRef& p) -> Special& {
+    for (int k : special_of_[p.block]) {
+      if (special_[static_cast<size_t>(k)].port.port == p.port) return special_[static_cast<size_t>(k)];
+    }
+    special_of_[p.block].push_back(static_cast<int>(special_.size()));
+    special_.push_back({p, -1, false, {}, {}});
+    return special_.back();
+  };
+  std::vector<OutputRef> opens;
+  for (const auto& text : o.open) {
+    const SignalPoint p = parse_point(dg, text, "--open");
+    if (!in_loop(dg, p.port))
+      throw InputError(command_line(), "--open '" + text + "' is in no loop: nothing that signal drives feeds back to it; "
+                                       "open a signal of a feedback loop, or leave --open out");
+    opens.push_back(p.port);
+  }
+  ChainPoints points;
+  for (const auto& text : o.in) {
+    in_.push_back(parse_point(dg, text, "--in"));
+    Special& s = special(in_.back().port);
+    if (s.u_begin < 0) {
+      s.u_begin = full_nu_;
+      full_nu_ += dg.output_width(in_.back().port.block, in_.back().port.port);
+      points.inject.push_back(s.port);
+    }
+    for (int e : elements(dg, in_.back())) u_cols_.push_back(s.u_begin + e);
+    for (const auto& name : element_names(dg, in_.back())) u_names_.push_back(name);
+  }
+  for (const auto& text : o.out) {
+    out_.push_back(parse_point(dg, text, "--out"));
+    const SignalPoint& p = out_.back();
+    const bool reached = std::any_of(in_.begin(), in_.end(), [&](const SignalPoint& i) { return reaches(dg, i.port, p.port, opens); });
+    if (!reached)
+      throw InputError(command_line(), "--out '" + text + "' is not reachable from any --in: no path leads there from " + o.in.front() +
+                                           (o.in.size() > 1 ? " or the others" : "") + (opens.empty() ? "" : " with the loop opened") +
+                                           ", so its model would be zero; name a signal downstream of an input");
+    for (int e : elements(dg, p)) y_src_.emplace_back(p.port, e);
+    for (const auto& name : element_names(dg, p)) y_names_.push_back(name);
+    points.taps.push_back(p.port);
+  }
+  for (const OutputRef& p : opens) special(p).held = true, points.hold.push_back(p);
+
+  // Which states: continuous ones, or one rate of sampled ones; nothing else is linearised.
+  for (size_t b = 0; b < n; ++b) {
+    const Context::Slot& s = ctx_->slot(b);
+    const std::string& name = dg.block(b).name;
+    const int nx = static_cast<int>(s.io.x().size()), nz = static_cast<int>(s.io.z().size());
+    // A block with discrete states and no sample time updates at every major step (memory, the transport
+    // delays): no rate to linearise at. One with continuous states too (pid_controller) declares both sets
+    // and, unsampled, never updates the discrete ones.
+    if (!s.discrete && nz > 0 && nx == 0)
+      throw InputError(command_line(), "block '" + name + "' (" + dg.compiled(b).def.info->type +
+                                           ") has discrete states without a sample time (memory, delays): linearize does not support it");
+    if (s.discrete) {
+      if (period_ > 0 && std::abs(s.period - period_) > 1e-12 * period_)
+        throw InputError(command_line(), "block '" + name + "' samples at " + format_number(s.period) + " s and others at " +
+                                             format_number(period_) + " s: linearising mixed rates is not supported");
+      period_ = s.period;
+      sampled_.push_back(b);
+    }
+    if (!s.discrete && nx > 0) stateful_.push_back(b);
+  }
+  if (!stateful_.empty() && !sampled_.empty())
+    throw InputError(command_line(), "block '" + dg.block(stateful_.front()).name + "' has continuous states and block '" +
+                                         dg.block(sampled_.front()).name + "' is sampled: linearising a mixed continuous and "
+                                         "sampled diagram is not supported (discretise the plant or the controller)");
+  discrete_ = !sampled_.empty();
+  // The state vector: the continuous states, or each sampled block's discrete states and then the
+  // continuous ones it runs at its rate (forward Euler at its hits, as the engine does).
+  for (size_t b : discrete_ ? sampled_ : stateful_) {
+    const Context::Slot& s = ctx_->slot(b);
+    const auto add = [&](std::span<double> v, const char* kind) {
+      for (size_t i = 0; i < v.size(); ++i) {
+        state_ptr_.push_back(&v[i]);
+        state_block_.push_back(b);
+        state_names_.push_back(dg.block(b).name + kind + (v.size() == 1 ? "" : "[" + std::to_string(i) + "]"));
+      }
+    };
+    if (discrete_) add(s.io.z(), ".z");
+    add(s.io.x_mut(), ".x");
+  }
+  order_ = dg.order();
+
+  // The operating point.
+  ufull_ = Eigen::VectorXd::Zero(full_nu_);
+  for (Special& s : special_) {
+    s.raw.assign(static_cast<size_t>(dg.output_width(s.port.block, s.port.port)), 0.0);
+    s.held = false;  // the openings hold once the point's values are known
+  }
+  if (!o.op_file.empty()) {
+    const OperatingPoint op = read_operating_point(o.op_file);
+    t_ = op.t;
+    ctx_->reset();
+    for (const auto& [block, values] : op.states) {
+      const int b = dg.find_block(block);
+      if (b < 0) throw InputError({o.op_file, 0, 0}, "states of '" + block + "': no such block in the diagram");
+      std::vector<double*> x;
+      for (size_t i = 0; i < state_ptr_.size(); ++i) {
+        if (state_block_[i] == static_cast<size_t>(b)) x.push_back(state_ptr_[i]);
+      }
+      if (x.size() != values.size())
+        throw InputError({o.op_file, 0, 0}, "states of '" + block + "': " + std::to_string(values.size()) + " values for " +
+                                                std::to_string(x.size()) + " states");
+      for (size_t i = 0; i < x.size(); ++i) *x[i] = values[i];
+    }
+    for (const auto& [signal, values] : op.signals) {
+      const SignalPoint p = parse_point(dg, signal, o.op_file + ": signals");
+      Special& s = special(p.port);
+      s.raw.assign(static_cast<size_t>(dg.output_width(p.port.block, p.port.port)), 0.0);
+      if (values.size() != s.raw.size())
+        throw InputError({o.op_file, 0, 0}, "signal '" + signal + "': " + std::to_string(values.size()) + " values for width " +
+                                                std::to_string(s.raw.size()));
+      s.held = true, s.value = values;
+    }
+    outputs(true);
+  } else if (o.at > 0) {
+    SolverSpec sp = solver;
+    sp.t_end = o.at;
+    RunOptions ro;
+    ro.record = false;
+    const RunResult r = simulate(*ctx_, sp, ro);
+    if (!r.ok) throw std::runtime_error("the simulation to t=" + format_number(o.at) + " failed: " + r.message);
+    ctx_->read_every_output();
+    t_ = o.at;
+    outputs(true);
+  } else {
+    ctx_->reset();
+    outputs(true);
+    bool changed = false;
+    for (const OrderEntry& e : order_) {
+      if (e.phase != Phase::LateOutputs) changed = ctx_->block(e.block).start(ctx_->slot(e.block).io) || changed;
+    }
+    if (changed) outputs(true);
+  }
+  for (const OutputRef& p : opens) {
+    Special& s = special(p);
+    s.held = true, s.value = s.raw;
+  }
+  x0_.resize(static_cast<long>(state_ptr_.size()));
+  for (size_t i = 0; i < state_ptr_.size(); ++i) x0_[static_cast<long>(i)] = *state_ptr_[i];
+
+  // The blocks' partials need every block between the states and injections and the derivatives and taps:
+  // the blocks the stateful and tapped ones read, without a plant's second pass that nothing reads.
+  std::vector<char> needed(n, 0), read(n * 64, 0);
+  std::vector<size_t> stack;
+  for (size_t b : stateful_) needed[b] = 1, stack.push_back(b);
+  for (const auto& p : points.taps) {
+    read[p.block * 64 + std::min<size_t>(p.port, 63)] = 1;
+    if (!needed[p.block]) needed[p.block] = 1, stack.push_back(p.block);
+  }
+  while (!stack.empty()) {
+    const size_t b = stack.back();
+    stack.pop_back();
+    for (const OutputRef& src : dg.compiled(b).sources) {
+      if (!src.valid()) continue;
+      read[src.block * 64 + std::min<size_t>(src.port, 63)] = 1;
+      if (!needed[src.block]) needed[src.block] = 1, stack.push_back(src.block);
+    }
+  }
+  for (const OrderEntry& e : order_) {
+    if (!needed[e.block]) continue;
+    if (e.phase == Phase::LateOutputs) {
+      const auto& outs = ctx_->block(e.block).output_ports();
+      bool any = false;
+      for (size_t i = 0; i < outs.size(); ++i) any = any || (outs[i].feedthrough && read[e.block * 64 + std::min<size_t>(i, 63)]);
+      if (!any) continue;
+    }
+    chain_order_.push_back(e);
+  }
+  if (discrete_) {
+    why_not_exact_ = "sampled blocks are differenced at their rate";
+  } else if (o.force_differences) {
+    why_not_exact_ = "asked for (--differences)";
+  } else {
+    exact_ = chain_.set_up(*ctx_, chain_order_, points, why_not_exact_);
+  }
+}
+
+void DiagramFunction::set_state(const Eigen::VectorXd& x) {
+  for (size_t i = 0; i < state_ptr_.size(); ++i) *state_ptr_[i] = x[static_cast<long>(i)];
+}
+
+void DiagramFunction::outputs(bool major) {
+  for (const OrderEntry& e : order_) {
+    Context::Slot& s = ctx_->slot(e.block);
+    // A second pass of a block may leave an output as it was: it must find what its block computed there.
+    for (int k : special_of_[e.block]) {
+      const Special& sp = special_[static_cast<size_t>(k)];
+      std::copy(sp.raw.begin(), sp.raw.end(), s.io.out(static_cast<int>(sp.port.port)).begin());
+    }
+    s.io.t = t_;
+    s.io.t_major = t_;
+    s.io.major = major;
+    ctx_->block(e.block).outputs(s.io);
+    s.io.major = false;
+    for (int k : special_of_[e.block]) {
+      Special& sp = special_[static_cast<size_t>(k)];
+      const auto out = s.io.out(static_cast<int>(sp.port.port));
+      std::copy(out.begin(), out.end(), sp.raw.begin());
+      for (size_t i = 0; i < out.size(); ++i) {
+        out[i] = (sp.held ? sp.value[i] : sp.raw[i]) + (sp.u_begin >= 0 ? ufull_[sp.u_begin + static_cast<long>(i)] : 0.0);
+      }
+    }
+  }
+  ++evaluations_;
+}
+
+Eigen::VectorXd DiagramFunction::full_u(const Eigen::VectorXd& u) const {
+  Eigen::VectorXd f = Eigen::VectorXd::Zero(full_nu_);
+  for (size_t j = 0; j < u_cols_.size(); ++j) f[u_cols_[j]] += u[static_cast<long>(j)];
+  return f;
+}
+
+void DiagramFunction::eval(const Eigen::VectorXd& x, const Eigen::VectorXd& u, Eigen::VectorXd& f, Eigen::VectorXd& y) {
+  set_state(x);
+  ufull_ = full_u(u);
+  outputs(false);
+  f.resize(nx());
+  long k = 0;
+  if (discrete_) {
+    // One hit, as Engine::major takes it: the update, then forward Euler of the block's continuous states.
+    for (size_t b : sampled_) {
+      Context::Slot& s = ctx_->slot(b);
+      s.io.t = s.io.t_major = t_;
+      ctx_->block(b).update(s.io);
+      if (s.io.x().empty()) continue;
+      ctx_->block(b).derivatives(s.io);
+      const auto xs = s.io.x_mut();
+      const auto xd = s.io.xdot();
+      for (size_t i = 0; i < xs.size(); ++i) xs[i] += s.period * xd[i];
+    }
+    for (double* p : state_ptr_) f[k++] = *p;
+    set_state(x);
+  } else {
+    for (size_t b : stateful_) {
+      Context::Slot& s = ctx_->slot(b);
+      s.io.t = s.io.t_major = t_;
+      ctx_->block(b).derivatives(s.io);
+      for (double v : s.io.xdot()) f[k++] = v;
+    }
+  }
+  y.resize(ny());
+  for (size_t r = 0; r < y_src_.size(); ++r) {
+    const auto& [port, e] = y_src_[r];
+    double v = ctx_->slot(port.block).io.out(static_cast<int>(port.port))[static_cast<size_t>(e)];
+    for (int s : special_of_[port.block]) {
+      const Special& sp = special_[static_cast<size_t>(s)];
+      if (sp.port.port == port.port) v = sp.raw[static_cast<size_t>(e)];
+    }
+    y[static_cast<long>(r)] = v;
+  }
+}
+
+LinearModel DiagramFunction::linearize(const Eigen::VectorXd& x, const Eigen::VectorXd& u) {
+  LinearModel m;
+  m.states = state_names_, m.inputs = u_names_, m.outputs = y_names_;
+  m.sample_time = period_;
+  m.t = t_;
+  const long nxl = nx(), nul = nu(), nyl = ny();
+  m.A.setZero(nxl, nxl), m.B.setZero(nxl, nul), m.C.setZero(nyl, nxl), m.D.setZero(nyl, nul);
+  const long long before = evaluations_;
+  Eigen::VectorXd f, y;
+  if (exact_) {
+    eval(x, u, f, y);
+    chain_.compute(*ctx_, t_, t_);
+    const auto nxs = static_cast<size_t>(nxl);
+    for (long r = 0; r < nxl; ++r) {
+      size_t lo = 0, hi = 0;
+      const double* row = chain_.xdot_row(static_cast<size_t>(r), lo, hi);
+      for (long c = 0; c < nxl; ++c) m.A(r, c) = row[c];
+      for (long j = 0; j < nul; ++j) m.B(r, j) = row[nxs + static_cast<size_t>(u_cols_[static_cast<size_t>(j)])];
+    }
+    size_t tap = 0, row_i = 0;
+    for (const SignalPoint& p : out_) {
+      for (int e : elements(*d_, p)) {
+        const double* row = chain_.tap_row(tap, static_cast<size_t>(e));
+        for (long c = 0; c < nxl; ++c) m.C(static_cast<long>(row_i), c) = row[c];
+        for (long j = 0; j < nul; ++j) m.D(static_cast<long>(row_i), j) = row[nxs + static_cast<size_t>(u_cols_[static_cast<size_t>(j)])];
+        ++row_i;
+      }
+      ++tap;
+    }
+    m.method = "exact";
+    m.method_note = "the blocks' partials, by the chain rule";
+  } else {
+    Eigen::VectorXd fp, fm, yp, ym;
+    const auto column = [&](Eigen::VectorXd xp, Eigen::VectorXd up, Eigen::VectorXd xm, Eigen::VectorXd um, double h,
+                            Eigen::MatrixXd& F, Eigen::MatrixXd& G, long j) {
+      eval(xp, up, fp, yp);
+      eval(xm, um, fm, ym);
+      F.col(j) = (fp - fm) / (2 * h);
+      G.col(j) = (yp - ym) / (2 * h);
+    };
+    for (long j = 0; j < nxl; ++j) {
+      const double h = o_.step * std::max(1.0, std::abs(x[j]));
+      Eigen::VectorXd xp = x, xm = x;
+      xp[j] += h, xm[j] -= h;
+      column(xp, u, xm, u, h, m.A, m.C, j);
+    }
+    for (long j = 0; j < nul; ++j) {
+      const double h = o_.step * std::max(1.0, std::abs(u[j]));
+      Eigen::VectorXd up = u, um = u;
+      up[j] += h, um[j] -= h;
+      column(x, up, x, um, h, m.B, m.D, j);
+    }
+    eval(x, u, f, y);  // leaves the diagram at the point
+    m.method = "central differences";
+    m.method_note = why_not_exact_ + "; step " + format_number(o_.step) + " * max(1, |value|)";
+  }
+  m.evaluations = evaluations_ - before;
+  if (discrete_) drop_inert(m);
+  return m;
+}
+
+std::vector<std::pair<std::string, std::vector<double>>> DiagramFunction::block_states(const Eigen::VectorXd& x) const {
+  std::vector<std::pair<std::string, std::vector<double>>> out;
+  for (size_t i = 0; i < state_ptr_.size(); ++i) {
+    if (i == 0 || state_block_[i] != state_block_[i - 1]) out.emplace_back(d_->block(state_block_[i]).name, std::vector<double>{});
+    out.back().second.push_back(x[static_cast<long>(i)]);
+  }
+  return out;
+}
+
+std::vector<std::pair<std::string, std::vector<double>>> DiagramFunction::held_signals(const Eigen::VectorXd& u) const {
+  std::vector<std::pair<std::string, std::vector<double>>> out;
+  const Eigen::VectorXd f = full_u(u);
+  for (const Special& s : special_) {
+    if (s.u_begin < 0) continue;
+    std::vector<double> v = s.held ? s.value : s.raw;
+    for (size_t i = 0; i < v.size(); ++i) v[i] += f[s.u_begin + static_cast<long>(i)];
+    out.emplace_back(port_name(*d_, s.port), v);
+  }
+  return out;
+}
+
+}  // namespace blocksim::design

@@ -1,0 +1,97 @@
+#pragma once
+// Linearising a diagram between named signals at an operating point (`blocksim linearize`, and under
+// `bode`, `margins` and `trim`). The diagram is evaluated as a function of its states and of signals
+// injected at output ports, f(x, u) -> (x' or x[k+1], y), with loop openings held at their operating-point
+// values; its derivatives come from the blocks' partials by the chain rule (scheduler/chain_rule.hpp) where
+// every block on the way gives them, and from central differences of f otherwise.
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "design/linear_model.hpp"
+#include "design/points.hpp"
+#include "scheduler/context.hpp"
+#include "scheduler/chain_rule.hpp"
+
+namespace blocksim::design {
+
+// The states, and the signals a trim found, of an operating point (`--op FILE`, written by `trim`).
+struct OperatingPoint {
+  double t = 0;
+  std::vector<std::pair<std::string, std::vector<double>>> states;   // block name -> its states
+  std::vector<std::pair<std::string, std::vector<double>>> signals;  // "block.port" -> held value
+};
+OperatingPoint read_operating_point(const std::string& path);
+std::string to_yaml(const OperatingPoint& op);
+
+struct LinearizeOptions {
+  std::vector<std::string> in, out, open;
+  double at = -1;            // >= 0: simulate to this time first
+  std::string op_file;       // or take the states from this file
+  double step = 1e-6;        // central differences: h = step * max(1, |value|)
+  bool force_differences = false;
+};
+
+// f(x, u) of one diagram, for the linearisation and the trim. Throws InputError for points that make no
+// sense and for what it cannot linearise (mixed continuous and sampled states, several rates).
+class DiagramFunction {
+ public:
+  DiagramFunction(std::shared_ptr<const Diagram> d, const LinearizeOptions& o, const SolverSpec& solver);
+
+  int nx() const { return static_cast<int>(state_names_.size()); }
+  int nu() const { return static_cast<int>(u_names_.size()); }
+  int ny() const { return static_cast<int>(y_names_.size()); }
+  double sample_time() const { return period_; }
+  double t() const { return t_; }
+  const std::vector<std::string>& state_names() const { return state_names_; }
+  const std::vector<std::string>& u_names() const { return u_names_; }
+  const std::vector<std::string>& y_names() const { return y_names_; }
+  Eigen::VectorXd x0() const { return x0_; }
+  long long evaluations() const { return evaluations_; }
+  Context& context() { return *ctx_; }
+
+  // x' (continuous) or x[k+1] (sampled) into f, the --out elements into y, at states x and --in offsets u.
+  void eval(const Eigen::VectorXd& x, const Eigen::VectorXd& u, Eigen::VectorXd& f, Eigen::VectorXd& y);
+  // The model at (x, u): exact where the blocks allow, else central differences.
+  LinearModel linearize(const Eigen::VectorXd& x, const Eigen::VectorXd& u);
+  // Holds the --in signal `k` at its operating value plus u (trim's free inputs, written to the op file).
+  std::vector<std::pair<std::string, std::vector<double>>> held_signals(const Eigen::VectorXd& u) const;
+  // The states as the op file writes them.
+  std::vector<std::pair<std::string, std::vector<double>>> block_states(const Eigen::VectorXd& x) const;
+
+ private:
+  struct Special {  // an output port that is injected, held, or both
+    OutputRef port;
+    long u_begin = -1;           // its elements' columns in the full u (every element of the port)
+    bool held = false;
+    std::vector<double> value;   // held: the value its readers see (before u)
+    std::vector<double> raw;     // what its block computed last
+  };
+  void set_state(const Eigen::VectorXd& x);
+  void outputs(bool major);
+  Eigen::VectorXd full_u(const Eigen::VectorXd& u) const;
+
+  std::shared_ptr<const Diagram> d_;
+  std::unique_ptr<Context> ctx_;
+  LinearizeOptions o_;
+  std::vector<OrderEntry> order_, chain_order_;
+  std::vector<size_t> stateful_, sampled_;
+  std::vector<Special> special_;
+  std::vector<std::vector<int>> special_of_;  // per block: indices into special_
+  std::vector<SignalPoint> in_, out_;
+  std::vector<long> u_cols_;   // the selected --in elements' columns in the full u
+  long full_nu_ = 0;
+  std::vector<std::pair<OutputRef, int>> y_src_;  // (port, element) per output
+  std::vector<std::string> state_names_, u_names_, y_names_;
+  std::vector<double*> state_ptr_;   // each state element in the Context
+  std::vector<size_t> state_block_;  // its block
+  Eigen::VectorXd x0_, ufull_;
+  bool discrete_ = false;
+  double period_ = 0, t_ = 0;
+  long long evaluations_ = 0;
+  ChainRule chain_;
+  bool exact_ = false;
+  std::string why_not_exact_;
+};
+
+}  // namespace blocksim::design
