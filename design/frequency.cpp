@@ -98,6 +98,17 @@ Margins margins(const LinearModel& m, double w_min, double w_max) {
     }
     g0 = g1, i0 = i1;
   }
+  // A sampled loop's response is real at the Nyquist frequency (z = -1), the end of its range: the phase
+  // touches -180 deg there without a sign change of Im L to find.
+  if (m.sample_time > 0 && w_max >= std::numbers::pi / m.sample_time * (1 - 1e-6)) {
+    const double w = std::numbers::pi / m.sample_time;
+    const std::complex<double> l = response(m, w);
+    if (l.real() < 0 && std::abs(l.imag()) <= 1e-9 * std::abs(l)) {
+      const double gm = 1 / std::abs(l), db = 20 * std::log10(gm);
+      if (!std::isfinite(r.gain_margin_db) || std::abs(db) < std::abs(r.gain_margin_db))
+        r.gain_margin = gm, r.gain_margin_db = db, r.phase_crossover = w;
+    }
+  }
   return r;
 }
 

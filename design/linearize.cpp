@@ -53,8 +53,8 @@ DiagramFunction::DiagramFunction(std::shared_ptr<const Diagram> d, const Lineari
     throw InputError(command_line(), "linearising a diagram with enabled or triggered subsystems is not supported");
   if (!dg.loops().empty())
     throw InputError(command_line(), "linearising a diagram with algebraic loops is not supported");
-  if (o.in.empty()) throw InputError(command_line(), "name at least one input point with --in block.port");
-  if (o.out.empty()) throw InputError(command_line(), "name at least one output point with --out block.port");
+  if (o.in.empty() && !o.trim) throw InputError(command_line(), "name at least one input point with --in block.port");
+  if (o.out.empty() && !o.trim) throw InputError(command_line(), "name at least one output point with --out block.port");
   if (!(o.step > 0)) throw InputError(command_line(), "--step must be > 0, got " + format_number(o.step));
   ctx_ = std::make_unique<Context>(d_);
   const auto n = static_cast<size_t>(dg.num_blocks());
@@ -91,7 +91,7 @@ DiagramFunction::DiagramFunction(std::shared_ptr<const Diagram> d, const Lineari
     out_.push_back(parse_point(dg, text, "--out"));
     const SignalPoint& p = out_.back();
     const bool reached = std::any_of(in_.begin(), in_.end(), [&](const SignalPoint& i) { return reaches(dg, i.port, p.port, opens); });
-    if (!reached)
+    if (!reached && !o.trim)
       throw InputError(command_line(), "--out '" + text + "' is not reachable from any --in: no path leads there from " + o.in.front() +
                                            (o.in.size() > 1 ? " or the others" : "") + (opens.empty() ? "" : " with the loop opened") +
                                            ", so its model would be zero; name a signal downstream of an input");

@@ -30,6 +30,9 @@ struct LinearizeOptions {
   std::string op_file;       // or take the states from this file
   double step = 1e-6;        // central differences: h = step * max(1, |value|)
   bool force_differences = false;
+  // trim: no --in or --out needed, and a fixed output need not depend on a free input (it may depend on
+  // the states alone).
+  bool trim = false;
 };
 
 // f(x, u) of one diagram, for the linearisation and the trim. Throws InputError for points that make no

@@ -97,7 +97,7 @@ void expect_valid_partial_csv(const fs::path& p) {
 
 // ---- the corpus ----
 
-enum class Kind { Diagram, Robot, Runtime, Tune, Study };
+enum class Kind { Diagram, Robot, Runtime, Tune, Study, Design };
 
 struct Entry {
   Kind kind;
@@ -105,6 +105,8 @@ struct Entry {
   std::string golden;                             // the expected first line of stderr
   std::string known_defect;                       // NAME.known_defect: reported, not failed (see README)
   std::function<void(const fs::path&)> generate;  // generated entries: writes `rel` under the folder
+  std::vector<std::string> args;                  // design/: NAME.args, the command and its options
+  int exit = 2;                                   // design/: NAME.exit if there is one
 };
 
 const char* kind_dir(Kind k) {
@@ -119,6 +121,8 @@ const char* kind_dir(Kind k) {
       return "tune";
     case Kind::Study:
       return "study";
+    case Kind::Design:
+      return "design";
   }
   return ".";
 }
@@ -219,7 +223,7 @@ std::string generated_golden_path(const Entry& e) {
 
 std::vector<Entry> corpus() {
   std::vector<Entry> out;
-  for (Kind kind : {Kind::Diagram, Kind::Robot, Kind::Runtime, Kind::Tune, Kind::Study}) {
+  for (Kind kind : {Kind::Diagram, Kind::Robot, Kind::Runtime, Kind::Tune, Kind::Study, Kind::Design}) {
     const fs::path dir = kCorpus / kind_dir(kind);
     std::error_code ec;
     if (!fs::is_directory(dir, ec)) continue;
@@ -237,6 +241,12 @@ std::vector<Entry> corpus() {
       base.replace_extension();
       e.golden = trim_newline(read_file(base.string() + ".expected"));
       e.known_defect = trim_newline(read_file(base.string() + ".known_defect"));
+      if (kind == Kind::Design) {
+        std::istringstream args(read_file(base.string() + ".args"));
+        for (std::string line; std::getline(args, line);) e.args.push_back(line);
+        const std::string exit = trim_newline(read_file(base.string() + ".exit"));
+        if (!exit.empty()) e.exit = std::stoi(exit);
+      }
       out.push_back(std::move(e));
     }
   }
@@ -275,6 +285,11 @@ std::vector<std::string> command_for(const Entry& e, const std::string& out_dir)
       return {"study", e.rel, "--out", out_dir};
     case Kind::Diagram:
       return {"validate", e.rel};
+    case Kind::Design: {
+      std::vector<std::string> args{e.args.empty() ? "" : e.args.front(), e.rel};
+      if (!e.args.empty()) args.insert(args.end(), e.args.begin() + 1, e.args.end());
+      return args;
+    }
   }
   return {};
 }
@@ -290,7 +305,7 @@ TEST_P(BadInput, FailsWithTheExpectedMessage) {
   }
   const Outcome r = run_blocksim(command_for(e, out.path()), cwd);
   expect_no_crash(r);
-  const int want_exit = e.kind == Kind::Runtime ? 1 : 2;
+  const int want_exit = e.kind == Kind::Runtime ? 1 : e.kind == Kind::Design ? e.exit : 2;
   if (!e.known_defect.empty() && (r.status != want_exit || first_line(r.err) != e.golden)) {
     GTEST_SKIP() << "known defect (" << e.known_defect << "): exit " << r.status << ", first line '"
                  << first_line(r.err) << "'; wanted exit " << want_exit << ", '" << e.golden << "'";
@@ -390,6 +405,9 @@ TEST(BadInputsCorpus, IsLargeEnoughAndEveryGoldenHasItsFile) {
   for (const auto& e : entries) {
     EXPECT_FALSE(e.golden.empty()) << e.rel << " has no .expected";
     if (e.kind == Kind::Runtime) continue;
+    // design/: the mistakes are in the command line's points, which have no line and column.
+    // A numerical failure (exit 1) is "error: …", as every run failure is.
+    if (e.kind == Kind::Design && e.golden.starts_with(e.exit == 1 ? "error: " : "<command line>: error: ")) continue;
     EXPECT_TRUE(std::regex_match(e.golden, located)) << e.rel << ": golden is not FILE:LINE:COL: error: …";
   }
   // A golden without an input would be a test that silently stopped running.
