@@ -75,7 +75,8 @@ void add_bode_command(CLI::App& app, int& status) {
       analysis::PlotSpec spec;
       spec.output = *png;
       spec.format = analysis::image_format_for(*png);
-      spec.title = (sign < 0 ? "loop " : "") + m.outputs[0] + " / " + m.inputs[0] + (m.sample_time > 0 ? " (sampled)" : "");
+      spec.title = (sign < 0 ? "loop transfer at " + m.inputs[0] : m.outputs[0] + " / " + m.inputs[0]) +
+                   (m.sample_time > 0 ? " (sampled, T = " + std::to_string(m.sample_time) + " s)" : "");
       spec.height = analysis::picture_height(2);
       analysis::PlotPanel mag;
       mag.ylabel = "magnitude [dB]", mag.show_key = false;

@@ -20,7 +20,7 @@ std::string num(double v) {
   if (std::isnan(v)) return ".nan";
   std::ostringstream s;
   s.precision(17);
-  s << v;
+  s << (v == 0 ? 0.0 : v);  // no -0
   return s.str();
 }
 

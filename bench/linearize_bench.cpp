@@ -13,7 +13,7 @@ using namespace blocksim;
 void run(benchmark::State& state, bool differences) {
   auto d = Diagram::load(BLOCKSIM_SOURCE_DIR "/diagrams/puma560/ismc_6dof.yaml");
   design::LinearizeOptions o;
-  o.in = {"ctrl.tau"}, o.out = {"plant/dyn.q"}, o.open = {"ctrl.tau"}, o.at = 0.5, o.force_differences = differences;
+  o.in = {"ctrl.tau"}, o.out = {"plant/arm.q"}, o.open = {"ctrl.tau"}, o.at = 0.5, o.force_differences = differences;
   design::DiagramFunction f(d, o, d->solver());
   const Eigen::VectorXd x = f.x0(), u = Eigen::VectorXd::Zero(f.nu());
   long long evaluations = 0, runs = 0;

@@ -103,6 +103,18 @@ sections:
          value: "BM_real_arm/dopri5_sign_friction_200ms", baseline: "BM_real_arm/dopri5_friction_events_200ms"}
 
   # step_alloc.json: bench.sh's record of alloc_tests --gtest_filter='StepAllocation.*' ("[ alloc ] ..." lines).
+  - name: design
+    title: Linearisation (linearize_bench; the 6-joint ISMC diagram at its pose at t = 0.5 s, torque to angles, loop opened)
+    value: linearize
+    baseline: central differences
+    defaults: {file: linearize_bench.json, key: cpu_time, best: min}
+    digits: 2
+    figures:
+      - {figure: "time per linearisation (ms)", value: "BM_linearize_ismc6", target: "<= 5"}
+      - {figure: "diagram evaluations per linearisation (baseline: 2 (n_x + n_u) + 1)",
+         value: {benchmark: "BM_linearize_ismc6", key: evaluations, best: max},
+         baseline: {benchmark: "BM_linearize_ismc6", key: central_differences, best: max}, target: "ratio <= 1"}
+
   - name: allocations
     title: Heap allocations in the steps after the first (alloc_tests, StepAllocation)
     value: allocations

@@ -44,6 +44,14 @@ SignalPoint parse_point(const Diagram& d, const std::string& text, const std::st
   const std::string block = body.substr(0, dot), port = body.substr(dot + 1);
   const int b = d.find_block(block);
   if (b < 0) {
+    // A subsystem is flattened away: its blocks are NAME/inner.
+    std::vector<std::string> inside;
+    for (const auto& n : block_names(d)) {
+      if (n.starts_with(block + "/")) inside.push_back(n);
+    }
+    if (!inside.empty())
+      throw InputError(command_line(), where + " '" + text + "': '" + block + "' is a subsystem; name a block inside it (" +
+                                           listed(inside) + ")");
     const std::string hint = closest_match(block, block_names(d));
     throw InputError(command_line(), where + " '" + text + "': no block '" + block + "' in the diagram" +
                                          (hint.empty() ? "" : " (did you mean '" + hint + "'?)"));
