@@ -15,29 +15,6 @@
 
 namespace blocksim::apps {
 
-namespace {
-
-void require_siso(const design::LinearModel& m, const std::string& command) {
-  if (m.inputs.size() != 1 || m.outputs.size() != 1)
-    throw InputError({"<command line>", 0, 0}, command + " needs one input and one output element; the points give " +
-                                                   std::to_string(m.inputs.size()) + " inputs and " + std::to_string(m.outputs.size()) +
-                                                   " outputs (select one with block.port[i])");
-}
-
-}  // namespace
-
-void frequency_range(const design::LinearModel& m, double& w_min, double& w_max) {
-  double lo = 0, hi = 0;
-  design::default_range(m, lo, hi);
-  if (!(w_min > 0)) w_min = lo;
-  if (!(w_max > 0)) w_max = hi;
-  if (m.sample_time > 0 && w_max > M_PI / m.sample_time)
-    throw InputError({"<command line>", 0, 0}, "--w-max is above the Nyquist frequency pi/T = " + std::to_string(M_PI / m.sample_time) + " rad/s");
-  if (!(w_min < w_max)) throw InputError({"<command line>", 0, 0}, "--w-min must be below --w-max");
-}
-
-void check_siso(const design::LinearModel& m, const std::string& command) { require_siso(m, command); }
-
 void add_bode_command(CLI::App& app, int& status) {
   auto* cmd = app.add_subcommand("bode", "Bode magnitude and phase between two signals of a diagram");
   auto a = std::make_shared<LinearizeArgs>();
@@ -54,7 +31,7 @@ void add_bode_command(CLI::App& app, int& status) {
     status = guarded([&] {
       double sign = 1;
       const design::LinearModel m = linear_model(*a, sign);
-      require_siso(m, "bode");
+      check_siso(m, "bode");
       double lo = *w_min, hi = *w_max;
       frequency_range(m, lo, hi);
       const design::BodeData b = design::bode(m, lo, hi, *points);

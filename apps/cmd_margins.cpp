@@ -10,9 +10,6 @@
 
 namespace blocksim::apps {
 
-void frequency_range(const design::LinearModel& m, double& w_min, double& w_max);  // cmd_bode.cpp
-void check_siso(const design::LinearModel& m, const std::string& command);
-
 namespace {
 
 std::string num(double v) {

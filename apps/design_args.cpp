@@ -1,6 +1,11 @@
 #include "apps/design_args.hpp"
 
 #include <CLI/CLI.hpp>
+#include <numbers>
+
+#include "design/frequency.hpp"
+#include "util/input_error.hpp"
+#include "util/number_format.hpp"
 
 namespace blocksim::apps {
 
@@ -29,6 +34,26 @@ design::LinearModel linear_model(LinearizeArgs a, double& sign) {
   design::LinearModel m = f.linearize(f.x0(), Eigen::VectorXd::Zero(f.nu()));
   if (sign < 0) m.C = -m.C, m.D = -m.D;
   return m;
+}
+
+void check_siso(const design::LinearModel& m, const std::string& command) {
+  if (m.inputs.size() != 1 || m.outputs.size() != 1)
+    throw InputError({"<command line>", 0, 0}, command + " needs one input and one output element; the points give " +
+                                                   std::to_string(m.inputs.size()) + " inputs and " + std::to_string(m.outputs.size()) +
+                                                   " outputs (select one with block.port[i])");
+}
+
+void frequency_range(const design::LinearModel& m, double& w_min, double& w_max) {
+  double lo = 0, hi = 0;
+  design::default_range(m, lo, hi);
+  if (!(w_min > 0)) w_min = lo;
+  if (!(w_max > 0)) w_max = hi;
+  const double nyquist = m.sample_time > 0 ? std::numbers::pi / m.sample_time : 0;
+  if (nyquist > 0 && w_max > nyquist)
+    throw InputError({"<command line>", 0, 0}, "--w-max " + format_number(w_max) + " is above the Nyquist frequency pi/T = " +
+                                                   format_number(nyquist) + " rad/s of the sampled model");
+  if (!(w_min < w_max))
+    throw InputError({"<command line>", 0, 0}, "--w-min " + format_number(w_min) + " must be below --w-max " + format_number(w_max));
 }
 
 }  // namespace blocksim::apps

@@ -19,4 +19,10 @@ void add_linearize_options(CLI::App& cmd, LinearizeArgs& a, bool loop);
 // The model between the points at the operating point; `sign` -1 when --loop asked for L = -T.
 design::LinearModel linear_model(LinearizeArgs a, double& sign);
 
+// bode and margins: one input and one output element, else an InputError naming the counts.
+void check_siso(const design::LinearModel& m, const std::string& command);
+// --w-min and --w-max, where not given (0) from design::default_range; above the Nyquist frequency of a
+// sampled model, or empty: an InputError.
+void frequency_range(const design::LinearModel& m, double& w_min, double& w_max);
+
 }  // namespace blocksim::apps

@@ -65,7 +65,8 @@ void default_range(const LinearModel& m, double& w_min, double& w_max) {
     for (auto z : zeros(m)) take(z);
   if (hi == 0) lo = hi = 1;
   w_min = lo * 1e-3, w_max = hi * 1e3;
-  if (m.sample_time > 0) w_max = std::min(w_max, std::numbers::pi / m.sample_time * (1 - 1e-9));
+  // A sampled model's band ends at the Nyquist frequency, where its phase crossover often lies (z = -1).
+  if (m.sample_time > 0) w_max = std::numbers::pi / m.sample_time * (1 - 1e-9);
   if (w_min >= w_max) w_min = w_max * 1e-6;
 }
 

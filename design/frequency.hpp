@@ -29,7 +29,7 @@ struct Margins {
 // crossovers (MATLAB's `margin`), every crossover located by bisection to 1e-15 relative in w.
 Margins margins(const LinearModel& m, double w_min, double w_max);
 // A frequency range that covers the model's dynamics: three decades either side of its poles' and zeros'
-// magnitudes (up to the Nyquist frequency pi / T for a sampled model).
+// magnitudes (for a sampled model, from there up to the Nyquist frequency pi / T).
 void default_range(const LinearModel& m, double& w_min, double& w_max);
 
 std::vector<std::complex<double>> poles(const LinearModel& m);
