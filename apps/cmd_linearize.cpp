@@ -23,7 +23,7 @@ void add_linearize_command(CLI::App& app, int& status) {
       const design::LinearModel m = linear_model(*a, sign);
       const std::string text = *format == "numpy" ? design::to_numpy(m) : *format == "matlab" ? design::to_matlab(m) : design::to_yaml(m);
       if (output->empty()) {
-        std::cout << text;
+        std::cout << text << std::flush;  // before the note on stderr, so that the two come in order
       } else {
         std::ofstream f(*output);
         f << text;
