@@ -17,17 +17,19 @@ std::string port_name(const Diagram& d, const OutputRef& p) {
   return d.block(p.block).name + "." + d.output_names(p.block)[p.port];
 }
 
-// A sampled block with continuous states declared for an unsampled run (pid_controller) keeps them still:
-// x[k+1] = x[k], touching nothing and touched by nothing. Such a state is a pole at z = 1 that no input
-// moves and no output sees; it is left out, so that the poles are those of the loop.
+// Left out of a sampled model, as they are no part of its dynamics: continuous states a sampled block declares
+// for an unsampled run and keeps still (pid_controller: x[k+1] = x[k], no input moves them, no output sees
+// them), and discrete states nothing reads (a block's scratch for its next state: discrete_state_space).
+// Neither changes the response from the inputs to the outputs, and the poles left are the loop's.
 void drop_inert(LinearModel& m) {
   std::vector<long> keep;
   const long n = m.A.rows();
   for (long i = 0; i < n; ++i) {
     Eigen::VectorXd e = Eigen::VectorXd::Zero(n);
     e[i] = 1;
-    const bool inert = m.A.row(i).transpose() == e && m.A.col(i) == e && m.B.row(i).isZero(0) && m.C.col(i).isZero(0);
-    if (!inert) keep.push_back(i);
+    const bool still = m.A.row(i).transpose() == e && m.A.col(i) == e && m.B.row(i).isZero(0) && m.C.col(i).isZero(0);
+    const bool unread = m.A.col(i).isZero(0) && m.C.col(i).isZero(0);
+    if (!still && !unread) keep.push_back(i);
   }
   if (static_cast<long>(keep.size()) == n) return;
   LinearModel r = m;
@@ -40,7 +42,7 @@ void drop_inert(LinearModel& m) {
     r.C.col(i) = m.C.col(keep[i]);
     r.states.push_back(m.states[static_cast<size_t>(keep[i])]);
   }
-  r.method_note += "; " + std::to_string(n - k) + " inert states of sampled blocks left out";
+  r.method_note += "; " + std::to_string(n - k) + " states of sampled blocks that nothing reads or moves left out";
   m = std::move(r);
 }
 
@@ -312,7 +314,7 @@ void DiagramFunction::eval(const Eigen::VectorXd& x, const Eigen::VectorXd& u, E
   }
 }
 
-LinearModel DiagramFunction::linearize(const Eigen::VectorXd& x, const Eigen::VectorXd& u) {
+LinearModel DiagramFunction::linearize(const Eigen::VectorXd& x, const Eigen::VectorXd& u, bool reduce) {
   LinearModel m;
   m.states = state_names_, m.inputs = u_names_, m.outputs = y_names_;
   m.sample_time = period_;
@@ -369,7 +371,7 @@ LinearModel DiagramFunction::linearize(const Eigen::VectorXd& x, const Eigen::Ve
     m.method_note = why_not_exact_ + "; step " + format_number(o_.step) + " * max(1, |value|)";
   }
   m.evaluations = evaluations_ - before;
-  if (discrete_) drop_inert(m);
+  if (discrete_ && reduce) drop_inert(m);
   return m;
 }
 

@@ -55,8 +55,9 @@ class DiagramFunction {
 
   // x' (continuous) or x[k+1] (sampled) into f, the --out elements into y, at states x and --in offsets u.
   void eval(const Eigen::VectorXd& x, const Eigen::VectorXd& u, Eigen::VectorXd& f, Eigen::VectorXd& y);
-  // The model at (x, u): exact where the blocks allow, else central differences.
-  LinearModel linearize(const Eigen::VectorXd& x, const Eigen::VectorXd& u);
+  // The model at (x, u): exact where the blocks allow, else central differences. `reduce`: a sampled model
+  // without the states that are no part of its dynamics (design/linearize.cpp); trim needs them all.
+  LinearModel linearize(const Eigen::VectorXd& x, const Eigen::VectorXd& u, bool reduce = true);
   // Holds the --in signal `k` at its operating value plus u (trim's free inputs, written to the op file).
   std::vector<std::pair<std::string, std::vector<double>>> held_signals(const Eigen::VectorXd& u) const;
   // The states as the op file writes them.

@@ -115,7 +115,7 @@ TrimResult trim(std::shared_ptr<const Diagram> d, const TrimOptions& o) {
   long where = 0;
   double worst = scaled_max(r, where);
   for (int it = 0; it < o.max_iterations && !(worst <= o.tol); ++it) {
-    const LinearModel m = f.linearize(x, u);
+    const LinearModel m = f.linearize(x, u, false);
     res.method = m.method;
     Eigen::MatrixXd J(nx + ny, nfx + nu);
     for (long j = 0; j < nfx; ++j) {

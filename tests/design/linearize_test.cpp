@@ -161,5 +161,74 @@ connections:
   }
 }
 
+
+// A loop opening cuts the feedback: the closed loop k P / (1 + k P) of P = 1 / (s^2 + 2 s) and k = 4 has the
+// roots of s^2 + 2 s + 4; opened at the controller's output, the plant's own poles 0 and -2 are left, and the
+// loop transfer --loop gives is -(-k P) = k P.
+TEST(Linearize, LoopOpeningCutsTheFeedback) {
+  TempDir dir;
+  const std::string path = write_diagram(dir, "loop.yaml", R"(name: loop
+solver: {method: dopri5, t_end: 1}
+blocks:
+  - {name: ref, type: constant, params: {value: 1}}
+  - {name: err, type: sum, params: {signs: "+-"}}
+  - {name: ctrl, type: gain, params: {k: 4}}
+  - {name: plant, type: transfer_fcn, params: {num: [1], den: [1, 2, 0]}}
+connections:
+  - ref -> err.u1
+  - plant -> err.u2
+  - err -> ctrl
+  - ctrl -> plant
+)");
+  LinearizeOptions closed;
+  closed.in = {"ref.y"}, closed.out = {"plant.y"};
+  const auto c = linearize_file(path, closed);
+  for (const auto& p : design::poles(c)) EXPECT_LT(std::abs(p * p + 2.0 * p + 4.0), 1e-12) << p;
+  LinearizeOptions open;
+  open.in = {"ctrl.y"}, open.out = {"ctrl.y"}, open.open = {"ctrl.y"};
+  const auto o = linearize_file(path, open);
+  EXPECT_EQ(o.method, "exact");
+  for (const auto& p : design::poles(o)) EXPECT_LT(std::min(std::abs(p), std::abs(p + 2.0)), 1e-12) << p;
+  for (double w : {0.1, 1.0, 7.0}) {
+    const std::complex<double> s(0, w), kp = 4.0 / (s * s + 2.0 * s);
+    EXPECT_LT(std::abs(design::response(o, w) + kp), 1e-12 * std::abs(kp)) << w;  // T = -k P
+  }
+  // Without the opening the same points see the closed loop: T = -k P / (1 + k P).
+  open.open.clear();
+  const auto t = linearize_file(path, open);
+  const std::complex<double> s(0, 1.0), kp = 4.0 / (s * s + 2.0 * s);
+  EXPECT_LT(std::abs(design::response(t, 1.0) + kp / (1.0 + kp)), 1e-12);
+}
+
+// A sampled state-space block, linearised in the z-domain at its rate.
+TEST(Linearize, SampledStateSpaceGivesItsMatricesAndSampleTime) {
+  TempDir dir;
+  const std::string path = write_diagram(dir, "dss.yaml", R"(name: dss
+solver: {method: euler, t_end: 1, dt: 0.02}
+blocks:
+  - {name: u, type: constant, params: {value: 0.5}}
+  - {name: sys, type: discrete_state_space, params: {A: [[0.9, 0.2], [-0.1, 0.7]], B: [[1], [0.5]], C: [[1, -1]], D: [[0.25]]}, sample_time: 0.02}
+  - {name: sink, type: terminator}
+connections:
+  - u -> sys
+  - sys -> sink
+)");
+  LinearizeOptions o;
+  o.in = {"u.y"}, o.out = {"sys.y"};
+  const auto m = linearize_file(path, o);
+  EXPECT_EQ(m.sample_time, 0.02);
+  Eigen::MatrixXd A(2, 2), B(2, 1), C(1, 2), D(1, 1);
+  A << 0.9, 0.2, -0.1, 0.7;
+  B << 1, 0.5;
+  C << 1, -1;
+  D << 0.25;
+  ASSERT_EQ(m.A.rows(), 2);
+  EXPECT_LT((m.A - A).cwiseAbs().maxCoeff(), 1e-9);
+  EXPECT_LT((m.B - B).cwiseAbs().maxCoeff(), 1e-9);
+  EXPECT_LT((m.C - C).cwiseAbs().maxCoeff(), 1e-9);
+  EXPECT_LT((m.D - D).cwiseAbs().maxCoeff(), 1e-9);
+  EXPECT_EQ(m.states, (std::vector<std::string>{"sys.z[0]", "sys.z[1]"}));
+}
+
 }  // namespace
 }  // namespace blocksim::testing

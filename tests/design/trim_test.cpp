@@ -69,5 +69,29 @@ TEST(Trim, SaysWhichResidualIsLeftWhenItCannotConverge) {
   EXPECT_NE(r.err.find("the output theta.y minus its --fix value"), std::string::npos) << r.err;
 }
 
+
+// A sampled system's fixed point z = A z + B u: z = (I - A)^-1 B u.
+TEST(Trim, FindsTheFixedPointOfASampledSystem) {
+  TempDir dir;
+  const std::string path = write_diagram(dir, "dss.yaml", R"(name: dss
+solver: {method: euler, t_end: 1, dt: 0.02}
+blocks:
+  - {name: u, type: constant, params: {value: 0.5}}
+  - {name: sys, type: discrete_state_space, params: {A: [[0.9, 0.2], [-0.1, 0.7]], B: [[1], [0.5]], C: [[1, -1]]}, sample_time: 0.02}
+  - {name: sink, type: terminator}
+connections:
+  - u -> sys
+  - sys -> sink
+)");
+  const auto r = design::trim(Diagram::load(path), {});
+  Eigen::Matrix2d A;
+  A << 0.9, 0.2, -0.1, 0.7;
+  const Eigen::Vector2d z = (Eigen::Matrix2d::Identity() - A).solve(Eigen::Vector2d(1, 0.5) * 0.5);
+  ASSERT_EQ(r.op.states.size(), 1u);
+  ASSERT_GE(r.op.states[0].second.size(), 2u);
+  EXPECT_NEAR(r.op.states[0].second[0], z[0], 1e-9);
+  EXPECT_NEAR(r.op.states[0].second[1], z[1], 1e-9);
+}
+
 }  // namespace
 }  // namespace blocksim::testing
