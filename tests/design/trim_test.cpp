@@ -86,7 +86,8 @@ connections:
   const auto r = design::trim(Diagram::load(path), {});
   Eigen::Matrix2d A;
   A << 0.9, 0.2, -0.1, 0.7;
-  const Eigen::Vector2d z = (Eigen::Matrix2d::Identity() - A).solve(Eigen::Vector2d(1, 0.5) * 0.5);
+  const Eigen::Matrix2d IA = Eigen::Matrix2d::Identity() - A;
+  const Eigen::Vector2d z = IA.partialPivLu().solve(Eigen::Vector2d(1, 0.5) * 0.5);
   ASSERT_EQ(r.op.states.size(), 1u);
   ASSERT_GE(r.op.states[0].second.size(), 2u);
   EXPECT_NEAR(r.op.states[0].second[0], z[0], 1e-9);
