@@ -58,7 +58,7 @@ endforeach()
 # FFTW (libfftw3-dev) for the torque metrics' power spectra, from its static archive where installed, as above.
 find_path(BLOCKSIM_FFTW_INCLUDE fftw3.h REQUIRED)
 find_library(BLOCKSIM_FFTW NAMES libfftw3.a fftw3 REQUIRED)
-# The binary scope logs (scheduler/h5_log_writer.cpp, mat_log_writer.cpp, log_reader.cpp): HDF5 (libhdf5-dev,
+# The binary scope logs (scheduler/h5_log_writer.cpp, mat_log_writer.cpp, logio/log_reader.cpp): HDF5 (libhdf5-dev,
 # the serial build) and MAT-files through matio (libmatio-dev). Both are linked shared: Debian's static
 # libhdf5 pulls in libcurl and libcrypto (its read-only S3 driver) and its own szip, for nothing we use.
 pkg_check_modules(HDF5 REQUIRED IMPORTED_TARGET hdf5-serial)  # Debian's serial build (FindHDF5 needs C)
@@ -107,7 +107,8 @@ if(BLOCKSIM_PYTHON)
 endif()
 
 # One library per top-level folder, linked in one direction (docs/ARCHITECTURE.md):
-#   util <- robot <- codegen <- blocks <- scheduler <- tuning -> analysis -> util; apps link them all.
+#   util <- logio, robot <- codegen <- blocks <- scheduler <- tuning -> analysis -> util; apps link them all
+#   (blocks link logio too: from_file reads every scope log format).
 # Sources are globbed per folder, so that adding a block is adding a file (plus its line in
 # blocks/register_all.cpp).
 # Position-independent code lets another library replace any of our global functions at load time (semantic
@@ -131,6 +132,7 @@ function(blocksim_library name dir)
 endfunction()
 
 blocksim_library(blocksim_util util ${BLOCKSIM_YAML_CPP})  # input errors, YAML checks, numbers, CSV
+blocksim_library(blocksim_logio logio blocksim_util PkgConfig::HDF5 PkgConfig::MATIO)  # scope logs: formats, reader
 blocksim_library(blocksim_robot robot blocksim_util Eigen3::Eigen)  # robot models: kinematics, dynamics, files
 # Dynamics compiled from the shipped robot files (codegen/): the build runs its generator over
 # diagrams/robots/*.yaml and compiles the straight-line C++ it writes; models of other robots use the generic
@@ -149,7 +151,7 @@ set_target_properties(blocksim_codegen_models PROPERTIES POSITION_INDEPENDENT_CO
 blocksim_no_interposition(blocksim_codegen_models)
 target_include_directories(blocksim_codegen_models PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(blocksim_codegen_models PUBLIC blocksim_robot)
-blocksim_library(blocksim_blocks blocks blocksim_codegen_models PkgConfig::MUPARSER)  # the block library
+blocksim_library(blocksim_blocks blocks blocksim_codegen_models blocksim_logio PkgConfig::MUPARSER)  # the block library
 blocksim_library(blocksim_scheduler scheduler blocksim_blocks ${BLOCKSIM_YAML_CPP} PkgConfig::MUPARSER ${BLOCKSIM_SUNDIALS}
                  PkgConfig::HDF5 PkgConfig::MATIO PkgConfig::ZLIB)  # the engine, and the scope logs' formats
 blocksim_library(blocksim_analysis analysis blocksim_util blocksim_fftw)  # metrics, FFT, plots of CSV tables

@@ -1,5 +1,5 @@
 // blocksim convert FILE --to csv|mat|h5 [-o OUT] [--mat-version 5|7.3] [--compression N]: a scope log from one
-// format to another (README, "Scopes"), through the readers of scheduler/log_reader.hpp and the same writers
+// format to another (README, "Scopes"), through the readers of logio/log_reader.hpp and the same writers
 // a run uses, so a converted file is what the run would have written.
 #include <filesystem>
 #include <iostream>
@@ -7,7 +7,7 @@
 #include "apps/commands.hpp"
 #include "apps/cli_common.hpp"
 #include "scheduler/log_options.hpp"
-#include "scheduler/log_reader.hpp"
+#include "logio/log_reader.hpp"
 
 namespace blocksim::apps {
 

@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "scheduler/log_reader.hpp"
+#include "logio/log_reader.hpp"
 #include "util/csv_table.hpp"
 #include "analysis/metrics_report.hpp"
 #include "apps/commands.hpp"

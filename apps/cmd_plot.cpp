@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "scheduler/log_reader.hpp"
+#include "logio/log_reader.hpp"
 #include "util/csv_table.hpp"
 #include "analysis/gnuplot.hpp"
 #include "analysis/plot_script.hpp"

@@ -8,7 +8,8 @@
 #include <utility>
 #include <vector>
 
-#include "scheduler/h5_handle.hpp"
+#include "logio/h5_attributes.hpp"
+#include "logio/h5_handle.hpp"
 #include "scheduler/log_writer.hpp"
 
 namespace blocksim {
@@ -32,12 +33,6 @@ class H5GrowingDataset {
   hsize_t width_ = 0, n_ = 0;
   int axis_ = 0;
 };
-
-// Attributes and small datasets, each throwing std::runtime_error when HDF5 fails.
-void h5_string_attribute(hid_t obj, const char* name, const std::string& value);  // fixed-length ASCII
-void h5_strings_attribute(hid_t obj, const char* name, const std::vector<std::string>& values);  // UTF-8, vlen
-std::vector<std::string> h5_read_strings_attribute(hid_t obj, const char* name);
-std::string h5_read_string_attribute(hid_t obj, const char* name);  // "" when it is not there
 
 }  // namespace blocksim
 

@@ -2,6 +2,7 @@
 
 #include <filesystem>
 
+#include "logio/log_reader.hpp"
 #include "util/column_name.hpp"
 #include "util/csv_table.hpp"
 #include "util/input_error.hpp"
@@ -92,6 +93,11 @@ std::shared_ptr<const CsvSignal> load_csv_signal(const Params& p) {
   CsvOptions options;
   options.time_column = p.string("time_column");
   if (options.time_column.empty()) p.fail("time_column", "must name the column that holds time");
+  // A MAT or HDF5 scope log holds its time apart from its values: the table's column "t".
+  if (log_format_of(path) != LogFormat::Csv && options.time_column != "t")
+    p.fail("time_column", "is '" + options.time_column + "', but the time of a ." +
+                              log_format_name(log_format_of(path)) +
+                              " scope log is its column 't': leave time_column out");
   options.time_first = false;
   options.finite = true;
   // The key folds in what selects the values, so two blocks that read different columns of one file each
@@ -101,7 +107,7 @@ std::shared_ptr<const CsvSignal> load_csv_signal(const Params& p) {
   if (p.has("columns"))
     for (const auto& c : p.strings("columns")) key += "\n" + c;
   return p.cache().get_or_load<CsvSignal>(
-      key, [&] { return std::make_shared<const CsvSignal>(build_signal(read_csv_table(path, options), p)); });
+      key, [&] { return std::make_shared<const CsvSignal>(build_signal(read_log_table(path, options), p)); });
 }
 
 }  // namespace blocksim

@@ -1,8 +1,8 @@
 #pragma once
-// A signal of time read from a CSV file, as the from_file block plays it: knot times and the values on
-// either side of each knot. Rows that repeat a time are a jump there (a scope logs an event's left and right
-// limits at one t), so a knot has a left value (approached from before it: its first row) and a right value
-// (from the knot on: its last row); elsewhere the two are the same row.
+// A signal of time read from a CSV file or a MAT or HDF5 scope log, as the from_file block plays it: knot times
+// and the values on either side of each knot. Rows that repeat a time are a jump there (a scope logs an
+// event's left and right limits at one t), so a knot has a left value (approached from before it: its first
+// row) and a right value (from the knot on: its last row); elsewhere the two are the same row.
 #include <memory>
 #include <string>
 #include <vector>
@@ -14,7 +14,7 @@
 namespace blocksim {
 
 struct CsvSignal {
-  std::string file;                  // the CSV as the diagram's path resolved it (for messages)
+  std::string file;                  // the file as the diagram's path resolved it (for messages)
   std::vector<std::string> columns;  // header names of the data columns, in output order
   int width = 0;                     // number of data columns
   Eigen::VectorXd times;             // knot times, strictly increasing (at least one)
@@ -29,7 +29,7 @@ struct CsvSignal {
 // `columns` (absent: every column but time), read once per diagram through Params::cache(), so that the
 // Contexts of a tuning run share it. A file that is not there is an error at `file`; everything wrong inside
 // it (no header, no such column, a cell that is not a finite number, a ragged row, time that goes back, no
-// rows) is an InputError at the CSV's own FILE:LINE:COL.
+// rows) is an InputError at the CSV's own FILE:LINE:COL (a MAT or HDF5 log's at the file: it has no lines).
 std::shared_ptr<const CsvSignal> load_csv_signal(const Params& p);
 
 }  // namespace blocksim

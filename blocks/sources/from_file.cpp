@@ -1,5 +1,5 @@
-// A signal read from a CSV file, as Simulink's From File / From Workspace: measured data, or a scope's file
-// of an earlier run, played back as a function of time.
+// A signal read from a CSV file, as Simulink's From File / From Workspace: measured data, or a scope's log of
+// an earlier run (CSV, MAT or HDF5), played back as a function of time.
 #include "blocks/framework/registry.hpp"
 
 #include <algorithm>
@@ -137,8 +137,8 @@ BlockInfo from_file_info() {
   return {
       .type = "from_file",
       .doc = R"(A signal read from a CSV file, as Simulink's From File / From Workspace: measured data, or
-          the file a scope wrote in an earlier run, which it reads as it is and reproduces exactly at its
-          rows. The first line names the columns; each row is a time and the values there; the output is
+          the file a scope wrote in an earlier run (CSV, MAT or HDF5, by its extension), which it reads as it
+          is and reproduces exactly at its rows. The first line names the columns; each row is a time and the values there; the output is
           the chosen columns (all but time by default), interpolated linearly between the rows or held from
           each row to the next (interpolation: zoh). Two rows at one time are a jump there: the first row's
           value is approached from before, the last one's holds from that time on. Before the first row and
@@ -149,7 +149,7 @@ BlockInfo from_file_info() {
           and column.)",
       .params =
           {required_param("file", ParamType::Path,
-                          "CSV file, relative to the diagram's folder (a scope's file can be read as it is)"),
+                          "CSV file (or a scope's .mat or .h5 log), relative to the diagram's folder"),
            param("time_column", ParamType::String, "t",
                  "the column holding time in s (a unit in the header is allowed: t[s])"),
            param("columns", ParamType::StringList, "",

@@ -169,7 +169,7 @@ std::vector<Entry> generated_entries() {
   std::vector<Entry> g;
   // Each generated file is the text its function returns, written when the test runs.
   auto add = [&](Kind kind, std::string rel, std::function<std::string()> text) {
-    g.push_back({kind, std::move(rel), "", "", [text](const fs::path& p) { write_text(p, text()); }});
+    g.push_back({kind, std::move(rel), "", "", [text](const fs::path& p) { write_text(p, text()); }, {}, 2});
   };
   // A constant of 200000 elements: twice the width limit.
   add(Kind::Diagram, "huge_width.yaml", [] {

@@ -10,7 +10,7 @@
 
 #include "scheduler/h5_growing.hpp"
 #include "scheduler/h5_log_writer.hpp"
-#include "scheduler/log_reader.hpp"
+#include "logio/log_reader.hpp"
 #include "tests/scheduler/log_format_helpers.hpp"
 
 namespace blocksim {

@@ -13,7 +13,7 @@
 #include <thread>
 
 #include "scheduler/h5_growing.hpp"
-#include "scheduler/log_reader.hpp"
+#include "logio/log_reader.hpp"
 #include "tests/support/run_blocksim.hpp"
 #include "tests/support/run_python.hpp"
 #include "util/input_error.hpp"

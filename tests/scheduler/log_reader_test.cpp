@@ -4,7 +4,7 @@
 
 #include <cstring>
 
-#include "scheduler/log_reader.hpp"
+#include "logio/log_reader.hpp"
 #include "tests/scheduler/log_format_helpers.hpp"
 #include "util/input_error.hpp"
 

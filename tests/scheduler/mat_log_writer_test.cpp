@@ -11,7 +11,7 @@
 #include <fstream>
 
 #include "scheduler/h5_growing.hpp"
-#include "scheduler/log_reader.hpp"
+#include "logio/log_reader.hpp"
 #include "scheduler/mat_log_writer.hpp"
 #include "tests/scheduler/log_format_helpers.hpp"
 #include "util/input_error.hpp"

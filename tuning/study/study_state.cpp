@@ -1,6 +1,6 @@
 #include <utility>
 
-#include "scheduler/log_reader.hpp"
+#include "logio/log_reader.hpp"
 #include "tuning/study/state.hpp"
 #include "util/input_error.hpp"
 

@@ -1,6 +1,6 @@
 // from_file against its source: the rows of a CSV read back exactly, linear interpolation and zero-order
 // hold by hand, each extrapolation, jumps written as repeated times, the breakpoints it declares and that
-// dopri5 lands on them, and a scope's CSV read back to the bit.
+// dopri5 lands on them, and a scope's CSV, MAT and HDF5 logs read back to the bit.
 #include <gtest/gtest.h>
 
 #include <bit>
@@ -11,11 +11,13 @@
 
 #include "scheduler/context.hpp"
 #include "scheduler/diagram.hpp"
+#include "scheduler/log_options.hpp"
 #include "scheduler/scope_writer.hpp"
 #include "scheduler/simulator.hpp"
 #include "tests/support/block_harness.hpp"
 #include "tests/support/run_helpers.hpp"
 #include "tests/support/temp_dir.hpp"
+#include "util/input_error.hpp"
 
 namespace blocksim {
 namespace {
@@ -213,6 +215,72 @@ connections: [back -> scope]
         ASSERT_EQ(std::bit_cast<std::uint64_t>(got[r]), std::bit_cast<std::uint64_t>(want[r]))
             << col << " row " << r << ": " << got[r] << " != " << want[r];
     }
+  }
+}
+
+// The same, through the binary logs: a scope written as MAT (v5 and v7.3) or HDF5 and played back by from_file
+// gives its rows to the bit (the binary formats keep the doubles themselves).
+TEST(FromFileBlock, AScopesBinaryLogReadBackReproducesItsRowsToTheBit) {
+  TempDir dir;
+  const auto first = testing::load_text(dir, R"(name: first
+solver: {method: rk4, t_end: 2.0, dt: 0.01}
+blocks:
+  - {name: wave, type: sine, params: {amplitude: 1.7, frequency: 3.1, phase: 0.3}}
+  - {name: x, type: integrator, params: {x0: 0.2}}
+  - {name: scope, type: scope, params: {labels: [wave, x], inputs: 2}}
+connections: [wave -> x, wave -> scope.u1, x -> scope.u2]
+)",
+                                        {}, "first.yaml");
+  Context ctx1(first);
+  ASSERT_TRUE(simulate(ctx1, first->solver()).ok);
+  struct Case {
+    const char* file;
+    LogFormat format;
+    MatVersion mat_version;
+  };
+  for (const Case& c : {Case{"first.h5", LogFormat::H5, MatVersion::V73},
+                        Case{"first.mat", LogFormat::Mat, MatVersion::V73},
+                        Case{"first_v5.mat", LogFormat::Mat, MatVersion::V5}}) {
+    SCOPED_TRACE(c.file);
+    ScopeLog log = *ctx1.log("scope");
+    log.format = c.format;
+    log.options.mat_version = c.mat_version;
+    write_log(log, "scope", dir.file(c.file));
+    const auto second = testing::load_text(dir, std::string(R"(name: second
+solver: {method: dopri5, t_end: 2.0, log_dt: 0.01}
+blocks:
+  - {name: back, type: from_file, params: {file: )") + c.file + R"(}}
+  - {name: scope, type: scope, params: {labels: [wave, x]}}
+connections: [back -> scope]
+)",
+                                           {}, "second.yaml");
+    Context ctx2(second);
+    ASSERT_TRUE(simulate(ctx2, second->solver()).ok);
+    for (const char* col : {"t", "wave", "x"}) {
+      const auto want = testing::column(ctx1, "scope", col);
+      const auto got = testing::column(ctx2, "scope", col);
+      ASSERT_EQ(got.size(), want.size()) << col;
+      for (size_t r = 0; r < want.size(); ++r)
+        ASSERT_EQ(std::bit_cast<std::uint64_t>(got[r]), std::bit_cast<std::uint64_t>(want[r]))
+            << col << " row " << r << ": " << got[r] << " != " << want[r];
+    }
+  }
+}
+
+// A binary log's time is its column t: another time_column is refused at the parameter.
+TEST(FromFileBlock, ABinaryLogsTimeIsItsColumnT) {
+  TempDir dir;
+  ScopeLog log;
+  log.labels = {"y"};
+  log.width = 1;
+  log.data = {0, 1, 1, 2};
+  log.format = LogFormat::H5;
+  write_log(log, "scope", dir.file("y.h5"));
+  try {
+    make_block("from_file", "{file: '" + dir.file("y.h5") + "', time_column: time}");
+    FAIL() << "expected an error";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("its column 't'"), std::string::npos) << e.what();
   }
 }
 

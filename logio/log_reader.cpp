@@ -1,4 +1,4 @@
-#include "scheduler/log_reader.hpp"
+#include "logio/log_reader.hpp"
 
 #include <matio.h>
 
@@ -7,7 +7,8 @@
 #include <filesystem>
 #include <memory>
 
-#include "scheduler/h5_growing.hpp"
+#include "logio/h5_attributes.hpp"
+#include "logio/h5_handle.hpp"
 #include "util/input_error.hpp"
 #include "util/utf16.hpp"
 
@@ -15,13 +16,8 @@ namespace blocksim {
 
 namespace {
 
-[[noreturn]] void fail(const std::string& path, const std::string& why) { throw InputError({path, 0, 0}, why); }
-
-std::string base_name(const std::string& path) {
-  constexpr std::string_view partial = ".partial";
-  if (path.size() > partial.size() && path.compare(path.size() - partial.size(), partial.size(), partial) == 0)
-    return path.substr(0, path.size() - partial.size());
-  return path;
+[[noreturn]] void fail(const std::string& path, const std::string& why) {
+  throw InputError({path, 0, 0}, why);
 }
 
 // What read_csv_table checks of its rows, for the tables the binary readers built.
@@ -30,8 +26,7 @@ void check_rows(const Table& t, const CsvOptions& options) {
     const auto time = t.time();
     for (size_t r = 0; r < time.size(); ++r) {
       if (!std::isfinite(time[r])) fail(t.file, "row " + std::to_string(r + 1) + ": time is not finite");
-      if (r > 0 && time[r] < time[r - 1])
-        fail(t.file, "row " + std::to_string(r + 1) + ": time decreases");
+      if (r > 0 && time[r] < time[r - 1]) fail(t.file, "row " + std::to_string(r + 1) + ": time decreases");
     }
   }
   if (options.finite) {
@@ -95,7 +90,8 @@ Table read_h5(const std::string& path, std::string* scope) {
   }
   const auto td = dims_of(t.get()), vd = dims_of(v.get());
   if (td.size() != 1 || vd.size() != 2 || vd[0] != td[0] || vd[1] != labels.size())
-    fail(path, "'" + group + "': t must be N, values N x " + std::to_string(labels.size()) + " (one per label)");
+    fail(path,
+         "'" + group + "': t must be N, values N x " + std::to_string(labels.size()) + " (one per label)");
   const size_t rows = td[0], width = labels.size();
   Table out = table_of(path, std::move(labels), rows);
   std::vector<double> values(rows * width);
@@ -134,7 +130,9 @@ const matvar_t* field(matvar_t* s, const char* name) {
   return Mat_VarGetStructFieldByName(s, name, 0);
 }
 
-bool is_doubles(const matvar_t* v) { return v && v->class_type == MAT_C_DOUBLE && v->rank == 2 && !v->isComplex; }
+bool is_doubles(const matvar_t* v) {
+  return v && v->class_type == MAT_C_DOUBLE && v->rank == 2 && !v->isComplex;
+}
 
 Table read_mat(const std::string& path, std::string* scope) {
   h5_quiet();
@@ -162,10 +160,11 @@ Table read_mat(const std::string& path, std::string* scope) {
   const size_t rows = time->dims[0] * time->dims[1];
   const size_t width = label->dims[0] * label->dims[1];
   if (values->dims[0] != rows || values->dims[1] != width)
-    fail(path, "'" + name + "': signals.values must be " + std::to_string(rows) + " x " + std::to_string(width) +
-                   " (a row per time, a column per label)");
+    fail(path, "'" + name + "': signals.values must be " + std::to_string(rows) + " x " +
+                   std::to_string(width) + " (a row per time, a column per label)");
   std::vector<std::string> labels;
-  for (size_t c = 0; c < width; ++c) labels.push_back(text_of(Mat_VarGetCell(const_cast<matvar_t*>(label), static_cast<int>(c))));
+  for (size_t c = 0; c < width; ++c)
+    labels.push_back(text_of(Mat_VarGetCell(const_cast<matvar_t*>(label), static_cast<int>(c))));
   if (scope) {
     const std::string block = text_of(field(var.get(), "blockName"));
     *scope = block.empty() ? name : block;
@@ -181,13 +180,6 @@ Table read_mat(const std::string& path, std::string* scope) {
 
 }  // namespace
 
-LogFormat log_format_of(const std::string& path) {
-  const std::string ext = std::filesystem::path(base_name(path)).extension().string();
-  if (ext == ".mat") return LogFormat::Mat;
-  if (ext == ".h5") return LogFormat::H5;
-  return LogFormat::Csv;
-}
-
 Table read_h5_log(const std::string& path, std::string* scope) {
   try {
     return read_h5(path, scope);
@@ -198,7 +190,9 @@ Table read_h5_log(const std::string& path, std::string* scope) {
   }
 }
 
-Table read_mat_log(const std::string& path, std::string* scope) { return read_mat(path, scope); }
+Table read_mat_log(const std::string& path, std::string* scope) {
+  return read_mat(path, scope);
+}
 
 Table read_log_table(const std::string& path, const CsvOptions& options) {
   switch (log_format_of(path)) {

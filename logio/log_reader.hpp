@@ -5,13 +5,10 @@
 // has the columns t, then its labels. Every problem is an InputError at FILE.
 #include <string>
 
-#include "scheduler/log_writer.hpp"
+#include "logio/log_format.hpp"
 #include "util/csv_table.hpp"
 
 namespace blocksim {
-
-// The format a log file's name says it has.
-LogFormat log_format_of(const std::string& path);
 
 Table read_log_table(const std::string& path, const CsvOptions& options);
 inline Table read_log_table(const std::string& path, FirstColumn first = FirstColumn::Time) {

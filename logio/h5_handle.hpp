@@ -48,6 +48,8 @@ inline H5Handle h5_checked(hid_t id, H5Handle::Closer close, const std::string& 
 }
 
 // HDF5 prints its error stack to stderr by default; blocksim reports errors itself, in its own format.
-inline void h5_quiet() { H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr); }
+inline void h5_quiet() {
+  H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
+}
 
 }  // namespace blocksim
