@@ -156,6 +156,29 @@ blocksim_library(blocksim_analysis analysis blocksim_util blocksim_fftw)  # metr
 target_include_directories(blocksim_analysis PRIVATE ${BLOCKSIM_FFTW_INCLUDE})
 blocksim_library(blocksim_tuning tuning blocksim_scheduler blocksim_analysis Threads::Threads)  # PSO, tune, sweep
 blocksim_library(blocksim_design design blocksim_scheduler)  # linearise, Bode, margins
+# The data inspector (inspect/, `blocksim inspect`): its page's HTML, JS and CSS and Debian's dygraphs
+# (libjs-dygraphs) are compiled in, so that the page it writes opens from disk with nothing else.
+set(BLOCKSIM_DYGRAPHS_DIR /usr/share/javascript/dygraphs CACHE PATH "Debian's libjs-dygraphs")
+if(NOT EXISTS ${BLOCKSIM_DYGRAPHS_DIR}/dygraph.min.js)
+  message(FATAL_ERROR "dygraphs not found in ${BLOCKSIM_DYGRAPHS_DIR} (apt-get install libjs-dygraphs)")
+endif()
+set(inspect_assets inspector.html=${CMAKE_SOURCE_DIR}/inspect/page/inspector.html
+    inspector.js=${CMAKE_SOURCE_DIR}/inspect/page/inspector.js inspector.css=${CMAKE_SOURCE_DIR}/inspect/page/inspector.css
+    dygraph.min.js=${BLOCKSIM_DYGRAPHS_DIR}/dygraph.min.js dygraph.min.css=${BLOCKSIM_DYGRAPHS_DIR}/dygraph.min.css)
+set(inspect_asset_files)
+foreach(pair ${inspect_assets})
+  string(REGEX REPLACE "^[^=]*=" "" f ${pair})
+  list(APPEND inspect_asset_files ${f})
+endforeach()
+string(REPLACE ";" "|" inspect_assets_arg "${inspect_assets}")
+set(inspect_assets_cpp ${CMAKE_BINARY_DIR}/generated/inspector_assets.cpp)
+add_custom_command(OUTPUT ${inspect_assets_cpp}
+                   COMMAND ${CMAKE_COMMAND} -DOUT=${inspect_assets_cpp} "-DINPUTS=${inspect_assets_arg}"
+                           -P ${CMAKE_SOURCE_DIR}/inspect/page/embed.cmake
+                   DEPENDS ${inspect_asset_files} ${CMAKE_SOURCE_DIR}/inspect/page/embed.cmake
+                   COMMENT "Embedding the inspector's page and dygraphs" VERBATIM)
+blocksim_library(blocksim_inspect inspect blocksim_tuning)
+target_sources(blocksim_inspect PRIVATE ${inspect_assets_cpp})
 
 # Eigen and yaml-cpp are parsed once per library instead of once per file.
 if(BLOCKSIM_PCH)
@@ -167,7 +190,7 @@ endif()
 # The command-line program's objects, compiled once: linked into blocksim and, with MPI, blocksim-mpi.
 file(GLOB_RECURSE app_srcs CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/apps/*.cpp)
 add_library(blocksim_app OBJECT ${app_srcs})
-target_link_libraries(blocksim_app PUBLIC blocksim_tuning blocksim_design CLI11::CLI11)
+target_link_libraries(blocksim_app PUBLIC blocksim_tuning blocksim_design blocksim_inspect CLI11::CLI11)
 target_include_directories(blocksim_app PUBLIC ${CMAKE_SOURCE_DIR})
 if(BLOCKSIM_PCH)  # CLI11 is header-only and took a dozen seconds per command file
   target_precompile_headers(blocksim_app PRIVATE <CLI/CLI.hpp> <Eigen/Dense> <string> <vector>)
@@ -185,7 +208,7 @@ if(MPI_CXX_FOUND)
   add_library(blocksim_launch STATIC ${CMAKE_SOURCE_DIR}/tuning/mpi/handover.cpp
               ${CMAKE_SOURCE_DIR}/tuning/mpi/launch.cpp)
   add_executable(blocksim-mpi $<TARGET_OBJECTS:blocksim_app>)
-  target_link_libraries(blocksim-mpi PRIVATE blocksim_mpi blocksim_tuning blocksim_design CLI11::CLI11)
+  target_link_libraries(blocksim-mpi PRIVATE blocksim_mpi blocksim_tuning blocksim_design blocksim_inspect CLI11::CLI11)
 else()
   message(STATUS "MPI not found (apt-get install libopenmpi-dev): blocksim tune/sweep run in one process only")
   add_library(blocksim_launch STATIC ${CMAKE_SOURCE_DIR}/tuning/mpi/no_mpi.cpp
@@ -195,7 +218,7 @@ target_link_libraries(blocksim_launch PUBLIC blocksim_tuning)
 target_include_directories(blocksim_launch PUBLIC ${CMAKE_SOURCE_DIR})
 
 add_executable(blocksim $<TARGET_OBJECTS:blocksim_app>)
-target_link_libraries(blocksim PRIVATE blocksim_launch blocksim_tuning blocksim_design CLI11::CLI11)
+target_link_libraries(blocksim PRIVATE blocksim_launch blocksim_tuning blocksim_design blocksim_inspect CLI11::CLI11)
 if(TARGET blocksim-mpi)
   add_dependencies(blocksim blocksim-mpi)  # whatever runs blocksim under mpirun (tests/mpi) needs it built
 endif()

@@ -20,5 +20,6 @@ void add_linearize_command(CLI::App& app, int& status);
 void add_bode_command(CLI::App& app, int& status);
 void add_margins_command(CLI::App& app, int& status);
 void add_trim_command(CLI::App& app, int& status);
+void add_inspect_command(CLI::App& app, int& status);
 
 }  // namespace blocksim::apps

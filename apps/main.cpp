@@ -50,6 +50,7 @@ int main(int argc, char** argv) {
   add_bode_command(app, status);
   add_margins_command(app, status);
   add_trim_command(app, status);
+  add_inspect_command(app, status);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

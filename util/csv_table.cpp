@@ -231,6 +231,46 @@ Table read_csv_table(const std::string& path, const CsvOptions& options) {
   return parse_csv_table(text, path, options);
 }
 
+std::vector<std::vector<std::string>> read_csv_cells(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError({path, 0, 0}, "cannot open file");
+  std::vector<std::vector<std::string>> rows;
+  std::string line;
+  int line_no = 0;
+  while (std::getline(in, line)) {
+    ++line_no;
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    if (trim(line).empty()) continue;
+    std::vector<Cell> cells = split_line(line, path, line_no);
+    if (!rows.empty() && cells.size() != rows.front().size()) {
+      const size_t n = rows.front().size();
+      const int col = cells.size() > n ? cells[n].col : static_cast<int>(line.size()) + 1;
+      throw InputError({path, line_no, col}, "row has " + std::to_string(cells.size()) + " cells, the header has " +
+                                                 std::to_string(n) + " columns");
+    }
+    std::vector<std::string> row;
+    for (auto& c : cells) row.emplace_back(trim(c.text));
+    rows.push_back(std::move(row));
+  }
+  return rows;
+}
+
+std::vector<std::string> read_csv_header(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError({path, 0, 0}, "cannot open file");
+  std::string line;
+  int line_no = 0;
+  while (std::getline(in, line)) {
+    ++line_no;
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    if (trim(line).empty()) continue;
+    std::vector<std::string> out;
+    for (auto& c : split_line(line, path, line_no)) out.emplace_back(trim(c.text));
+    return out;
+  }
+  return {};
+}
+
 std::string csv_cell(const std::string& text) {
   if (text.find_first_of(",\"\n\r") == std::string::npos) return text;
   std::string q = "\"";

@@ -55,6 +55,13 @@ inline Table parse_csv_table(std::string_view text, const std::string& file,
   return parse_csv_table(text, file, csv_options(first));
 }
 
+// A CSV file of text cells (a metrics table: names and numbers mixed), row by row, blank lines skipped, split
+// as parse_csv_table splits its lines. Every row must have as many cells as the first (FILE:LINE:COL).
+std::vector<std::vector<std::string>> read_csv_cells(const std::string& path);
+
+// The cells of a file's first non-blank line (its header), reading no further: what kind of CSV a file is.
+std::vector<std::string> read_csv_header(const std::string& path);
+
 // Reads and parses a file; a file that cannot be opened is an InputError at FILE.
 Table read_csv_table(const std::string& path, const CsvOptions& options);
 inline Table read_csv_table(const std::string& path, FirstColumn first = FirstColumn::Time) {

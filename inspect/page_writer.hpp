@@ -1,0 +1,27 @@
+#pragma once
+// The inspector's page: one self-contained HTML file (dygraphs, the page's script and style, and the data as
+// JSON, all inlined) that opens from disk with no server and no network. inspect/page/ holds its sources.
+#include <cstddef>
+#include <string>
+
+#include "inspect/discover.hpp"
+#include "inspect/envelope.hpp"
+
+namespace blocksim::inspect {
+
+struct PageOptions {
+  std::size_t resolution = kDefaultResolution;  // envelope buckets per scope (inspect/envelope.hpp)
+  std::string title = "blocksim inspector";
+};
+
+// The page's data, as the JSON the page reads (reads every scope, metrics table, best.yaml and convergence
+// log; a bad one is an InputError at FILE:LINE:COL).
+std::string page_data_json(const Sources& sources, const PageOptions& options);
+
+// The whole page.
+std::string page_html(const Sources& sources, const PageOptions& options);
+
+// Writes the page to `out`, atomically (a temporary file renamed over it).
+void write_page(const Sources& sources, const PageOptions& options, const std::string& out);
+
+}  // namespace blocksim::inspect
