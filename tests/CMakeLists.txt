@@ -31,7 +31,8 @@ foreach(group ${groups})
       if(name STREQUAL "bench")  # the benchmark figures' table (bench/report/), built without Google Benchmark
         target_link_libraries(${name}_tests PRIVATE blocksim_bench_report)
       endif()
-      target_link_libraries(${name}_tests PRIVATE blocksim_test_support blocksim_tuning blocksim_design GTest::gtest GTest::gtest_main)
+      target_link_libraries(${name}_tests PRIVATE blocksim_test_support blocksim_tuning blocksim_design blocksim_inspect
+                            GTest::gtest GTest::gtest_main)
       target_compile_definitions(${name}_tests PRIVATE
         BLOCKSIM_SOURCE_DIR="${CMAKE_SOURCE_DIR}" BLOCKSIM_BINARY="$<TARGET_FILE:blocksim>")
       add_dependencies(${name}_tests blocksim)
