@@ -49,3 +49,11 @@ foreach(group ${groups})
     endif()
   endif()
 endforeach()
+
+# The inspector's page in a real headless Chromium (tests/inspect/browser_test.py; Debian's chromium,
+# chromium-driver and python3-selenium, which scripts/setup-deps.sh installs). Screenshots in inspect_browser/.
+add_test(NAME inspect_browser
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/inspect/browser_test.py $<TARGET_FILE:blocksim>
+                 ${CMAKE_BINARY_DIR}/inspect_browser)
+set_tests_properties(inspect_browser PROPERTIES TIMEOUT 300)
+file(MAKE_DIRECTORY ${CMAKE_BINARY_DIR}/inspect_browser)
