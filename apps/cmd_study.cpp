@@ -6,9 +6,28 @@
 
 #include "apps/cli_common.hpp"
 #include "apps/commands.hpp"
+#include "inspect/discover.hpp"
+#include "inspect/page_writer.hpp"
 #include "tuning/study_run.hpp"
+#include "util/input_error.hpp"
 
 namespace blocksim::apps {
+
+namespace {
+// inspector.html beside report.md: every run, tuning and the metrics in one page (`blocksim inspect DIR`).
+// A study that ran nothing to inspect (--only a yardstick without runs) says so and still succeeds.
+void write_study_inspector(const std::string& dir, bool quiet) {
+  const std::string page = dir + "/inspector.html";
+  try {
+    inspect::PageOptions o;
+    o.title = "blocksim study: " + dir;
+    inspect::write_page(inspect::discover({dir}), o, page);
+    if (!quiet) std::cout << "wrote " << page << " (open it in a browser)\n";
+  } catch (const InputError& e) {
+    std::cerr << "warning: no " << page << ": " << e.formatted() << "\n";
+  }
+}
+}  // namespace
 
 void add_study_command(CLI::App& app, int& status) {
   auto* cmd = app.add_subcommand(
@@ -25,7 +44,8 @@ void add_study_command(CLI::App& app, int& status) {
     status = guarded([&] {
       tuning::StudyArgs a = *args;
       a.terminal = ::isatty(STDERR_FILENO) == 1;
-      tuning::run_study(a, std::cout, std::cerr);
+      const tuning::StudyOutcome oc = tuning::run_study(a, std::cout, std::cerr);
+      write_study_inspector(oc.out_dir, a.quiet);
       return 0;
     });
   });

@@ -97,6 +97,10 @@ TEST(Demo, ShortBudgetPipelineProducesEveryOutput) {
   for (const char* fig : {"fig2_plant.svg", "fig3_pid.svg", "fig4_ismc.svg", "smc.svg"}) {
     EXPECT_NE(read_file(paper(fig)).find("<svg"), std::string::npos) << fig;
   }
+  // the study's inspector page (`blocksim inspect`), within the 20 MB
+  const std::string inspector = read_file(paper("inspector.html"));
+  EXPECT_NE(inspector.find("\"name\":\"runs/pid\""), std::string::npos);
+  EXPECT_LT(inspector.size(), 20'000'000u);
 
   // The real-arm study: the contract's metrics header, nine rows, the brackets, and every output.
   const auto real = [&](const std::string& f) { return dir.file("real_arm/" + f); };
