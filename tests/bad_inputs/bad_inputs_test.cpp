@@ -97,7 +97,7 @@ void expect_valid_partial_csv(const fs::path& p) {
 
 // ---- the corpus ----
 
-enum class Kind { Diagram, Robot, Runtime, Tune, Study, Design };
+enum class Kind { Diagram, Robot, Runtime, Tune, Study, Design, Inspect };
 
 struct Entry {
   Kind kind;
@@ -123,6 +123,8 @@ const char* kind_dir(Kind k) {
       return "study";
     case Kind::Design:
       return "design";
+    case Kind::Inspect:
+      return "inspect";
   }
   return ".";
 }
@@ -223,13 +225,15 @@ std::string generated_golden_path(const Entry& e) {
 
 std::vector<Entry> corpus() {
   std::vector<Entry> out;
-  for (Kind kind : {Kind::Diagram, Kind::Robot, Kind::Runtime, Kind::Tune, Kind::Study, Kind::Design}) {
+  for (Kind kind : {Kind::Diagram, Kind::Robot, Kind::Runtime, Kind::Tune, Kind::Study, Kind::Design, Kind::Inspect}) {
     const fs::path dir = kCorpus / kind_dir(kind);
     std::error_code ec;
     if (!fs::is_directory(dir, ec)) continue;
     std::vector<fs::path> files;
     for (const auto& f : fs::directory_iterator(dir)) {
-      if (f.path().extension() == ".yaml") files.push_back(f.path());
+      // inspect/: a scope CSV or a run or study folder, each with its NAME.expected
+      if (kind == Kind::Inspect ? f.path().extension() != ".expected" : f.path().extension() == ".yaml")
+        files.push_back(f.path());
     }
     std::sort(files.begin(), files.end());
     for (const auto& f : files) {
@@ -262,7 +266,7 @@ std::vector<Entry> corpus() {
 
 std::string test_name(const ::testing::TestParamInfo<Entry>& info) {
   std::string n = std::string(info.param.generate ? "gen_" : "") + info.param.rel;
-  n = n.substr(0, n.size() - 5);  // .yaml
+  n = fs::path(n).replace_extension().string();  // .yaml (inspect/: .csv, or a folder)
   for (char& c : n) {
     if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
   }
@@ -285,6 +289,8 @@ std::vector<std::string> command_for(const Entry& e, const std::string& out_dir)
       return {"study", e.rel, "--out", out_dir};
     case Kind::Diagram:
       return {"validate", e.rel};
+    case Kind::Inspect:
+      return {"inspect", e.rel, "-o", out_dir + "/inspector.html"};
     case Kind::Design: {
       std::vector<std::string> args{e.args.empty() ? "" : e.args.front(), e.rel};
       if (!e.args.empty()) args.insert(args.end(), e.args.begin() + 1, e.args.end());
@@ -408,6 +414,9 @@ TEST(BadInputsCorpus, IsLargeEnoughAndEveryGoldenHasItsFile) {
     // design/: the mistakes are in the command line's points, which have no line and column.
     // A numerical failure (exit 1) is "error: …", as every run failure is.
     if (e.kind == Kind::Design && e.golden.starts_with(e.exit == 1 ? "error: " : "<command line>: error: ")) continue;
+    // inspect/: a folder with nothing to show has no line and column
+    if (e.kind == Kind::Inspect && fs::is_directory(kCorpus / e.rel) && e.golden.starts_with(e.rel + ": error: "))
+      continue;
     EXPECT_TRUE(std::regex_match(e.golden, located)) << e.rel << ": golden is not FILE:LINE:COL: error: …";
   }
   // A golden without an input would be a test that silently stopped running.
@@ -415,7 +424,12 @@ TEST(BadInputsCorpus, IsLargeEnoughAndEveryGoldenHasItsFile) {
     if (f.path().extension() != ".expected") continue;
     fs::path input = f.path();
     input.replace_extension(".yaml");
-    EXPECT_TRUE(inputs.count(input.lexically_normal().string())) << f.path() << " has no input";
+    fs::path csv = f.path(), folder = f.path();
+    csv.replace_extension(".csv");
+    folder.replace_extension();
+    EXPECT_TRUE(inputs.count(input.lexically_normal().string()) || inputs.count(csv.lexically_normal().string()) ||
+                inputs.count(folder.lexically_normal().string()))
+        << f.path() << " has no input";
   }
 }
 
