@@ -177,7 +177,10 @@ add_custom_command(OUTPUT ${inspect_assets_cpp}
                            -P ${CMAKE_SOURCE_DIR}/inspect/page/embed.cmake
                    DEPENDS ${inspect_asset_files} ${CMAKE_SOURCE_DIR}/inspect/page/embed.cmake
                    COMMENT "Embedding the inspector's page and dygraphs" VERBATIM)
-blocksim_library(blocksim_inspect inspect blocksim_tuning)
+# `blocksim inspect --serve`: Debian's cpp-httplib (libcpp-httplib-dev), a compiled library whose header must be
+# read with the definitions it was built with (its pkg-config file has them).
+pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
+blocksim_library(blocksim_inspect inspect blocksim_tuning PkgConfig::HTTPLIB)
 target_sources(blocksim_inspect PRIVATE ${inspect_assets_cpp})
 
 # Eigen and yaml-cpp are parsed once per library instead of once per file.

@@ -13,10 +13,15 @@ std::pair<std::size_t, std::size_t> bucket_rows(std::size_t b, std::size_t rows,
 }
 
 Envelope envelope_of(const Table& table, std::size_t resolution) {
+  return envelope_of(table, 0, table.rows, resolution);
+}
+
+Envelope envelope_of(const Table& table, std::size_t first, std::size_t last, std::size_t resolution) {
   if (resolution == 0) throw std::invalid_argument("envelope resolution must be at least 1");
+  if (first > last || last > table.rows) throw std::invalid_argument("envelope rows out of the table");
   Envelope e;
-  const std::size_t n = table.rows;
-  const auto time = table.time();
+  const std::size_t n = last - first;
+  const auto time = table.time().subspan(first, n);
   std::vector<std::size_t> data_columns;
   for (std::size_t c = 0; c < table.columns(); ++c)
     if (c != table.time_index) data_columns.push_back(c);
@@ -24,7 +29,7 @@ Envelope envelope_of(const Table& table, std::size_t resolution) {
   if (n <= 2 * resolution) {
     e.t.assign(time.begin(), time.end());
     for (std::size_t k = 0; k < data_columns.size(); ++k) {
-      const auto col = table.column(data_columns[k]);
+      const auto col = table.column(data_columns[k]).subspan(first, n);
       e.columns[k].assign(col.begin(), col.end());
     }
     return e;
@@ -38,7 +43,7 @@ Envelope envelope_of(const Table& table, std::size_t resolution) {
     e.t.push_back(time[hi - 1]);
   }
   for (std::size_t k = 0; k < data_columns.size(); ++k) {
-    const auto col = table.column(data_columns[k]);
+    const auto col = table.column(data_columns[k]).subspan(first, n);
     auto& out = e.columns[k];
     out.reserve(2 * resolution);
     for (std::size_t b = 0; b < resolution; ++b) {

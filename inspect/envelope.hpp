@@ -28,4 +28,7 @@ std::pair<std::size_t, std::size_t> bucket_rows(std::size_t b, std::size_t rows,
 // The envelope of every column of `table` but its time column. `resolution` >= 1.
 Envelope envelope_of(const Table& table, std::size_t resolution = kDefaultResolution);
 
+// The same of rows [first, last) only: a zoomed window (`blocksim inspect --serve`).
+Envelope envelope_of(const Table& table, std::size_t first, std::size_t last, std::size_t resolution);
+
 }  // namespace blocksim::inspect

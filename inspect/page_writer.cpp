@@ -2,6 +2,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
 #include <map>
 
 #include "inspect/json_text.hpp"
@@ -26,6 +27,7 @@ std::string scope_json(const ScopeSource& s, const PageOptions& o) {
   const Table table = read_log_table(s.path);
   const Envelope e = envelope_of(table, o.resolution);
   std::string out = "{\"name\":" + json_string(s.scope) + ",\"file\":" + json_string(s.path) +
+                    (o.served_id ? ",\"src\":" + json_string(o.served_id(s)) : std::string()) +
                     ",\"rows\":" + std::to_string(table.rows) + ",\"reduced\":" + (e.reduced ? "true" : "false") +
                     ",\"t\":\"" + base64_f64(e.t) + "\",\"columns\":[";
   std::size_t k = 0;
@@ -133,11 +135,26 @@ std::size_t replace_marker(std::string& page, std::size_t from, std::string_view
 
 }  // namespace
 
+std::string window_json(const Table& table, double t0, double t1, std::size_t resolution) {
+  const auto time = table.time();
+  std::size_t first = static_cast<std::size_t>(std::lower_bound(time.begin(), time.end(), t0) - time.begin());
+  std::size_t last = static_cast<std::size_t>(std::upper_bound(time.begin(), time.end(), t1) - time.begin());
+  if (first > 0) --first;
+  if (last < table.rows) ++last;
+  if (first > last) first = last;
+  const Envelope e = envelope_of(table, first, last, resolution);
+  std::string out = "{\"rows\":" + std::to_string(last - first) + ",\"reduced\":" + (e.reduced ? "true" : "false") +
+                    ",\"t\":\"" + base64_f64(e.t) + "\",\"columns\":[";
+  for (std::size_t k = 0; k < e.columns.size(); ++k) out += (k ? ",\"" : "\"") + base64_f32(e.columns[k]) + "\"";
+  return out + "]}";
+}
+
 std::string page_data_json(const Sources& sources, const PageOptions& o) {
   std::string metrics = "[";
   for (std::size_t i = 0; i < sources.metrics.size(); ++i) metrics += (i ? "," : "") + metrics_json(sources.metrics[i]);
   metrics += "]";
   return "{\"title\":" + json_string(o.title) + ",\"resolution\":" + std::to_string(o.resolution) +
+         ",\"serve\":" + (o.served_id ? "true" : "false") +
          ",\"runs\":" + runs_json(sources, o) + ",\"metrics\":" + metrics + ",\"tunings\":" + tunings_json(sources) +
          "}";
 }

@@ -29,9 +29,10 @@
       let y = null;
       signals.push({
         id: 'r' + ri + 's' + si + 'c' + ci, run: run.name, scope: sc.name, name: c.name, unit: c.unit,
-        key: sc.name + '/' + c.name, reduced: sc.reduced,
-        get t() { return time(); },
-        get y() { return (y = y || new Float32Array(bytes(c.y))); },
+        key: sc.name + '/' + c.name, reduced: sc.reduced, src: sc.src, column: ci,
+        win: null,  // --serve: the zoomed window's rows {t, y}, in place of the page's envelope
+        get t() { return this.win ? this.win.t : time(); },
+        get y() { return this.win ? this.win.y : (y = y || new Float32Array(bytes(c.y))); },
       });
     });
   }));
@@ -108,6 +109,32 @@
     syncing = true;
     for (const p of panels.values()) if (p.graph !== g) p.graph.updateOptions({dateWindow: xRange});
     syncing = false;
+    if (D.serve) fetchWindows();
+  }
+
+  // --serve: the shown reduced scopes' rows of the zoomed window, from the server at full resolution (or
+  // their envelope when still too many); back to the page's envelope when the zoom is reset.
+  let windowRequest = 0;
+  function fetchWindows() {
+    const request = ++windowRequest, range = xRange;
+    const scopes = new Map();
+    for (const s of signals) if (s.reduced && shown.has(s.id) && !scopes.has(s.src)) scopes.set(s.src, signals.filter(o => o.src === s.src));
+    const keys = new Set();
+    const redraw = () => { if (request === windowRequest) keys.forEach(updatePanel); };
+    if (!range) {
+      for (const s of signals) if (s.win) { s.win = null; keys.add(s.key); }
+      redraw();
+      return;
+    }
+    const pending = [...scopes.entries()].map(([src, sigs]) =>
+      fetch('/window?src=' + encodeURIComponent(src) + '&t0=' + range[0] + '&t1=' + range[1])
+        .then(r => r.ok ? r.json() : Promise.reject(new Error('window: HTTP ' + r.status)))
+        .then(w => {
+          if (request !== windowRequest) return;
+          const t = new Float64Array(bytes(w.t));
+          for (const s of sigs) { s.win = {t, y: new Float32Array(bytes(w.columns[s.column])), rows: w.rows}; keys.add(s.key); }
+        }));
+    Promise.all(pending).then(redraw, e => console.warn(e.message));
   }
 
   function rowAt(rows, t) {
@@ -388,7 +415,8 @@
     signals: () => signals.map(s => ({id: s.id, run: s.run, scope: s.scope, name: s.name, unit: s.unit})),
     shown: () => [...shown],
     show,
-    panels: () => [...panels.entries()].map(([key, p]) => ({key, xRange: p.graph.xAxisRange(), series: p.graph.getLabels().slice(1)})),
+    panels: () => [...panels.entries()].map(([key, p]) => ({key, xRange: p.graph.xAxisRange(), series: p.graph.getLabels().slice(1), points: p.rows.length})),
+    windowed: () => signals.filter(s => s.win).map(s => ({id: s.id, rows: s.win.rows, points: s.win.t.length})),
     zoom,
     setCursor: t => setCursor(t, null),
     readout: () => [...document.querySelectorAll('#readout-table tr')].map(r => ({id: r.dataset.signal, text: r.querySelector('.val').textContent})),

@@ -5,14 +5,19 @@ Builds three runs, writes their page with `blocksim inspect`, opens it from disk
 where it can: the tree lists every scope column; ticking a signal adds its line and unticking removes it; a
 drag-zoom gives every panel the same new x-range and a double-click resets them; the cursor readout is the
 CSV's value at the cursor's time; the compare view fails exactly the one signal made to differ beyond the
-tolerance, and says when two runs have no signal in common; the browser logs no error. Screenshots go to
-OUT_DIR (look at them).
+tolerance, and says when two runs have no signal in common; the browser logs no error. Then `--serve`: the
+page over HTTP fetches a zoomed window at full resolution, paths out of the served folders (`..`, absolute,
+percent-encoded) are refused, a port in use is exit 2, SIGTERM stops it. Screenshots go to OUT_DIR (look
+at them).
 
 usage: browser_test.py BLOCKSIM OUT_DIR
 """
+import http.client
 import math
 import os
 import re
+import signal
+import socket
 import subprocess
 import sys
 import time
@@ -215,6 +220,72 @@ try:
     # ---- no console errors ----
     errors = [e for e in driver.get_log("browser") if e["level"] in ("SEVERE", "ERROR")]
     check(errors == [], "the browser logged no error: %s" % errors)
+
+    # ---- --serve: the same page over HTTP, the zoomed window at full resolution, nothing outside ----
+    with socket.socket() as probe:
+        probe.bind(("127.0.0.1", 0))
+        port = probe.getsockname()[1]
+    server = subprocess.Popen([BLOCKSIM, "inspect", os.path.join(data, "runA"), os.path.join(data, "runB"),
+                               "--serve", "--port", str(port), "--resolution", "50"],
+                              stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    try:
+        line = server.stdout.readline()
+        check(line.startswith("serving ") and ("127.0.0.1:%d" % port) in line, "--serve starts: '%s'" % line.strip())
+
+        def status(path):
+            c = http.client.HTTPConnection("127.0.0.1", port, timeout=10)
+            c.request("GET", path)  # sent as it is: no client-side normalisation
+            r = c.getresponse()
+            r.read()
+            c.close()
+            return r.status
+
+        check(status("/files/0/sig.csv") == 200, "a served folder's log can be fetched")
+        for attack in ("/files/0/../runB/sig.csv", "/files/0/../../../../etc/passwd", "/files/0/%2e%2e/runB/sig.csv",
+                       "/files/0/%2E%2E%2F%2E%2E%2Fetc%2Fpasswd", "/files/0/..%2f..%2fetc%2fpasswd", "/files/0//etc/passwd",
+                       "/files/%2fetc%2fpasswd", "/files/2/sig.csv", "/window?src=0/../runB/sig.csv&t0=0&t1=1",
+                       "/window?src=%2Fetc%2Fpasswd&t0=0&t1=1", "/window?src=0%2F%2e%2e%2Fsig.csv&t0=0&t1=1"):
+            check(status(attack) == 403, "refused: " + attack)
+        second = subprocess.run([BLOCKSIM, "inspect", os.path.join(data, "runA"), "--serve", "--port", str(port)],
+                                capture_output=True, text=True, timeout=30)
+        check(second.returncode == 2 and second.stderr.startswith("127.0.0.1:%d: error: " % port),
+              "a port in use is exit 2: %d '%s'" % (second.returncode, second.stderr.strip()))
+
+        driver.get("http://127.0.0.1:%d/" % port)
+        for _ in range(100):
+            if js("return !!window.inspector"):
+                break
+            time.sleep(0.05)
+        for sid in js("return inspector.shown()"):
+            js("inspector.show(arguments[0], false)", sid)
+        sid_v = next(s["id"] for s in js("return inspector.signals()") if s["run"] == "runA" and s["name"] == "v")
+        js("inspector.show(arguments[0], true)", sid_v)
+        before = next(p["points"] for p in js("return inspector.panels()"))
+        check(before == 100, "the served page holds the envelope: %d points" % before)
+        js("inspector.zoom(1.0, 1.5)")
+        for _ in range(100):
+            if js("return inspector.windowed().length"):
+                break
+            time.sleep(0.05)
+        windowed = js("return inspector.windowed()")
+        want_rows = sum(1 for t in T if 1.0 <= t <= 1.5) + 2
+        check(any(w["id"] == sid_v and w["rows"] == want_rows and w["points"] == want_rows for w in windowed),
+              "a zoom fetches the window at full resolution: %s (want %d rows)" % (windowed, want_rows))
+        js("inspector.setCursor(1.23)")
+        got = float(next(r["text"] for r in js("return inspector.readout()") if r["id"] == sid_v))
+        want = csv_value_at("runA", "sig", "v", 1.23)
+        check(abs(got - want) <= 1e-6 * max(1.0, abs(want)), "the window's cursor reads the CSV: %r, %r" % (got, want))
+        driver.save_screenshot(os.path.join(OUT, "inspector_serve.png"))
+        errors = [e for e in driver.get_log("browser") if e["level"] in ("SEVERE", "ERROR")]
+        check(errors == [], "the served page logged no error: %s" % errors)
+    finally:
+        server.send_signal(signal.SIGTERM)
+        try:
+            code = server.wait(timeout=10)
+        except subprocess.TimeoutExpired:
+            server.kill()
+            code = None
+        check(code == 0, "--serve stops on SIGTERM with exit 0: %s" % code)
 finally:
     driver.quit()
 
