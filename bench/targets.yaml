@@ -295,3 +295,20 @@ sections:
          value: {benchmark: "rne batched over 10^3 states, Python", key: cpu_ns},
          baseline: {benchmark: "rne per call, C++ (robot_dynamics_bench BM_rne/joints:6/generated:1)", key: cpu_ns},
          target: "ratio <= 1.25", digits: 1, note: "speed >= 0.8 x"}
+
+  # bench/inspect_bench.py: `blocksim inspect` on the demo's paper study folder (out/paper; the quick study
+  # without `make demo`) and on a scope of 10^7 rows: the best of 3 whole commands, the page's size, and
+  # headless Chromium's time from navigation to the first panels drawn. The issue's targets: 2 s, 20 MB, 2 s.
+  - name: inspect
+    title: The inspector's page (bench/inspect_bench.py; whole blocksim inspect, Chromium draw)
+    value: value
+    defaults: {file: inspect_bench.json, best: min}
+    digits: 2
+    figures:
+      - {figure: "paper study folder: write (s)", value: {benchmark: "study folder", key: write_s}, target: "<= 2"}
+      - {figure: "paper study folder: size (MB)", value: {benchmark: "study folder", key: size_mb}, target: "<= 20"}
+      - {figure: "paper study folder: drawn (s)", value: {benchmark: "study folder", key: draw_s}, target: "<= 2"}
+      - {figure: "10^7-row scope: write (s)", value: {benchmark: "10^7-row scope", key: write_s}, target: "<= 2",
+         note: "reading the 200 MB CSV"}
+      - {figure: "10^7-row scope: size (MB)", value: {benchmark: "10^7-row scope", key: size_mb}, target: "<= 20"}
+      - {figure: "10^7-row scope: drawn (s)", value: {benchmark: "10^7-row scope", key: draw_s}, target: "<= 2"}

@@ -61,6 +61,9 @@ BENCH_TABLE=0 scripts/log_bench.sh "$build" || status=1
 # the bdf solver, cvode_plain or SciPy).
 echo
 BENCH_TABLE=0 scripts/stiff_bench.sh "$build" || status=1
+# The inspector's page: write time, size, Chromium's draw time (bench/inspect_bench.py), into inspect_bench.json.
+echo
+/usr/bin/python3 bench/inspect_bench.py --build "$build" --json "$out/inspect_bench.json" || status=1
 # The Python binding against the same work in C++ (bench/python_overhead.py), into out/bench/python_bench.json;
 # its rows are "not run" when the module was not built (BLOCKSIM_PYTHON off, or no pybind11).
 echo

@@ -424,4 +424,6 @@
     compare: (a, b, abs, rel) => compareRuns(a, b, abs, rel).map(r => ({key: r.key, maxAbsDiff: r.maxAbsDiff, at: r.at, pass: r.pass})),
     view,
   };
+  // when the first panels were drawn (dygraphs draws in its constructor): the draw time of `make bench`
+  window.inspectorReadyMs = performance.now();
 })();
