@@ -42,13 +42,11 @@ std::string scope_json(const ScopeSource& s, const PageOptions& o) {
 }
 
 std::string runs_json(const Sources& sources, const PageOptions& o) {
-  // runs in the order their first scope was found (sorted paths), scopes in file order
-  std::vector<std::string> order;
+  // runs by name (a run before the runs in its subfolders: runs/pid, runs/pid/cartesian), scopes in file order
   std::map<std::string, std::vector<const ScopeSource*>> by_run;
-  for (const auto& s : sources.scopes) {
-    if (!by_run.count(s.run)) order.push_back(s.run);
-    by_run[s.run].push_back(&s);
-  }
+  for (const auto& s : sources.scopes) by_run[s.run].push_back(&s);
+  std::vector<std::string> order;
+  for (const auto& [run, scopes] : by_run) order.push_back(run);
   std::string out = "[";
   for (std::size_t r = 0; r < order.size(); ++r) {
     out += (r ? ",{" : "{") + std::string("\"name\":") + json_string(order[r]) + ",\"scopes\":[";
