@@ -193,7 +193,9 @@
     p.graph = new Dygraph(p.div.querySelector('.graph'), p.rows, {
       labels: ['t'].concat(sigs.map(s => s.run)),
       labelsDiv: p.div.querySelector('.legend'), legend: 'always', labelsSeparateLines: false,
-      connectSeparatedPoints: true, xlabel: 't [s]', ylabel: unit, dateWindow: xRange,
+      // the same label widths in every panel, so that their time axes line up to the pixel
+      connectSeparatedPoints: true, xlabel: 't [s]', ylabel: unit || '\u00a0', axes: {y: {axisLabelWidth: 60}},
+      dateWindow: xRange,
       drawCallback: onDraw,
       highlightCallback: (e, x) => setCursor(x, p.graph),
       valueFormatter: v => fmt(v),
@@ -208,6 +210,8 @@
     if (box) box.checked = on;
     updatePanel(s.key);
     updateReadout();
+    // a new panel may have brought the scroll bar in, narrowing the others' room: measure them again
+    for (const p of panels.values()) p.graph.resize();
   }
 
   function zoom(x0, x1) {
