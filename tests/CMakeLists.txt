@@ -31,7 +31,8 @@ foreach(group ${groups})
       if(name STREQUAL "bench")  # the benchmark figures' table (bench/report/), built without Google Benchmark
         target_link_libraries(${name}_tests PRIVATE blocksim_bench_report)
       endif()
-      target_link_libraries(${name}_tests PRIVATE blocksim_test_support blocksim_tuning blocksim_design GTest::gtest GTest::gtest_main)
+      target_link_libraries(${name}_tests PRIVATE blocksim_test_support blocksim_tuning blocksim_design blocksim_inspect
+                            GTest::gtest GTest::gtest_main)
       target_compile_definitions(${name}_tests PRIVATE
         BLOCKSIM_SOURCE_DIR="${CMAKE_SOURCE_DIR}" BLOCKSIM_BINARY="$<TARGET_FILE:blocksim>")
       add_dependencies(${name}_tests blocksim)
@@ -48,3 +49,11 @@ foreach(group ${groups})
     endif()
   endif()
 endforeach()
+
+# The inspector's page in a real headless Chromium (tests/inspect/browser_test.py; Debian's chromium,
+# chromium-driver and python3-selenium, which scripts/setup-deps.sh installs). Screenshots in inspect_browser/.
+add_test(NAME inspect_browser
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/inspect/browser_test.py $<TARGET_FILE:blocksim>
+                 ${CMAKE_BINARY_DIR}/inspect_browser)
+set_tests_properties(inspect_browser PROPERTIES TIMEOUT 300)
+file(MAKE_DIRECTORY ${CMAKE_BINARY_DIR}/inspect_browser)
