@@ -5,7 +5,7 @@
 #include <map>
 #include <set>
 
-#include "scheduler/log_reader.hpp"
+#include "logio/log_reader.hpp"
 #include "util/column_name.hpp"
 #include "util/csv_table.hpp"
 #include "util/input_error.hpp"

@@ -7,7 +7,7 @@
 
 #include "inspect/json_text.hpp"
 #include "inspect/page_assets.hpp"
-#include "scheduler/log_reader.hpp"
+#include "logio/log_reader.hpp"
 #include "tuning/output.hpp"
 #include "util/column_name.hpp"
 #include "util/csv_table.hpp"

@@ -13,7 +13,7 @@
 #include <sstream>
 #include <thread>
 
-#include "scheduler/log_reader.hpp"
+#include "logio/log_reader.hpp"
 #include "util/input_error.hpp"
 
 namespace blocksim::inspect {
