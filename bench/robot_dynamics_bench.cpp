@@ -7,6 +7,7 @@
 
 #include <random>
 #include <stdexcept>
+#include <vector>
 
 #include "codegen/generated_models.hpp"
 #include "robot/robot.hpp"
@@ -112,6 +113,35 @@ void BM_fkine(benchmark::State& state) {
     benchmark::DoNotOptimize(T.data());
   });
 }
+
+// rne over a batch of states held as NumPy holds an (N, 6) float64 array (row-major, one state a row),
+// each result written into an (N, 6) output: what the Python binding's batched arm.rne does, so that its
+// per-state figure has a C++ reference with the same memory traffic (10^5 states, 14 MB of inputs, do not
+// stay in the cache; the ring of 64 states above does). Same distribution as bench/python_overhead.py's
+// states, uniform in [-1, 1). Reported per state (per_state, seconds).
+void BM_rne_batch(benchmark::State& state) {
+  const RobotModel& m = puma(6, true);
+  const auto rows = static_cast<size_t>(state.range(0));
+  const size_t n = 6;
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> u(-1, 1);
+  std::vector<double> q(rows * n), qd(rows * n), qdd(rows * n), tau(rows * n);
+  for (auto* v : {&q, &qd, &qdd})
+    for (double& x : *v) x = u(rng);
+  Workspace ws;
+  using Row = Eigen::Map<const Eigen::VectorXd>;
+  for (auto _ : state) {
+    for (size_t i = 0; i < rows; ++i) {
+      const VectorJ t = rne(m, ws, Row(q.data() + i * n, 6), Row(qd.data() + i * n, 6), Row(qdd.data() + i * n, 6));
+      for (size_t j = 0; j < n; ++j) tau[i * n + j] = t[static_cast<Eigen::Index>(j)];
+    }
+    benchmark::DoNotOptimize(tau.data());
+    benchmark::ClobberMemory();
+  }
+  state.counters["per_state"] = benchmark::Counter(static_cast<double>(rows), benchmark::Counter::kIsIterationInvariantRate |
+                                                                             benchmark::Counter::kInvert);
+}
+BENCHMARK(BM_rne_batch)->ArgName("states")->Arg(1000)->Arg(100000);
 
 void joints_by_path(benchmark::internal::Benchmark* b) {
   b->ArgNames({"joints", "generated"})->ArgsProduct({{3, 6}, {0, 1}});

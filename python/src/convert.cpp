@@ -1,8 +1,6 @@
 #include "python/src/convert.hpp"
 
 #include <cmath>
-#include <cstdint>
-#include <cstring>
 #include <string>
 
 namespace py = pybind11;
@@ -10,8 +8,6 @@ namespace py = pybind11;
 namespace blocksim::python {
 
 namespace {
-
-constexpr std::uint64_t kExponent = 0x7ff0000000000000ULL;
 
 std::string type_name(py::handle obj) {
   return py::str(py::type::handle_of(obj).attr("__name__"));
@@ -83,7 +79,10 @@ double to_number(py::handle obj, const char* name) {
   return v;
 }
 
-py::array_t<double> float_array(py::handle obj, const char* name) {
+namespace {
+
+// float_array without the finiteness test.
+py::array_t<double> real_array(py::handle obj, const char* name) {
   if (py::isinstance<py::str>(obj) || py::isinstance<py::bytes>(obj))
     throw py::type_error(std::string(name) + " must be numbers (an array or a list), got " + type_name(obj));
   if (obj.is_none()) throw py::type_error(std::string(name) + " must be numbers (an array or a list), got None");
@@ -100,34 +99,44 @@ py::array_t<double> float_array(py::handle obj, const char* name) {
                          py::str(a.attr("dtype")).cast<std::string>());
   auto out = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(a);
   if (!out) throw py::error_already_set();
-  // A NaN or an infinity has every exponent bit set: one integer test per entry, which the compiler
-  // vectorises (std::isfinite in a loop that may stop early does not), then the first one for the message.
-  const double* p = out.data();
-  const py::ssize_t size = out.size();
-  std::uint64_t any = 0;
-  for (py::ssize_t i = 0; i < size; ++i) {
-    std::uint64_t bits;
-    std::memcpy(&bits, p + i, sizeof bits);
-    any |= static_cast<std::uint64_t>((bits & kExponent) == kExponent);
-  }
-  if (any)
-    for (py::ssize_t i = 0; i < size; ++i)
-      if (!std::isfinite(p[i]))
-        throw py::value_error(std::string(name) + " holds " + (std::isnan(p[i]) ? "NaN" : "an infinity") +
-                              " (flat index " + std::to_string(i) + ")");
   return out;
 }
 
-py::array_t<double> joint_array(py::handle obj, const char* name, int n) {
-  py::array_t<double> a = float_array(obj, name);
+}  // namespace
+
+void require_finite(const py::array_t<double>& a, const char* name) {
+  const double* p = a.data();
+  const py::ssize_t size = a.size();
+  if (all_finite(p, static_cast<std::size_t>(size))) return;
+  for (py::ssize_t i = 0; i < size; ++i)
+    if (!std::isfinite(p[i]))
+      throw py::value_error(std::string(name) + " holds " + (std::isnan(p[i]) ? "NaN" : "an infinity") +
+                            " (flat index " + std::to_string(i) + ")");
+}
+
+py::array_t<double> float_array(py::handle obj, const char* name) {
+  py::array_t<double> out = real_array(obj, name);
+  require_finite(out, name);
+  return out;
+}
+
+py::array_t<double> joint_array_unchecked(py::handle obj, const char* name, int n) {
+  py::array_t<double> a = real_array(obj, name);
   const bool ok = (a.ndim() == 1 && a.shape(0) == n) || (a.ndim() == 2 && a.shape(1) == n);
   if (!ok) {
+    require_finite(a, name);
     std::string shape = "(";
     for (py::ssize_t d = 0; d < a.ndim(); ++d) shape += (d ? ", " : "") + std::to_string(a.shape(d));
     shape += a.ndim() == 1 ? ",)" : ")";
     throw py::value_error(std::string(name) + ": expected shape (" + std::to_string(n) + ",) or (N, " +
                           std::to_string(n) + ") for this " + std::to_string(n) + "-joint robot, got " + shape);
   }
+  return a;
+}
+
+py::array_t<double> joint_array(py::handle obj, const char* name, int n) {
+  py::array_t<double> a = joint_array_unchecked(obj, name, n);
+  require_finite(a, name);
   return a;
 }
 

@@ -7,8 +7,12 @@
 #include <pybind11/stl.h>
 
 #include <Eigen/Dense>
+#include <algorithm>
+#include <array>
 #include <filesystem>
+#include <initializer_list>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "codegen/generated_models.hpp"
@@ -53,20 +57,36 @@ RobotModel load_model(const std::string& name, const std::string& package_dir) {
   return load_robot(path);
 }
 
+// One joint argument of a call: its array (not yet tested for NaN and infinities) and its name.
+struct Joints {
+  py::array_t<double> a;
+  const char* name;
+};
+using JointArgs = std::vector<Joints>;
+
+// The ValueError of the first argument, in their order, that holds a NaN or an infinity: what testing each
+// on conversion (joint_array) would have raised first.
+void require_finite_args(const JointArgs& ins) {
+  for (const Joints& in : ins) require_finite(in.a, in.name);
+}
+
 // N rows of joint values (a batch) or one (N = 0 marks a single 1-D input): 1-D inputs broadcast over a batch.
 struct Batch {
   py::ssize_t rows = 0;
   bool batched = false;
 };
 
-Batch batch_of(const std::vector<py::array_t<double>*>& ins) {
+Batch batch_of(const JointArgs& ins) {
   Batch b;
-  for (const auto* a : ins) {
-    if (a->ndim() != 2) continue;
-    if (b.batched && a->shape(0) != b.rows)
+  for (const Joints& in : ins) {
+    const py::array_t<double>& a = in.a;
+    if (a.ndim() != 2) continue;
+    if (b.batched && a.shape(0) != b.rows) {
+      require_finite_args(ins);
       throw py::value_error("the batched inputs have different numbers of rows (" + std::to_string(b.rows) +
-                            " and " + std::to_string(a->shape(0)) + ")");
-    b.batched = true, b.rows = a->shape(0);
+                            " and " + std::to_string(a.shape(0)) + ")");
+    }
+    b.batched = true, b.rows = a.shape(0);
   }
   if (!b.batched) b.rows = 1;
   return b;
@@ -76,6 +96,9 @@ Batch batch_of(const std::vector<py::array_t<double>*>& ins) {
 Eigen::Map<const Eigen::VectorXd> row(const py::array_t<double>& a, py::ssize_t i, int n) {
   const py::ssize_t r = a.ndim() == 2 ? i : 0;
   return Eigen::Map<const Eigen::VectorXd>(a.data() + r * n, n);
+}
+Eigen::Map<const Eigen::VectorXd> row(const Joints& in, py::ssize_t i, int n) {
+  return row(in.a, i, n);
 }
 
 // An output of `shape` per row: (shape) for a single input, (N, shape) for a batch.
@@ -113,20 +136,58 @@ class PyRobot {
   const RobotModel& model() const { return m_; }
 
   py::array_t<double> joints(py::handle v, const char* name) const { return joint_array(v, name, m_.n); }
+  // The joint arguments of a batched call, converted in order and tested for NaN by each() as it reads
+  // their rows: one pass over the data rather than a test of its own before it. The errors are those of
+  // converting each with joint() in turn (a NaN in q comes before a wrong shape of qd).
+  JointArgs joints(std::initializer_list<std::pair<py::handle, const char*>> args) const {
+    JointArgs out;
+    out.reserve(args.size());
+    for (const auto& [v, name] : args) {
+      try {
+        out.push_back({joint_array_unchecked(v, name, m_.n), name});
+      } catch (...) {
+        require_finite_args(out);
+        throw;
+      }
+    }
+    return out;
+  }
 
-  // fn(ws, i, out) for every row, GIL released; `ins` decide single or batched.
+  // fn(ws, i, out) for every row, GIL released; `ins` decide single or batched. A row holding a NaN or an
+  // infinity stops the loop and raises require_finite's error.
   template <class Fn>
-  py::array_t<double> each(std::vector<py::array_t<double>*> ins, std::vector<py::ssize_t> shape, Fn fn) const {
+  py::array_t<double> each(const JointArgs& ins, std::vector<py::ssize_t> shape, Fn fn) const {
     const Batch b = batch_of(ins);
     py::array_t<double> out = make_out(b, shape);
     py::ssize_t per = 1;
     for (auto s : shape) per *= s;
     double* o = out.mutable_data();
+    const auto n = static_cast<size_t>(m_.n);
+    // The 1-D inputs are one row: tested here; the rows of the batched ones as the loop reaches them.
+    std::array<const double*, 3> batched{};
+    size_t nb = 0;
+    for (const Joints& in : ins) {
+      if (in.a.ndim() == 2) {
+        batched.at(nb++) = in.a.data();
+      } else if (!all_finite(in.a.data(), n)) {
+        require_finite_args(ins);
+      }
+    }
+    // The batched rows are tested a block at a time, just before they are used (still in the cache then):
+    // a block is long enough for the test to be vectorised, short enough to stay in the L1 cache.
+    constexpr py::ssize_t kBlock = 64;
+    bool finite = true;
     {
       py::gil_scoped_release nogil;
       Workspace ws;
-      for (py::ssize_t i = 0; i < b.rows; ++i) fn(ws, i, o + i * per);
+      for (py::ssize_t i0 = 0; i0 < b.rows && finite; i0 += kBlock) {
+        const py::ssize_t i1 = std::min(b.rows, i0 + kBlock);
+        for (size_t k = 0; k < nb; ++k)
+          finite &= all_finite(batched[k] + static_cast<size_t>(i0) * n, static_cast<size_t>(i1 - i0) * n);
+        for (py::ssize_t i = i0; i < i1 && finite; ++i) fn(ws, i, o + i * per);
+      }
     }
+    if (!finite) require_finite_args(ins);
     return out;
   }
 
@@ -155,76 +216,76 @@ void bind_robot(py::module_& m) {
                              [](const PyRobot& r) { return py::array_t<double>(3, r.model().gravity.data()); })
       .def("fkine",
            [](const PyRobot& r, py::handle q_) {
-             auto q = r.joints(q_, "q");
+             const auto in = r.joints({{q_, "q"}});
              const int nj = r.model().n;
-             return r.each({&q}, {4, 4}, [&](Workspace&, py::ssize_t i, double* o) {
-               put(fkine(r.model(), row(q, i, nj)), o);
+             return r.each(in, {4, 4}, [&](Workspace&, py::ssize_t i, double* o) {
+               put(fkine(r.model(), row(in[0], i, nj)), o);
              });
            })
       .def("jacob0",
            [n](const PyRobot& r, py::handle q_) {
-             auto q = r.joints(q_, "q");
+             const auto in = r.joints({{q_, "q"}});
              const int nj = r.model().n;
-             return r.each({&q}, {6, n(r)}, [&](Workspace&, py::ssize_t i, double* o) {
-               put(jacob0(r.model(), row(q, i, nj)), o);
+             return r.each(in, {6, n(r)}, [&](Workspace&, py::ssize_t i, double* o) {
+               put(jacob0(r.model(), row(in[0], i, nj)), o);
              });
            })
       .def("inertia",
            [n](const PyRobot& r, py::handle q_) {
-             auto q = r.joints(q_, "q");
+             const auto in = r.joints({{q_, "q"}});
              const int nj = r.model().n;
-             return r.each({&q}, {n(r), n(r)}, [&](Workspace& ws, py::ssize_t i, double* o) {
-               put(inertia(r.model(), ws, row(q, i, nj)), o);
+             return r.each(in, {n(r), n(r)}, [&](Workspace& ws, py::ssize_t i, double* o) {
+               put(inertia(r.model(), ws, row(in[0], i, nj)), o);
              });
            })
       .def("gravload",
            [n](const PyRobot& r, py::handle q_) {
-             auto q = r.joints(q_, "q");
+             const auto in = r.joints({{q_, "q"}});
              const int nj = r.model().n;
-             return r.each({&q}, {n(r)}, [&](Workspace& ws, py::ssize_t i, double* o) {
-               put(gravload(r.model(), ws, row(q, i, nj)), o);
+             return r.each(in, {n(r)}, [&](Workspace& ws, py::ssize_t i, double* o) {
+               put(gravload(r.model(), ws, row(in[0], i, nj)), o);
              });
            })
       .def("rne",
            [n](const PyRobot& r, py::handle q_, py::handle qd_, py::handle qdd_) {
-             auto q = r.joints(q_, "q"), qd = r.joints(qd_, "qd"), qdd = r.joints(qdd_, "qdd");
+             const auto in = r.joints({{q_, "q"}, {qd_, "qd"}, {qdd_, "qdd"}});
              const int nj = r.model().n;
-             return r.each({&q, &qd, &qdd}, {n(r)}, [&](Workspace& ws, py::ssize_t i, double* o) {
-               put(rne(r.model(), ws, row(q, i, nj), row(qd, i, nj), row(qdd, i, nj)), o);
+             return r.each(in, {n(r)}, [&](Workspace& ws, py::ssize_t i, double* o) {
+               put(rne(r.model(), ws, row(in[0], i, nj), row(in[1], i, nj), row(in[2], i, nj)), o);
              });
            })
       .def("coriolis_torque",
            [n](const PyRobot& r, py::handle q_, py::handle qd_) {
-             auto q = r.joints(q_, "q"), qd = r.joints(qd_, "qd");
+             const auto in = r.joints({{q_, "q"}, {qd_, "qd"}});
              const int nj = r.model().n;
-             return r.each({&q, &qd}, {n(r)}, [&](Workspace& ws, py::ssize_t i, double* o) {
-               put(coriolis(r.model(), ws, row(q, i, nj), row(qd, i, nj)), o);
+             return r.each(in, {n(r)}, [&](Workspace& ws, py::ssize_t i, double* o) {
+               put(coriolis(r.model(), ws, row(in[0], i, nj), row(in[1], i, nj)), o);
              });
            })
       .def("coriolis",
            [n](const PyRobot& r, py::handle q_, py::handle qd_) {
-             auto q = r.joints(q_, "q"), qd = r.joints(qd_, "qd");
+             const auto in = r.joints({{q_, "q"}, {qd_, "qd"}});
              const int nj = r.model().n;
-             return r.each({&q, &qd}, {n(r), n(r)}, [&](Workspace& ws, py::ssize_t i, double* o) {
-               put(coriolis_matrix(r.model(), ws, row(q, i, nj), row(qd, i, nj)), o);
+             return r.each(in, {n(r), n(r)}, [&](Workspace& ws, py::ssize_t i, double* o) {
+               put(coriolis_matrix(r.model(), ws, row(in[0], i, nj), row(in[1], i, nj)), o);
              });
            })
       .def("friction",
            [n](const PyRobot& r, py::handle qd_) {
-             auto qd = r.joints(qd_, "qd");
+             const auto in = r.joints({{qd_, "qd"}});
              const int nj = r.model().n;
-             return r.each({&qd}, {n(r)}, [&](Workspace&, py::ssize_t i, double* o) {
-               put(friction(r.model(), row(qd, i, nj)), o);
+             return r.each(in, {n(r)}, [&](Workspace&, py::ssize_t i, double* o) {
+               put(friction(r.model(), row(in[0], i, nj)), o);
              });
            })
       .def("fdyn",
            [n](const PyRobot& r, py::handle q_, py::handle qd_, py::handle tau_) {
-             auto q = r.joints(q_, "q"), qd = r.joints(qd_, "qd"), tau = r.joints(tau_, "tau");
+             const auto in = r.joints({{q_, "q"}, {qd_, "qd"}, {tau_, "tau"}});
              const int nj = r.model().n;
              py::ssize_t bad = -1;
-             auto out = r.each({&q, &qd, &tau}, {n(r)}, [&](Workspace& ws, py::ssize_t i, double* o) {
+             auto out = r.each(in, {n(r)}, [&](Workspace& ws, py::ssize_t i, double* o) {
                VectorJ qdd;
-               if (fdyn(r.model(), ws, row(q, i, nj), row(qd, i, nj), row(tau, i, nj), qdd))
+               if (fdyn(r.model(), ws, row(in[0], i, nj), row(in[1], i, nj), row(in[2], i, nj), qdd))
                  put(qdd, o);
                else if (bad < 0)
                  bad = i;

@@ -6,6 +6,7 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#include <atomic>
 #include <optional>
 #include <sstream>
 #include <string>
@@ -22,6 +23,24 @@ namespace py = pybind11;
 
 namespace blocksim::python {
 
+namespace {
+
+// fn(stop) with the GIL released, where `stop` turns true on Ctrl-C; then the exception the progress
+// callback raised, if it did, else KeyboardInterrupt after a Ctrl-C, else fn's outcome.
+template <class Fn>
+auto run_watched(ProgressCallback& report, Fn fn) {
+  const SigintWatch watch;
+  auto outcome = [&] {
+    py::gil_scoped_release nogil;
+    return fn(watch.flag());
+  }();
+  report.raise_if_failed();
+  watch.raise_if_interrupted();
+  return outcome;
+}
+
+}  // namespace
+
 void bind_tuning(py::module_& m) {
   m.def(
       "_tune",
@@ -33,16 +52,11 @@ void bind_tuning(py::module_& m) {
         a.iterations = iterations, a.particles = particles, a.plot = plot;
         ProgressCallback report(std::move(progress));
         a.after_iteration = [&report](const pso::Swarm& s) { return report(s); };
-        const SigintWatch watch;
-        a.stop = watch.flag();
         std::ostringstream text, log;
-        tuning::TuneOutcome oc;
-        {
-          py::gil_scoped_release nogil;
-          oc = tuning::run_tune(a, text, log);
-        }
-        report.raise_if_failed();
-        watch.raise_if_interrupted();
+        const tuning::TuneOutcome oc = run_watched(report, [&](const std::atomic<bool>* stop) {
+          a.stop = stop;
+          return tuning::run_tune(a, text, log);
+        });
         py::dict d;
         d["names"] = oc.names, d["best"] = oc.result.best_position, d["objective"] = oc.result.best_value;
         d["iterations"] = oc.result.iterations, d["evaluations"] = oc.result.evaluations;
@@ -62,16 +76,11 @@ void bind_tuning(py::module_& m) {
         a.after_chunk = [&report](std::size_t done, std::size_t total, double best, std::size_t failed) {
           return report(done, total, best, failed);
         };
-        const SigintWatch watch;
-        a.stop = watch.flag();
         std::ostringstream text, log;
-        tuning::SweepOutcome oc;
-        {
-          py::gil_scoped_release nogil;
-          oc = tuning::run_sweep(a, text, log);
-        }
-        report.raise_if_failed();
-        watch.raise_if_interrupted();
+        const tuning::SweepOutcome oc = run_watched(report, [&](const std::atomic<bool>* stop) {
+          a.stop = stop;
+          return tuning::run_sweep(a, text, log);
+        });
         py::dict d;
         d["runs"] = oc.runs, d["failed"] = oc.failed, d["undefined"] = oc.undefined, d["csv"] = oc.csv;
         d["interrupted"] = oc.interrupted;

@@ -157,3 +157,31 @@ def test_bad_robot_input(puma):
         puma.ikine(puma.fkine(Q), config="xyz")
     # lists and ints work as arrays do
     np.testing.assert_array_equal(puma.gravload([0, 0, 0, 0, 0, 0]), puma.gravload(np.zeros(6)))
+
+
+def test_non_finite_batches_name_the_first_entry(puma):
+    # A batch tests its rows as it reads them; the error is still that of the first argument, in order, that
+    # holds a NaN or an infinity, at its first such entry (flat index = row * 6 + column).
+    rng = np.random.default_rng(3)
+    q, qd, qdd = (rng.uniform(-1, 1, (1000, 6)) for _ in range(3))
+    late = qd.copy()
+    late[700, 4] = np.nan
+    with pytest.raises(ValueError, match=r"^qd holds NaN \(flat index 4204\)$"):
+        puma.rne(q, late, qdd)
+    # q's NaN in a later row than qd's still comes first, as q is the first argument
+    q2 = q.copy()
+    q2[900, 0] = -np.inf
+    with pytest.raises(ValueError, match=r"^q holds an infinity \(flat index 5400\)$"):
+        puma.rne(q2, late, qdd)
+    # a NaN comes before a later argument's wrong shape, and before rows that do not match
+    with pytest.raises(ValueError, match=r"^q holds an infinity"):
+        puma.rne(q2, np.zeros((1000, 5)), qdd)
+    with pytest.raises(ValueError, match=r"^q holds an infinity"):
+        puma.rne(q2, np.zeros((999, 6)), qdd)
+    # a 1-D argument broadcast over the batch, and the last row of a batch longer than a block of rows
+    with pytest.raises(ValueError, match=r"^tau holds NaN \(flat index 1\)$"):
+        puma.fdyn(q, qd, np.array([0, np.nan, 0, 0, 0, 0]))
+    last = qdd.copy()
+    last[-1, -1] = np.nan
+    with pytest.raises(ValueError, match=r"^qdd holds NaN \(flat index 5999\)$"):
+        puma.rne(q, qd, last)
