@@ -149,9 +149,9 @@ bool Context::record(double t) {
     if (l.stream >= 0) {  // a copy into the writer thread's queue; the text is made there
       const size_t k = static_cast<size_t>(l.stream);
       double* row = log_thread_->row(k);
-      ScopeLogThread::put(row, t);
+      *row++ = t;
       for (size_t i = 0; i < ni; ++i) {
-        for (double v : s.io.in(static_cast<int>(i))) ScopeLogThread::put(row, v);
+        for (double v : s.io.in(static_cast<int>(i))) *row++ = v;
       }
       log_thread_->commit_row(k);
       continue;

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <chrono>
-#include <cstring>
 #include <exception>
 
 namespace blocksim {
@@ -12,14 +11,6 @@ namespace {
 // run goes: often enough that a killed run loses little, rarely enough to cost nothing (a CSV writer also
 // writes out every 64 KiB by itself).
 constexpr auto kFlushInterval = std::chrono::milliseconds(500);
-
-// Makes the rows written with ScopeLogThread::put visible to the writer thread before their block is handed
-// over: a mutex orders ordinary stores, not non-temporal ones.
-void fence_rows() {
-#if defined(__x86_64__)
-  _mm_sfence();
-#endif
-}
 }  // namespace
 
 ScopeLogThread::ScopeLogThread(std::vector<Scope> scopes, size_t queue_rows)
@@ -31,8 +22,7 @@ ScopeLogThread::ScopeLogThread(std::vector<Scope> scopes, size_t queue_rows)
       errors_(scopes_.size()),
       unflushed_(scopes_.size(), 0),
       fifo_(scopes_.size() * blocks_),
-      written_(scopes_.size(), 0),
-      primed_(scopes_.size(), 1) {
+      written_(scopes_.size(), 0) {
   for (size_t k = 0; k < scopes_.size(); ++k) {
     data_[k] = std::make_unique_for_overwrite<double[]>(blocks_ * rows_per_block_ * scopes_[k].columns);
     fill_[k].next = block_data(k, 0);
@@ -53,26 +43,22 @@ void ScopeLogThread::push(size_t k, std::unique_lock<std::mutex>&) {
 }
 
 void ScopeLogThread::hand_over(size_t k) {
-  fence_rows();
   Fill& f = fill_[k];
   std::unique_lock<std::mutex> lock(m_);
   push(k, lock);
   work_.notify_one();
   // The next block is free once the writer has given back the one handed over blocks_ blocks ago. After a
   // writer error the thread drops blocks without writing them, so this wait always ends.
-  // In the first round, the block must also have had its pages touched by the writer thread (run()).
-  const auto usable = [&] {
-    return f.submitted - written_[k] < blocks_ && (f.submitted < primed_[k] || primed_[k] == blocks_);
-  };
-  if (f.submitted - written_[k] >= blocks_) ++waits_;
-  if (!usable()) freed_.wait(lock, usable);
+  if (f.submitted - written_[k] >= blocks_) {
+    ++waits_;
+    freed_.wait(lock, [&] { return f.submitted - written_[k] < blocks_; });
+  }
   f.next = block_data(k, f.submitted % blocks_);
 }
 
 void ScopeLogThread::finish() {
   if (finished_) return;
   finished_ = true;
-  fence_rows();
   {
     std::unique_lock<std::mutex> lock(m_);
     // Every hand-over waited for the block after it to be free, so there is room for the last ones.
@@ -95,19 +81,7 @@ void ScopeLogThread::finish() {
   }
 }
 
-void ScopeLogThread::prime() {
-  for (size_t b = 1; b < blocks_; ++b) {
-    for (size_t k = 0; k < scopes_.size(); ++k)
-      std::memset(block_data(k, b), 0, rows_per_block_ * scopes_[k].columns * sizeof(double));
-    std::lock_guard<std::mutex> lock(m_);
-    for (size_t k = 0; k < scopes_.size(); ++k) primed_[k] = b + 1;
-    freed_.notify_one();
-    if (finishing_) return;  // a short run: it will not need the blocks left
-  }
-}
-
 void ScopeLogThread::run() {
-  prime();
   for (size_t k = 0; k < scopes_.size() && !failed(); ++k) attempt(k, [](LogWriter& w) { return w.prepare(); });
   auto last_flush = std::chrono::steady_clock::now();
   std::unique_lock<std::mutex> lock(m_);

@@ -6,11 +6,7 @@
 // (t and the values) into the block it is filling; a full block goes to the one writer thread of the run,
 // which hands it to the scope's LogWriter (the bytes) and gives it back. The writer thread starts by preparing
 // every writer (LogWriter::prepare: HDF5 creates its files there), while the simulation runs. The simulation
-// waits only when the scope's every block is full. The writer thread first touches the pages of every block
-// but the first (prime()), so that the simulation thread does not take their page faults, which on a
-// virtual machine cost as much as a few microseconds each (an 8-block ring of the six-joint ISMC's three
-// scopes is 864 pages); the simulation fills the first block meanwhile and waits only if it reaches the
-// second before it is touched. Its memory is fixed when the run starts: at most
+// waits only when the scope's every block is full. Its memory is fixed when the run starts: at most
 // `queue_rows` rows per scope (RunOptions::log_queue_rows), whatever the run's length; nothing is allocated
 // per row or per block.
 //
@@ -19,7 +15,6 @@
 #include <atomic>
 #include <condition_variable>
 #include <cstddef>
-#include <cstring>
 #include <memory>
 #include <mutex>
 #include <string>
@@ -27,10 +22,6 @@
 #include <vector>
 
 #include "scheduler/log_writer.hpp"
-
-#if defined(__x86_64__)
-#include <immintrin.h>
-#endif
 
 namespace blocksim {
 
@@ -54,18 +45,6 @@ class ScopeLogThread {
   // Where scope k's next row goes (columns doubles); commit_row makes it part of the log, waiting for a free
   // block when this one is full. No allocation, and a lock only once per block.
   double* row(size_t k) { return fill_[k].next; }
-  // Writes one value of a row: a non-temporal store on x86-64, which goes to memory without first reading
-  // the cache line into this core's cache (the line was last read by the writer thread on the other core,
-  // or never touched): half the cost of the copy. commit_row orders these stores before a hand-over.
-  static void put(double*& at, double v) {
-#if defined(__x86_64__)
-    long long bits;
-    std::memcpy(&bits, &v, sizeof bits);
-    _mm_stream_si64(reinterpret_cast<long long*>(at++), bits);
-#else
-    *at++ = v;
-#endif
-  }
   void commit_row(size_t k) {
     Fill& f = fill_[k];
     f.last = f.next;
@@ -106,7 +85,6 @@ class ScopeLogThread {
   void hand_over(size_t k);                            // the block being filled, then waits for the next one
   void push(size_t k, std::unique_lock<std::mutex>&);  // into the list, under the lock
   void run();                                          // the writer thread
-  void prime();                                        // its start: touches blocks 1.. of every scope
   // Runs f(scope k's writer); when it returns false or throws, keeps the writer's error and fails the run.
   template <class F>
   bool attempt(size_t k, F f);
@@ -116,9 +94,8 @@ class ScopeLogThread {
 
   std::vector<Scope> scopes_;
   size_t blocks_ = 0, rows_per_block_ = 0;
-  // Per scope: blocks_ blocks of rows_per_block_ rows, left uninitialised by the constructor (every row is
-  // written before it is read): the pages are touched on the writer thread (prime()), and a run that ends
-  // early touches fewer.
+  // Per scope: blocks_ blocks of rows_per_block_ rows, left uninitialised (every row is written before it is
+  // read), so that a run pays for the pages it touches only.
   std::vector<std::unique_ptr<double[]>> data_;
   std::vector<Fill> fill_;
   std::vector<std::string> errors_;  // per scope, set under m_
@@ -129,7 +106,6 @@ class ScopeLogThread {
   std::vector<Handed> fifo_;  // a ring of every block of every scope: never more can be handed over
   size_t fifo_head_ = 0, fifo_size_ = 0;
   std::vector<size_t> written_;  // per scope, blocks the writer thread has given back
-  std::vector<size_t> primed_;   // per scope, blocks [0, primed_) whose pages prime() has touched
   bool finishing_ = false;
   std::atomic<bool> failed_{false};
   long long waits_ = 0;
