@@ -14,7 +14,8 @@
    each timed in CPU seconds (this process's, or the child's) and in wall seconds.
 3. Batched arm.rne over 10^5 random states against the C++ per-state figure, BM_rne/joints:6/generated:1 of
    build/bin/robot_dynamics_bench, alternating (target: >= 0.8x its speed), in CPU ns per state; beside it
-   a batch of 10^3 of them (in the cache, as the C++ bench's ring of 64 states is).
+   a batch of 10^3 of them (in the cache, as the C++ bench's ring of 64 states is), and the C++ loop over
+   10^5 states held as NumPy holds them (BM_rne_batch/states:100000: the same memory traffic as the batch).
 
 The machine may be shared: every figure is the best (least) of alternating runs, CPU time where threads
 or other processes could make wall time lie, and the JSON (Google Benchmark's shape, one entry per run;
@@ -36,6 +37,7 @@ import blocksim
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 SWEEP = os.path.join(ROOT, "bench", "python_sweep.yaml")
 RNE_BENCH = "BM_rne/joints:6/generated:1"
+RNE_LOOP = "BM_rne_batch/states:100000"
 
 
 def load():
@@ -131,13 +133,18 @@ def rne_against_cpp(rec, build, repeat):
     prog = os.path.join(build, "bin", "robot_dynamics_bench")
     for i in range(repeat):
         if os.access(prog, os.X_OK):
-            text = subprocess.run([prog, "--benchmark_filter=^%s$" % RNE_BENCH, "--benchmark_format=json",
-                                   "--benchmark_min_time=0.3"], capture_output=True, text=True, check=True).stdout
-            b = [e for e in json.loads(text)["benchmarks"] if e["name"] == RNE_BENCH][0]
+            text = subprocess.run([prog, "--benchmark_filter=^(%s|%s)$" % (RNE_BENCH, RNE_LOOP),
+                                   "--benchmark_format=json", "--benchmark_min_time=0.3"],
+                                  capture_output=True, text=True, check=True).stdout
+            runs = {e["name"]: e for e in json.loads(text)["benchmarks"]}
+            b = runs[RNE_BENCH]
             scale = {"ns": 1.0, "us": 1e3, "ms": 1e6}[b["time_unit"]]
             rec.add("rne per call, C++ (robot_dynamics_bench %s)" % RNE_BENCH, i, cpu_ns=b["cpu_time"] * scale,
                     load=load())
-            cpp = "%.1f ns" % (b["cpu_time"] * scale)
+            loop_ns = runs[RNE_LOOP]["per_state"] * 1e9  # seconds per state (of CPU time)
+            rec.add("rne over 10^5 states, C++ loop (robot_dynamics_bench %s)" % RNE_LOOP, i, cpu_ns=loop_ns,
+                    load=load())
+            cpp = "%.1f ns, C++ loop over the same 10^5 states %.1f ns" % (b["cpu_time"] * scale, loop_ns)
         else:
             cpp = "not run (%s not built: make bench builds it)" % prog
         c0, t0 = time.process_time(), time.perf_counter()

@@ -291,6 +291,10 @@ sections:
          value: {benchmark: "rne batched over 10^5 states, Python", key: cpu_ns},
          baseline: {benchmark: "rne per call, C++ (robot_dynamics_bench BM_rne/joints:6/generated:1)", key: cpu_ns},
          target: "ratio <= 1.25", digits: 1, note: "speed >= 0.8 x"}
+      - {figure: "the same against the C++ loop over the same 10^5 states in the same layout",
+         value: {benchmark: "rne batched over 10^5 states, Python", key: cpu_ns},
+         baseline: {benchmark: "rne over 10^5 states, C++ loop (robot_dynamics_bench BM_rne_batch/states:100000)", key: cpu_ns},
+         target: "ratio <= 1.25", digits: 1, note: "speed >= 0.8 x"}
       - {figure: "the same over 10^3 states (in the cache, as the C++ bench's 64 are)",
          value: {benchmark: "rne batched over 10^3 states, Python", key: cpu_ns},
          baseline: {benchmark: "rne per call, C++ (robot_dynamics_bench BM_rne/joints:6/generated:1)", key: cpu_ns},
