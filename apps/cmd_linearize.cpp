@@ -6,6 +6,7 @@
 #include "apps/commands.hpp"
 #include "apps/design_args.hpp"
 #include "util/input_error.hpp"
+#include "util/number_format.hpp"
 
 namespace blocksim::apps {
 
@@ -30,7 +31,8 @@ void add_linearize_command(CLI::App& app, int& status) {
         if (!f) throw std::runtime_error("cannot write '" + *output + "'");
       }
       std::cerr << "linearised at t=" << m.t << " by " << m.method << " (" << m.method_note << "), " << m.evaluations
-                << " diagram evaluations\n";
+                << " diagram evaluations; "
+                << (m.sample_time > 0 ? "sampled, T = " + format_number(m.sample_time) + " s" : std::string("continuous")) << "\n";
       return 0;
     });
   });

@@ -4,6 +4,7 @@
 #include <numbers>
 
 #include "design/frequency.hpp"
+#include "design/sampling.hpp"
 #include "util/input_error.hpp"
 #include "util/number_format.hpp"
 
@@ -20,6 +21,8 @@ void add_linearize_options(CLI::App& cmd, LinearizeArgs& a, bool loop) {
   cmd.add_option("--op", a.o.op_file, "Operating-point file (written by blocksim trim)");
   cmd.add_option("--step", a.o.step, "Relative step of central differences (default 1e-6)");
   cmd.add_flag("--differences", a.o.force_differences, "Central differences even where the blocks give partials");
+  cmd.add_flag("--continuous", a.continuous,
+               "A sampled model's continuous equivalent (inverse zero-order hold) instead of its z-domain model");
   cmd.add_option("--set", a.diagram.sets, "Override a parameter: NAME=VALUE or BLOCK.PARAM=VALUE");
 }
 
@@ -33,6 +36,7 @@ design::LinearModel linear_model(LinearizeArgs a, double& sign) {
   design::DiagramFunction f(d, a.o, d->solver());
   design::LinearModel m = f.linearize(f.x0(), Eigen::VectorXd::Zero(f.nu()));
   if (sign < 0) m.C = -m.C, m.D = -m.D;
+  if (a.continuous && m.sample_time > 0) m = design::to_continuous(m);
   return m;
 }
 

@@ -13,6 +13,7 @@ struct LinearizeArgs {
   DiagramArgs diagram;
   design::LinearizeOptions o;
   std::string loop;  // --loop P: --in P --out P --open P, and L = -T (negative feedback)
+  bool continuous = false;  // --continuous: a sampled model's continuous equivalent (design/sampling.hpp)
 };
 
 void add_linearize_options(CLI::App& cmd, LinearizeArgs& a, bool loop);

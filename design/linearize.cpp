@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <stdexcept>
 
+#include "design/sampling.hpp"
 #include "scheduler/simulator.hpp"
 #include "util/input_error.hpp"
 #include "util/number_format.hpp"
@@ -103,7 +104,8 @@ DiagramFunction::DiagramFunction(std::shared_ptr<const Diagram> d, const Lineari
   }
   for (const OutputRef& p : opens) special(p).held = true, points.hold.push_back(p);
 
-  // Which states: continuous ones, or one rate of sampled ones; nothing else is linearised.
+  // Which states: continuous ones, and sampled ones of one rate; nothing else is linearised.
+  std::vector<std::pair<double, std::string>> rates;  // each rate, with the blocks that sample at it
   for (size_t b = 0; b < n; ++b) {
     const Context::Slot& s = ctx_->slot(b);
     const std::string& name = dg.block(b).name;
@@ -115,33 +117,48 @@ DiagramFunction::DiagramFunction(std::shared_ptr<const Diagram> d, const Lineari
       throw InputError(command_line(), "block '" + name + "' (" + dg.compiled(b).def.info->type +
                                            ") has discrete states without a sample time (memory, delays): linearize does not support it");
     if (s.discrete) {
-      if (period_ > 0 && std::abs(s.period - period_) > 1e-12 * period_)
-        throw InputError(command_line(), "block '" + name + "' samples at " + format_number(s.period) + " s and others at " +
-                                             format_number(period_) + " s: linearising mixed rates is not supported");
-      period_ = s.period;
+      const auto same = [&](const auto& r) { return std::abs(r.first - s.period) <= 1e-12 * s.period; };
+      const auto it = std::find_if(rates.begin(), rates.end(), same);
+      if (it == rates.end()) rates.emplace_back(s.period, "'" + name + "'");
+      else if (it->second.size() < 60) it->second += ", '" + name + "'";
+      if (!sampled_.empty() && std::abs(s.offset - offset_) > 1e-12 * s.period)
+        throw InputError(command_line(), "block '" + name + "' samples at offset " + format_number(s.offset) + " s and '" +
+                                             dg.block(sampled_.front()).name + "' at " + format_number(offset_) +
+                                             " s: linearising sampled blocks with different offsets is not supported");
+      period_ = s.period, offset_ = s.offset;
       sampled_.push_back(b);
     }
     if (!s.discrete && nx > 0) stateful_.push_back(b);
   }
-  if (!stateful_.empty() && !sampled_.empty())
-    throw InputError(command_line(), "block '" + dg.block(stateful_.front()).name + "' has continuous states and block '" +
-                                         dg.block(sampled_.front()).name + "' is sampled: linearising a mixed continuous and "
-                                         "sampled diagram is not supported (discretise the plant or the controller)");
-  discrete_ = !sampled_.empty();
-  // The state vector: the continuous states, or each sampled block's discrete states and then the
-  // continuous ones it runs at its rate (forward Euler at its hits, as the engine does).
-  for (size_t b : discrete_ ? sampled_ : stateful_) {
-    const Context::Slot& s = ctx_->slot(b);
-    const auto add = [&](std::span<double> v, const char* kind) {
-      for (size_t i = 0; i < v.size(); ++i) {
-        state_ptr_.push_back(&v[i]);
-        state_block_.push_back(b);
-        state_names_.push_back(dg.block(b).name + kind + (v.size() == 1 ? "" : "[" + std::to_string(i) + "]"));
-      }
-    };
-    if (discrete_) add(s.io.z(), ".z");
-    add(s.io.x_mut(), ".x");
+  if (rates.size() > 1) {
+    std::string list;
+    for (const auto& [period, blocks] : rates) list += (list.empty() ? "" : "; ") + format_number(period) + " s (" + blocks + ")";
+    throw InputError(command_line(), "the diagram samples at " + std::to_string(rates.size()) + " rates: " + list +
+                                         "; linearize handles one rate: give the sampled blocks one sample_time");
   }
+  discrete_ = !sampled_.empty();
+  hybrid_ = discrete_ && !stateful_.empty();
+  // The state vector: the continuous states, then each sampled block's discrete states and the continuous
+  // ones it runs at its rate (forward Euler at its hits, as the engine does).
+  const auto add = [&](size_t b, std::span<double> v, const char* kind) {
+    for (size_t i = 0; i < v.size(); ++i) {
+      state_ptr_.push_back(&v[i]);
+      state_block_.push_back(b);
+      state_names_.push_back(dg.block(b).name + kind + (v.size() == 1 ? "" : "[" + std::to_string(i) + "]"));
+    }
+  };
+  for (size_t b : stateful_) add(b, ctx_->slot(b).io.x_mut(), ".x");
+  nc_ = static_cast<long>(state_ptr_.size());
+  for (size_t b : sampled_) add(b, ctx_->slot(b).io.z(), ".z"), add(b, ctx_->slot(b).io.x_mut(), ".x");
+  if (!discrete_) nc_ = 0;
+  // What a sampled loop's continuous part sees of the sampled blocks between hits: their outputs, held.
+  for (size_t b : sampled_) {
+    for (int p = 0; p < static_cast<int>(dg.output_names(b).size()); ++p) {
+      held_ports_.push_back({{b, static_cast<size_t>(p)}, nv_});
+      nv_ += dg.output_width(b, static_cast<size_t>(p));
+    }
+  }
+  if (!hybrid_) nc_ = 0, held_ports_.clear(), nv_ = 0;
   order_ = dg.order();
 
   // The operating point.
@@ -230,7 +247,10 @@ DiagramFunction::DiagramFunction(std::shared_ptr<const Diagram> d, const Lineari
     }
     chain_order_.push_back(e);
   }
-  if (discrete_) {
+  if (hybrid_) {
+    why_not_exact_ = "a sampled loop at T = " + format_number(period_) +
+                     " s: the hit and the continuous flow differenced, the flow discretised exactly by zero-order hold";
+  } else if (discrete_) {
     why_not_exact_ = "sampled blocks are differenced at their rate";
   } else if (o.force_differences) {
     why_not_exact_ = "asked for (--differences)";
@@ -243,9 +263,26 @@ void DiagramFunction::set_state(const Eigen::VectorXd& x) {
   for (size_t i = 0; i < state_ptr_.size(); ++i) *state_ptr_[i] = x[static_cast<long>(i)];
 }
 
-void DiagramFunction::outputs(bool major) {
+void DiagramFunction::outputs(bool major, const Eigen::VectorXd* held) {
   for (const OrderEntry& e : order_) {
     Context::Slot& s = ctx_->slot(e.block);
+    if (held && s.discrete) {
+      // Between hits a sampled block's outputs are what it gave at the last hit; readers see them plus
+      // the injections there (the inputs are held too).
+      for (const HeldPort& h : held_ports_) {
+        if (h.port.block != e.block) continue;
+        const auto out = s.io.out(static_cast<int>(h.port.port));
+        for (size_t i = 0; i < out.size(); ++i) out[i] = (*held)[h.begin + static_cast<long>(i)];
+      }
+      for (int k : special_of_[e.block]) {
+        Special& sp = special_[static_cast<size_t>(k)];
+        const auto out = s.io.out(static_cast<int>(sp.port.port));
+        std::copy(out.begin(), out.end(), sp.raw.begin());
+        if (sp.u_begin < 0) continue;
+        for (size_t i = 0; i < out.size(); ++i) out[i] += ufull_[sp.u_begin + static_cast<long>(i)];
+      }
+      continue;
+    }
     // A second pass of a block may leave an output as it was: it must find what its block computed there.
     for (int k : special_of_[e.block]) {
       const Special& sp = special_[static_cast<size_t>(k)];
@@ -275,23 +312,21 @@ Eigen::VectorXd DiagramFunction::full_u(const Eigen::VectorXd& u) const {
 }
 
 void DiagramFunction::eval(const Eigen::VectorXd& x, const Eigen::VectorXd& u, Eigen::VectorXd& f, Eigen::VectorXd& y) {
+  if (hybrid_) {
+    Eigen::VectorXd next, v, xdot;
+    hit(x, u, next, v, y);
+    flow(x, v, u, xdot);
+    f.resize(nx());
+    f << xdot, next;
+    return;
+  }
   set_state(x);
   ufull_ = full_u(u);
   outputs(false);
   f.resize(nx());
   long k = 0;
   if (discrete_) {
-    // One hit, as Engine::major takes it: the update, then forward Euler of the block's continuous states.
-    for (size_t b : sampled_) {
-      Context::Slot& s = ctx_->slot(b);
-      s.io.t = s.io.t_major = t_;
-      ctx_->block(b).update(s.io);
-      if (s.io.x().empty()) continue;
-      ctx_->block(b).derivatives(s.io);
-      const auto xs = s.io.x_mut();
-      const auto xd = s.io.xdot();
-      for (size_t i = 0; i < xs.size(); ++i) xs[i] += s.period * xd[i];
-    }
+    update_sampled();
     for (double* p : state_ptr_) f[k++] = *p;
     set_state(x);
   } else {
@@ -302,6 +337,24 @@ void DiagramFunction::eval(const Eigen::VectorXd& x, const Eigen::VectorXd& u, E
       for (double v : s.io.xdot()) f[k++] = v;
     }
   }
+  read_outputs(y);
+}
+
+void DiagramFunction::update_sampled() {
+  // One hit, as Engine::major takes it: the update, then forward Euler of the block's continuous states.
+  for (size_t b : sampled_) {
+    Context::Slot& s = ctx_->slot(b);
+    s.io.t = s.io.t_major = t_;
+    ctx_->block(b).update(s.io);
+    if (s.io.x().empty()) continue;
+    ctx_->block(b).derivatives(s.io);
+    const auto xs = s.io.x_mut();
+    const auto xd = s.io.xdot();
+    for (size_t i = 0; i < xs.size(); ++i) xs[i] += s.period * xd[i];
+  }
+}
+
+void DiagramFunction::read_outputs(Eigen::VectorXd& y) const {
   y.resize(ny());
   for (size_t r = 0; r < y_src_.size(); ++r) {
     const auto& [port, e] = y_src_[r];
@@ -314,6 +367,106 @@ void DiagramFunction::eval(const Eigen::VectorXd& x, const Eigen::VectorXd& u, E
   }
 }
 
+void DiagramFunction::hit(const Eigen::VectorXd& x, const Eigen::VectorXd& u, Eigen::VectorXd& next, Eigen::VectorXd& v,
+                          Eigen::VectorXd& y) {
+  set_state(x);
+  ufull_ = full_u(u);
+  outputs(false);
+  read_outputs(y);
+  v.resize(nv_);
+  for (const HeldPort& h : held_ports_) {
+    const auto out = ctx_->slot(h.port.block).io.out(static_cast<int>(h.port.port));
+    for (size_t i = 0; i < out.size(); ++i) v[h.begin + static_cast<long>(i)] = out[i];
+    for (int k : special_of_[h.port.block]) {  // what readers see, less the injection (held with u)
+      const Special& sp = special_[static_cast<size_t>(k)];
+      if (sp.port.port != h.port.port || sp.u_begin < 0) continue;
+      for (size_t i = 0; i < out.size(); ++i) v[h.begin + static_cast<long>(i)] -= ufull_[sp.u_begin + static_cast<long>(i)];
+    }
+  }
+  update_sampled();
+  next.resize(nx() - nc_);
+  for (long i = nc_; i < nx(); ++i) next[i - nc_] = *state_ptr_[static_cast<size_t>(i)];
+  set_state(x);
+}
+
+void DiagramFunction::flow(const Eigen::VectorXd& x, const Eigen::VectorXd& v, const Eigen::VectorXd& u, Eigen::VectorXd& xdot) {
+  set_state(x);
+  ufull_ = full_u(u);
+  outputs(false, &v);
+  xdot.resize(nc_);
+  long k = 0;
+  for (size_t b : stateful_) {
+    Context::Slot& s = ctx_->slot(b);
+    s.io.t = s.io.t_major = t_;
+    ctx_->block(b).derivatives(s.io);
+    for (double d : s.io.xdot()) xdot[k++] = d;
+  }
+}
+
+void DiagramFunction::linearize_hybrid(const Eigen::VectorXd& x, const Eigen::VectorXd& u, LinearModel& m) {
+  const long n = nx(), nd = n - nc_, nu_ = nu(), nyl = ny();
+  // The hit: (x, u) -> (sampled x[k+1], held v, y); the flow: (continuous x, v, u) -> x'.
+  Eigen::MatrixXd Hx(nd + nv_ + nyl, n), Hu(nd + nv_ + nyl, nu_), Fx(nc_, nc_), Fv(nc_, nv_), Fu(nc_, nu_);
+  Eigen::VectorXd a, b, c, a2, v0, y0, next0;
+  const auto stacked = [&](const Eigen::VectorXd& xs, const Eigen::VectorXd& us) {
+    hit(xs, us, a, b, c);
+    Eigen::VectorXd r(nd + nv_ + nyl);
+    r << a, b, c;
+    return r;
+  };
+  const auto h_of = [&](double value) { return o_.step * std::max(1.0, std::abs(value)); };
+  for (long j = 0; j < n; ++j) {
+    Eigen::VectorXd xp = x, xm = x;
+    const double h = h_of(x[j]);
+    xp[j] += h, xm[j] -= h;
+    Hx.col(j) = (stacked(xp, u) - stacked(xm, u)) / (2 * h);
+  }
+  for (long j = 0; j < nu_; ++j) {
+    Eigen::VectorXd up = u, um = u;
+    const double h = h_of(u[j]);
+    up[j] += h, um[j] -= h;
+    Hu.col(j) = (stacked(x, up) - stacked(x, um)) / (2 * h);
+  }
+  hit(x, u, next0, v0, y0);
+  for (long j = 0; j < nc_; ++j) {
+    Eigen::VectorXd xp = x, xm = x;
+    const double h = h_of(x[j]);
+    xp[j] += h, xm[j] -= h;
+    flow(xp, v0, u, a), flow(xm, v0, u, a2);
+    Fx.col(j) = (a - a2) / (2 * h);
+  }
+  for (long j = 0; j < nv_; ++j) {
+    Eigen::VectorXd vp = v0, vm = v0;
+    const double h = h_of(v0[j]);
+    vp[j] += h, vm[j] -= h;
+    flow(x, vp, u, a), flow(x, vm, u, a2);
+    Fv.col(j) = (a - a2) / (2 * h);
+  }
+  for (long j = 0; j < nu_; ++j) {
+    Eigen::VectorXd up = u, um = u;
+    const double h = h_of(u[j]);
+    up[j] += h, um[j] -= h;
+    flow(x, v0, up, a), flow(x, v0, um, a2);
+    Fu.col(j) = (a - a2) / (2 * h);
+  }
+  Eigen::MatrixXd Fin(nc_, nv_ + nu_);
+  Fin << Fv, Fu;
+  Eigen::MatrixXd Phi, Gamma;
+  zero_order_hold(Fx, Fin, period_, Phi, Gamma);
+  const Eigen::MatrixXd Gv = Gamma.leftCols(nv_), Gu = Gamma.rightCols(nu_);
+  // x_c[k+1] = Phi x_c + Gv v + Gu u, with v = Vx x + Vu u from the hit.
+  const auto Vx = Hx.middleRows(nd, nv_), Vu = Hu.middleRows(nd, nv_);
+  m.A.topRows(nc_) = Gv * Vx;
+  m.A.topLeftCorner(nc_, nc_) += Phi;
+  m.B.topRows(nc_) = Gv * Vu + Gu;
+  m.A.bottomRows(nd) = Hx.topRows(nd);
+  m.B.bottomRows(nd) = Hu.topRows(nd);
+  m.C = Hx.bottomRows(nyl);
+  m.D = Hu.bottomRows(nyl);
+  flow(x, v0, u, a);
+  hit(x, u, next0, v0, y0);  // leaves the diagram at the point
+}
+
 LinearModel DiagramFunction::linearize(const Eigen::VectorXd& x, const Eigen::VectorXd& u, bool reduce) {
   LinearModel m;
   m.states = state_names_, m.inputs = u_names_, m.outputs = y_names_;
@@ -323,7 +476,11 @@ LinearModel DiagramFunction::linearize(const Eigen::VectorXd& x, const Eigen::Ve
   m.A.setZero(nxl, nxl), m.B.setZero(nxl, nul), m.C.setZero(nyl, nxl), m.D.setZero(nyl, nul);
   const long long before = evaluations_;
   Eigen::VectorXd f, y;
-  if (exact_) {
+  if (hybrid_) {
+    linearize_hybrid(x, u, m);
+    m.method = "central differences";
+    m.method_note = why_not_exact_ + "; step " + format_number(o_.step) + " * max(1, |value|)";
+  } else if (exact_) {
     eval(x, u, f, y);
     chain_.compute(*ctx_, t_, t_);
     const auto nxs = static_cast<size_t>(nxl);

@@ -36,7 +36,14 @@ struct LinearizeOptions {
 };
 
 // f(x, u) of one diagram, for the linearisation and the trim. Throws InputError for points that make no
-// sense and for what it cannot linearise (mixed continuous and sampled states, several rates).
+// sense and for what it cannot linearise (several sample rates or offsets, memory blocks).
+//
+// A sampled loop - continuous blocks and sampled blocks of one rate T - is modelled at its sample hits,
+// as the engine runs it: at a hit the outputs are computed and the sampled blocks update; in between the
+// continuous blocks integrate with the sampled blocks' outputs held (zero-order hold). Its model is
+// discrete, x = [continuous; sampled] at the hits: the continuous part's A and B, from the held outputs
+// and the inputs, are discretised exactly by zero-order hold at T (design/sampling.hpp) and combined with
+// the hit's partials.
 class DiagramFunction {
  public:
   DiagramFunction(std::shared_ptr<const Diagram> d, const LinearizeOptions& o, const SolverSpec& solver);
@@ -45,6 +52,7 @@ class DiagramFunction {
   int nu() const { return static_cast<int>(u_names_.size()); }
   int ny() const { return static_cast<int>(y_names_.size()); }
   double sample_time() const { return period_; }
+  bool hybrid() const { return hybrid_; }  // continuous and sampled states
   double t() const { return t_; }
   const std::vector<std::string>& state_names() const { return state_names_; }
   const std::vector<std::string>& u_names() const { return u_names_; }
@@ -54,6 +62,7 @@ class DiagramFunction {
   Context& context() { return *ctx_; }
 
   // x' (continuous) or x[k+1] (sampled) into f, the --out elements into y, at states x and --in offsets u.
+  // A sampled loop: the sampled states' x[k+1] and the continuous states' x' just after the hit.
   void eval(const Eigen::VectorXd& x, const Eigen::VectorXd& u, Eigen::VectorXd& f, Eigen::VectorXd& y);
   // The model at (x, u): exact where the blocks allow, else central differences. `reduce`: a sampled model
   // without the states that are no part of its dynamics (design/linearize.cpp); trim needs them all.
@@ -72,7 +81,16 @@ class DiagramFunction {
     std::vector<double> raw;     // what its block computed last
   };
   void set_state(const Eigen::VectorXd& x);
-  void outputs(bool major);
+  // Every block's outputs; with `held`, the sampled blocks' outputs are not computed but held at it (the
+  // values between hits of a sampled loop, injections not included).
+  void outputs(bool major, const Eigen::VectorXd* held = nullptr);
+  // A sampled loop's hit: the sampled states' next values, the held outputs, the --out elements.
+  void hit(const Eigen::VectorXd& x, const Eigen::VectorXd& u, Eigen::VectorXd& next, Eigen::VectorXd& v, Eigen::VectorXd& y);
+  // Its continuous states' derivatives between hits, with the sampled outputs held at v.
+  void flow(const Eigen::VectorXd& x, const Eigen::VectorXd& v, const Eigen::VectorXd& u, Eigen::VectorXd& xdot);
+  void update_sampled();
+  void read_outputs(Eigen::VectorXd& y) const;
+  void linearize_hybrid(const Eigen::VectorXd& x, const Eigen::VectorXd& u, LinearModel& m);
   Eigen::VectorXd full_u(const Eigen::VectorXd& u) const;
 
   std::shared_ptr<const Diagram> d_;
@@ -90,8 +108,15 @@ class DiagramFunction {
   std::vector<double*> state_ptr_;   // each state element in the Context
   std::vector<size_t> state_block_;  // its block
   Eigen::VectorXd x0_, ufull_;
-  bool discrete_ = false;
-  double period_ = 0, t_ = 0;
+  bool discrete_ = false, hybrid_ = false;
+  double period_ = 0, offset_ = 0, t_ = 0;
+  long nc_ = 0;  // a sampled loop's continuous states, first in x
+  struct HeldPort {
+    OutputRef port;
+    long begin;  // in v
+  };
+  std::vector<HeldPort> held_ports_;  // a sampled loop: every output port of its sampled blocks
+  long nv_ = 0;
   long long evaluations_ = 0;
   ChainRule chain_;
   bool exact_ = false;

@@ -80,6 +80,9 @@ TrimResult trim(std::shared_ptr<const Diagram> d, const TrimOptions& o) {
     }
   }
   DiagramFunction f(d, lo, d->solver());
+  if (f.hybrid())
+    throw InputError({"<command line>", 0, 0}, "trim of a sampled loop (continuous and sampled states) is not supported: "
+                                               "take the operating point of a simulation with --at T");
   const long nx = f.nx(), nu = f.nu(), ny = f.ny();
   std::vector<char> free_x(static_cast<size_t>(nx), state_frees.empty() ? 1 : 0);
   for (const std::string& s : state_frees) select_states(s, f.state_names(), free_x);
