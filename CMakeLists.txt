@@ -154,7 +154,7 @@ blocksim_library(blocksim_scheduler scheduler blocksim_blocks ${BLOCKSIM_YAML_CP
                  PkgConfig::HDF5 PkgConfig::MATIO PkgConfig::ZLIB)  # the engine, and the scope logs' formats
 blocksim_library(blocksim_analysis analysis blocksim_util blocksim_fftw)  # metrics, FFT, plots of CSV tables
 target_include_directories(blocksim_analysis PRIVATE ${BLOCKSIM_FFTW_INCLUDE})
-blocksim_library(blocksim_tuning tuning blocksim_scheduler blocksim_analysis Threads::Threads)  # PSO, tune, sweep
+blocksim_library(blocksim_tuning tuning blocksim_scheduler blocksim_analysis blocksim_design Threads::Threads)  # PSO, tune, sweep
 blocksim_library(blocksim_design design blocksim_scheduler)  # linearise, Bode, margins
 
 # Eigen and yaml-cpp are parsed once per library instead of once per file.

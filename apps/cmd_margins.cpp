@@ -51,7 +51,9 @@ void add_margins_command(CLI::App& app, int& status) {
       std::cout << "sample_time: " << num(m.sample_time) << "\n";
       std::cout << "gain_margin: " << num(g.gain_margin) << "\ngain_margin_db: " << num(g.gain_margin_db)
                 << "\nphase_crossover_rad_s: " << num(g.phase_crossover) << "\nphase_margin_deg: " << num(g.phase_margin)
-                << "\ngain_crossover_rad_s: " << num(g.gain_crossover) << "\ndelay_margin_s: " << num(g.delay_margin) << "\n";
+                << "\ngain_crossover_rad_s: " << num(g.gain_crossover) << "\ndelay_margin_s: " << num(g.delay_margin)
+                << "\nupper_gain_margin_db: " << num(g.upper_gain_margin_db)
+                << "\nupper_phase_crossover_rad_s: " << num(g.upper_phase_crossover) << "\n";
       std::cout << "method: " << m.method << "\n";
       if (*with_poles) std::cout << "poles:" << roots(design::poles(m)) << "zeros:" << roots(design::zeros(m));
       return 0;

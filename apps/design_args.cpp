@@ -23,6 +23,7 @@ void add_linearize_options(CLI::App& cmd, LinearizeArgs& a, bool loop) {
   cmd.add_flag("--differences", a.o.force_differences, "Central differences even where the blocks give partials");
   cmd.add_flag("--continuous", a.continuous,
                "A sampled model's continuous equivalent (inverse zero-order hold) instead of its z-domain model");
+  cmd.add_option("--params", a.diagram.params_file, "Parameter file (a tuned best.yaml), before --set");
   cmd.add_option("--set", a.diagram.sets, "Override a parameter: NAME=VALUE or BLOCK.PARAM=VALUE");
 }
 

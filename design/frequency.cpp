@@ -71,7 +71,13 @@ void default_range(const LinearModel& m, double& w_min, double& w_max) {
 }
 
 Margins margins(const LinearModel& m, double w_min, double w_max) {
-  Margins r{kInf, kInf, kNaN, kInf, kNaN, kInf};
+  Margins r{kInf, kInf, kNaN, kInf, kNaN, kInf, kInf, kNaN};
+  const auto phase_crossover = [&](double w, double gm) {
+    const double db = 20 * std::log10(gm);
+    if (!std::isfinite(r.gain_margin_db) || std::abs(db) < std::abs(r.gain_margin_db))
+      r.gain_margin = gm, r.gain_margin_db = db, r.phase_crossover = w;
+    if (db > 0 && db < r.upper_gain_margin_db) r.upper_gain_margin_db = db, r.upper_phase_crossover = w;
+  };
   const int n = 4000;
   const auto wk = [&](int k) { return w_min * std::pow(w_max / w_min, static_cast<double>(k) / (n - 1)); };
   const auto gain = [&](double w) { return std::abs(response(m, w)) - 1; };
@@ -91,11 +97,7 @@ Margins margins(const LinearModel& m, double w_min, double w_max) {
     if ((i0 > 0) != (i1 > 0)) {
       const double w = locate(imag, a, b);
       const std::complex<double> l = response(m, w);
-      if (l.real() < 0) {
-        const double gm = 1 / std::abs(l), db = 20 * std::log10(gm);
-        if (!std::isfinite(r.gain_margin_db) || std::abs(db) < std::abs(r.gain_margin_db))
-          r.gain_margin = gm, r.gain_margin_db = db, r.phase_crossover = w;
-      }
+      if (l.real() < 0) phase_crossover(w, 1 / std::abs(l));
     }
     g0 = g1, i0 = i1;
   }
@@ -104,11 +106,7 @@ Margins margins(const LinearModel& m, double w_min, double w_max) {
   if (m.sample_time > 0 && w_max >= std::numbers::pi / m.sample_time * (1 - 1e-6)) {
     const double w = std::numbers::pi / m.sample_time;
     const std::complex<double> l = response(m, w);
-    if (l.real() < 0 && std::abs(l.imag()) <= 1e-9 * std::abs(l)) {
-      const double gm = 1 / std::abs(l), db = 20 * std::log10(gm);
-      if (!std::isfinite(r.gain_margin_db) || std::abs(db) < std::abs(r.gain_margin_db))
-        r.gain_margin = gm, r.gain_margin_db = db, r.phase_crossover = w;
-    }
+    if (l.real() < 0 && std::abs(l.imag()) <= 1e-9 * std::abs(l)) phase_crossover(w, 1 / std::abs(l));
   }
   return r;
 }

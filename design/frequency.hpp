@@ -24,6 +24,11 @@ struct Margins {
   double phase_margin = 0;     // deg, 180 + arg L at the gain crossover (infinity: |L| never crosses 1)
   double gain_crossover = 0;   // rad/s (NaN: none)
   double delay_margin = 0;     // s: phase margin / gain crossover (infinity: no crossover)
+  // The smallest gain margin above 0 dB, and where: how far the gain may rise. A conditionally stable loop
+  // (integral action on an inertia: arg L -> -270 deg as w -> 0) also crosses -180 deg far below its
+  // bandwidth with |L| >> 1, a gain margin of many negative dB that `gain_margin` may report.
+  double upper_gain_margin_db = 0;  // infinity: none
+  double upper_phase_crossover = 0;  // rad/s (NaN: none)
 };
 // Of the loop L closed as L / (1 + L), searched over [w_min, w_max]: each margin is the smallest of its
 // crossovers (MATLAB's `margin`), every crossover located by bisection to 1e-15 relative in w.

@@ -248,8 +248,34 @@ DiagramFunction::DiagramFunction(std::shared_ptr<const Diagram> d, const Lineari
     chain_order_.push_back(e);
   }
   if (hybrid_) {
-    why_not_exact_ = "a sampled loop at T = " + format_number(period_) +
-                     " s: the hit and the continuous flow differenced, the flow discretised exactly by zero-order hold";
+    // The flow's partials: the sampled blocks frozen, their outputs held and injected (the columns of v),
+    // then the --in ports that are not theirs.
+    ChainPoints flow;
+    for (const HeldPort& h : held_ports_) flow.inject.push_back(h.port), flow.hold.push_back(h.port);
+    for (size_t b : sampled_) flow.frozen.push_back(b);
+    for (const OutputRef& p : opens) flow.hold.push_back(p);
+    std::vector<long> col_of(special_.size(), -1);
+    long next = nc_ + nv_;
+    for (size_t k = 0; k < special_.size(); ++k) {
+      const Special& sp = special_[k];
+      if (sp.u_begin < 0) continue;
+      for (const HeldPort& h : held_ports_) {
+        if (h.port.block == sp.port.block && h.port.port == sp.port.port) col_of[k] = nc_ + h.begin;
+      }
+      if (col_of[k] < 0) col_of[k] = next, next += dg.output_width(sp.port.block, sp.port.port), flow.inject.push_back(sp.port);
+    }
+    for (long c : u_cols_) {
+      for (size_t k = 0; k < special_.size(); ++k) {
+        const Special& sp = special_[k];
+        const long w = dg.output_width(sp.port.block, sp.port.port);
+        if (sp.u_begin >= 0 && c >= sp.u_begin && c < sp.u_begin + w) flow_u_col_.push_back(static_cast<size_t>(col_of[k] + c - sp.u_begin));
+      }
+    }
+    std::string why;
+    flow_exact_ = !o.force_differences && flow_chain_.set_up(*ctx_, chain_order_, flow, why);
+    why_not_exact_ = "a sampled loop at T = " + format_number(period_) + " s: the hit differenced, the continuous flow " +
+                     (flow_exact_ ? std::string("by the blocks' partials") : "differenced (" + (o.force_differences ? std::string("asked for") : why) + ")") +
+                     " and discretised exactly by zero-order hold";
   } else if (discrete_) {
     why_not_exact_ = "sampled blocks are differenced at their rate";
   } else if (o.force_differences) {
@@ -428,21 +454,32 @@ void DiagramFunction::linearize_hybrid(const Eigen::VectorXd& x, const Eigen::Ve
     Hu.col(j) = (stacked(x, up) - stacked(x, um)) / (2 * h);
   }
   hit(x, u, next0, v0, y0);
-  for (long j = 0; j < nc_; ++j) {
+  if (flow_exact_) {
+    flow(x, v0, u, a);
+    flow_chain_.compute(*ctx_, t_, t_);
+    for (long r = 0; r < nc_; ++r) {
+      size_t lo = 0, hi = 0;
+      const double* row = flow_chain_.xdot_row(static_cast<size_t>(r), lo, hi);
+      for (long c2 = 0; c2 < nc_; ++c2) Fx(r, c2) = row[c2];
+      for (long j = 0; j < nv_; ++j) Fv(r, j) = row[nc_ + j];
+      for (long j = 0; j < nu_; ++j) Fu(r, j) = row[flow_u_col_[static_cast<size_t>(j)]];
+    }
+  }
+  for (long j = 0; j < nc_ && !flow_exact_; ++j) {
     Eigen::VectorXd xp = x, xm = x;
     const double h = h_of(x[j]);
     xp[j] += h, xm[j] -= h;
     flow(xp, v0, u, a), flow(xm, v0, u, a2);
     Fx.col(j) = (a - a2) / (2 * h);
   }
-  for (long j = 0; j < nv_; ++j) {
+  for (long j = 0; j < nv_ && !flow_exact_; ++j) {
     Eigen::VectorXd vp = v0, vm = v0;
     const double h = h_of(v0[j]);
     vp[j] += h, vm[j] -= h;
     flow(x, vp, u, a), flow(x, vm, u, a2);
     Fv.col(j) = (a - a2) / (2 * h);
   }
-  for (long j = 0; j < nu_; ++j) {
+  for (long j = 0; j < nu_ && !flow_exact_; ++j) {
     Eigen::VectorXd up = u, um = u;
     const double h = h_of(u[j]);
     up[j] += h, um[j] -= h;
@@ -478,7 +515,7 @@ LinearModel DiagramFunction::linearize(const Eigen::VectorXd& x, const Eigen::Ve
   Eigen::VectorXd f, y;
   if (hybrid_) {
     linearize_hybrid(x, u, m);
-    m.method = "central differences";
+    m.method = flow_exact_ ? "exact flow, differenced hit" : "central differences";
     m.method_note = why_not_exact_ + "; step " + format_number(o_.step) + " * max(1, |value|)";
   } else if (exact_) {
     eval(x, u, f, y);

@@ -118,8 +118,9 @@ class DiagramFunction {
   std::vector<HeldPort> held_ports_;  // a sampled loop: every output port of its sampled blocks
   long nv_ = 0;
   long long evaluations_ = 0;
-  ChainRule chain_;
-  bool exact_ = false;
+  ChainRule chain_, flow_chain_;  // flow_chain_: a sampled loop's flow, d x' / d (x, v, u)
+  std::vector<size_t> flow_u_col_;  // each selected --in element's column there
+  bool exact_ = false, flow_exact_ = false;
   std::string why_not_exact_;
 };
 

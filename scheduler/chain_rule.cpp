@@ -40,6 +40,8 @@ bool ChainRule::set_up(Context& c, const std::vector<OrderEntry>& order, const C
     cols_ += static_cast<size_t>(d.compiled(p.block).out_w[p.port]);
   }
   for (const OutputRef& p : points.hold) held[p.block][p.port] = 1;
+  std::vector<char> frozen(n, 0);
+  for (size_t b : points.frozen) frozen[b] = 1;
   // dep: the block's outputs may depend on the states or an injection (it has states, or a feedthrough
   // input reads such a signal). Sources, and blocks that read only them, and whatever reads states only
   // through non-feedthrough inputs without states of its own contribute nothing.
@@ -57,6 +59,7 @@ bool ChainRule::set_up(Context& c, const std::vector<OrderEntry>& order, const C
     const auto& ports = blk.input_ports();
     for (size_t i = 0; i < ports.size(); ++i)
       dv = dv || (ports[i].feedthrough && signal_dep(d.compiled(b).sources[i]));
+    if (frozen[b] != 0) dv = false;
     const bool injects = std::any_of(inject_col[b].begin(), inject_col[b].end(),
                                      [](size_t col) { return col != kNoSeed; });
     if (!dv && !injects) continue;

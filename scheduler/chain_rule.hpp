@@ -15,8 +15,11 @@ namespace blocksim {
 // one column per element added after the states (in the order given): the linear model's inputs. A held
 // port's readers see a constant (a loop opening: d/d(x, u) is zero, plus its injection if it has one). A
 // tapped port's rows are those of what its block computes, before holding or injecting: the model's outputs.
+// A frozen block's outputs are constants (a sampled block between its hits): its partials are not asked for,
+// and its outputs depend on nothing but the injections there.
 struct ChainPoints {
   std::vector<OutputRef> inject, hold, taps;
+  std::vector<size_t> frozen;
 };
 
 class ChainRule {

@@ -373,6 +373,26 @@ std::string study_report(const StudyResults& r) {
     s += note(r, "tracking");
   }
 
+  // ---- margins ----
+  bool any_margins = false;
+  for (const auto& e : r.controllers) any_margins = any_margins || !e.margins.empty();
+  if (any_margins) {
+    s += "## Loop margins\n\nEach joint's loop opened at " + r.margins_loop +
+         " (the others closed), linearised about each pose with the tuned parameters (" + r.margins_assumptions +
+         "): a sampled model at the controller's rate, its margins over 0 to the Nyquist frequency "
+         "(`blocksim margins`; the gain margin is the upper one, how far the loop gain may rise).\n\n| controller | pose | link | gain margin (dB) | at (rad/s) | phase margin (deg) | "
+         "at (rad/s) | delay margin (ms) | closed loop max \\|z\\| |\n|---|---|---:|---:|---:|---:|---:|---:|---:|\n";
+    const auto cell = [](double v) { return std::isnan(v) ? std::string("–") : std::isinf(v) ? std::string("∞") : fmt("%.4g", v); };
+    for (const auto& e : r.controllers)
+      for (const LoopMargins& l : e.margins)
+        s += "| " + e.name + " | " + l.pose + " | " + std::to_string(l.link) + " | " + cell(l.gain_margin_db) + " | " +
+             cell(l.phase_crossover) + " | " + cell(l.phase_margin_deg) + " | " + cell(l.gain_crossover) + " | " +
+             cell(1000 * l.delay_margin_s) + " | " + fmt("%.7g", l.closed_loop_radius) + " |\n";
+    s += "\n";
+    for (const auto& f : r.margins_figures) s += "![](" + f + ")\n\n";
+    s += note(r, "margins");
+  }
+
   s += note(r, "end");
 
   // ---- figures ----

@@ -53,6 +53,13 @@ struct TrackingLink {  // a controller following the smooth reference, on one li
   std::optional<double> tau_limit_nm;
 };
 
+struct LoopMargins {  // one joint's loop about one pose (design::Margins)
+  std::string pose;
+  int link = 0;
+  double gain_margin_db = 0, phase_crossover = 0, phase_margin_deg = 0, gain_crossover = 0, delay_margin_s = 0;
+  double closed_loop_radius = 0;  // the largest |z| of the closed loop's poles (< 1: stable)
+};
+
 struct EntryResult {
   std::string name, id;
   std::vector<LinkResult> links;  // controllers only; one per link
@@ -60,6 +67,7 @@ struct EntryResult {
   std::optional<SweepTable> sweep;
   std::vector<AxisResult> cartesian;
   std::vector<TrackingLink> tracking;  // one per link, when the study has a tracking experiment
+  std::vector<LoopMargins> margins;    // per pose and link, for the controllers the margins section names
 };
 
 struct LinkBound {
@@ -95,6 +103,8 @@ struct StudyResults {
   std::vector<std::string> figures;                                // pictures, one per row, in order
   std::vector<std::pair<std::string, std::string>> diagram_links;  // file, caption
   std::vector<std::string> tracking_figures;                       // in the tracking section
+  std::vector<std::string> margins_figures;                        // in the margins section
+  std::string margins_loop, margins_assumptions;                   // the opening, the study's `set`
   double tune_seconds = 0, total_seconds = 0;
 };
 

@@ -1,5 +1,6 @@
 #include "tuning/study_spec.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <set>
@@ -10,7 +11,7 @@
 namespace blocksim::tuning {
 
 const std::vector<std::string> kNoteSections = {"links",      "parameters", "worse",    "ordering",
-                                                "robustness", "cartesian",  "tracking", "end"};
+                                                "robustness", "cartesian",  "tracking", "margins", "end"};
 
 std::string expand(const std::string& text, int link, const std::string& id) {
   std::string out;
@@ -50,7 +51,7 @@ class Parser {
     require_map(root, file_, "a study file");
     check_keys(root, file_,
                {"study", "title", "setup", "notes", "links", "reference", "controllers", "yardsticks",
-                "signals", "torque_limit", "chattering", "lower_bound", "cartesian", "tracking", "robustness",
+                "signals", "torque_limit", "chattering", "lower_bound", "cartesian", "tracking", "margins", "robustness",
                 "figures", "quick", "description"},
                "a study file");
     const SourceLoc top = s_.root_loc;
@@ -90,6 +91,7 @@ class Parser {
     if (root["lower_bound"]) parse_lower_bound(root["lower_bound"]);
     if (root["cartesian"]) parse_cartesian(root["cartesian"]);
     if (root["tracking"]) parse_tracking(root["tracking"]);
+    if (root["margins"]) parse_margins(root["margins"]);
     if (root["robustness"]) parse_robustness(root["robustness"]);
     set_figure_defaults();
     if (root["figures"]) parse_figures(root["figures"]);
@@ -330,6 +332,40 @@ class Parser {
     t.figure = {true, "tracking_error.png", "Tracking a smooth reference: errors", "", "", "", {}, {}, false};
     if (n["figure"]) figure(n["figure"], "the tracking figure", t.figure, true);
     s_.tracking = std::move(t);
+  }
+
+  void parse_margins(const YAML::Node& n) {
+    require_map(n, file_, "margins");
+    check_keys(n, file_, {"loop", "set", "poses", "controllers", "figure"}, "margins");
+    StudyMargins m;
+    m.loc = loc(n);
+    for (const char* key : {"loop", "poses", "controllers"})
+      if (!n[key]) throw InputError(m.loc, std::string("margins needs '") + key + "'");
+    m.loop = str(n["loop"], "loop");
+    if (n["set"]) m.set = strings(n["set"], "set");
+    const YAML::Node poses = n["poses"];
+    if (!poses.IsSequence() || poses.size() == 0)
+      throw InputError(loc(poses), "margins poses must be a list of {name, at, set}");
+    for (const auto& p : poses) {
+      require_map(p, file_, "a pose");
+      check_keys(p, file_, {"name", "at", "set"}, "a pose");
+      StudyPose pose;
+      if (!p["name"] || !p["at"]) throw InputError(loc(p), "a pose needs 'name' and 'at'");
+      pose.name = str(p["name"], "name");
+      pose.at = number(p["at"], "at");
+      if (!(pose.at >= 0)) throw InputError(loc(p["at"]), "a pose's 'at' must be >= 0");
+      if (p["set"]) pose.set = strings(p["set"], "set");
+      m.poses.push_back(std::move(pose));
+    }
+    m.controllers = strings(n["controllers"], "controllers");
+    for (std::size_t k = 0; k < m.controllers.size(); ++k) {
+      const bool known = std::any_of(s_.controllers.begin(), s_.controllers.end(),
+                                     [&](const StudyEntry& e) { return e.name == m.controllers[k]; });
+      if (!known) throw InputError(loc(n["controllers"][k]), "margins: no controller named '" + m.controllers[k] + "'");
+    }
+    m.figure = {true, "margins_bode.png", "Loop transfer of each joint, opened at the drive torque", "", "", "", {}, {}, false};
+    if (n["figure"]) figure(n["figure"], "the margins figure", m.figure, false);
+    s_.margins = std::move(m);
   }
 
   // A diagram path that may hold {id}: resolved against the study file, and each controller's file found.

@@ -78,6 +78,23 @@ struct StudyTracking {
   SourceLoc loc;
 };
 
+// Each linear controller's loops linearised about poses (`blocksim margins` per link): the loop opened at
+// element i-1 of `loop` for link i, the diagram with its tuned parameters, then `set`, then the pose's own.
+struct StudyPose {
+  std::string name;
+  double at = 0;                 // linearised at the state a simulation reaches at this time
+  std::vector<std::string> set;  // NAME=VALUE or BLOCK.PARAM=VALUE
+};
+struct StudyMargins {
+  std::string loop;               // block.port
+  std::vector<std::string> set;   // for every pose: what the linear model leaves out (encoders' rounding, ...)
+  std::vector<StudyPose> poses;
+  std::vector<std::string> controllers;  // names of those whose law is linear about the poses; the note says why
+                                         // the others are left out
+  StudyFigure figure;                    // Bode of every loop at the last pose
+  SourceLoc loc;
+};
+
 struct StudyRobustness {
   std::vector<std::string> terms;  // sweep.csv term columns shown; empty: all of the first sweep's terms
   std::map<std::string, std::string> labels;  // axis or term name -> heading
@@ -98,6 +115,7 @@ struct StudySpec {
   std::optional<StudyLowerBound> lower_bound;
   std::optional<StudyCartesian> cartesian;
   std::optional<StudyTracking> tracking;
+  std::optional<StudyMargins> margins;
   StudyRobustness robustness;
   StudyFigure step, torque_fig, error_fig, convergence;
   std::vector<StudyDiagramFigure> diagrams;

@@ -62,6 +62,30 @@ tracking:
   diagram: "real_arm/tracking_{id}.yaml"
   # No y label: the panels' fixed left margin holds tick labels such as -0.005 and no more.
   figure: {file: tracking_error.png, title: "Tracking a 2 s quintic: errors e = q_d - q (rad)"}
+# Each linear controller's joint loops, opened at the drive torque (after the computation delay), about the start
+# pose (q = 0, the reference held there, just after the first samples) and the end pose (the state at 10 s).
+margins:
+  loop: compute.y
+  # The linear model leaves out what has no derivative: the encoders' rounding (quantisation, treated as
+  # noise), and the drives' stick-slip mode (the branch taken: viscous friction). At both poses no drive
+  # saturates, so the limits ideal: true also drops do not act.
+  set: ["plant/arm.ideal=true", "plant/arm.stick_slip=false"]
+  poses:
+    - {name: start, at: 0.005, set: ["ref.final=[0, 0, 0]"]}
+    - {name: end, at: 10}
+  controllers: [PID-PSO, ISMC-PSO]
+  figure: {file: margins_bode.png, title: "Loop transfer L of each joint, opened at the drive torque"}
+notes:
+  margins: |
+    **What each law is, linearised.** PID is linear as it stands (its integral clamp does not act away from the
+    limits). ISMC inside its boundary layer (|s| < φ, sw(s) = s/φ; the tuned φ is about 1.5, and s = 0 at both
+    poses) is linear too: about a pose at rest, δτ = −M̂(q₀)(2Λ δė + Λ² δe) − (K/φ)(δė + 2Λ δe + Λ² ∫δe) + the
+    slopes of ĝ and F̂ — a PID per joint with K_p = M̂Λ² + 2ΛK/φ, K_d = 2M̂Λ + K/φ, K_i = Λ²K/φ (the M̂ terms couple
+    the joints), on the estimated rate. SMC is left out: it keeps the paper's sign switching (φ = 0), so it has
+    no linear region at all — about s = 0 it is a relay whose small-signal gain is unbounded, and gain and
+    phase margins are not defined for it (its linearisation by differences would report a loop gain of zero or
+    of 1/h, either meaningless). The delay margin is the extra loop delay, on top of the one-sample computation
+    delay already in the loop, that would bring the joint to the edge of instability.
 robustness:
   terms: [mse, overshoot, final_error, peak_torque, reversals]
   labels: {payload: "payload (kg)", friction_scale: "friction ×", dist: "disturbance (N m)", mse: MSE,

@@ -100,6 +100,7 @@ connections:
   EXPECT_NEAR(value("phase_margin_deg"), pm, 1e-9 * pm);
   EXPECT_NEAR(value("delay_margin_s"), pm * std::numbers::pi / 180 / wc, 1e-9);
   EXPECT_NEAR(value("gain_margin"), 2 / K, 1e-9 * 2 / K);
+  EXPECT_NEAR(value("upper_gain_margin_db"), 20 * std::log10(2 / K), 1e-9);
   EXPECT_NEAR(value("phase_crossover_rad_s"), std::numbers::pi / T, 1e-6);
 }
 

@@ -55,7 +55,10 @@ void measure_cartesian(StudyState& s, const StudyEntry& e);
 // run into tracking_dir(), its RMS and peak error and peak torque per link.
 void measure_tracking(StudyState& s, const StudyEntry& e);
 std::string tracking_dir(const StudyState& s, const StudyEntry& e);
-// All three for every controller; then the results' controllers and yardsticks, in order.
+// The margins section's loops of each controller it names (study_margins.cpp): s.entries[ID].margins,
+// DIR/runs/ID/margins/bode_POSE_linkI.csv at the last pose and the Bode figure (res.margins_figures).
+void measure_margins(StudyState& s);
+// All three for every controller, then the margins; then the results' controllers and yardsticks, in order.
 void measure_all(StudyState& s);
 
 // ---- figures (study_figures.cpp) ----

@@ -116,6 +116,7 @@ void measure_all(StudyState& s) {
     measure_cartesian(s, *e);
     measure_tracking(s, *e);
   }
+  measure_margins(s);
   for (const auto* e : s.controllers) s.res().controllers.push_back(s.entries[e->id]);
   for (const auto* e : s.yardsticks) s.res().yardsticks.push_back(s.entries[e->id]);
 }
