@@ -19,6 +19,7 @@ void add_convert_command(CLI::App& app, int& status);
 void add_linearize_command(CLI::App& app, int& status);
 void add_bode_command(CLI::App& app, int& status);
 void add_margins_command(CLI::App& app, int& status);
+void add_step_command(CLI::App& app, int& status);
 void add_trim_command(CLI::App& app, int& status);
 
 }  // namespace blocksim::apps

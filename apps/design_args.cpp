@@ -27,15 +27,19 @@ void add_linearize_options(CLI::App& cmd, LinearizeArgs& a, bool loop) {
   cmd.add_option("--set", a.diagram.sets, "Override a parameter: NAME=VALUE or BLOCK.PARAM=VALUE");
 }
 
-design::LinearModel linear_model(LinearizeArgs a, double& sign) {
+std::unique_ptr<design::DiagramFunction> diagram_function(LinearizeArgs a, double& sign) {
   sign = 1;
   if (!a.loop.empty()) {
     a.o.in.push_back(a.loop), a.o.out.push_back(a.loop), a.o.open.push_back(a.loop);
     sign = -1;
   }
   auto d = Diagram::load(a.diagram.path, overrides_of(a.diagram));
-  design::DiagramFunction f(d, a.o, d->solver());
-  design::LinearModel m = f.linearize(f.x0(), Eigen::VectorXd::Zero(f.nu()));
+  return std::make_unique<design::DiagramFunction>(d, a.o, d->solver());
+}
+
+design::LinearModel linear_model(LinearizeArgs a, double& sign) {
+  const auto f = diagram_function(a, sign);
+  design::LinearModel m = f->linearize(f->x0(), Eigen::VectorXd::Zero(f->nu()));
   if (sign < 0) m.C = -m.C, m.D = -m.D;
   if (a.continuous && m.sample_time > 0) m = design::to_continuous(m);
   return m;

@@ -17,6 +17,8 @@ struct LinearizeArgs {
 };
 
 void add_linearize_options(CLI::App& cmd, LinearizeArgs& a, bool loop);
+// The diagram as f(x, u) between the points (--loop: in, out and open there, `sign` -1).
+std::unique_ptr<design::DiagramFunction> diagram_function(LinearizeArgs a, double& sign);
 // The model between the points at the operating point; `sign` -1 when --loop asked for L = -T.
 design::LinearModel linear_model(LinearizeArgs a, double& sign);
 

@@ -49,6 +49,7 @@ int main(int argc, char** argv) {
   add_linearize_command(app, status);
   add_bode_command(app, status);
   add_margins_command(app, status);
+  add_step_command(app, status);
   add_trim_command(app, status);
   try {
     app.parse(argc, argv);

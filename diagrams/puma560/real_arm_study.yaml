@@ -78,14 +78,15 @@ margins:
 notes:
   margins: |
     **What each law is, linearised.** PID is linear as it stands (its integral clamp does not act away from the
-    limits). ISMC inside its boundary layer (|s| < φ, sw(s) = s/φ; the tuned φ is about 1.5, and s = 0 at both
-    poses) is linear too: about a pose at rest, δτ = −M̂(q₀)(2Λ δė + Λ² δe) − (K/φ)(δė + 2Λ δe + Λ² ∫δe) + the
+    limits). ISMC inside its boundary layer (|s| < φ, sw(s) = s/φ; the tuned φ is about 1.5, and at rest a
+    torque error d leaves s = φ d/K, inside the layer while |d| < K, 25–32 N m as tuned) is linear too: about a pose at rest, δτ = −M̂(q₀)(2Λ δė + Λ² δe) − (K/φ)(δė + 2Λ δe + Λ² ∫δe) + the
     slopes of ĝ and F̂ — a PID per joint with K_p = M̂Λ² + 2ΛK/φ, K_d = 2M̂Λ + K/φ, K_i = Λ²K/φ (the M̂ terms couple
     the joints), on the estimated rate. SMC is left out: it keeps the paper's sign switching (φ = 0), so it has
     no linear region at all — about s = 0 it is a relay whose small-signal gain is unbounded, and gain and
     phase margins are not defined for it (its linearisation by differences would report a loop gain of zero or
     of 1/h, either meaningless). The delay margin is the extra loop delay, on top of the one-sample computation
-    delay already in the loop, that would bring the joint to the edge of instability.
+    delay already in the loop, that would bring the joint to the edge of instability; the last column is the
+    closed loop's slowest pole (< 1: stable; the integrators' poles lie just inside the unit circle).
 robustness:
   terms: [mse, overshoot, final_error, peak_torque, reversals]
   labels: {payload: "payload (kg)", friction_scale: "friction ×", dist: "disturbance (N m)", mse: MSE,

@@ -1,7 +1,9 @@
 // The loop margins of the study (`margins:`): each named controller's diagram with its tuned parameters,
 // linearised about each pose with one joint's loop opened (design/linearize.hpp), its gain, phase and delay
 // margins (design/frequency.hpp), and a Bode figure of every loop at the last pose.
+#include <cmath>
 #include <filesystem>
+#include <numbers>
 #include <fstream>
 #include <sstream>
 
@@ -67,7 +69,17 @@ void measure_margins(StudyState& s) {
                              g.delay_margin, radius});
         if (k + 1 != spec.poses.size()) continue;
         // The last pose's Bode data: from a decade below the gain crossovers to Nyquist.
-        const design::BodeData b = design::bode(m, 1.0, hi, 400);
+        design::BodeData b = design::bode(m, 1.0, hi, 400);
+        // Unwrapped from its first frequency, a curve may sit a turn away from the others: shift it by whole
+        // turns so that its phase at the gain crossover lies in (-360, 0], where -180 + PM is read.
+        if (std::isfinite(g.gain_crossover)) {
+          const double at = std::arg(design::response(m, g.gain_crossover)) * 180 / std::numbers::pi;  // (-180, 180]
+          std::size_t j = 0;
+          while (j + 1 < b.w.size() && b.w[j] < g.gain_crossover) ++j;
+          const double want = at > 0 ? at - 360 : at;
+          const double turns = std::round((want - b.phase_deg[j]) / 360);
+          for (double& v : b.phase_deg) v += 360 * turns;
+        }
         const std::string csv = (dir / ("bode_" + pose.name + "_link" + std::to_string(i) + ".csv")).string();
         std::ofstream out(csv);
         out.precision(10);
@@ -75,8 +87,9 @@ void measure_margins(StudyState& s) {
         for (std::size_t j = 0; j < b.w.size(); ++j) out << b.w[j] << "," << b.magnitude_db[j] << "," << b.phase_deg[j] << "\n";
         ++colour;
         const std::string title = e->name + " link " + std::to_string(i);
-        mag.lines.push_back({.file = csv, .x_column = 0, .column = 1, .title = title, .colour = colour});
-        ph.lines.push_back({.file = csv, .x_column = 0, .column = 2, .colour = colour});
+        const bool dashed = e != s.controllers.front();  // one controller solid, the other dashed
+        mag.lines.push_back({.file = csv, .x_column = 0, .column = 1, .title = title, .colour = colour, .dashed = dashed});
+        ph.lines.push_back({.file = csv, .x_column = 0, .column = 2, .colour = colour, .dashed = dashed});
       }
     }
   }
