@@ -11,6 +11,7 @@
 #include "apps/design_args.hpp"
 #include "design/step.hpp"
 #include "util/input_error.hpp"
+#include "util/number_format.hpp"
 
 namespace blocksim::apps {
 
@@ -55,7 +56,7 @@ void add_step_command(CLI::App& app, int& status) {
       analysis::PlotSpec spec;
       spec.output = *png;
       spec.format = analysis::image_format_for(*png);
-      spec.title = "step of " + std::to_string(*amplitude) + " in " + m.inputs[0] + (m.inputs.size() > 1 ? " and the others" : "") +
+      spec.title = "step of " + format_number(*amplitude) + " in " + m.inputs[0] + (m.inputs.size() > 1 ? " and the others" : "") +
                    ": linear model (dashed) and diagram";
       spec.height = analysis::picture_height(static_cast<int>(m.outputs.size()));
       for (size_t r = 0; r < m.outputs.size(); ++r) {
