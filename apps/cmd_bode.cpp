@@ -1,6 +1,6 @@
-// blocksim bode DIAGRAM (--in P --out P | --loop P) [--w-min W --w-max W --points N] [--csv FILE] [-o FILE.png]:
-// magnitude (dB) and phase (deg) of the linear model between two signals (design/frequency.hpp), as CSV
-// and as a picture through gnuplot.
+// blocksim bode DIAGRAM (--in P… --out P… | --loop P) [--w-min W --w-max W --points N] [--csv FILE] [-o FILE.png]:
+// magnitude (dB) and phase (deg) of the linear model between signals (design/frequency.hpp), one curve per
+// input and output element pair, as CSV and as a picture through gnuplot.
 #include <cmath>
 #include <fstream>
 #include <iostream>
@@ -12,6 +12,7 @@
 #include "apps/design_args.hpp"
 #include "design/frequency.hpp"
 #include "util/input_error.hpp"
+#include "util/number_format.hpp"
 
 namespace blocksim::apps {
 
@@ -31,14 +32,28 @@ void add_bode_command(CLI::App& app, int& status) {
     status = guarded([&] {
       double sign = 1;
       const design::LinearModel m = linear_model(*a, sign);
-      check_siso(m, "bode");
       double lo = *w_min, hi = *w_max;
       frequency_range(m, lo, hi);
-      const design::BodeData b = design::bode(m, lo, hi, *points);
+      // One curve per input and output pair; a single pair keeps the plain three columns.
+      const bool siso = m.inputs.size() == 1 && m.outputs.size() == 1;
+      std::vector<design::BodeData> curves;
+      std::vector<std::string> labels;
+      for (size_t o = 0; o < m.outputs.size(); ++o)
+        for (size_t i = 0; i < m.inputs.size(); ++i) {
+          curves.push_back(design::bode(m, lo, hi, *points, static_cast<int>(o), static_cast<int>(i)));
+          labels.push_back(sign < 0 ? "L at " + m.inputs[i] : m.outputs[o] + " / " + m.inputs[i]);
+        }
+      if (curves.empty()) throw InputError({"<command line>", 0, 0}, "bode: the points give no input or no output");
       std::ostringstream text;
       text.precision(17);
-      text << "w_rad_s,magnitude_db,phase_deg\n";
-      for (size_t k = 0; k < b.w.size(); ++k) text << b.w[k] << "," << b.magnitude_db[k] << "," << b.phase_deg[k] << "\n";
+      text << "w_rad_s";
+      for (const auto& l : labels) text << (siso ? std::string(",magnitude_db,phase_deg") : "," + l + " magnitude_db," + l + " phase_deg");
+      text << "\n";
+      for (size_t k = 0; k < curves[0].w.size(); ++k) {
+        text << curves[0].w[k];
+        for (const auto& b : curves) text << "," << b.magnitude_db[k] << "," << b.phase_deg[k];
+        text << "\n";
+      }
       std::string csv_path = *csv;
       if (csv_path.empty() && !png->empty()) csv_path = png->substr(0, png->rfind('.')) + ".csv";
       if (csv_path.empty()) {
@@ -52,17 +67,20 @@ void add_bode_command(CLI::App& app, int& status) {
       analysis::PlotSpec spec;
       spec.output = *png;
       spec.format = analysis::image_format_for(*png);
-      spec.title = (sign < 0 ? "loop transfer at " + m.inputs[0] : m.outputs[0] + " / " + m.inputs[0]) +
-                   (m.sample_time > 0 ? " (sampled, T = " + std::to_string(m.sample_time) + " s)" : "");
+      spec.title = (siso ? labels[0] : std::string("Bode, each output / input")) +
+                   (m.sample_time > 0 ? " (sampled, T = " + format_number(m.sample_time) + " s)" : "");
       spec.height = analysis::picture_height(2);
       analysis::PlotPanel mag;
-      mag.ylabel = "magnitude [dB]", mag.show_key = false;
+      mag.ylabel = "magnitude [dB]", mag.show_key = !siso;
       mag.log_x = true;
-      mag.lines.push_back({.file = csv_path, .x_column = 0, .column = 1, .colour = 1});
       analysis::PlotPanel ph;
       ph.xlabel = "w [rad/s]", ph.ylabel = "phase [deg]", ph.show_key = false;
       ph.log_x = true;
-      ph.lines.push_back({.file = csv_path, .x_column = 0, .column = 2, .colour = 1});
+      for (size_t c = 0; c < curves.size(); ++c) {
+        const int colour = static_cast<int>(c) + 1;
+        mag.lines.push_back({.file = csv_path, .x_column = 0, .column = 1 + 2 * c, .title = siso ? "" : labels[c], .colour = colour});
+        ph.lines.push_back({.file = csv_path, .x_column = 0, .column = 2 + 2 * c, .colour = colour});
+      }
       spec.panels = {mag, ph};
       const analysis::GnuplotRun r = analysis::run_gnuplot(analysis::gnuplot_script(spec));
       if (r.status != analysis::GnuplotRun::Status::Ok) {

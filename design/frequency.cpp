@@ -37,12 +37,12 @@ std::complex<double> response(const LinearModel& m, double w, int out, int in) {
   return g + (m.C.row(out).cast<C>() * x)(0);
 }
 
-BodeData bode(const LinearModel& m, double w_min, double w_max, int points) {
+BodeData bode(const LinearModel& m, double w_min, double w_max, int points, int out, int in) {
   BodeData b;
   double last = 0;
   for (int k = 0; k < points; ++k) {
     const double w = points == 1 ? w_min : w_min * std::pow(w_max / w_min, static_cast<double>(k) / (points - 1));
-    const std::complex<double> g = response(m, w);
+    const std::complex<double> g = response(m, w, out, in);
     double ph = std::arg(g) * 180 / std::numbers::pi;
     if (k > 0) ph -= 360 * std::round((ph - last) / 360);
     last = ph;

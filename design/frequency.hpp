@@ -14,8 +14,8 @@ std::complex<double> response(const LinearModel& m, double w, int out = 0, int i
 struct BodeData {
   std::vector<double> w, magnitude_db, phase_deg;  // phase unwrapped along w, from atan2 at the first
 };
-// `points` log-spaced frequencies from w_min to w_max (rad/s).
-BodeData bode(const LinearModel& m, double w_min, double w_max, int points);
+// `points` log-spaced frequencies from w_min to w_max (rad/s), of input `in` to output `out`.
+BodeData bode(const LinearModel& m, double w_min, double w_max, int points, int out = 0, int in = 0);
 
 struct Margins {
   double gain_margin = 0;      // 1 / |L| at the phase crossover (infinity: the phase never crosses -180)

@@ -175,5 +175,52 @@ connections:
   EXPECT_NEAR(value_of(r.out, "delay_margin_s"), pm * std::numbers::pi / 180 / (t / T), 1e-6) << r.out;
 }
 
+// Two inputs and two outputs: one curve per pair, labelled, each against numpy's C (jw I - A)^-1 B + D.
+TEST(Bode, MimoGivesACurvePerPair) {
+  TempDir dir;
+  const std::string path = write_diagram(dir, "mimo.yaml", R"(name: mimo
+solver: {method: dopri5, t_end: 1}
+blocks:
+  - {name: u1, type: constant, params: {value: 0}}
+  - {name: u2, type: constant, params: {value: 0}}
+  - {name: in, type: mux, params: {inputs: 2}}
+  - {name: sys, type: state_space, params: {A: [[-1, 2], [-3, -0.5]], B: [[1, 0], [0.5, 2]], C: [[1, 0], [0.3, 1]], D: [[0, 0.1], [0, 0]]}}
+  - {name: sink, type: terminator}
+connections:
+  - u1 -> in.u1
+  - u2 -> in.u2
+  - in -> sys
+  - sys -> sink
+)");
+  const std::string csv = dir.path() + "/bode.csv", png = dir.path() + "/bode.png";
+  const auto r = run_blocksim({"bode", path, "--in", "u1.y", "--in", "u2.y", "--out", "sys.y", "--w-min", "0.1", "--w-max",
+                               "100", "--points", "201", "--csv", csv, "-o", png});
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_TRUE(std::ifstream(png).good());
+  int status = 0;
+  const std::string out = run_python(dir, std::string(R"(
+import numpy as np
+lines = open(')") + csv + R"(').read().splitlines()
+assert lines[0] == ('w_rad_s,sys.y[0] / u1.y magnitude_db,sys.y[0] / u1.y phase_deg,sys.y[0] / u2.y magnitude_db,'
+                    'sys.y[0] / u2.y phase_deg,sys.y[1] / u1.y magnitude_db,sys.y[1] / u1.y phase_deg,'
+                    'sys.y[1] / u2.y magnitude_db,sys.y[1] / u2.y phase_deg'), lines[0]
+d = np.loadtxt(lines[1:], delimiter=',')
+A = np.array([[-1, 2], [-3, -0.5]]); B = np.array([[1, 0], [0.5, 2]]); C = np.array([[1, 0], [0.3, 1]]); D = np.array([[0, 0.1], [0, 0]])
+worst = 0
+for k, w in enumerate(d[:, 0]):
+    G = C @ np.linalg.solve(1j * w * np.eye(2) - A, B) + D
+    for o in range(2):
+        for i in range(2):
+            c = 1 + 2 * (2 * o + i)
+            worst = max(worst, abs(10 ** (d[k, c] / 20) / abs(G[o, i]) - 1))
+            dph = (d[k, c + 1] - np.degrees(np.angle(G[o, i])) + 180) % 360 - 180
+            worst = max(worst, abs(dph) / 180)
+print(worst)
+assert worst < 1e-9, worst
+)",
+                                    status);
+  EXPECT_EQ(status, 0) << out;
+}
+
 }  // namespace
 }  // namespace blocksim::testing
