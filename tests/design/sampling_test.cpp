@@ -7,6 +7,7 @@
 #include <cmath>
 #include <numbers>
 #include <regex>
+#include <sstream>
 
 #include "design/frequency.hpp"
 #include "design/sampling.hpp"
@@ -102,6 +103,42 @@ connections:
   EXPECT_NEAR(value("gain_margin"), 2 / K, 1e-9 * 2 / K);
   EXPECT_NEAR(value("upper_gain_margin_db"), 20 * std::log10(2 / K), 1e-9);
   EXPECT_NEAR(value("phase_crossover_rad_s"), std::numbers::pi / T, 1e-6);
+}
+
+// diagrams/examples/discrete_pi.yaml: the PI (kp z + ki T - kp) / (z - 1) at T = 0.01 on 1 / (0.2 s + 1), held:
+// L(z) = (kp z + ki T - kp) / (z - 1) (1 - p) / (z - p), p = e^{-T/0.2}. Its phase crossover is at Nyquist
+// (z = -1), where the gain margin is 2 (1 + p) / ((2 kp - ki T)(1 - p)); the gain crossover from brentq on L.
+TEST(SampledLoop, DiscretePiOnAHeldLagHasTheTextbookMargins) {
+  const std::string path = std::string(BLOCKSIM_SOURCE_DIR) + "/diagrams/examples/discrete_pi.yaml";
+  const auto r = run_blocksim({"margins", path, "--loop", "pi.y", "--poles"});
+  ASSERT_EQ(r.status, 0) << r.err;
+  const double kp = 2, ki = 10, T = 0.01, p = std::exp(-T / 0.2);
+  const double gm = 2 * (1 + p) / ((2 * kp - ki * T) * (1 - p));
+  const auto value = [&](const std::string& key) {
+    std::smatch mt;
+    EXPECT_TRUE(std::regex_search(r.out, mt, std::regex("(^|\n)" + key + ": ([^\n]+)"))) << key << "\n" << r.out;
+    return std::stod(mt[2]);
+  };
+  EXPECT_NEAR(value("gain_margin"), gm, 1e-9 * gm);
+  EXPECT_NEAR(value("phase_crossover_rad_s"), std::numbers::pi / T, 1e-9);
+  TempDir dir;
+  int status = 0;
+  const std::string out = run_python(dir, R"(
+import numpy as np
+from scipy.optimize import brentq
+kp, ki, T = 2.0, 10.0, 0.01
+p = np.exp(-T / 0.2)
+L = lambda w: (lambda z: (kp * z + ki * T - kp) / (z - 1) * (1 - p) / (z - p))(np.exp(1j * w * T))
+wc = brentq(lambda w: abs(L(w)) - 1, 0.1, 300, xtol=1e-14, rtol=1e-15)
+print('%.17g %.17g' % (wc, 180 + np.degrees(np.angle(L(wc)))))
+)",
+                                      status);
+  ASSERT_EQ(status, 0) << out;
+  std::istringstream in(out);
+  double wc = 0, pm = 0;
+  in >> wc >> pm;
+  EXPECT_NEAR(value("gain_crossover_rad_s"), wc, 1e-8 * wc);
+  EXPECT_NEAR(value("phase_margin_deg"), pm, 1e-8 * pm);
 }
 
 // A second-order plant held at T against scipy.signal.cont2discrete(..., method='zoh').
