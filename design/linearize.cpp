@@ -150,7 +150,6 @@ DiagramFunction::DiagramFunction(std::shared_ptr<const Diagram> d, const Lineari
   for (size_t b : stateful_) add(b, ctx_->slot(b).io.x_mut(), ".x");
   nc_ = static_cast<long>(state_ptr_.size());
   for (size_t b : sampled_) add(b, ctx_->slot(b).io.z(), ".z"), add(b, ctx_->slot(b).io.x_mut(), ".x");
-  if (!discrete_) nc_ = 0;
   // What a sampled loop's continuous part sees of the sampled blocks between hits: their outputs, held.
   for (size_t b : sampled_) {
     for (int p = 0; p < static_cast<int>(dg.output_names(b).size()); ++p) {
