@@ -13,9 +13,12 @@ struct LinearizeArgs {
   DiagramArgs diagram;
   design::LinearizeOptions o;
   std::string loop;  // --loop P: --in P --out P --open P, and L = -T (negative feedback)
+  bool continuous = false;  // --continuous: a sampled model's continuous equivalent (design/sampling.hpp)
 };
 
 void add_linearize_options(CLI::App& cmd, LinearizeArgs& a, bool loop);
+// The diagram as f(x, u) between the points (--loop: in, out and open there, `sign` -1).
+std::unique_ptr<design::DiagramFunction> diagram_function(LinearizeArgs a, double& sign);
 // The model between the points at the operating point; `sign` -1 when --loop asked for L = -T.
 design::LinearModel linear_model(LinearizeArgs a, double& sign);
 
