@@ -1,10 +1,14 @@
 #include "util/csv_table.hpp"
 
+#include <algorithm>
 #include <charconv>
 #include <cstdint>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <memory>
+
+#include <sys/mman.h>
 
 #include "util/column_name.hpp"
 #include "util/input_error.hpp"
@@ -15,46 +19,63 @@ namespace blocksim {
 namespace {
 
 struct Cell {
-  std::string text;
-  int col;  // 1-based column of the cell's first character
+  std::string_view text;  // the cell's characters (a quoted cell's without its quotes, "" as ")
+  int col;                // 1-based column of the cell's first character
+  size_t quoted;          // index of its unquoted text in the splitter, or npos
 };
 
-// Splits one line (without its newline) into cells. Quotes follow RFC 4180 within a line.
-std::vector<Cell> split_line(std::string_view line, const std::string& file, int line_no) {
-  std::vector<Cell> cells;
-  size_t i = 0;
-  while (true) {
-    Cell cell{"", static_cast<int>(i) + 1};
-    if (i < line.size() && line[i] == '"') {
-      ++i;
-      bool closed = false;
-      while (i < line.size()) {
-        if (line[i] == '"') {
-          if (i + 1 < line.size() && line[i + 1] == '"') {
-            cell.text += '"';
-            i += 2;
-            continue;
+// Splits lines (without their newline) into cells, quotes following RFC 4180 within a line. The cells view
+// the line, or the splitter's own copies of the quoted ones, so they hold until the next split: a table of
+// 10^7 rows is read without a string per cell.
+class LineSplitter {
+ public:
+  const std::vector<Cell>& split(std::string_view line, const std::string& file, int line_no) {
+    cells_.clear();
+    size_t used = 0;
+    size_t i = 0;
+    while (true) {
+      const int col = static_cast<int>(i) + 1;
+      if (i < line.size() && line[i] == '"') {
+        if (used == unquoted_.size()) unquoted_.emplace_back();
+        std::string& text = unquoted_[used];
+        text.clear();
+        ++i;
+        bool closed = false;
+        while (i < line.size()) {
+          if (line[i] == '"') {
+            if (i + 1 < line.size() && line[i + 1] == '"') {
+              text += '"';
+              i += 2;
+              continue;
+            }
+            closed = true;
+            ++i;
+            break;
           }
-          closed = true;
-          ++i;
-          break;
+          text += line[i++];
         }
-        cell.text += line[i++];
+        if (!closed) throw InputError({file, line_no, col}, "unterminated quoted cell");
+        if (i < line.size() && line[i] != ',')
+          throw InputError({file, line_no, static_cast<int>(i) + 1}, "unexpected text after a quoted cell");
+        cells_.push_back({{}, col, used++});
+      } else {
+        const size_t end = std::min(line.find(',', i), line.size());
+        cells_.push_back({line.substr(i, end - i), col, std::string_view::npos});
+        i = end;
       }
-      if (!closed) throw InputError({file, line_no, cell.col}, "unterminated quoted cell");
-      if (i < line.size() && line[i] != ',')
-        throw InputError({file, line_no, static_cast<int>(i) + 1}, "unexpected text after a quoted cell");
-    } else {
-      const size_t end = std::min(line.find(',', i), line.size());
-      cell.text.assign(line.substr(i, end - i));
-      i = end;
+      if (i >= line.size()) break;
+      ++i;  // the comma
     }
-    cells.push_back(std::move(cell));
-    if (i >= line.size()) break;
-    ++i;  // the comma
+    // Only now: unquoted_ may have moved its strings while it grew.
+    for (Cell& c : cells_)
+      if (c.quoted != std::string_view::npos) c.text = unquoted_[c.quoted];
+    return cells_;
   }
-  return cells;
-}
+
+ private:
+  std::vector<Cell> cells_;
+  std::vector<std::string> unquoted_;  // reused from line to line
+};
 
 std::string_view trim(std::string_view s) {
   while (!s.empty() && (s.front() == ' ' || s.front() == '\t')) s.remove_prefix(1);
@@ -137,15 +158,32 @@ std::size_t time_column_of(const Table& table, const std::vector<Cell>& cells, c
 
 }  // namespace
 
+namespace {
+
+// Asks for transparent huge pages under a large buffer about to be written: each first touch of a 4 KiB page
+// is a fault, and reading a 500 MB file and its table into 4 KiB pages spent more time in those faults than
+// in parsing (10^7 rows: 3.4 s of CPU, 1.9 s with huge pages, on a 2-core VM).
+void huge_pages(void* p, size_t n) {
+  constexpr std::uintptr_t kHuge = std::uintptr_t{2} << 20;
+  const std::uintptr_t begin = (reinterpret_cast<std::uintptr_t>(p) + kHuge - 1) & ~(kHuge - 1);
+  const std::uintptr_t end = (reinterpret_cast<std::uintptr_t>(p) + n) & ~(kHuge - 1);
+  if (end > begin) madvise(reinterpret_cast<void*>(begin), end - begin, MADV_HUGEPAGE);  // a hint only
+}
+
+}  // namespace
+
 Table parse_csv_table(std::string_view text, const std::string& file, const CsvOptions& options) {
   Table table;
   table.file = file;
-  std::vector<double> row_major;
+  // Filled column by column in place: `capacity` rows per column, the number of lines after the header (at
+  // least the rows), so a table of 10^7 rows is neither regrown nor transposed.
+  size_t capacity = 0;
   bool have_header = false;
   const bool timed = !options.time_column.empty();
   int line_no = 0;
   double last_t = 0;
   size_t pos = 0;
+  LineSplitter splitter;
   while (pos < text.size()) {
     size_t end = text.find('\n', pos);
     if (end == std::string_view::npos) end = text.size();
@@ -154,7 +192,7 @@ Table parse_csv_table(std::string_view text, const std::string& file, const CsvO
     ++line_no;
     if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
     if (trim(line).empty()) continue;
-    std::vector<Cell> cells = split_line(line, file, line_no);
+    const std::vector<Cell>& cells = splitter.split(line, file, line_no);
 
     if (!have_header) {
       have_header = true;
@@ -171,6 +209,11 @@ Table parse_csv_table(std::string_view text, const std::string& file, const CsvO
         table.header_cols.push_back(cell.col);
       }
       if (timed) table.time_index = time_column_of(table, cells, options);
+      const std::string_view rest = text.substr(std::min(pos, text.size()));
+      capacity = static_cast<size_t>(std::count(rest.begin(), rest.end(), '\n')) + 1;
+      table.data.reserve(capacity * table.names.size());
+      huge_pages(table.data.data(), capacity * table.names.size() * sizeof(double));
+      table.data.resize(capacity * table.names.size());
       continue;
     }
 
@@ -195,16 +238,17 @@ Table parse_csv_table(std::string_view text, const std::string& file, const CsvO
                              "' is not a finite number: every cell needs a value (fill the gap, or split "
                              "the file at it)");
       }
-      row_major.push_back(v);
+      table.data[c * capacity + table.rows] = v;
     }
     ++table.rows;
   }
   if (!have_header) throw InputError({file, 1, 1}, "empty file, expected a header line", {kScopeHeader});
 
-  const size_t n = table.names.size();
-  table.data.resize(row_major.size());
-  for (size_t r = 0; r < table.rows; ++r)
-    for (size_t c = 0; c < n; ++c) table.data[c * table.rows + r] = row_major[r * n + c];
+  // Each column down to its place for `rows` rows per column (blank lines left room unused).
+  for (size_t c = 1; c < table.names.size(); ++c)
+    std::copy_n(table.data.begin() + static_cast<std::ptrdiff_t>(c * capacity), table.rows,
+                table.data.begin() + static_cast<std::ptrdiff_t>(c * table.rows));
+  table.data.resize(table.rows * table.names.size());
   return table;
 }
 
@@ -222,13 +266,29 @@ Table read_csv_table(const std::string& path, const CsvOptions& options) {
   };
   const std::uintmax_t size = std::filesystem::file_size(path, ec);
   if (!ec && size > kMaxBytes) throw too_large();
-  std::string text;
-  char chunk[1 << 16];
-  while (in.read(chunk, sizeof chunk) || in.gcount() > 0) {
-    text.append(chunk, static_cast<size_t>(in.gcount()));
-    if (text.size() > kMaxBytes) throw too_large();
+  // The bytes go into a buffer that is not zeroed first (a string's resize would write as many zeros as the
+  // file has bytes before the read overwrote them): the file's size, grown for a file that grows while read,
+  // a pipe or a device.
+  size_t capacity = !ec && size > 0 ? static_cast<size_t>(size) : size_t{1} << 16;
+  auto bytes = std::make_unique_for_overwrite<char[]>(capacity);
+  huge_pages(bytes.get(), capacity);
+  size_t length = 0;
+  while (true) {
+    if (length == capacity) {
+      if (in.peek() == std::char_traits<char>::eof()) break;
+      if (capacity > kMaxBytes) throw too_large();
+      auto bigger = std::make_unique_for_overwrite<char[]>(2 * capacity);
+      huge_pages(bigger.get(), 2 * capacity);
+      std::copy_n(bytes.get(), length, bigger.get());
+      bytes = std::move(bigger);
+      capacity *= 2;
+    }
+    in.read(bytes.get() + length, static_cast<std::streamsize>(capacity - length));
+    length += static_cast<size_t>(in.gcount());
+    if (length > kMaxBytes) throw too_large();
+    if (!in) break;
   }
-  return parse_csv_table(text, path, options);
+  return parse_csv_table({bytes.get(), length}, path, options);
 }
 
 std::vector<std::vector<std::string>> read_csv_cells(const std::string& path) {
@@ -237,11 +297,12 @@ std::vector<std::vector<std::string>> read_csv_cells(const std::string& path) {
   std::vector<std::vector<std::string>> rows;
   std::string line;
   int line_no = 0;
+  LineSplitter splitter;
   while (std::getline(in, line)) {
     ++line_no;
     if (!line.empty() && line.back() == '\r') line.pop_back();
     if (trim(line).empty()) continue;
-    std::vector<Cell> cells = split_line(line, path, line_no);
+    const std::vector<Cell>& cells = splitter.split(line, path, line_no);
     if (!rows.empty() && cells.size() != rows.front().size()) {
       const size_t n = rows.front().size();
       const int col = cells.size() > n ? cells[n].col : static_cast<int>(line.size()) + 1;
@@ -249,7 +310,7 @@ std::vector<std::vector<std::string>> read_csv_cells(const std::string& path) {
                                                  std::to_string(n) + " columns");
     }
     std::vector<std::string> row;
-    for (auto& c : cells) row.emplace_back(trim(c.text));
+    for (const Cell& c : cells) row.emplace_back(trim(c.text));
     rows.push_back(std::move(row));
   }
   return rows;
@@ -265,7 +326,8 @@ std::vector<std::string> read_csv_header(const std::string& path) {
     if (!line.empty() && line.back() == '\r') line.pop_back();
     if (trim(line).empty()) continue;
     std::vector<std::string> out;
-    for (auto& c : split_line(line, path, line_no)) out.emplace_back(trim(c.text));
+    LineSplitter splitter;
+    for (const Cell& c : splitter.split(line, path, line_no)) out.emplace_back(trim(c.text));
     return out;
   }
   return {};
