@@ -107,8 +107,9 @@ if(BLOCKSIM_PYTHON)
 endif()
 
 # One library per top-level folder, linked in one direction (docs/ARCHITECTURE.md):
-#   util <- logio, robot <- codegen <- blocks <- scheduler <- tuning -> analysis -> util; apps link them all
-#   (blocks link logio too: from_file reads every scope log format).
+#   util <- logio, robot <- codegen <- blocks <- scheduler <- design <- tuning -> analysis -> util; apps link
+#   them all (blocks link logio too: from_file reads every scope log format; tuning links design: the study's
+#   loop margins).
 # Sources are globbed per folder, so that adding a block is adding a file (plus its line in
 # blocks/register_all.cpp).
 # Position-independent code lets another library replace any of our global functions at load time (semantic

@@ -17,6 +17,10 @@ namespace {
 // them, with a note back to the parameter that named them.
 [[noreturn]] void fail_at_header(const Table& table, const Params& p, const std::string& param,
                                  const std::string& message, std::vector<std::string> notes = {}) {
+  if (table.header_line == 0)  // a MAT or HDF5 log: no header line to point at, so at the parameter
+    throw InputError(p.loc(param),
+                     "block '" + p.block_name() + "', parameter '" + param + "': '" + table.file + "': " + message,
+                     std::move(notes));
   notes.push_back("asked for by parameter '" + param + "' of block '" + p.block_name() + "' at " +
                   to_string(p.loc(param)));
   throw InputError({table.file, table.header_line, 1}, message, std::move(notes));
@@ -62,10 +66,13 @@ CsvSignal build_signal(const Table& table, const Params& p) {
   const std::vector<std::size_t> cols = data_columns(table, p);
   for (std::size_t c : cols) s.columns.push_back(table.names[c]);
   s.width = static_cast<int>(cols.size());
-  if (table.rows == 0)
+  if (table.rows == 0) {
+    if (table.header_line == 0)
+      p.fail("file", "'" + table.file + "' holds no rows: give at least one (one row is a constant signal)");
     throw InputError({table.file, table.header_line, 1},
                      "the header is not followed by any row: give at least one row of values (one row is a "
                      "constant signal)");
+  }
   const auto t = table.time();
   // One knot per distinct time; rows at one time give the knot its left (first row) and right (last row)
   // values. The parser already refused a time that decreases.
@@ -106,8 +113,18 @@ std::shared_ptr<const CsvSignal> load_csv_signal(const Params& p) {
   std::string key = "csv_signal:" + (ec ? path : canonical.string()) + "\n" + options.time_column;
   if (p.has("columns"))
     for (const auto& c : p.strings("columns")) key += "\n" + c;
-  return p.cache().get_or_load<CsvSignal>(
-      key, [&] { return std::make_shared<const CsvSignal>(build_signal(read_log_table(path, options), p)); });
+  return p.cache().get_or_load<CsvSignal>(key, [&] {
+    if (log_format_of(path) == LogFormat::Csv)
+      return std::make_shared<const CsvSignal>(build_signal(read_csv_table(path, options), p));
+    // A binary log has no lines to point at: its errors are the diagram's, at `file`.
+    Table table;
+    try {
+      table = read_log_table(path, options);
+    } catch (const InputError& e) {
+      p.fail("file", "'" + path + "': " + e.what());
+    }
+    return std::make_shared<const CsvSignal>(build_signal(table, p));
+  });
 }
 
 }  // namespace blocksim

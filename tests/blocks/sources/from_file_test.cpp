@@ -282,6 +282,14 @@ TEST(FromFileBlock, ABinaryLogsTimeIsItsColumnT) {
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("its column 't'"), std::string::npos) << e.what();
   }
+  // Its other errors are at the parameter too (a binary log has no line to point at).
+  try {
+    make_block("from_file", "{file: '" + dir.file("y.h5") + "', columns: [z]}");
+    FAIL() << "expected an error";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("parameter 'columns'"), std::string::npos) << e.what();
+    EXPECT_GT(e.loc().line, 0);
+  }
 }
 
 // Steps at times that are no log or step times, integrated: the integral of a piecewise constant is exact on
