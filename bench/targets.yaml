@@ -313,6 +313,6 @@ sections:
       - {figure: "paper study folder: size (MB)", value: {benchmark: "study folder", key: size_mb}, target: "<= 20"}
       - {figure: "paper study folder: drawn (s)", value: {benchmark: "study folder", key: draw_s}, target: "<= 2"}
       - {figure: "10^7-row scope: write (s)", value: {benchmark: "10^7-row scope", key: write_s}, target: "<= 2",
-         note: "reading the 200 MB CSV"}
+         note: "reading a 200 MB CSV"}
       - {figure: "10^7-row scope: size (MB)", value: {benchmark: "10^7-row scope", key: size_mb}, target: "<= 20"}
       - {figure: "10^7-row scope: drawn (s)", value: {benchmark: "10^7-row scope", key: draw_s}, target: "<= 2"}
