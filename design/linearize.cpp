@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <stdexcept>
 
+#include "design/central_differences.hpp"
 #include "design/sampling.hpp"
 #include "scheduler/simulator.hpp"
 #include "util/input_error.hpp"
@@ -432,26 +433,15 @@ void DiagramFunction::linearize_hybrid(const Eigen::VectorXd& x, const Eigen::Ve
   const long n = nx(), nd = n - nc_, nu_ = nu(), nyl = ny();
   // The hit: (x, u) -> (sampled x[k+1], held v, y); the flow: (continuous x, v, u) -> x'.
   Eigen::MatrixXd Hx(nd + nv_ + nyl, n), Hu(nd + nv_ + nyl, nu_), Fx(nc_, nc_), Fv(nc_, nv_), Fu(nc_, nu_);
-  Eigen::VectorXd a, b, c, a2, v0, y0, next0;
-  const auto stacked = [&](const Eigen::VectorXd& xs, const Eigen::VectorXd& us) {
+  Eigen::VectorXd a, b, c, v0, y0, next0;
+  Eigen::VectorXd xs = x, us = u;
+  const auto at_hit = [&](Eigen::VectorXd& r) {
     hit(xs, us, a, b, c);
-    Eigen::VectorXd r(nd + nv_ + nyl);
+    r.resize(nd + nv_ + nyl);
     r << a, b, c;
-    return r;
   };
-  const auto h_of = [&](double value) { return o_.step * std::max(1.0, std::abs(value)); };
-  for (long j = 0; j < n; ++j) {
-    Eigen::VectorXd xp = x, xm = x;
-    const double h = h_of(x[j]);
-    xp[j] += h, xm[j] -= h;
-    Hx.col(j) = (stacked(xp, u) - stacked(xm, u)) / (2 * h);
-  }
-  for (long j = 0; j < nu_; ++j) {
-    Eigen::VectorXd up = u, um = u;
-    const double h = h_of(u[j]);
-    up[j] += h, um[j] -= h;
-    Hu.col(j) = (stacked(x, up) - stacked(x, um)) / (2 * h);
-  }
+  central_differences(xs, o_.step, Hx, at_hit);
+  central_differences(us, o_.step, Hu, at_hit);
   hit(x, u, next0, v0, y0);
   if (flow_exact_) {
     flow(x, v0, u, a);
@@ -464,26 +454,12 @@ void DiagramFunction::linearize_hybrid(const Eigen::VectorXd& x, const Eigen::Ve
       for (long j = 0; j < nu_; ++j) Fu(r, j) = row[flow_u_col_[static_cast<size_t>(j)]];
     }
   }
-  for (long j = 0; j < nc_ && !flow_exact_; ++j) {
-    Eigen::VectorXd xp = x, xm = x;
-    const double h = h_of(x[j]);
-    xp[j] += h, xm[j] -= h;
-    flow(xp, v0, u, a), flow(xm, v0, u, a2);
-    Fx.col(j) = (a - a2) / (2 * h);
-  }
-  for (long j = 0; j < nv_ && !flow_exact_; ++j) {
-    Eigen::VectorXd vp = v0, vm = v0;
-    const double h = h_of(v0[j]);
-    vp[j] += h, vm[j] -= h;
-    flow(x, vp, u, a), flow(x, vm, u, a2);
-    Fv.col(j) = (a - a2) / (2 * h);
-  }
-  for (long j = 0; j < nu_ && !flow_exact_; ++j) {
-    Eigen::VectorXd up = u, um = u;
-    const double h = h_of(u[j]);
-    up[j] += h, um[j] -= h;
-    flow(x, v0, up, a), flow(x, v0, um, a2);
-    Fu.col(j) = (a - a2) / (2 * h);
+  if (!flow_exact_) {
+    Eigen::VectorXd vs = v0;
+    const auto rate = [&](Eigen::VectorXd& r) { flow(xs, vs, us, r); };
+    central_differences(xs, o_.step, Fx, rate);  // the continuous states, x's first nc_
+    central_differences(vs, o_.step, Fv, rate);
+    central_differences(us, o_.step, Fu, rate);
   }
   Eigen::MatrixXd Fin(nc_, nv_ + nu_);
   Fin << Fv, Fu;
@@ -539,26 +515,18 @@ LinearModel DiagramFunction::linearize(const Eigen::VectorXd& x, const Eigen::Ve
     m.method = "exact";
     m.method_note = "the blocks' partials, by the chain rule";
   } else {
-    Eigen::VectorXd fp, fm, yp, ym;
-    const auto column = [&](Eigen::VectorXd xp, Eigen::VectorXd up, Eigen::VectorXd xm, Eigen::VectorXd um, double h,
-                            Eigen::MatrixXd& F, Eigen::MatrixXd& G, long j) {
-      eval(xp, up, fp, yp);
-      eval(xm, um, fm, ym);
-      F.col(j) = (fp - fm) / (2 * h);
-      G.col(j) = (yp - ym) / (2 * h);
+    // f and y stacked, each column then split between A and C (B and D)
+    Eigen::VectorXd xs = x, us = u, fs, ys;
+    const auto stacked = [&](Eigen::VectorXd& r) {
+      eval(xs, us, fs, ys);
+      r.resize(fs.size() + ys.size());
+      r << fs, ys;
     };
-    for (long j = 0; j < nxl; ++j) {
-      const double h = o_.step * std::max(1.0, std::abs(x[j]));
-      Eigen::VectorXd xp = x, xm = x;
-      xp[j] += h, xm[j] -= h;
-      column(xp, u, xm, u, h, m.A, m.C, j);
-    }
-    for (long j = 0; j < nul; ++j) {
-      const double h = o_.step * std::max(1.0, std::abs(u[j]));
-      Eigen::VectorXd up = u, um = u;
-      up[j] += h, um[j] -= h;
-      column(x, up, x, um, h, m.B, m.D, j);
-    }
+    Eigen::MatrixXd in_x(nxl + nyl, nxl), in_u(nxl + nyl, nul);
+    central_differences(xs, o_.step, in_x, stacked);
+    central_differences(us, o_.step, in_u, stacked);
+    m.A = in_x.topRows(nxl), m.C = in_x.bottomRows(nyl);
+    m.B = in_u.topRows(nxl), m.D = in_u.bottomRows(nyl);
     eval(x, u, f, y);  // leaves the diagram at the point
     m.method = "central differences";
     m.method_note = why_not_exact_ + "; step " + format_number(o_.step) + " * max(1, |value|)";

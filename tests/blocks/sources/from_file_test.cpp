@@ -176,6 +176,18 @@ TEST(FromFileBlock, BreakpointsAreTheRowsWithACornerOrAJump) {
       (std::vector<double>{0.25, 3}));
 }
 
+// Every row of the scope `scope` (columns t, wave, x) of `b` is that of `a`, bit for bit.
+void expect_same_rows(const Context& a, const Context& b) {
+  for (const char* col : {"t", "wave", "x"}) {
+    const auto want = testing::column(a, "scope", col);
+    const auto got = testing::column(b, "scope", col);
+    ASSERT_EQ(got.size(), want.size()) << col;
+    for (size_t r = 0; r < want.size(); ++r)
+      ASSERT_EQ(std::bit_cast<std::uint64_t>(got[r]), std::bit_cast<std::uint64_t>(want[r]))
+          << col << " row " << r << ": " << got[r] << " != " << want[r];
+  }
+}
+
 // A sine logged by a scope, then read back by from_file into a second scope: at every logged row the second
 // run's value is the first run's, bit for bit (the scope writes shortest round-trip numbers). The second run
 // uses another solver (dopri5 lands on every row, each a breakpoint; rk4 logs at the same grid).
@@ -206,15 +218,8 @@ connections: [back -> scope]
                                            {}, "second.yaml");
     Context ctx2(second);
     ASSERT_TRUE(simulate(ctx2, second->solver()).ok);
-    for (const char* col : {"t", "wave", "x"}) {
-      const auto want = testing::column(ctx1, "scope", col);
-      const auto got = testing::column(ctx2, "scope", col);
-      ASSERT_EQ(got.size(), want.size()) << col;
-      ASSERT_EQ(want.size(), 201u);
-      for (size_t r = 0; r < want.size(); ++r)
-        ASSERT_EQ(std::bit_cast<std::uint64_t>(got[r]), std::bit_cast<std::uint64_t>(want[r]))
-            << col << " row " << r << ": " << got[r] << " != " << want[r];
-    }
+    expect_same_rows(ctx1, ctx2);
+    ASSERT_EQ(testing::column(ctx1, "scope", "t").size(), 201u);
   }
 }
 
@@ -256,14 +261,7 @@ connections: [back -> scope]
                                            {}, "second.yaml");
     Context ctx2(second);
     ASSERT_TRUE(simulate(ctx2, second->solver()).ok);
-    for (const char* col : {"t", "wave", "x"}) {
-      const auto want = testing::column(ctx1, "scope", col);
-      const auto got = testing::column(ctx2, "scope", col);
-      ASSERT_EQ(got.size(), want.size()) << col;
-      for (size_t r = 0; r < want.size(); ++r)
-        ASSERT_EQ(std::bit_cast<std::uint64_t>(got[r]), std::bit_cast<std::uint64_t>(want[r]))
-            << col << " row " << r << ": " << got[r] << " != " << want[r];
-    }
+    expect_same_rows(ctx1, ctx2);
   }
 }
 
