@@ -2,11 +2,8 @@
 // magnitude (dB) and phase (deg) of the linear model between signals (design/frequency.hpp), one curve per
 // input and output element pair, as CSV and as a picture through gnuplot.
 #include <cmath>
-#include <fstream>
-#include <iostream>
 #include <sstream>
 
-#include "analysis/gnuplot.hpp"
 #include "analysis/plot_script.hpp"
 #include "apps/commands.hpp"
 #include "apps/design_args.hpp"
@@ -21,13 +18,12 @@ void add_bode_command(CLI::App& app, int& status) {
   auto a = std::make_shared<LinearizeArgs>();
   auto w_min = std::make_shared<double>(0), w_max = std::make_shared<double>(0);
   auto points = std::make_shared<int>(400);
-  auto csv = std::make_shared<std::string>(), png = std::make_shared<std::string>();
+  auto out = std::make_shared<ResponseOutput>();
   add_linearize_options(*cmd, *a, true);
   cmd->add_option("--w-min", *w_min, "Lowest frequency, rad/s (default: 1e-3 of the slowest pole or zero)");
   cmd->add_option("--w-max", *w_max, "Highest frequency, rad/s (default: 1e3 of the fastest; sampled: pi/T)");
   cmd->add_option("--points", *points, "Log-spaced frequencies (default 400)")->check(CLI::Range(2, 1000000));
-  cmd->add_option("--csv", *csv, "CSV of w_rad_s, magnitude_db, phase_deg (default: stdout, or FILE.csv beside -o)");
-  cmd->add_option("-o,--output", *png, "Picture FILE.png or FILE.svg through gnuplot");
+  add_response_output_options(*cmd, *out, "w_rad_s, magnitude_db, phase_deg");
   cmd->callback([=, &status] {
     status = guarded([&] {
       double sign = 1;
@@ -54,19 +50,11 @@ void add_bode_command(CLI::App& app, int& status) {
         for (const auto& b : curves) text << "," << b.magnitude_db[k] << "," << b.phase_deg[k];
         text << "\n";
       }
-      std::string csv_path = *csv;
-      if (csv_path.empty() && !png->empty()) csv_path = png->substr(0, png->rfind('.')) + ".csv";
-      if (csv_path.empty()) {
-        std::cout << text.str();
-      } else {
-        std::ofstream f(csv_path);
-        f << text.str();
-        if (!f) throw std::runtime_error("cannot write '" + csv_path + "'");
-      }
-      if (png->empty()) return 0;
+      const std::string csv_path = write_response_csv(*out, text.str());
+      if (out->png.empty()) return 0;
       analysis::PlotSpec spec;
-      spec.output = *png;
-      spec.format = analysis::image_format_for(*png);
+      spec.output = out->png;
+      spec.format = analysis::image_format_for(out->png);
       spec.title = (siso ? labels[0] : std::string("Bode, each output / input")) +
                    (m.sample_time > 0 ? " (sampled, T = " + format_number(m.sample_time) + " s)" : "");
       spec.height = analysis::picture_height(2);
@@ -82,12 +70,7 @@ void add_bode_command(CLI::App& app, int& status) {
         ph.lines.push_back({.file = csv_path, .x_column = 0, .column = 2 + 2 * c, .colour = colour});
       }
       spec.panels = {mag, ph};
-      const analysis::GnuplotRun r = analysis::run_gnuplot(analysis::gnuplot_script(spec));
-      if (r.status != analysis::GnuplotRun::Status::Ok) {
-        std::cerr << "error: gnuplot could not draw " << *png << ": " << r.messages << "\n";
-        return 1;
-      }
-      return 0;
+      return draw_response(spec);
     });
   });
 }

@@ -1,11 +1,8 @@
 // blocksim step DIAGRAM --in P… --out P… [--open P…] [--amplitude A] [--t-end T] [--points N] [--csv FILE]
 // [-o FILE.png]: the linear model's step response beside the diagram's own (design/step.hpp), as CSV and as a
 // picture through gnuplot.
-#include <fstream>
-#include <iostream>
 #include <sstream>
 
-#include "analysis/gnuplot.hpp"
 #include "analysis/plot_script.hpp"
 #include "apps/commands.hpp"
 #include "apps/design_args.hpp"
@@ -20,13 +17,12 @@ void add_step_command(CLI::App& app, int& status) {
   auto a = std::make_shared<LinearizeArgs>();
   auto amplitude = std::make_shared<double>(1.0), t_end = std::make_shared<double>(1.0);
   auto points = std::make_shared<int>(501);
-  auto csv = std::make_shared<std::string>(), png = std::make_shared<std::string>();
+  auto out = std::make_shared<ResponseOutput>();
   add_linearize_options(*cmd, *a, false);
   cmd->add_option("--amplitude", *amplitude, "Size of the step in every --in element (default 1)");
   cmd->add_option("--t-end", *t_end, "Length of the response, s (default 1)");
   cmd->add_option("--points", *points, "Times from 0 to --t-end (continuous; default 501)")->check(CLI::Range(2, 10000000));
-  cmd->add_option("--csv", *csv, "CSV of t and, per output, its linear and nonlinear deviation (default: stdout, or FILE.csv beside -o)");
-  cmd->add_option("-o,--output", *png, "Picture FILE.png or FILE.svg through gnuplot");
+  add_response_output_options(*cmd, *out, "t and, per output, its linear and nonlinear deviation");
   cmd->callback([=, &status] {
     status = guarded([&] {
       double sign = 1;
@@ -43,19 +39,11 @@ void add_step_command(CLI::App& app, int& status) {
         for (size_t r = 0; r < d.linear.size(); ++r) text << "," << d.linear[r][k] << "," << d.nonlinear[r][k];
         text << "\n";
       }
-      std::string csv_path = *csv;
-      if (csv_path.empty() && !png->empty()) csv_path = png->substr(0, png->rfind('.')) + ".csv";
-      if (csv_path.empty()) {
-        std::cout << text.str();
-      } else {
-        std::ofstream out(csv_path);
-        out << text.str();
-        if (!out) throw std::runtime_error("cannot write '" + csv_path + "'");
-      }
-      if (png->empty()) return 0;
+      const std::string csv_path = write_response_csv(*out, text.str());
+      if (out->png.empty()) return 0;
       analysis::PlotSpec spec;
-      spec.output = *png;
-      spec.format = analysis::image_format_for(*png);
+      spec.output = out->png;
+      spec.format = analysis::image_format_for(out->png);
       spec.title = "step of " + format_number(*amplitude) + " in " + m.inputs[0] + (m.inputs.size() > 1 ? " and the others" : "") +
                    ": linear model (dashed) and diagram";
       spec.height = analysis::picture_height(static_cast<int>(m.outputs.size()));
@@ -67,12 +55,7 @@ void add_step_command(CLI::App& app, int& status) {
         p.lines.push_back({.file = csv_path, .x_column = 0, .column = 1 + 2 * r, .title = "linear model", .colour = 2, .dashed = true});
         spec.panels.push_back(p);
       }
-      const analysis::GnuplotRun r = analysis::run_gnuplot(analysis::gnuplot_script(spec));
-      if (r.status != analysis::GnuplotRun::Status::Ok) {
-        std::cerr << "error: gnuplot could not draw " << *png << ": " << r.messages << "\n";
-        return 1;
-      }
-      return 0;
+      return draw_response(spec);
     });
   });
 }
