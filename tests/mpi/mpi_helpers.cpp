@@ -27,13 +27,21 @@ ProcessOptions mpi_options() {
                          .set_env("OMPI_ALLOW_RUN_AS_ROOT", "1")
                          .set_env("OMPI_ALLOW_RUN_AS_ROOT_CONFIRM", "1")
                          .timeout(300);
-  // Under make check-sanitize: Open MPI's libraries keep memory until the process ends, which blocksim's
-  // LeakSanitizer suppressions name by library (tuning/mpi/cluster.cpp); naming them needs whole stacks, and
-  // those libraries have no frame pointers, so the ranks unwind the slow way.
+  // Under make check-sanitize, two settings for the ranks:
+  // - Open MPI's libraries keep memory until the process ends, which blocksim's LeakSanitizer suppressions
+  //   name by library (tuning/mpi/cluster.cpp); naming them needs whole stacks, and those libraries have no
+  //   frame pointers, so the ranks unwind the slow way (fast_unwind_on_malloc=0).
+  // - Open MPI dlopens its components, whose thread-local storage glibc allocates with malloc. GCC 12's
+  //   sanitizer runtime records such blocks in its __tls_get_addr interceptor and takes any block that lands
+  //   16 bytes past a page boundary for glibc 2.19's layout, reading its bounds from the 16 bytes before it:
+  //   where the heap puts a block there (seen on CI, never here), LeakSanitizer's tracer dies scanning that
+  //   range at exit ("Tracer caught signal 11", exit 1) however the rank ended (google/sanitizers#1322).
+  //   intercept_tls_get_addr=0 leaves those blocks unscanned; blocksim's own thread_locals are in the
+  //   executable's static TLS, which is still scanned, and leaks are still reported.
   if (const char* s = std::getenv("BLOCKSIM_SANITIZED"); s && *s) {
     const char* asan = std::getenv("ASAN_OPTIONS");
-    o.set_env("ASAN_OPTIONS",
-              std::string(asan && *asan ? std::string(asan) + ":" : "") + "fast_unwind_on_malloc=0");
+    o.set_env("ASAN_OPTIONS", std::string(asan && *asan ? std::string(asan) + ":" : "") +
+                                  "fast_unwind_on_malloc=0:intercept_tls_get_addr=0");
   }
   return o;
 }
