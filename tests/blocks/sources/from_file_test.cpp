@@ -6,6 +6,7 @@
 #include <bit>
 #include <cmath>
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -188,46 +189,21 @@ void expect_same_rows(const Context& a, const Context& b) {
   }
 }
 
-// A sine logged by a scope, then read back by from_file into a second scope: at every logged row the second
-// run's value is the first run's, bit for bit (the scope writes shortest round-trip numbers). The second run
-// uses another solver (dopri5 lands on every row, each a breakpoint; rk4 logs at the same grid).
-TEST(FromFileBlock, AScopesCsvReadBackReproducesItsRowsToTheBit) {
-  TempDir dir;
-  const auto first = testing::load_text(dir, R"(name: first
-solver: {method: rk4, t_end: 2.0, dt: 0.01}
-blocks:
-  - {name: wave, type: sine, params: {amplitude: 1.7, frequency: 3.1, phase: 0.3}}
-  - {name: x, type: integrator, params: {x0: 0.2}}
-  - {name: scope, type: scope, params: {file: first.csv, labels: [wave, x], inputs: 2}}
-connections: [wave -> x, wave -> scope.u1, x -> scope.u2]
-)",
-                                        {}, "first.yaml");
-  Context ctx1(first);
-  ASSERT_TRUE(simulate(ctx1, first->solver()).ok);
-  write_csv(*ctx1.log("scope"), dir.file("first.csv"));
-
-  for (const char* solver :
-       {"{method: rk4, t_end: 2.0, dt: 0.01}", "{method: dopri5, t_end: 2.0, log_dt: 0.01}"}) {
-    SCOPED_TRACE(solver);
-    const auto second = testing::load_text(dir, std::string("name: second\nsolver: ") + solver + R"(
-blocks:
-  - {name: back, type: from_file, params: {file: first.csv}}
-  - {name: scope, type: scope, params: {labels: [wave, x]}}
-connections: [back -> scope]
-)",
-                                           {}, "second.yaml");
-    Context ctx2(second);
-    ASSERT_TRUE(simulate(ctx2, second->solver()).ok);
-    expect_same_rows(ctx1, ctx2);
-    ASSERT_EQ(testing::column(ctx1, "scope", "t").size(), 201u);
+// `d` run to its end; null, with the run's message as a failure, if it fails.
+std::unique_ptr<Context> run_to_end(const std::shared_ptr<const Diagram>& d) {
+  auto ctx = std::make_unique<Context>(d);
+  const RunResult r = simulate(*ctx, d->solver());
+  if (!r.ok) {
+    ADD_FAILURE() << r.message;
+    return nullptr;
   }
+  return ctx;
 }
 
-// The same, through the binary logs: a scope written as MAT (v5 and v7.3) or HDF5 and played back by from_file
-// gives its rows to the bit (the binary formats keep the doubles themselves).
-TEST(FromFileBlock, AScopesBinaryLogReadBackReproducesItsRowsToTheBit) {
-  TempDir dir;
-  const auto first = testing::load_text(dir, R"(name: first
+// The first run of the read-back tests: a sine and its integral logged by the scope `scope` (columns wave, x),
+// rk4 at dt = 0.01 to t = 2 (201 rows).
+std::unique_ptr<Context> run_logged_sine(const TempDir& dir) {
+  return run_to_end(testing::load_text(dir, R"(name: first
 solver: {method: rk4, t_end: 2.0, dt: 0.01}
 blocks:
   - {name: wave, type: sine, params: {amplitude: 1.7, frequency: 3.1, phase: 0.3}}
@@ -235,9 +211,45 @@ blocks:
   - {name: scope, type: scope, params: {labels: [wave, x], inputs: 2}}
 connections: [wave -> x, wave -> scope.u1, x -> scope.u2]
 )",
-                                        {}, "first.yaml");
-  Context ctx1(first);
-  ASSERT_TRUE(simulate(ctx1, first->solver()).ok);
+                                       {}, "first.yaml"));
+}
+
+// The second run: `file` (in `dir`) played back by from_file into a scope with the same labels, with `solver`.
+std::unique_ptr<Context> run_read_back(const TempDir& dir, const std::string& file, const std::string& solver) {
+  return run_to_end(testing::load_text(dir, "name: second\nsolver: " + solver + R"(
+blocks:
+  - {name: back, type: from_file, params: {file: )" + file + R"(}}
+  - {name: scope, type: scope, params: {labels: [wave, x]}}
+connections: [back -> scope]
+)",
+                                       {}, "second.yaml"));
+}
+
+// A sine logged by a scope, then read back by from_file into a second scope: at every logged row the second
+// run's value is the first run's, bit for bit (the scope writes shortest round-trip numbers). The second run
+// uses another solver (dopri5 lands on every row, each a breakpoint; rk4 logs at the same grid).
+TEST(FromFileBlock, AScopesCsvReadBackReproducesItsRowsToTheBit) {
+  TempDir dir;
+  const auto ctx1 = run_logged_sine(dir);
+  ASSERT_TRUE(ctx1);
+  write_csv(*ctx1->log("scope"), dir.file("first.csv"));
+
+  for (const char* solver :
+       {"{method: rk4, t_end: 2.0, dt: 0.01}", "{method: dopri5, t_end: 2.0, log_dt: 0.01}"}) {
+    SCOPED_TRACE(solver);
+    const auto ctx2 = run_read_back(dir, "first.csv", solver);
+    ASSERT_TRUE(ctx2);
+    expect_same_rows(*ctx1, *ctx2);
+    ASSERT_EQ(testing::column(*ctx1, "scope", "t").size(), 201u);
+  }
+}
+
+// The same, through the binary logs: a scope written as MAT (v5 and v7.3) or HDF5 and played back by from_file
+// gives its rows to the bit (the binary formats keep the doubles themselves).
+TEST(FromFileBlock, AScopesBinaryLogReadBackReproducesItsRowsToTheBit) {
+  TempDir dir;
+  const auto ctx1 = run_logged_sine(dir);
+  ASSERT_TRUE(ctx1);
   struct Case {
     const char* file;
     LogFormat format;
@@ -247,21 +259,13 @@ connections: [wave -> x, wave -> scope.u1, x -> scope.u2]
                         Case{"first.mat", LogFormat::Mat, MatVersion::V73},
                         Case{"first_v5.mat", LogFormat::Mat, MatVersion::V5}}) {
     SCOPED_TRACE(c.file);
-    ScopeLog log = *ctx1.log("scope");
+    ScopeLog log = *ctx1->log("scope");
     log.format = c.format;
     log.options.mat_version = c.mat_version;
     write_log(log, "scope", dir.file(c.file));
-    const auto second = testing::load_text(dir, std::string(R"(name: second
-solver: {method: dopri5, t_end: 2.0, log_dt: 0.01}
-blocks:
-  - {name: back, type: from_file, params: {file: )") + c.file + R"(}}
-  - {name: scope, type: scope, params: {labels: [wave, x]}}
-connections: [back -> scope]
-)",
-                                           {}, "second.yaml");
-    Context ctx2(second);
-    ASSERT_TRUE(simulate(ctx2, second->solver()).ok);
-    expect_same_rows(ctx1, ctx2);
+    const auto ctx2 = run_read_back(dir, c.file, "{method: dopri5, t_end: 2.0, log_dt: 0.01}");
+    ASSERT_TRUE(ctx2);
+    expect_same_rows(*ctx1, *ctx2);
   }
 }
 
