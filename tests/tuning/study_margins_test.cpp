@@ -32,31 +32,45 @@ double tuned(const std::string& best, const std::string& name) {
   return std::stod(m[2]);
 }
 
-TEST(StudyMargins, PdMassLoopMatchesItsClosedForm) {
-  TempDir dir;
-  const fs::path src = fs::path(BLOCKSIM_SOURCE_DIR) / "docs/examples/study";
-  for (const char* f : {"pd.yaml", "tune.yaml"}) fs::copy_file(src / f, fs::path(dir.path()) / f);
-  std::ofstream(dir.path() + "/study.yaml") << R"(study: margins
+// The PD mass's study: its diagram and tuning copied into a temporary folder, and a study spec there with
+// the one head (7 lines, so a section after it starts on line 8) and a section each test writes.
+class StudyMargins : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    const fs::path src = fs::path(BLOCKSIM_SOURCE_DIR) / "docs/examples/study";
+    for (const char* f : {"pd.yaml", "tune.yaml"}) fs::copy_file(src / f, fs::path(dir.path()) / f);
+  }
+  // study.yaml: the head, then `rest`.
+  void write_study(const std::string& rest) const {
+    std::ofstream(dir.path() + "/study.yaml") << R"(study: margins
 links: 1
 controllers:
   - {name: PD, id: pd, tune: tune.yaml, diagram: pd.yaml}
 signals:
   position: {file: resp.csv, column: "x{i}", reference: "x{i}_ref"}
   torque:   {file: force.csv, column: "f{i}"}
-margins:
+)" << rest;
+  }
+  // `blocksim study` on study.yaml, quick, into out/.
+  ProcessResult run_study() const {
+    return run_blocksim({"study", dir.path() + "/study.yaml", "--out", dir.path() + "/out", "--quick", "-q"});
+  }
+  TempDir dir;
+};
+
+TEST_F(StudyMargins, PdMassLoopMatchesItsClosedForm) {
+  const std::string margins = R"(margins:
   loop: u.y
   poses: [{name: rest, at: 0}, {name: end, at: 4, set: ["m=1"]}]
   controllers: [PD]
-figure: false
-quick: {particles: 3, iterations: 2}
 )";
-  auto r = run_blocksim({"study", dir.path() + "/study.yaml", "--out", dir.path() + "/out", "--quick", "-q"});
+  const std::string quick = "quick: {particles: 3, iterations: 2}\n";
+  write_study(margins + "figure: false\n" + quick);
+  auto r = run_study();
   ASSERT_EQ(r.status, 2) << r.err;  // the stray top-level `figure` key: an error naming it
   EXPECT_NE(r.err.find("figure"), std::string::npos) << r.err;
-  std::string text = read(dir.path() + "/study.yaml");
-  text.replace(text.find("figure: false\n"), 14, "");
-  std::ofstream(dir.path() + "/study.yaml") << text;
-  r = run_blocksim({"study", dir.path() + "/study.yaml", "--out", dir.path() + "/out", "--quick", "-q"});
+  write_study(margins + quick);
+  r = run_study();
   ASSERT_EQ(r.status, 0) << r.err;
   const std::string best = read(dir.path() + "/out/tune/pd/best.yaml");
   const double kp = tuned(best, "kp"), kd = tuned(best, "kd"), m = 1;
@@ -76,25 +90,14 @@ quick: {particles: 3, iterations: 2}
 }
 
 // A margins section naming a controller the study does not have, or a pose before t = 0: FILE:LINE:COL errors.
-TEST(StudyMargins, BadSectionsAreErrorsNamingWhatToChange) {
-  TempDir dir;
-  const fs::path src = fs::path(BLOCKSIM_SOURCE_DIR) / "docs/examples/study";
-  for (const char* f : {"pd.yaml", "tune.yaml"}) fs::copy_file(src / f, fs::path(dir.path()) / f);
-  const std::string head = R"(study: margins
-links: 1
-controllers:
-  - {name: PD, id: pd, tune: tune.yaml, diagram: pd.yaml}
-signals:
-  position: {file: resp.csv, column: "x{i}", reference: "x{i}_ref"}
-  torque:   {file: force.csv, column: "f{i}"}
-)";
+TEST_F(StudyMargins, BadSectionsAreErrorsNamingWhatToChange) {
   const std::pair<const char*, const char*> cases[] = {
       {"margins: {loop: u.y, poses: [{name: rest, at: 0}], controllers: [PID]}\n", "no controller named 'PID'"},
       {"margins: {loop: u.y, poses: [{name: rest, at: -1}], controllers: [PD]}\n", "'at' must be >= 0"},
       {"margins: {loop: u.y, controllers: [PD]}\n", "margins needs 'poses'"}};
   for (const auto& [section, message] : cases) {
-    std::ofstream(dir.path() + "/study.yaml") << head << section;
-    const auto r = run_blocksim({"study", dir.path() + "/study.yaml", "--out", dir.path() + "/out", "--quick", "-q"});
+    write_study(section);
+    const auto r = run_study();
     EXPECT_EQ(r.status, 2) << r.err;
     EXPECT_NE(r.err.find(message), std::string::npos) << r.err;
     EXPECT_NE(r.err.find("study.yaml:8:"), std::string::npos) << r.err;
