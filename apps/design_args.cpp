@@ -1,11 +1,8 @@
 #include "apps/design_args.hpp"
 
 #include <CLI/CLI.hpp>
-#include <fstream>
-#include <iostream>
 #include <numbers>
 
-#include "analysis/gnuplot.hpp"
 #include "design/frequency.hpp"
 #include "design/sampling.hpp"
 #include "util/input_error.hpp"
@@ -66,31 +63,6 @@ void frequency_range(const design::LinearModel& m, double& w_min, double& w_max)
                                                    format_number(nyquist) + " rad/s of the sampled model");
   if (!(w_min < w_max))
     throw InputError({"<command line>", 0, 0}, "--w-min " + format_number(w_min) + " must be below --w-max " + format_number(w_max));
-}
-
-void add_response_output_options(CLI::App& cmd, ResponseOutput& out, const std::string& columns) {
-  cmd.add_option("--csv", out.csv, "CSV of " + columns + " (default: stdout, or FILE.csv beside -o)");
-  cmd.add_option("-o,--output", out.png, "Picture FILE.png or FILE.svg through gnuplot");
-}
-
-std::string write_response_csv(const ResponseOutput& out, const std::string& text) {
-  std::string path = out.csv;
-  if (path.empty() && !out.png.empty()) path = out.png.substr(0, out.png.rfind('.')) + ".csv";
-  if (path.empty()) {
-    std::cout << text;
-    return path;
-  }
-  std::ofstream f(path);
-  f << text;
-  if (!f) throw std::runtime_error("cannot write '" + path + "'");
-  return path;
-}
-
-int draw_response(const analysis::PlotSpec& spec) {
-  const analysis::GnuplotRun r = analysis::run_gnuplot(analysis::gnuplot_script(spec));
-  if (r.status == analysis::GnuplotRun::Status::Ok) return 0;
-  std::cerr << "error: gnuplot could not draw " << spec.output << ": " << r.messages << "\n";
-  return 1;
 }
 
 }  // namespace blocksim::apps

@@ -4,7 +4,6 @@
 #include <string>
 #include <vector>
 
-#include "analysis/plot_script.hpp"
 #include "apps/cli_common.hpp"
 #include "design/linearize.hpp"
 
@@ -25,17 +24,6 @@ design::LinearModel linear_model(LinearizeArgs a, double& sign);
 
 // bode and margins: one input and one output element, else an InputError naming the counts.
 void check_siso(const design::LinearModel& m, const std::string& command);
-// bode and step: a response's CSV `text`, its picture, and the options that place them.
-struct ResponseOutput {
-  std::string csv;  // --csv FILE ("" : beside the picture, or stdout without one)
-  std::string png;  // -o FILE.png|svg
-};
-void add_response_output_options(CLI::App& cmd, ResponseOutput& out, const std::string& columns);
-// Writes `text` where `out` says; the path written ("" for stdout), which the picture's lines read.
-std::string write_response_csv(const ResponseOutput& out, const std::string& text);
-// Draws `spec` (its output: out.png) through gnuplot: 0, or 1 with gnuplot's messages on stderr.
-int draw_response(const analysis::PlotSpec& spec);
-
 // --w-min and --w-max, where not given (0) from design::default_range; above the Nyquist frequency of a
 // sampled model, or empty: an InputError.
 void frequency_range(const design::LinearModel& m, double& w_min, double& w_max);
