@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <set>
 
@@ -70,6 +71,18 @@ size_t find_column(const Table& t, const std::string& name, std::optional<size_t
 
 int picture_height(int rows) {
   return rows <= 1 ? 540 : 110 + 260 * rows;
+}
+
+void widen_y_extent(PlotPanel& p, const PlotLine& l, std::span<const double> x, std::span<const double> y) {
+  const auto widen = [&](double v) {
+    if (l.magnitude) v = std::abs(v);
+    if (!std::isfinite(v) || (l.magnitude && v == 0)) return;
+    p.data_ymin = p.data_ymin ? std::min(*p.data_ymin, v) : v;
+    p.data_ymax = p.data_ymax ? std::max(*p.data_ymax, v) : v;
+  };
+  if (l.constant) return widen(*l.constant);
+  for (size_t r = 0; r < std::min(x.size(), y.size()); ++r)
+    if ((!p.xmin || x[r] >= *p.xmin) && (!p.xmax || x[r] <= *p.xmax)) widen(y[r]);
 }
 
 ImageFormat image_format_for(const std::string& output) {
@@ -270,6 +283,13 @@ PlotSpec make_plot_spec(const std::vector<PlotInput>& inputs, const PlotOptions&
     for (size_t k = 1; k < spec.panels.size(); ++k)
       if (!spec.panels[k].show_key)
         for (auto& l : spec.panels[k].lines) l.title.clear();
+  for (auto& p : spec.panels)
+    for (const auto& l : p.lines)
+      for (const auto& in : inputs)
+        if (in.table.file == l.file) {
+          widen_y_extent(p, l, in.table.column(l.x_column), in.table.column(l.column));
+          break;
+        }
   const int rows = static_cast<int>((spec.panels.size() + static_cast<size_t>(spec.columns) - 1) /
                                     static_cast<size_t>(spec.columns));
   spec.height = o.height > 0 ? o.height : picture_height(rows);
@@ -339,6 +359,59 @@ std::string axes(const PlotPanel& p) {
   return g;
 }
 
+// gnuplot's tick step for an axis of length `range` (quantize_normal_tics in its axis.c, guide 20): 1, 2 or 5
+// times a power of ten, giving between about 4 and 10 ticks.
+double tick_step(double range) {
+  const double power = std::pow(10.0, std::floor(std::log10(range)));
+  const double xnorm = range / power;
+  const double posns = 20 / xnorm;
+  if (posns > 40) return 0.05 * power;
+  if (posns > 20) return 0.1 * power;
+  if (posns > 10) return 0.2 * power;
+  if (posns > 4) return 0.5 * power;
+  if (posns > 2) return power;
+  if (posns > 0.5) return 2 * power;
+  return std::ceil(xnorm) * power;
+}
+
+// Characters in the widest y tick label gnuplot writes for `p`: its ticks under axes()' format ('% h' is
+// '% g' in noenhanced text; a log axis's '%.0e' is "1e+03"), over its y limits or, where those are
+// automatic, its data extent with the 5 % offsets, widened to whole ticks as autoscale does. Without either:
+// 5 ("-1000", what the 78 px minimum holds).
+size_t ytick_chars(const PlotPanel& p) {
+  if (p.log_y) return 5;
+  const std::optional<double> lo = p.ymin ? p.ymin : p.data_ymin, hi = p.ymax ? p.ymax : p.data_ymax;
+  if (!lo || !hi) return 5;
+  double a = *lo, b = *hi;
+  if (!(b > a)) {  // a constant: gnuplot widens a flat range by 1 % of its value, or by 1 at zero
+    const double d = a == 0 ? 1 : 0.01 * std::abs(a);
+    a -= d, b += d;
+  }
+  const double pad = 0.05 * (b - a);
+  if (!p.ymin) a -= pad;
+  if (!p.ymax) b += pad;
+  const double step = tick_step(b - a);
+  const double first = (p.ymin ? std::ceil(a / step - 1e-9) : std::floor(a / step + 1e-9));
+  const double last = (p.ymax ? std::floor(b / step + 1e-9) : std::ceil(b / step - 1e-9));
+  size_t widest = 1;
+  for (double k = first; k <= last && k - first < 100; ++k) {
+    char text[32];
+    const double v = std::abs(k) < 1e-9 ? 0.0 : k * step;  // 0, not 1e-17, at the origin
+    widest = std::max(widest, static_cast<size_t>(std::snprintf(text, sizeof text, "% g", v)));
+  }
+  return widest;
+}
+
+// The room in pixels left of a panel's axis, from the picture's edge or the panel beside: gnuplot reserves
+// about 9 px a tick label character at font 11 (measured on pngcairo: each character more moves the y label
+// 9 px further out), then puts the y label's centre 22 px beyond the axis and the tick labels, and the
+// label's line needs 10 px more to the edge; without a y label, 22 px keep the tick labels off the panel
+// beside. At least 78 (five-character ticks and a label).
+double left_room_px(const PlotPanel& p) {
+  const double ticks = 9.0 * static_cast<double>(ytick_chars(p));
+  return std::max(78.0, ticks + (p.ylabel.empty() ? 22 : 32));
+}
+
 bool has_titles(const PlotPanel& p) {
   return std::any_of(p.lines.begin(), p.lines.end(), [](const PlotLine& l) { return !l.title.empty(); });
 }
@@ -374,7 +447,13 @@ std::string gnuplot_script(const PlotSpec& s) {
     if (p.show_key)
       for (const auto& l : p.lines)
         if (!l.title.empty()) ++entries, longest = std::max(longest, l.title.size());
-  const double panel_px = (W - 100 - 78.0 * (cols - 1)) / cols;
+  // The first column's room is the left margin, the others' the spacing between columns.
+  double left_px = 78, gap_px = 78;
+  for (size_t k = 0; k < s.panels.size(); ++k) {
+    double& room = k % static_cast<size_t>(cols) == 0 ? left_px : gap_px;
+    room = std::max(room, left_room_px(s.panels[k]));
+  }
+  const double panel_px = (W - left_px - 22 - gap_px * (cols - 1)) / cols;
   const size_t fit =
       static_cast<size_t>(std::max(1.0, std::floor(panel_px / (7.0 * static_cast<double>(longest) + 50))));
   const size_t per_row = std::min(std::max<size_t>(entries, 1), fit);
@@ -388,8 +467,8 @@ std::string gnuplot_script(const PlotSpec& s) {
   const auto frac = [](double v) { return format_number(std::round(v * 10000) / 10000); };
   g += "set grid\n";
   g += "set multiplot layout " + std::to_string(rows) + "," + std::to_string(cols) + " rowsfirst margins " +
-       frac(78 / W) + "," + frac(1 - 22 / W) + "," + frac(50 / H) + "," + frac(top) + " spacing " +
-       frac((cols > 1 ? 78 : 0) / W) + "," + frac((panel_title_px + 48) / H) + "\n";
+       frac(left_px / W) + "," + frac(1 - 22 / W) + "," + frac(50 / H) + "," + frac(top) + " spacing " +
+       frac((cols > 1 ? gap_px : 0) / W) + "," + frac((panel_title_px + 48) / H) + "\n";
   for (size_t k = 0; k < s.panels.size(); ++k) {
     const PlotPanel& p = s.panels[k];
     const int row = static_cast<int>(k) / cols;

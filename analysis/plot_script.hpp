@@ -19,6 +19,7 @@
 //   range beside them (the transient of a long run).
 // - Reference columns (`*_ref`) are drawn as black dashes.
 #include <optional>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -66,6 +67,9 @@ struct PlotPanel {
   bool log_x = false;    // a frequency axis (Bode)
   bool show_key = true;  // with several panels, the legend is drawn once, above them all, from this one
   std::vector<PlotLine> lines;
+  // The lines' y values over the panel's x range (widen_y_extent): where automatic y limits fall, so how wide
+  // the tick labels are and how much room the panel needs left of its axis. Unset: five-character ticks.
+  std::optional<double> data_ymin{}, data_ymax{};
 };
 
 struct PlotSpec {
@@ -90,14 +94,20 @@ ImageFormat image_format_for(const std::string& output);
 void parse_range(const std::string& text, const std::string& option, const std::string& where,
                  std::optional<double>& lo, std::optional<double>& hi);
 
-// Chooses panels, lines, legend names and axis labels. Throws InputError for an unknown column (at that
-// file's header), a wrong number of labels, or nothing to draw.
+// Widens p's data_ymin/data_ymax by the values `y` of line `l` (as drawn: |y| and no zeros for a magnitude)
+// whose `x` is inside the panel's x limits.
+void widen_y_extent(PlotPanel& p, const PlotLine& l, std::span<const double> x, std::span<const double> y);
+
+// Chooses panels, lines, legend names and axis labels, and each panel's y extent. Throws InputError for an
+// unknown column (at that file's header), a wrong number of labels, or nothing to draw.
 PlotSpec make_plot_spec(const std::vector<PlotInput>& inputs, const PlotOptions& options);
 
 // The gnuplot script drawing `spec`: prefers the pngcairo terminal and falls back to libgd's png when gnuplot
 // was built without cairo; plain SVG for .svg. Text is set `noenhanced` so `q1_ref` is not read as a
 // subscript. The panels are one multiplot of equal panels, the x label under the bottom row, the title and
-// then one legend above them all (from the panel with show_key).
+// then one legend above them all (from the panel with show_key). The room left of the first column and
+// between columns holds the widest tick labels (from each panel's y limits or data extent) and the y label,
+// at least 78 px.
 std::string gnuplot_script(const PlotSpec& spec);
 
 // A gnuplot single-quoted string literal ('' stands for a quote inside it).

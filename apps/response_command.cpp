@@ -73,8 +73,10 @@ void add_response_command(CLI::App& app, int& status, ResponseCommand command) {
       spec.output = out->png;
       spec.format = analysis::image_format_for(out->png);
       for (auto& p : spec.panels)
-        for (auto& l : p.lines)
+        for (auto& l : p.lines) {
           if (!l.constant) l.file = csv_path;
+          analysis::widen_y_extent(p, l, r.columns.at(l.x_column), r.columns.at(l.column));
+        }
       return draw(spec);
     });
   });

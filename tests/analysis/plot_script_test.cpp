@@ -311,6 +311,79 @@ TEST(PlotSpec, ZoomPutsTheSamePanelOverAShorterRangeBesideIt) {
   EXPECT_THROW(make_plot_spec({joints("a.csv")}, o), InputError);
 }
 
+// Each panel's y extent is that of its lines' data over its own x range (a zoom panel's over the zoom), as
+// drawn (|y| without zeros on a log axis).
+TEST(PlotSpec, PanelsKnowTheirDataExtent) {
+  const PlotInput in = {parse_csv_table("t,a,b\n0,-3,0\n1,2,5\n2,40,-7\n", "e.csv"), {}};
+  PlotOptions o;
+  o.output = "e.png";
+  o.columns = {"a", "b"};
+  o.zoom = "0:1";
+  o.panels = true;
+  const PlotSpec s = make_plot_spec({in}, o);
+  ASSERT_EQ(s.panels.size(), 4u);  // a, a over 0..1, b, b over 0..1
+  EXPECT_EQ(s.panels[0].data_ymin, -3);
+  EXPECT_EQ(s.panels[0].data_ymax, 40);
+  EXPECT_EQ(s.panels[1].data_ymin, -3);
+  EXPECT_EQ(s.panels[1].data_ymax, 2);
+  EXPECT_EQ(s.panels[2].data_ymin, -7);
+  EXPECT_EQ(s.panels[2].data_ymax, 5);
+  EXPECT_EQ(s.panels[3].data_ymin, 0);
+  EXPECT_EQ(s.panels[3].data_ymax, 5);
+  o.zoom.clear(), o.panels = false, o.log_y = true;
+  const PlotSpec l = make_plot_spec({in}, o);
+  EXPECT_EQ(only(l).data_ymin, 2);
+  EXPECT_EQ(only(l).data_ymax, 40);  // |y|, the zero left out
+}
+
+// The room left of the axes holds the tick labels and the y label: by hand, gnuplot puts ticks 5e+05 apart on
+// data within +-1.5e6 (5 % added above and below: a range of 3.3e6, 1e6 times 3.3, about 6 ticks a decade
+// with its guide of 20, so half-decades) from -2e+06 to 2e+06, the widest label "-1.5e+06" of 8 characters:
+// 9 px each, and 32 px for the label beside them, 104 px of 900 (0.1156); 22 without a y label (94 px,
+// 0.1044). Five-character ticks keep the 78 px (0.0867).
+TEST(GnuplotScript, LeftMarginGrowsWithTheTickLabelsAndTheYLabel) {
+  PlotSpec s;
+  s.output = "m.png";
+  PlotPanel p;
+  p.ylabel = "tau_2 [N m]";
+  p.lines = {line("a.csv", 1, "", 1)};
+  s.panels = {p};
+  const auto margins = [&] {
+    const std::string g = gnuplot_script(s);
+    const size_t at = g.find(" margins ");
+    return at == std::string::npos ? std::string() : g.substr(at + 9, g.find(',', at) - at - 9);
+  };
+  EXPECT_EQ(margins(), "0.0867");  // no extent known
+  s.panels[0].data_ymin = -1500, s.panels[0].data_ymax = 1500;  // ticks -2000 ... 2000: five characters
+  EXPECT_EQ(margins(), "0.0867");
+  s.panels[0].data_ymin = -1.5e6, s.panels[0].data_ymax = 1.5e6;
+  EXPECT_EQ(margins(), "0.1156");
+  s.panels[0].ylabel.clear();
+  EXPECT_EQ(margins(), "0.1044");
+  // Limits given replace the data's: [-0.0015, 0.0015] has ticks 0.0005 apart, "-0.0015" 7 characters.
+  s.panels[0].ylabel = "q_2 [rad]";
+  s.panels[0].ymin = -0.0015, s.panels[0].ymax = 0.0015;
+  EXPECT_EQ(margins(), "0.1056");  // 9 * 7 + 32 = 95 px of 900
+  // A log axis writes 1e+03: five characters.
+  s.panels[0].log_y = true;
+  EXPECT_EQ(margins(), "0.0867");
+}
+
+// With columns of panels, the first column's room is the left margin and the others' the spacing.
+TEST(GnuplotScript, ColumnSpacingHoldsTheRightColumnsTicks) {
+  PlotSpec s;
+  s.output = "z.png";
+  s.columns = 2;
+  PlotPanel left, right;
+  left.ylabel = "q_2 [rad]";
+  left.lines = right.lines = {line("a.csv", 1, "", 1)};
+  right.ymin = -0.0015, right.ymax = 0.0015;  // "-0.0015", no y label: 9 * 7 + 22 = 85 px
+  s.panels = {left, right};
+  const std::string g = gnuplot_script(s);
+  EXPECT_NE(g.find(" margins 0.0867,0.9756,"), std::string::npos) << g;
+  EXPECT_NE(g.find(" spacing 0.0944,"), std::string::npos) << g;
+}
+
 TEST(PlotSpec, AnyColumnOnTheXAxis) {
   PlotOptions o;
   o.output = "conv.png";
