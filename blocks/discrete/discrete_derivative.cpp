@@ -31,6 +31,17 @@ class DiscreteDerivative final : public Block {
     set_states(0, 2 * n_ + 1);
   }
 
+  // The filter's pole a = exp(-T/tau) per component, computed once here: this is the hook that sees the run's
+  // period T, called once per Context after finalize (a tuned tau rebuilds the block, a tuned sample_time
+  // gives a new period). a = exp(-T/tau) puts the pole where the continuous lag 1/(tau s + 1) has it after
+  // sampling at T (pole matching), so the filter keeps its time constant at any T/tau, is stable for every
+  // tau > 0 (0 < a < 1; forward Euler, a = 1 - T/tau, goes unstable for T > 2 tau) and has unit DC gain, so a
+  // constant velocity is passed exactly. Every period is stable: nothing to refuse.
+  void check_period(double period, const Params& /*p*/) const override {
+    a_.resize(n_);
+    for (Eigen::Index i = 0; i < n_; ++i) a_(i) = tau_(i) > 0 ? std::exp(-period / tau_(i)) : 0.0;
+  }
+
   void outputs(const BlockIo& io) const override { estimate(io, io.out(0)); }
 
   void update(const BlockIo& io) const override {
@@ -49,20 +60,16 @@ class DiscreteDerivative final : public Block {
     const auto z = io.z();
     const bool first = z[2 * static_cast<size_t>(n_)] == 0;
     for (size_t i = 0; i < y.size(); ++i) {
-      const double tau = tau_(static_cast<Eigen::Index>(i));
       const double d = first ? 0.0 : (u[i] - z[i]) / io.period;
-      // a = exp(-T/tau) puts the pole where the continuous lag 1/(tau s + 1) has it after sampling at T
-      // (pole matching), so the filter keeps its time constant at any T/tau, is stable for every tau > 0
-      // (0 < a < 1; forward Euler, a = 1 - T/tau, goes unstable for T > 2 tau) and has unit DC gain, so a
-      // constant velocity is passed exactly. d[k] enters at k, not k-1: no extra sample of lag. The exp is
-      // computed here because T is only known at run time; it is a few ns per component and hit.
-      const double a = tau > 0 ? std::exp(-io.period / tau) : 0.0;
+      // d[k] enters at k, not k-1: no extra sample of lag.
+      const double a = a_(static_cast<Eigen::Index>(i));
       y[i] = a * z[static_cast<size_t>(n_) + i] + (1 - a) * d;
     }
   }
 
   int n_ = 0;
   Eigen::VectorXd tau_;
+  mutable Eigen::VectorXd a_;  // exp(-T/tau), 0 where tau = 0 (y = d); set by check_period
 };
 
 }  // namespace

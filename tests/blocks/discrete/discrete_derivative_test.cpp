@@ -2,7 +2,10 @@
 
 #include <cmath>
 
+#include "scheduler/context.hpp"
+#include "scheduler/simulator.hpp"
 #include "tests/support/block_harness.hpp"
+#include "tests/support/run_helpers.hpp"
 
 namespace blocksim {
 namespace {
@@ -57,6 +60,34 @@ TEST(DiscreteDerivativeBlock, PerComponentTimeConstants) {
   const auto y = h.outputs(T);
   EXPECT_EQ(y[0], 4);
   EXPECT_NEAR(y[1], 4 * (1 - a), 1e-15);
+}
+
+// The pole exp(-T/tau) is the run's: a Context given another tau and another sample_time than the compiled
+// diagram's filters a ramp of slope 4 with those, y[k] = 4 (1 - a^k), a = exp(-T/tau), at every hit k T.
+TEST(DiscreteDerivativeBlock, ARunsTunedTauAndPeriodSetThePole) {
+  testing::TempDir dir;
+  const auto d = testing::load_text(dir, R"(name: d
+parameters: {tau: 0.5, Ts: 0.125}
+solver: {method: rk4, t_end: 1.0, dt: 0.0625}
+blocks:
+  - {name: u, type: ramp, params: {slope: 4, initial: 5}}
+  - {name: v, type: discrete_derivative, sample_time: $Ts, params: {tau: $tau}}
+  - {name: scope, type: scope, params: {labels: [y]}}
+connections: [u -> v, v -> scope]
+)");
+  // The compiled values, then tau alone and T alone changed (each a different a).
+  for (const auto& [tau, T] : {std::pair{0.5, 0.125}, std::pair{0.125, 0.125}, std::pair{0.5, 0.0625}}) {
+    SCOPED_TRACE("tau = " + std::to_string(tau) + ", T = " + std::to_string(T));
+    Context ctx(d, ParameterSet::from_set_args({"tau=" + std::to_string(tau), "Ts=" + std::to_string(T)}));
+    ASSERT_TRUE(simulate(ctx, d->solver()).ok);
+    const auto t = testing::column(ctx, "scope", "t"), y = testing::column(ctx, "scope", "y");
+    ASSERT_EQ(t.size(), 17u);
+    const double a = std::exp(-T / tau);
+    for (size_t r = 0; r < t.size(); ++r) {
+      const double k = std::floor(t[r] / T + 1e-9);  // the last hit at or before the row
+      EXPECT_NEAR(y[r], 4 * (1 - std::pow(a, k)), 1e-12) << "t = " << t[r];
+    }
+  }
 }
 
 TEST(DiscreteDerivativeBlock, BadParametersAreInputErrors) {
