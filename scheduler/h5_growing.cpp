@@ -125,6 +125,10 @@ bool H5SinkLogWriter::guard(F f) {
   try {
     if (!sink_) {
       h5_quiet();  // on the thread that calls HDF5: a thread-safe HDF5 keeps the setting per thread
+      // HDF5 creates the file anew rather than truncating open()'s empty one: ext4 takes a file truncated to
+      // nothing for one being replaced and, when it is closed, starts writing all of it to the disk, on the
+      // thread that closes it (0.2 to 1 ms per file at the end of a run; a new file costs nothing then).
+      std::remove(path_.c_str());
       create(path_, name_, labels_);
     }
     f();

@@ -2,7 +2,12 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cstdint>
 #include <exception>
+#include <new>
+#include <vector>
+
+#include <sys/mman.h>
 
 namespace blocksim {
 
@@ -11,22 +16,61 @@ namespace {
 // run goes: often enough that a killed run loses little, rarely enough to cost nothing (a CSV writer also
 // writes out every 64 KiB by itself).
 constexpr auto kFlushInterval = std::chrono::milliseconds(500);
+
+constexpr size_t kHugePage = size_t{2} << 20;
+
+// Where each scope's blocks start in the ring, in doubles; the last entry is the ring's size.
+std::vector<size_t> ring_offsets(const std::vector<ScopeLogThread::Scope>& scopes, size_t rows_per_scope) {
+  std::vector<size_t> at(scopes.size() + 1, 0);
+  for (size_t k = 0; k < scopes.size(); ++k) at[k + 1] = at[k] + rows_per_scope * scopes[k].columns;
+  return at;
+}
 }  // namespace
+
+ScopeLogThread::Ring::Ring(size_t doubles) {
+  const size_t bytes = std::max<size_t>(doubles, 1) * sizeof(double);
+  if (bytes >= kHugePage) {
+    // A whole number of huge pages on a huge-page boundary: map one page more, unmap what sticks out.
+    const size_t want = (bytes + kHugePage - 1) / kHugePage * kHugePage;
+    void* p = ::mmap(nullptr, want + kHugePage, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
+    if (p != MAP_FAILED) {
+      char* base = static_cast<char*>(p);
+      const uintptr_t at = reinterpret_cast<uintptr_t>(base);
+      char* aligned = base + ((kHugePage - at % kHugePage) % kHugePage);
+      if (aligned > base) ::munmap(base, static_cast<size_t>(aligned - base));
+      if (char* end = aligned + want; end < base + want + kHugePage)
+        ::munmap(end, static_cast<size_t>(base + want + kHugePage - end));
+#ifdef MADV_HUGEPAGE
+      ::madvise(aligned, want, MADV_HUGEPAGE);  // a hint: without it (or refused) the pages are 4 KiB ones
+#endif
+      map_ = aligned;
+      map_bytes_ = want;
+      data_ = reinterpret_cast<double*>(aligned);
+      return;
+    }
+  }
+  data_ = static_cast<double*>(::operator new(bytes));
+}
+
+ScopeLogThread::Ring::~Ring() {
+  if (map_)
+    ::munmap(map_, map_bytes_);
+  else
+    ::operator delete(data_);
+}
 
 ScopeLogThread::ScopeLogThread(std::vector<Scope> scopes, size_t queue_rows)
     : scopes_(std::move(scopes)),
       blocks_(std::clamp<size_t>(queue_rows, 2, kMaxBlocks)),
       rows_per_block_(std::max<size_t>(queue_rows, 2) / blocks_),
-      data_(scopes_.size()),
+      offset_(ring_offsets(scopes_, blocks_ * rows_per_block_)),
+      ring_(offset_.back()),
       fill_(scopes_.size()),
       errors_(scopes_.size()),
       unflushed_(scopes_.size(), 0),
       fifo_(scopes_.size() * blocks_),
       written_(scopes_.size(), 0) {
-  for (size_t k = 0; k < scopes_.size(); ++k) {
-    data_[k] = std::make_unique_for_overwrite<double[]>(blocks_ * rows_per_block_ * scopes_[k].columns);
-    fill_[k].next = block_data(k, 0);
-  }
+  for (size_t k = 0; k < scopes_.size(); ++k) fill_[k].next = block_data(k, 0);
   thread_ = std::thread([this] { run(); });
 }
 

@@ -90,13 +90,33 @@ class ScopeLogThread {
   bool attempt(size_t k, F f);
   void write(const Handed& h);
   void flush_written();
-  double* block_data(size_t k, size_t b) { return data_[k].get() + b * rows_per_block_ * scopes_[k].columns; }
+  double* block_data(size_t k, size_t b) {
+    return ring_.data() + offset_[k] + b * rows_per_block_ * scopes_[k].columns;
+  }
+
+  // The blocks of every scope in one piece of memory, left uninitialised (every row is written before it is
+  // read), so that a run pays for the pages it touches only. A large one is mapped in 2 MiB pages where the
+  // kernel allows it (transparent huge pages on madvise): the simulation thread, which touches every page
+  // first, takes a few page faults rather than one per 4 KiB (the 16384-row default of the six-joint ISMC:
+  // 3.5 MB, ~870 faults of ~6 us each on a 2-core VM, 5 ms of a 0.1 s run; README "Scopes").
+  class Ring {
+   public:
+    explicit Ring(size_t doubles);
+    ~Ring();
+    Ring(const Ring&) = delete;
+    Ring& operator=(const Ring&) = delete;
+    double* data() { return data_; }
+
+   private:
+    double* data_ = nullptr;
+    void* map_ = nullptr;  // the mapping, when mapped
+    size_t map_bytes_ = 0;
+  };
 
   std::vector<Scope> scopes_;
   size_t blocks_ = 0, rows_per_block_ = 0;
-  // Per scope: blocks_ blocks of rows_per_block_ rows, left uninitialised (every row is written before it is
-  // read), so that a run pays for the pages it touches only.
-  std::vector<std::unique_ptr<double[]>> data_;
+  std::vector<size_t> offset_;  // per scope: where its blocks_ blocks of rows_per_block_ rows start in ring_
+  Ring ring_;
   std::vector<Fill> fill_;
   std::vector<std::string> errors_;  // per scope, set under m_
   std::vector<char> unflushed_;      // per scope: rows appended since its last flush (the writer thread's)

@@ -91,6 +91,35 @@ TEST(ScopeLogThread, EveryRowReachesItsWriterInOrder) {
   EXPECT_FALSE(t.failed());
 }
 
+// A ring of more than 2 MiB (mapped in huge pages where the kernel allows it) shared by scopes of different
+// widths: each scope's rows reach its writer whole and in order, none written over by another scope's.
+TEST(ScopeLogThread, ScopesShareALargeRingWithoutOverlap) {
+  const size_t widths[3] = {2, 3, 13};
+  std::vector<double> got[3], want[3];
+  std::vector<ScopeLogThread::Scope> scopes(3);
+  for (size_t k = 0; k < 3; ++k)
+    scopes[k] = {"s", "s.csv", widths[k], std::make_unique<KeepingWriter>(got[k], widths[k])};
+  ScopeLogThread t(std::move(scopes), kDefaultLogQueueRows);
+  ASSERT_GT(t.queued_doubles() * sizeof(double), size_t{2} << 20);
+  const size_t rows = 3 * kDefaultLogQueueRows + 5;  // around the ring three times and a part
+  for (size_t i = 0; i < rows; ++i) {
+    for (size_t k = 0; k < 3; ++k) {
+      double* r = t.row(k);
+      for (size_t c = 0; c < widths[k]; ++c) {
+        r[c] = static_cast<double>(i) * 100 + static_cast<double>(k * 20 + c);
+        want[k].push_back(r[c]);
+      }
+      t.commit_row(k);
+    }
+  }
+  t.finish();
+  for (size_t k = 0; k < 3; ++k) {
+    EXPECT_EQ(got[k].size(), rows * widths[k]) << k;
+    EXPECT_EQ(got[k], want[k]) << k;
+  }
+  EXPECT_FALSE(t.failed());
+}
+
 // The queue holds at most the rows its setting says, in memory allocated once, for a run of any length.
 TEST(ScopeLogThread, TheQueueMemoryIsBoundedByItsSetting) {
   for (const size_t queue_rows : {size_t{2}, size_t{7}, size_t{64}, size_t{1000}, kDefaultLogQueueRows}) {
