@@ -62,6 +62,11 @@ SigintWatch::SigintWatch() {
   if (g_depth == 0) {
     if (!chained()) return;
     g_fired.store(false);
+    // A SIGINT that came between the caller's last bytecode and the line above tripped Python's handler only
+    // (the flag it also set is now cleared): the run would never see it and would go to its end. Python's
+    // handlers run now instead, so such a Ctrl-C interrupts the call before it starts; one that comes after
+    // the line above sets the flag the run polls.
+    if (PyErr_CheckSignals() != 0) throw py::error_already_set();
   }
   ++g_depth, active_ = true;
 }

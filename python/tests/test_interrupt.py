@@ -63,3 +63,40 @@ def test_sigint_interrupts_a_run(tmp_path, calls):
             p.kill()
     # The short run's closed form is checked in test_diagram; here only that it ran to the end.
     assert after[:2] == ["after", "True"]
+
+
+# A child that announces a long run just before calling it, many times: the parent's SIGINT comes at once, so
+# it often lands before the call has started watching for it.
+CHILD_AT_ONCE = r"""
+import sys
+import blocksim
+d = blocksim.loads(open(sys.argv[1]).read().replace("log_dt: 0.01", "log_dt: 1.0e4"))
+for _ in range(int(sys.argv[2])):
+    try:
+        print("start", flush=True)
+        d.run(t_end=1.0e6, solver="rk4", dt=1.0e-3)
+        print("finished", flush=True)
+    except KeyboardInterrupt:
+        print("interrupted", flush=True)
+"""
+
+
+def test_sigint_just_before_a_run_is_not_lost(tmp_path):
+    script = tmp_path / "child.py"
+    script.write_text(CHILD_AT_ONCE)
+    env = dict(os.environ, PYTHONPATH=os.pathsep.join(sys.path))
+    calls = 50
+    p = subprocess.Popen([sys.executable, str(script), "diagrams/examples/mass_spring_damper.yaml", str(calls)],
+                         stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, env=env)
+    watchdog = threading.Timer(60, p.kill)  # a lost signal would leave the run going for minutes
+    watchdog.start()
+    try:
+        for k in range(calls):
+            assert p.stdout.readline().split() == ["start"], p.stderr.read() if p.poll() is not None else k
+            p.send_signal(signal.SIGINT)
+            assert p.stdout.readline().split() == ["interrupted"], "call %d: the SIGINT was lost" % k
+        assert p.wait(timeout=60) == 0, p.stderr.read()
+    finally:
+        watchdog.cancel()
+        if p.poll() is None:
+            p.kill()
