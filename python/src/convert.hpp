@@ -35,17 +35,19 @@ pybind11::array_t<double> float_array(pybind11::handle obj, const char* name);
 // (flat index I)"); returns when there is none.
 void require_finite(const pybind11::array_t<double>& a, const char* name);
 
-// True when no p[i], i < n, is NaN or an infinity. Both have every exponent bit set: one integer test per
-// entry, which the compiler vectorises (std::isfinite in a loop that may stop early does not).
+// True when no p[i], i < n, is NaN or an infinity. Both have every exponent bit set, and only then does
+// adding one to the exponent field carry into the sign bit: an and, an add and an or per entry, which the
+// compiler vectorises with plain SSE2 (a 64-bit equality test needs SSE4.1, so it stayed scalar; and
+// std::isfinite in a loop that may stop early is not vectorised at all).
 inline bool all_finite(const double* p, std::size_t n) {
-  constexpr std::uint64_t kExponent = 0x7ff0000000000000ULL;
+  constexpr std::uint64_t kExponent = 0x7ff0000000000000ULL, kExponentOne = 0x0010000000000000ULL;
   std::uint64_t any = 0;
   for (std::size_t i = 0; i < n; ++i) {
     std::uint64_t bits;
     std::memcpy(&bits, p + i, sizeof bits);
-    any |= static_cast<std::uint64_t>((bits & kExponent) == kExponent);
+    any |= (bits & kExponent) + kExponentOne;
   }
-  return any == 0;
+  return (any >> 63) == 0;
 }
 
 // A finite float from an int or float (not a bool, not a str): TypeError/ValueError otherwise.

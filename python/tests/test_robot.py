@@ -185,3 +185,20 @@ def test_non_finite_batches_name_the_first_entry(puma):
     last[-1, -1] = np.nan
     with pytest.raises(ValueError, match=r"^qdd holds NaN \(flat index 5999\)$"):
         puma.rne(q, qd, last)
+
+
+def test_batch_finiteness_test_at_the_edges_of_the_range(puma):
+    # The batch's test looks at the exponent bits only: the largest finite doubles, subnormals and -0 pass;
+    # every NaN (either sign, quiet or signalling, any payload) and both infinities are caught where they are.
+    rng = np.random.default_rng(4)
+    q, qd, qdd = (rng.uniform(-1, 1, (100, 6)) for _ in range(3))
+    edge = qdd.copy()
+    edge[10] = [np.finfo(float).max, -np.finfo(float).max, 5e-324, -5e-324, -0.0, np.finfo(float).tiny]
+    assert puma.rne(q, qd, edge).shape == (100, 6)
+    for bits, what in [(0x7FF8000000000000, "NaN"), (0xFFF8000000000000, "NaN"), (0x7FF0000000000001, "NaN"),
+                       (0xFFFFFFFFFFFFFFFF, "NaN"), (0x7FF0000000000000, "an infinity"),
+                       (0xFFF0000000000000, "an infinity")]:
+        bad = qd.copy()
+        bad.view(np.uint64)[70, 3] = bits
+        with pytest.raises(ValueError, match=r"^qd holds %s \(flat index 423\)$" % what):
+            puma.rne(q, bad, qdd)
