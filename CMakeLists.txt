@@ -32,6 +32,11 @@ endif()
 if(BLOCKSIM_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
+  # GCC 12 at -O1 with the sanitizers warns "may be used uninitialized" inside libstdc++'s <regex>, which some
+  # tests use; the Release build (make test) keeps the warning for our own code.
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    add_compile_options(-Wno-maybe-uninitialized)
+  endif()
 endif()
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)

@@ -106,8 +106,11 @@ void H5RowSink::flush() {
 
 void H5RowSink::close() {
   write_buffer();
-  const bool ok = time_.close() & values_.close() & file_.reset();
-  if (!ok) throw std::runtime_error("cannot close the HDF5 file (disk full?)");
+  // Each one is closed whatever the others gave.
+  const bool time_closed = time_.close();
+  const bool values_closed = values_.close();
+  const bool file_closed = file_.reset();
+  if (!(time_closed && values_closed && file_closed)) throw std::runtime_error("cannot close the HDF5 file (disk full?)");
 }
 
 void H5SinkLogWriter::open(const std::string& path, const std::string& name,

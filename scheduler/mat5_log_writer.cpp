@@ -57,7 +57,7 @@ class Out {
 
   void begin_compressed(int level) {
     at_ = std::ftell(f_);
-    raw("\x0f\0\0\0\0\0\0\0", 8);  // miCOMPRESSED, its size patched by end_compressed
+    tag(miCOMPRESSED, 0);  // written straight (not deflating yet); its size patched by end_compressed
     std::memset(&z_, 0, sizeof z_);
     if (deflateInit(&z_, level) != Z_OK) throw std::runtime_error("zlib cannot start");
     deflating_ = true;

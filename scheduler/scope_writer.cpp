@@ -46,8 +46,9 @@ void write_log(const ScopeLog& log, const std::string& name, const std::string& 
   if (log.format == LogFormat::Csv) return write_csv(log, path);
   const auto writer = make_log_writer(log.format, log.options);
   writer->open(path, name, log.labels);
-  const bool ok = writer->append(log.data.data(), log.rows()) & writer->close();
-  if (!ok) throw std::runtime_error(writer->error());
+  const bool appended = writer->append(log.data.data(), log.rows());
+  const bool closed = writer->close();  // whether or not the rows went in
+  if (!(appended && closed)) throw std::runtime_error(writer->error());
 }
 
 std::vector<WrittenScope> write_scopes(const Context& ctx, const std::string& out_dir, bool run_ok) {
